@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+/// @file engine.hpp
+/// The tile engine: fills rectangular tiles of a film into structure-of-arrays buffers and streams
+/// a whole film, tile by tile, to a consumer, spread over cores with oneTBB.
+#pragma once
+
+#include "strata/sampler.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace strata {
+
+/// A rectangle of pixels: [x0, x0 + width) x [y0, y0 + height).
+struct tile_rect {
+    uint32_t x0 = 0;     ///< First column.
+    uint32_t y0 = 0;     ///< First row.
+    uint32_t width = 0;  ///< Columns, >= 1.
+    uint32_t height = 0; ///< Rows, >= 1.
+};
+
+/// Samples of one tile, structure of arrays: one plane per output column; inside a plane the
+/// pixels are in row-major order and the samples of a pixel are contiguous.
+struct tile_buffer {
+    tile_rect rect;            ///< The pixels held.
+    uint32_t spp = 0;          ///< Effective samples per pixel.
+    uint32_t columns = 0;      ///< Number of planes (sample_layout::columns.size()).
+    std::vector<float> values; ///< columns * (width * height * spp) floats.
+
+    /// Values per plane: width * height * spp.
+    uint64_t plane_size() const noexcept { return uint64_t{rect.width} * rect.height * spp; }
+    /// Plane `c` (all samples of column c).
+    float* plane(uint32_t c) noexcept { return values.data() + c * plane_size(); }
+    /// Plane `c`, read-only.
+    const float* plane(uint32_t c) const noexcept { return values.data() + c * plane_size(); }
+    /// The value of column c, sample s, pixel (x, y) in tile-local coordinates.
+    float at(uint32_t x, uint32_t y, uint32_t s, uint32_t c) const noexcept {
+        return plane(c)[(uint64_t{y} * rect.width + x) * spp + s];
+    }
+};
+
+/// Receives each finished tile.  Called from worker threads, possibly concurrently, in no
+/// particular order; the buffer is reused after the call returns.
+using tile_consumer = std::function<void(const tile_buffer&)>;
+
+/// How generate() walks the film.
+struct generate_options {
+    uint32_t tile_width = 16;  ///< Tile width in pixels, >= 1.
+    uint32_t tile_height = 16; ///< Tile height in pixels, >= 1.
+    uint32_t threads = 0;      ///< Worker threads; 0 = all cores.
+    /// Optional progress report (tiles done, tiles total), called from worker threads.
+    std::function<void(uint64_t, uint64_t)> progress;
+};
+
+/// A configured sampler for one film and scene request.  Immutable and thread-safe.
+class engine {
+  public:
+    /// Validate and prepare.  @param isa "auto" or an implementation name from list_isas().
+    /// @throws std::invalid_argument naming the bad parameter and its allowed range.
+    engine(const film_config& film, const scene_request& request, std::string_view isa = "auto");
+    ~engine();
+    engine(engine&&) noexcept;
+    engine& operator=(engine&&) noexcept;
+
+    /// The film configuration as given.
+    const film_config& film() const noexcept;
+    /// The resolved layout: effective spp, columns, warnings.
+    const sample_layout& layout() const noexcept;
+    /// Name of the implementation in use ("scalar", ...).
+    std::string_view isa() const noexcept;
+
+    /// Fill `out` with the samples of `rect` (resized as needed).
+    /// @throws std::invalid_argument if the rectangle is empty or leaves the film.
+    void fill_tile(const tile_rect& rect, tile_buffer& out) const;
+
+    /// Integer form of fill_tile: the 32-bit fractions before conversion (see convert.hpp),
+    /// same plane layout.  `out` must hold columns * width * height * spp values.
+    void fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) const;
+
+    /// Stream the whole film tile by tile to `consumer`.  Memory is bounded by one tile buffer
+    /// per worker thread.  Results never depend on tile size or thread count.
+    void generate(const generate_options& options, const tile_consumer& consumer) const;
+
+  private:
+    struct impl;
+    std::unique_ptr<impl> impl_;
+};
+
+/// One implementation known to the dispatch registry.
+struct isa_info {
+    std::string name;        ///< e.g. "scalar".
+    std::string description; ///< Human-readable summary.
+    bool supported;          ///< Whether this CPU can run it.
+};
+
+/// Every implementation compiled into this build, best first.
+std::vector<isa_info> list_isas();
+
+/// The implementation "auto" selects on this CPU (honouring the STRATA_ISA environment variable).
+std::string default_isa();
+
+} // namespace strata

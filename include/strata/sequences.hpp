@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+/// @file sequences.hpp
+/// Low-discrepancy sequences as pure, integer-first functions of the point index.
+///
+/// These are the scalar reference definitions (the specification) of every sequence strata uses.
+/// Each returns an unsigned fixed-point fraction (see convert.hpp) or, for the `*_float` and
+/// `*_double` forms, the exact value rounded toward zero to the output precision.
+#pragma once
+
+#include <cstdint>
+
+namespace strata {
+
+/// Reverse the order of the 32 bits of `value` (bit 0 becomes bit 31).
+uint32_t reverse_bits32(uint32_t value) noexcept;
+
+/// Reverse the order of the 64 bits of `value` (bit 0 becomes bit 63).
+uint64_t reverse_bits64(uint64_t value) noexcept;
+
+/// Van der Corput sequence (base-2 radical inverse) with a 32-bit XOR scramble.
+/// @param [in] index Point index; only its low 32 bits can contribute.
+/// @param [in] scramble XOR mask applied to the fraction (a random digital shift, Kollig and
+///             Keller 2002); 0 gives the plain sequence.
+/// @return reverse_bits32(index) ^ scramble, a fraction of 2^32.
+uint32_t van_der_corput32(uint32_t index, uint32_t scramble = 0) noexcept;
+
+/// Van der Corput at 64-bit precision: reverse_bits64(index) ^ (scramble << 32).
+/// For index < 2^32 the top 32 bits equal van_der_corput32(index, scramble).
+uint64_t van_der_corput64(uint64_t index, uint32_t scramble = 0) noexcept;
+
+/// Second dimension of the Sobol' sequence, with a 32-bit XOR scramble.
+///
+/// Generator columns v_0 = 0x80000000, v_{k+1} = v_k ^ (v_k >> 1): the Pascal matrix mod 2.
+/// Together with van_der_corput32 it forms the (0,2)-sequence in base 2 (Sobol' 1967); every
+/// aligned block of 2^m consecutive points is a (0,m,2)-net, and the XOR scramble keeps that.
+/// @return XOR of v_k over the set bits k of `index`, then ^ scramble.
+uint32_t sobol2_32(uint32_t index, uint32_t scramble = 0) noexcept;
+
+/// Sobol' second dimension at 64-bit precision (64 Pascal columns from v_0 = 2^63), scrambled by
+/// (scramble << 32).  For index < 2^32 the top 32 bits equal sobol2_32(index, scramble); above
+/// 2^32 the sequence continues as a (0,2)-sequence at 64-bit resolution.
+uint64_t sobol2_64(uint64_t index, uint32_t scramble = 0) noexcept;
+
+/// Number of primes in strata's table (all primes below 131072: 12251 of them).
+uint32_t prime_count() noexcept;
+
+/// The i-th prime, counting from zero: prime(0) = 2, prime(1) = 3, prime(1023) = 8161.
+/// @pre i < prime_count().
+uint32_t prime(uint32_t i) noexcept;
+
+/// How the base-b digits of an index are turned into the digits of the fraction.
+enum class digit_fold {
+    none,    ///< Radical inverse: digit k of the fraction is digit k of the index.
+    zaremba, ///< Folded radical inverse (Zaremba 1968): digit k is (d_k + k) mod b, for every
+             ///< k >= 0, also beyond the index's top digit where d_k = 0.
+};
+
+/// Randomization applied to the digits after folding.
+enum class digit_scramble {
+    none,        ///< Deterministic sequence.
+    shift,       ///< Random digital shift: digit k becomes (e_k + s_k) mod b with random s_k
+                 ///< (for b = 2 this is an XOR with an infinite random bit string).
+    permutation, ///< Random digit permutation: digit k becomes pi_k(e_k), an independent random
+                 ///< permutation of {0..b-1} per digit position (Faure and Tezuka 2002 style).
+};
+
+/// A radical-inverse family member: base, folding and randomization.  Small value type.
+struct radical_inverse_spec {
+    uint32_t base = 2;                            ///< Prime base, 2 <= base < 131072.
+    digit_fold fold = digit_fold::none;           ///< Plain or Zaremba-folded.
+    digit_scramble scramble = digit_scramble::none; ///< Digit randomization.
+    uint64_t seed = 0;                            ///< Seed of the randomization (ignored for none).
+};
+
+/// The radical inverse as a 32-bit fraction: floor(Phi(index) * 2^32), exact.
+///
+/// Folded and scrambled fractions have infinitely many non-zero digits (the permuted-zero tail of
+/// pbrt-v2 #52, the fold's k mod b tail); they are included: the result is the exact floor of the
+/// infinite sum, found by bounding the unevaluated tail (see src/reference/exact_fraction.hpp).
+uint32_t radical_inverse_fixed32(const radical_inverse_spec& spec, uint64_t index) noexcept;
+
+/// The radical inverse as a 64-bit fraction: floor(Phi(index) * 2^64), exact.
+uint64_t radical_inverse_fixed64(const radical_inverse_spec& spec, uint64_t index) noexcept;
+
+/// The radical inverse rounded toward zero to float precision (24 significant bits at every
+/// magnitude, so within one ulp of the exact value and always < 1).
+float radical_inverse_float(const radical_inverse_spec& spec, uint64_t index) noexcept;
+
+/// The radical inverse rounded toward zero to double precision (53 significant bits).
+double radical_inverse_double(const radical_inverse_spec& spec, uint64_t index) noexcept;
+
+/// Hammersley's first coordinate, i / n as a 32-bit fraction: floor(i * 2^32 / n).
+/// @pre i < n.
+uint32_t hammersley_first_fixed32(uint64_t i, uint64_t n) noexcept;
+
+/// i / n rounded toward zero to float precision.  @pre i < n.
+float hammersley_first_float(uint64_t i, uint64_t n) noexcept;
+
+} // namespace strata

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+#include "arguments.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+namespace strata::cli {
+
+arguments::arguments(std::vector<std::string> args, std::vector<std::string> allowed,
+                     std::vector<std::string> flags)
+    : flags_(std::move(flags)) {
+    auto known = [&](const std::string& name) {
+        return std::find(allowed.begin(), allowed.end(), name) != allowed.end();
+    };
+    for (size_t i = 0; i < args.size(); ++i) {
+        std::string word = args[i];
+        if (word.rfind("--", 0) != 0)
+            throw usage_error("unexpected argument '" + word + "' (options start with --)");
+        std::string name = word, value;
+        bool has_value = false;
+        if (const auto eq = word.find('='); eq != std::string::npos) {
+            name = word.substr(0, eq);
+            value = word.substr(eq + 1);
+            has_value = true;
+        }
+        if (!known(name))
+            throw usage_error("unknown option '" + name + "' (allowed: " + join(allowed, " ") +
+                              ")");
+        const bool is_flag = std::find(flags_.begin(), flags_.end(), name) != flags_.end();
+        if (is_flag) {
+            if (has_value) throw usage_error("option " + name + " takes no value");
+            given_.emplace_back(name, "");
+            continue;
+        }
+        if (!has_value) {
+            if (i + 1 >= args.size()) throw usage_error("option " + name + " needs a value");
+            value = args[++i];
+        }
+        given_.emplace_back(name, value);
+    }
+}
+
+bool arguments::flag(std::string_view name) const {
+    return std::any_of(given_.begin(), given_.end(), [&](const auto& g) { return g.first == name; });
+}
+
+std::optional<std::string> arguments::value(std::string_view name) const {
+    std::optional<std::string> out;
+    for (const auto& [n, v] : given_)
+        if (n == name) out = v;
+    return out;
+}
+
+std::vector<std::string> arguments::values(std::string_view name) const {
+    std::vector<std::string> out;
+    for (const auto& [n, v] : given_)
+        if (n == name) out.push_back(v);
+    return out;
+}
+
+std::string arguments::required(std::string_view name) const {
+    auto v = value(name);
+    if (!v) throw usage_error("missing required option " + std::string(name));
+    return *v;
+}
+
+uint64_t parse_unsigned(std::string_view option, const std::string& text, uint64_t min,
+                        uint64_t max) {
+    const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    const char* first = text.data();
+    const char* last = text.data() + text.size();
+    int base = 10;
+    if (text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X')) {
+        first += 2;
+        base = 16;
+    }
+    uint64_t value = 0;
+    const auto [end, ec] = std::from_chars(first, last, value, base);
+    if (text.empty() || ec != std::errc{} || end != last)
+        throw usage_error(std::string(option) + " must be an integer in " + range + ", got '" +
+                          text + "'");
+    if (value < min || value > max)
+        throw usage_error(std::string(option) + " must be in " + range + ", got " + text);
+    return value;
+}
+
+std::string parse_choice(std::string_view option, const std::string& text,
+                         const std::vector<std::string>& choices) {
+    if (std::find(choices.begin(), choices.end(), text) == choices.end())
+        throw usage_error(std::string(option) + " must be one of " + join(choices) + ", got '" +
+                          text + "'");
+    return text;
+}
+
+std::string join(const std::vector<std::string>& words, std::string_view separator) {
+    std::string out;
+    for (size_t i = 0; i < words.size(); ++i) out += (i ? std::string(separator) : "") + words[i];
+    return out;
+}
+
+} // namespace strata::cli

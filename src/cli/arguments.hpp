@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// Command-line parsing for `strata`: options as `--name value` or `--name=value`, strict
+// validation, and usage errors that name the option and its allowed range.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace strata::cli {
+
+/// A mistake in the command line (exit status 2).
+struct usage_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// The options of one subcommand, consumed one by one.
+class arguments {
+  public:
+    /// @param args the words after the subcommand; @param allowed option names with "--".
+    /// @param flags the subset of `allowed` that take no value.
+    arguments(std::vector<std::string> args, std::vector<std::string> allowed,
+              std::vector<std::string> flags = {});
+
+    /// Whether a value-less flag was given.
+    bool flag(std::string_view name) const;
+    /// The last value of an option, if given.
+    std::optional<std::string> value(std::string_view name) const;
+    /// Every value of a repeatable option, in order.
+    std::vector<std::string> values(std::string_view name) const;
+    /// An option that must be present.
+    std::string required(std::string_view name) const;
+
+  private:
+    std::vector<std::pair<std::string, std::string>> given_;
+    std::vector<std::string> flags_;
+};
+
+/// Parse an unsigned integer in [min, max] (decimal or 0x hex); the error names the option.
+uint64_t parse_unsigned(std::string_view option, const std::string& text, uint64_t min,
+                        uint64_t max);
+
+/// Parse one of `choices`; the error lists them.
+std::string parse_choice(std::string_view option, const std::string& text,
+                         const std::vector<std::string>& choices);
+
+/// "a|b|c".
+std::string join(const std::vector<std::string>& words, std::string_view separator = "|");
+
+} // namespace strata::cli

@@ -1,0 +1,368 @@
+// SPDX-License-Identifier: MIT
+// `strata`: generate sample patterns and sequences, and report the build.
+//
+// Exit status: 0 success, 2 usage error (the message names the option and its allowed range),
+// 1 runtime failure.  Output files appear only complete (see npy.hpp).
+#include "arguments.hpp"
+#include "npy.hpp"
+
+#include "reference/hash.hpp"
+#include "strata/strata.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <unistd.h>
+
+namespace strata::cli {
+
+namespace {
+
+constexpr const char* usage_text = R"(usage:
+  strata points   --sequence vdc|sobol02|halton|hammersley|halton-zaremba|hammersley-zaremba
+                  --count N [--start I] [--dims D] [--scramble none|xor|digit-permutation]
+                  [--seed S] --out FILE.npy
+  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
+                   hammersley-zaremba] [--width W] [--height H] [--spp N] [--seed S]
+                  [--lens] [--time] [--array1d n]... [--array2d n]... [--randomize default|none]
+                  [--no-jitter] [--threads T] [--tile WxH] [--isa auto|scalar|...] --out FILE.npy
+  strata info
+  strata help
+
+generate defaults: --sampler zero-two --width 64 --height 64 --spp 16 --seed 0, all cores,
+16x16 tiles.  Output: float32 .npy of shape (H, W, spp, D) and FILE.json beside it.
+)";
+
+/// Bytes one float array of `elements` takes on disk, refusing what 64-bit offsets cannot hold.
+uint64_t checked_bytes(unsigned __int128 elements, const std::string& what) {
+    const unsigned __int128 bytes = elements * 4 + 4096;
+    if (bytes > (static_cast<unsigned __int128>(1) << 62))
+        throw usage_error(what + " would need more than 2^62 bytes, beyond 64-bit file offsets");
+    return static_cast<uint64_t>(bytes);
+}
+
+void check_disk(const std::string& path, uint64_t bytes) {
+    uint64_t free_bytes = 0;
+    if (free_bytes_near(path, free_bytes) && bytes > free_bytes)
+        throw std::runtime_error("output needs " + std::to_string(bytes) + " bytes but only " +
+                                 std::to_string(free_bytes) + " are free at '" + path + "'");
+}
+
+std::string sidecar_path(const std::string& npy) {
+    if (npy.size() < 5 || npy.compare(npy.size() - 4, 4, ".npy") != 0)
+        throw usage_error("--out must name a file ending in .npy, got '" + npy + "'");
+    return npy.substr(0, npy.size() - 4) + ".json";
+}
+
+std::string json_string(std::string_view s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string json_strings(const std::vector<std::string>& items) {
+    std::string out = "[";
+    for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + json_string(items[i]);
+    return out + "]";
+}
+
+/// Progress on stderr for runs longer than a second: a live line on a terminal, else a line
+/// every few seconds.
+class progress_meter {
+  public:
+    explicit progress_meter(std::string label) : label_(std::move(label)), tty_(isatty(2)) {}
+
+    void update(uint64_t done, uint64_t total) {
+        std::lock_guard lock(mutex_);
+        const auto now = clock::now();
+        const double elapsed = std::chrono::duration<double>(now - start_).count();
+        const double since = std::chrono::duration<double>(now - last_).count();
+        if (elapsed < 1.0 || (since < (tty_ ? 0.2 : 5.0) && done != total)) return;
+        last_ = now;
+        shown_ = true;
+        std::fprintf(stderr, "%sstrata: %s %5.1f%% (%llu/%llu tiles, %.1f s)%s", tty_ ? "\r" : "",
+                     label_.c_str(), 100.0 * static_cast<double>(done) / static_cast<double>(total),
+                     static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
+                     elapsed, tty_ ? "" : "\n");
+    }
+    ~progress_meter() {
+        if (shown_ && tty_) std::fputc('\n', stderr);
+    }
+
+  private:
+    using clock = std::chrono::steady_clock;
+    std::string label_;
+    bool tty_;
+    bool shown_ = false;
+    std::mutex mutex_;
+    clock::time_point start_ = clock::now(), last_ = clock::now();
+};
+
+std::pair<uint32_t, uint32_t> parse_tile(const std::string& text) {
+    const auto x = text.find('x');
+    const std::string message = "--tile must be WxH with W and H in [1, 4096], got '" + text + "'";
+    if (x == std::string::npos) throw usage_error(message);
+    try {
+        return {static_cast<uint32_t>(parse_unsigned("--tile", text.substr(0, x), 1, 4096)),
+                static_cast<uint32_t>(parse_unsigned("--tile", text.substr(x + 1), 1, 4096))};
+    } catch (const usage_error&) {
+        throw usage_error(message);
+    }
+}
+
+int command_generate(const std::vector<std::string>& words) {
+    const arguments args(words,
+                         {"--sampler", "--width", "--height", "--spp", "--seed", "--lens", "--time",
+                          "--array1d", "--array2d", "--randomize", "--no-jitter", "--threads",
+                          "--tile", "--isa", "--out"},
+                         {"--lens", "--time", "--no-jitter"});
+    film_config film;
+    std::vector<std::string> sampler_choices;
+    for (sampler_kind k : all_samplers()) sampler_choices.emplace_back(sampler_name(k));
+    film.sampler =
+        *parse_sampler(parse_choice("--sampler", args.value("--sampler").value_or("zero-two"),
+                                    sampler_choices));
+    film.width = static_cast<uint32_t>(
+        parse_unsigned("--width", args.value("--width").value_or("64"), 1, max_film_side));
+    film.height = static_cast<uint32_t>(
+        parse_unsigned("--height", args.value("--height").value_or("64"), 1, max_film_side));
+    film.spp = static_cast<uint32_t>(
+        parse_unsigned("--spp", args.value("--spp").value_or("16"), 1, max_spp));
+    film.seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
+    const std::string randomize =
+        parse_choice("--randomize", args.value("--randomize").value_or("default"),
+                     {"default", "none"});
+    film.randomize = randomize == "none" ? randomize_mode::none : randomize_mode::standard;
+    film.jitter = !args.flag("--no-jitter");
+    if (film.sampler == sampler_kind::random && film.randomize == randomize_mode::none)
+        throw usage_error("--randomize none is not available for --sampler random (it has no raw "
+                          "pattern); use --randomize default");
+    scene_request request;
+    request.lens = args.flag("--lens");
+    request.time = args.flag("--time");
+    for (const std::string& v : args.values("--array1d"))
+        request.arrays_1d.push_back(
+            static_cast<uint32_t>(parse_unsigned("--array1d", v, 1, max_array_size)));
+    for (const std::string& v : args.values("--array2d"))
+        request.arrays_2d.push_back(
+            static_cast<uint32_t>(parse_unsigned("--array2d", v, 1, max_array_size)));
+    const uint32_t threads = static_cast<uint32_t>(
+        parse_unsigned("--threads", args.value("--threads").value_or("0"), 0, 1024));
+    const std::string isa = args.value("--isa").value_or("auto");
+    const std::string out = args.required("--out");
+    const std::string sidecar = sidecar_path(out);
+
+    std::optional<engine> maybe_engine;
+    try {
+        maybe_engine.emplace(film, request, isa);
+    } catch (const std::invalid_argument& e) {
+        throw usage_error(e.what());
+    }
+    const engine& eng = *maybe_engine;
+    const sample_layout& layout = eng.layout();
+    const uint64_t columns = layout.columns.size();
+    const unsigned __int128 elements =
+        static_cast<unsigned __int128>(film.width) * film.height * layout.spp * columns;
+    const uint64_t bytes = checked_bytes(elements, "this film");
+    for (const std::string& w : layout.warnings) std::fprintf(stderr, "strata: warning: %s\n", w.c_str());
+
+    // Tiles: bounded memory.  8 bytes per value in flight (fractions and floats).
+    const uint64_t pixel_bytes = uint64_t{layout.spp} * columns * 8;
+    constexpr uint64_t tile_budget = uint64_t{64} << 20, tile_limit = uint64_t{1} << 30;
+    if (pixel_bytes > (uint64_t{2} << 30))
+        throw usage_error("one pixel needs " + std::to_string(pixel_bytes) +
+                          " bytes of tile memory (spp x columns x 8); lower --spp or the arrays");
+    generate_options options;
+    options.threads = threads;
+    if (const auto tile = args.value("--tile")) {
+        std::tie(options.tile_width, options.tile_height) = parse_tile(*tile);
+        if (uint64_t{options.tile_width} * options.tile_height * pixel_bytes > tile_limit)
+            throw usage_error("--tile " + *tile + " needs more than 1 GiB per tile at this spp; "
+                              "use a smaller tile");
+    } else {
+        while ((options.tile_width > 1 || options.tile_height > 1) &&
+               uint64_t{options.tile_width} * options.tile_height * pixel_bytes > tile_budget) {
+            if (options.tile_width >= options.tile_height) options.tile_width /= 2;
+            else options.tile_height /= 2;
+        }
+    }
+    check_disk(out, bytes);
+
+    install_interrupt_cleanup();
+    atomic_output file(out, sidecar, {film.height, film.width, layout.spp, columns});
+    progress_meter meter("generate");
+    options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
+    const uint64_t spp = layout.spp;
+    eng.generate(options, [&](const tile_buffer& tile) {
+        // Interleave one tile row at a time: pixels of a row are contiguous in the (H, W, N, D)
+        // array, so each row is a single write.
+        std::vector<float> row(uint64_t{tile.rect.width} * spp * columns);
+        for (uint32_t y = 0; y < tile.rect.height; ++y) {
+            for (uint32_t x = 0; x < tile.rect.width; ++x)
+                for (uint64_t s = 0; s < spp; ++s)
+                    for (uint32_t c = 0; c < columns; ++c)
+                        row[(x * spp + s) * columns + c] =
+                            tile.at(x, y, static_cast<uint32_t>(s), c);
+            const uint64_t first =
+                ((uint64_t{tile.rect.y0} + y) * film.width + tile.rect.x0) * spp * columns;
+            file.write(first, row.data(), row.size());
+        }
+    });
+
+    std::vector<std::string> names;
+    for (const column& c : layout.columns) names.push_back(c.name);
+    std::ostringstream json;
+    json << "{\n";
+    json << "  \"version\": " << json_string(version_string) << ",\n";
+    json << "  \"sampler\": " << json_string(sampler_name(film.sampler)) << ",\n";
+    json << "  \"seed\": " << film.seed << ",\n";
+    json << "  \"width\": " << film.width << ",\n";
+    json << "  \"height\": " << film.height << ",\n";
+    json << "  \"spp\": " << layout.spp << ",\n";
+    json << "  \"requested_spp\": " << film.spp << ",\n";
+    json << "  \"randomize\": " << json_string(randomize) << ",\n";
+    json << "  \"jitter\": " << (film.jitter ? "true" : "false") << ",\n";
+    if (film.sampler == sampler_kind::stratified)
+        json << "  \"strata\": [" << layout.strata_x << ", " << layout.strata_y << "],\n";
+    json << "  \"isa\": " << json_string(eng.isa()) << ",\n";
+    json << "  \"dtype\": \"float32\",\n";
+    json << "  \"shape\": [" << film.height << ", " << film.width << ", " << layout.spp << ", "
+         << columns << "],\n";
+    json << "  \"columns\": " << json_strings(names) << ",\n";
+    json << "  \"warnings\": " << json_strings(layout.warnings) << "\n}\n";
+    file.commit(json.str());
+    return 0;
+}
+
+int command_points(const std::vector<std::string>& words) {
+    const arguments args(words, {"--sequence", "--count", "--start", "--dims", "--scramble",
+                                 "--seed", "--out"});
+    const std::string sequence =
+        parse_choice("--sequence", args.required("--sequence"),
+                     {"vdc", "sobol02", "halton", "hammersley", "halton-zaremba",
+                      "hammersley-zaremba"});
+    const uint64_t count = parse_unsigned("--count", args.required("--count"), 1, uint64_t{1} << 40);
+    const uint64_t start = parse_unsigned("--start", args.value("--start").value_or("0"), 0,
+                                          UINT64_MAX - (count - 1));
+    const bool binary = sequence == "vdc" || sequence == "sobol02";
+    const bool hammersley = sequence.rfind("hammersley", 0) == 0;
+    const std::string scramble =
+        parse_choice("--scramble", args.value("--scramble").value_or("none"),
+                     binary ? std::vector<std::string>{"none", "xor"}
+                            : std::vector<std::string>{"none", "xor", "digit-permutation"});
+    const uint64_t seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
+    uint64_t dims = sequence == "sobol02" ? 2 : sequence == "vdc" ? 1 : 2;
+    if (const auto d = args.value("--dims")) {
+        // vdc and sobol02 have a fixed dimension; the parse only accepts that value.
+        dims = binary ? parse_unsigned("--dims", *d, dims, dims)
+                      : parse_unsigned("--dims", *d, 1, prime_count() + (hammersley ? 1 : 0));
+    }
+    const std::string out = args.required("--out");
+    const std::string sidecar = sidecar_path(out);
+    const uint64_t bytes = checked_bytes(static_cast<unsigned __int128>(count) * dims, "--count");
+    check_disk(out, bytes);
+
+    radical_inverse_spec spec;
+    spec.fold = sequence.find("zaremba") != std::string::npos ? digit_fold::zaremba
+                                                               : digit_fold::none;
+    spec.scramble = scramble == "none"  ? digit_scramble::none
+                    : scramble == "xor" ? digit_scramble::shift
+                                        : digit_scramble::permutation;
+    spec.seed = seed;
+    const uint32_t key = reference::seed_key(seed);
+    const uint32_t xor_x = scramble == "xor" ? reference::absorb(key, 1) : 0u;
+    const uint32_t xor_y = scramble == "xor" ? reference::absorb(key, 2) : 0u;
+
+    install_interrupt_cleanup();
+    atomic_output file(out, sidecar, {count, dims});
+    progress_meter meter("points");
+    constexpr uint64_t chunk_rows = 1 << 16;
+    std::vector<float> chunk;
+    for (uint64_t first = 0; first < count; first += chunk_rows) {
+        const uint64_t rows = std::min(chunk_rows, count - first);
+        chunk.assign(rows * dims, 0.0f);
+        for (uint64_t r = 0; r < rows; ++r) {
+            const uint64_t row = first + r, index = start + row;
+            float* p = chunk.data() + r * dims;
+            if (sequence == "vdc") {
+                p[0] = to_unit_float(van_der_corput64(index, xor_x));
+            } else if (sequence == "sobol02") {
+                p[0] = to_unit_float(van_der_corput64(index, xor_x));
+                p[1] = to_unit_float(sobol2_64(index, xor_y));
+            } else {
+                for (uint64_t j = 0; j < dims; ++j) {
+                    if (hammersley && j == 0) {
+                        p[0] = hammersley_first_float(row, count);
+                        continue;
+                    }
+                    spec.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
+                    p[j] = radical_inverse_float(spec, index);
+                }
+            }
+        }
+        file.write(first * dims, chunk.data(), chunk.size());
+        meter.update(first + rows, count);
+    }
+    std::ostringstream json;
+    json << "{\n  \"version\": " << json_string(version_string) << ",\n";
+    json << "  \"sequence\": " << json_string(sequence) << ",\n";
+    json << "  \"count\": " << count << ",\n  \"start\": " << start << ",\n";
+    json << "  \"dims\": " << dims << ",\n  \"scramble\": " << json_string(scramble) << ",\n";
+    json << "  \"seed\": " << seed << ",\n  \"dtype\": \"float32\",\n";
+    json << "  \"shape\": [" << count << ", " << dims << "]\n}\n";
+    file.commit(json.str());
+    return 0;
+}
+
+int command_info() {
+    std::printf("strata %s\n", version_string);
+    std::printf("isas compiled in:\n");
+    for (const isa_info& isa : list_isas())
+        std::printf("  %-10s %-9s %s\n", isa.name.c_str(),
+                    isa.supported ? "supported" : "no-cpu", isa.description.c_str());
+    std::printf("dispatch picks: %s\n", default_isa().c_str());
+    return 0;
+}
+
+} // namespace
+
+int run(int argc, char** argv) {
+    if (argc < 2) {
+        std::fputs(usage_text, stderr);
+        return 2;
+    }
+    const std::string command = argv[1];
+    const std::vector<std::string> words(argv + 2, argv + argc);
+    try {
+        if (command == "generate") return command_generate(words);
+        if (command == "points") return command_points(words);
+        if (command == "info") {
+            if (!words.empty()) throw usage_error("info takes no options");
+            return command_info();
+        }
+        if (command == "help" || command == "--help" || command == "-h") {
+            std::fputs(usage_text, stdout);
+            return 0;
+        }
+        if (command == "--version") {
+            std::printf("strata %s\n", version_string);
+            return 0;
+        }
+        throw usage_error("unknown command '" + command + "' (commands: points generate info help)");
+    } catch (const usage_error& e) {
+        std::fprintf(stderr, "strata: error: %s\n(run 'strata help' for usage)\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "strata: error: %s\n", e.what());
+        return 1;
+    }
+}
+
+} // namespace strata::cli
+
+int main(int argc, char** argv) { return strata::cli::run(argc, argv); }

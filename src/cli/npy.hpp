@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// Writing float32 .npy files atomically: everything goes to temporary names that are renamed into
+// place only when complete, so a failed or interrupted run leaves no output and no sidecar.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace strata::cli {
+
+/// The NPY v1.0 header for a C-order little-endian float32 array of `shape`, padded so that the
+/// data starts on a 64-byte boundary.
+std::string npy_header(const std::vector<uint64_t>& shape);
+
+/// A .npy file and its JSON sidecar under construction.
+class atomic_output {
+  public:
+    /// Create `<npy_path>.tmp-<pid>` sized for `shape` and write its header.
+    /// @throws std::runtime_error with the OS reason when the file cannot be created.
+    atomic_output(std::string npy_path, std::string json_path, const std::vector<uint64_t>& shape);
+    ~atomic_output(); ///< Removes the temporaries unless commit() succeeded.
+    atomic_output(const atomic_output&) = delete;
+    atomic_output& operator=(const atomic_output&) = delete;
+
+    /// Write `count` floats at element offset `element` of the array (thread-safe: pwrite).
+    void write(uint64_t element, const float* values, uint64_t count);
+
+    /// Flush, write the sidecar text, and rename both into place.
+    void commit(const std::string& sidecar_json);
+
+  private:
+    std::string npy_path_, json_path_, npy_tmp_, json_tmp_;
+    int fd_ = -1;
+    uint64_t data_offset_ = 0;
+    bool committed_ = false;
+};
+
+/// Remove the temporaries of any live atomic_output on SIGINT/SIGTERM, then exit 128 + signal.
+void install_interrupt_cleanup();
+
+/// Bytes free for unprivileged writes on the filesystem holding `path`'s directory, if known.
+bool free_bytes_near(const std::string& path, uint64_t& bytes);
+
+} // namespace strata::cli

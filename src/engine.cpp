@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// The tile engine: validation, tile filling through the dispatch registry, and the oneTBB film walk.
+#include "strata/engine.hpp"
+
+#include "dispatch.hpp"
+#include "strata/convert.hpp"
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <string>
+
+namespace strata {
+
+struct engine::impl {
+    film_config film;
+    sample_layout layout;
+    reference::film_plan plan;
+    const dispatch::implementation* implementation;
+
+    impl(const film_config& f, const scene_request& r, std::string_view isa)
+        : film(f), layout(resolve_layout(f, r)), plan(f, layout),
+          implementation(&dispatch::select(isa)) {}
+
+    void check(const tile_rect& rect) const {
+        if (rect.width == 0 || rect.height == 0)
+            throw std::invalid_argument("tile must be at least 1x1 pixels");
+        if (uint64_t{rect.x0} + rect.width > film.width ||
+            uint64_t{rect.y0} + rect.height > film.height)
+            throw std::invalid_argument("tile " + std::to_string(rect.width) + "x" +
+                                        std::to_string(rect.height) + " at (" +
+                                        std::to_string(rect.x0) + ", " + std::to_string(rect.y0) +
+                                        ") leaves the " + std::to_string(film.width) + "x" +
+                                        std::to_string(film.height) + " film");
+    }
+
+    uint64_t values_in(const tile_rect& rect) const {
+        return uint64_t{rect.width} * rect.height * layout.spp * layout.columns.size();
+    }
+};
+
+engine::engine(const film_config& film, const scene_request& request, std::string_view isa)
+    : impl_(std::make_unique<impl>(film, request, isa)) {}
+engine::~engine() = default;
+engine::engine(engine&&) noexcept = default;
+engine& engine::operator=(engine&&) noexcept = default;
+
+const film_config& engine::film() const noexcept { return impl_->film; }
+const sample_layout& engine::layout() const noexcept { return impl_->layout; }
+std::string_view engine::isa() const noexcept { return impl_->implementation->name; }
+
+void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) const {
+    impl_->check(rect);
+    if (out.size() < impl_->values_in(rect))
+        throw std::invalid_argument("output span holds " + std::to_string(out.size()) +
+                                    " values, the tile needs " +
+                                    std::to_string(impl_->values_in(rect)));
+    impl_->implementation->fill_fixed(impl_->plan, rect, out);
+}
+
+void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
+    impl_->check(rect);
+    out.rect = rect;
+    out.spp = impl_->layout.spp;
+    out.columns = static_cast<uint32_t>(impl_->layout.columns.size());
+    const uint64_t count = impl_->values_in(rect);
+    // Integers first, floats last: generate the fractions, then convert each exactly once.
+    std::vector<uint32_t> fixed(count);
+    impl_->implementation->fill_fixed(impl_->plan, rect, fixed);
+    out.values.resize(count);
+    for (uint64_t i = 0; i < count; ++i) out.values[i] = to_unit_float(fixed[i]);
+}
+
+void engine::generate(const generate_options& options, const tile_consumer& consumer) const {
+    if (options.tile_width == 0 || options.tile_height == 0)
+        throw std::invalid_argument("tile size must be at least 1x1");
+    const film_config& f = impl_->film;
+    const uint32_t tiles_x = (f.width + options.tile_width - 1) / options.tile_width;
+    const uint32_t tiles_y = (f.height + options.tile_height - 1) / options.tile_height;
+    const uint64_t tiles = uint64_t{tiles_x} * tiles_y;
+    std::atomic<uint64_t> done{0};
+    tbb::enumerable_thread_specific<tile_buffer> buffers;
+
+    auto body = [&](const tbb::blocked_range<uint64_t>& range) {
+        tile_buffer& buffer = buffers.local();
+        for (uint64_t t = range.begin(); t != range.end(); ++t) {
+            tile_rect rect;
+            rect.x0 = static_cast<uint32_t>(t % tiles_x) * options.tile_width;
+            rect.y0 = static_cast<uint32_t>(t / tiles_x) * options.tile_height;
+            rect.width = std::min(options.tile_width, f.width - rect.x0);
+            rect.height = std::min(options.tile_height, f.height - rect.y0);
+            fill_tile(rect, buffer);
+            consumer(buffer);
+            const uint64_t finished = done.fetch_add(1) + 1;
+            if (options.progress) options.progress(finished, tiles);
+        }
+    };
+    const int threads = options.threads == 0 ? tbb::info::default_concurrency()
+                                             : static_cast<int>(options.threads);
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, tiles, 1), body,
+                          tbb::simple_partitioner{});
+    });
+}
+
+std::vector<isa_info> list_isas() {
+    std::vector<isa_info> out;
+    for (const auto& impl : dispatch::registry())
+        out.push_back({std::string(impl.name), std::string(impl.description), impl.supported()});
+    return out;
+}
+
+std::string default_isa() { return std::string(dispatch::select("auto").name); }
+
+} // namespace strata

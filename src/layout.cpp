@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+// Scene request -> column layout, with the validation every entry point shares.
+#include "strata/sampler.hpp"
+#include "strata/sequences.hpp"
+
+#include <array>
+#include <bit>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace strata {
+
+namespace {
+
+constexpr std::array<std::pair<sampler_kind, std::string_view>, 8> sampler_names{{
+    {sampler_kind::random, "random"},
+    {sampler_kind::stratified, "stratified"},
+    {sampler_kind::lhs, "lhs"},
+    {sampler_kind::zero_two, "zero-two"},
+    {sampler_kind::halton, "halton"},
+    {sampler_kind::hammersley, "hammersley"},
+    {sampler_kind::halton_zaremba, "halton-zaremba"},
+    {sampler_kind::hammersley_zaremba, "hammersley-zaremba"},
+}};
+
+void require(bool ok, const std::string& message) {
+    if (!ok) throw std::invalid_argument(message);
+}
+
+bool is_halton_family(sampler_kind k) {
+    return k == sampler_kind::halton || k == sampler_kind::hammersley ||
+           k == sampler_kind::halton_zaremba || k == sampler_kind::hammersley_zaremba;
+}
+
+} // namespace
+
+std::string_view sampler_name(sampler_kind kind) noexcept {
+    for (const auto& [k, name] : sampler_names)
+        if (k == kind) return name;
+    return "unknown";
+}
+
+std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept {
+    for (const auto& [k, n] : sampler_names)
+        if (n == name) return k;
+    return std::nullopt;
+}
+
+const std::vector<sampler_kind>& all_samplers() {
+    static const std::vector<sampler_kind> all = [] {
+        std::vector<sampler_kind> v;
+        for (const auto& entry : sampler_names) v.push_back(entry.first);
+        return v;
+    }();
+    return all;
+}
+
+std::pair<uint32_t, uint32_t> strata_split(uint32_t n) noexcept {
+    uint32_t ny = 1;
+    for (uint32_t d = 1; uint64_t{d} * d <= n; ++d)
+        if (n % d == 0) ny = d;
+    return {n / ny, ny};
+}
+
+sample_layout resolve_layout(const film_config& film, const scene_request& request) {
+    const std::string range_side = "[1, " + std::to_string(max_film_side) + "]";
+    require(film.width >= 1 && film.width <= max_film_side,
+            "width must be in " + range_side + ", got " + std::to_string(film.width));
+    require(film.height >= 1 && film.height <= max_film_side,
+            "height must be in " + range_side + ", got " + std::to_string(film.height));
+    require(film.spp >= 1 && film.spp <= max_spp, "spp must be in [1, " + std::to_string(max_spp) +
+                                                      "], got " + std::to_string(film.spp));
+    require(!(film.sampler == sampler_kind::random && film.randomize == randomize_mode::none),
+            "randomize must be 'default' for the random sampler (it has no raw pattern)");
+    require(request.arrays_1d.size() <= max_arrays && request.arrays_2d.size() <= max_arrays,
+            "at most " + std::to_string(max_arrays) + " arrays of each kind (array1d, array2d)");
+
+    sample_layout layout;
+    layout.spp = film.spp;
+    const bool zero_two = film.sampler == sampler_kind::zero_two;
+    if (zero_two && !std::has_single_bit(film.spp)) {
+        layout.spp = std::bit_ceil(film.spp);
+        layout.warnings.push_back("zero-two needs a power-of-two spp: " +
+                                  std::to_string(film.spp) + " rounded up to " +
+                                  std::to_string(layout.spp));
+    }
+    if (film.sampler == sampler_kind::stratified)
+        std::tie(layout.strata_x, layout.strata_y) = strata_split(layout.spp);
+
+    auto add = [&](dimension_kind kind, uint32_t id, uint32_t component, uint32_t array_index,
+                   uint32_t element, uint32_t size, std::string name) {
+        layout.columns.push_back({kind, id, component, array_index, element, size, std::move(name)});
+    };
+    add(dimension_kind::image, dimension_id_image, 0, 0, 0, 1, "image.x");
+    add(dimension_kind::image, dimension_id_image, 1, 0, 0, 1, "image.y");
+    if (request.lens) {
+        add(dimension_kind::lens, dimension_id_lens, 0, 0, 0, 1, "lens.u");
+        add(dimension_kind::lens, dimension_id_lens, 1, 0, 0, 1, "lens.v");
+    }
+    if (request.time) add(dimension_kind::time, dimension_id_time, 0, 0, 0, 1, "time");
+
+    auto effective_array_size = [&](uint32_t n, const char* option, size_t i) {
+        require(n >= 1 && n <= max_array_size,
+                std::string(option) + " size must be in [1, " + std::to_string(max_array_size) +
+                    "], got " + std::to_string(n));
+        uint32_t eff = n;
+        if (zero_two && !std::has_single_bit(n)) {
+            eff = std::bit_ceil(n);
+            layout.warnings.push_back(std::string("zero-two needs power-of-two array sizes: ") +
+                                      option + " #" + std::to_string(i) + " " + std::to_string(n) +
+                                      " rounded up to " + std::to_string(eff));
+        }
+        // Sequence points per pixel are 32-bit (n * spp of them for zero-two).
+        require(uint64_t{eff} * layout.spp <= (uint64_t{1} << 32),
+                std::string(option) + " size times spp must be at most 2^32");
+        return eff;
+    };
+    for (size_t i = 0; i < request.arrays_1d.size(); ++i) {
+        const uint32_t n = effective_array_size(request.arrays_1d[i], "array1d", i);
+        const uint32_t id = dimension_id_array_1d + static_cast<uint32_t>(i);
+        for (uint32_t k = 0; k < n; ++k)
+            add(dimension_kind::array_1d, id, 0, static_cast<uint32_t>(i), k, n,
+                "array1d[" + std::to_string(i) + "][" + std::to_string(k) + "]");
+    }
+    for (size_t i = 0; i < request.arrays_2d.size(); ++i) {
+        const uint32_t n = effective_array_size(request.arrays_2d[i], "array2d", i);
+        const uint32_t id = dimension_id_array_2d + static_cast<uint32_t>(i);
+        const std::string base = "array2d[" + std::to_string(i) + "][";
+        for (uint32_t k = 0; k < n; ++k) {
+            add(dimension_kind::array_2d, id, 0, static_cast<uint32_t>(i), k, n,
+                base + std::to_string(k) + "].x");
+            add(dimension_kind::array_2d, id, 1, static_cast<uint32_t>(i), k, n,
+                base + std::to_string(k) + "].y");
+        }
+    }
+    if (is_halton_family(film.sampler)) {
+        const bool hammersley = film.sampler == sampler_kind::hammersley ||
+                                film.sampler == sampler_kind::hammersley_zaremba;
+        const uint64_t primes_needed = layout.columns.size() - (hammersley ? 1 : 0);
+        require(primes_needed <= prime_count(),
+                std::string(sampler_name(film.sampler)) + " supports at most " +
+                    std::to_string(prime_count()) + " prime-based columns, the request needs " +
+                    std::to_string(primes_needed));
+    }
+    return layout;
+}
+
+} // namespace strata

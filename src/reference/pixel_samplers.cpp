@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+// Scalar reference of the pixel samplers.
+//
+// Keys.  A pixel's key absorbs (seed key, x, y); a dimension's key absorbs the dimension's stable
+// identity into it; every random choice absorbs a purpose tag and then the counters it depends on
+// (sample, element).  Nothing is sequential, so any value can be computed alone.
+#include "pixel_samplers.hpp"
+
+#include "hash.hpp"
+#include "strata/sequences.hpp"
+
+namespace strata::reference {
+
+namespace {
+
+/// Purpose tags: which random choice a key feeds.
+enum purpose : uint32_t {
+    purpose_shuffle = 0x1001,      // zero-two: order of the pixel's samples (blocks)
+    purpose_shuffle_block = 0x1002, // zero-two: order inside one array block
+    purpose_scramble_x = 0x1003,   // zero-two: XOR scramble of component 0
+    purpose_scramble_y = 0x1004,   // zero-two: XOR scramble of component 1
+    purpose_strata = 0x1005,       // stratified / lhs: stratum of each slot (+ component for lhs)
+    purpose_jitter = 0x1007,       // stratified / lhs: jitter (+ component)
+    purpose_array_set = 0x1009,    // stratified / lhs: per-sample set of an array
+    purpose_random = 0x100a,       // random: the value (+ component)
+    purpose_rotation = 0x100c,     // halton family: Cranley-Patterson shift of a column
+};
+
+bool is_hammersley(sampler_kind k) {
+    return k == sampler_kind::hammersley || k == sampler_kind::hammersley_zaremba;
+}
+
+bool is_zaremba(sampler_kind k) {
+    return k == sampler_kind::halton_zaremba || k == sampler_kind::hammersley_zaremba;
+}
+
+/// zero-two: the sequence point a slot uses.  pbrt-v2's two-level shuffle: the pixel's n * N points
+/// form N aligned blocks of n; the sample picks a block, the element a point inside it.
+uint32_t zero_two_index(uint32_t dim_key, uint32_t spp, uint32_t n, uint32_t sample,
+                        uint32_t element, bool shuffled) {
+    if (!shuffled) return sample * n + element;
+    const uint32_t block = permute(sample, spp, absorb(dim_key, purpose_shuffle));
+    const uint32_t within =
+        n > 1 ? permute(element, n, absorb(absorb(dim_key, purpose_shuffle_block), block)) : 0u;
+    return block * n + within;
+}
+
+uint32_t zero_two(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
+                  bool randomized) {
+    const uint32_t index =
+        zero_two_index(dim_key, spp, col.array_size, sample, col.element, randomized);
+    const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
+                       col.kind == dimension_kind::array_2d;
+    const uint32_t scramble =
+        randomized ? absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y)
+                   : 0u;
+    // 1D dimensions and the x of 2D ones use van der Corput, y the Sobol' second dimension.
+    if (!two_d || col.component == 0) return van_der_corput32(index, scramble);
+    return sobol2_32(index, scramble);
+}
+
+/// stratified and lhs: which set a value belongs to and its place in it.  Camera dimensions
+/// stratify the pixel's N samples; an array stratifies the n values of one camera sample (pbrt-v3
+/// stratified, pbrt-v2 LHS arrays), so each sample's array is stratified by itself.
+struct stratification_set {
+    uint32_t key, size, slot;
+};
+
+stratification_set set_of(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample) {
+    if (col.kind == dimension_kind::array_1d || col.kind == dimension_kind::array_2d)
+        return {absorb(absorb(dim_key, purpose_array_set), sample), col.array_size, col.element};
+    return {dim_key, spp, sample};
+}
+
+uint32_t stratified(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
+                    bool randomized, bool jitter) {
+    const stratification_set set = set_of(col, dim_key, spp, sample);
+    const uint32_t stratum =
+        randomized ? permute(set.slot, set.size, absorb(set.key, purpose_strata)) : set.slot;
+    const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
+                       col.kind == dimension_kind::array_2d;
+    const uint32_t u = (randomized && jitter)
+                           ? absorb(absorb(set.key, purpose_jitter + col.component), set.slot)
+                           : 0x80000000u;
+    if (!two_d) return stratum_point(stratum, set.size, u);
+    const auto [nx, ny] = strata_split(set.size);
+    return col.component == 0 ? stratum_point(stratum % nx, nx, u)
+                              : stratum_point(stratum / nx, ny, u);
+}
+
+uint32_t latin_hypercube(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
+                         bool randomized, bool jitter) {
+    const stratification_set set = set_of(col, dim_key, spp, sample);
+    // An independent permutation per component is what makes it Latin rather than diagonal.
+    const uint32_t row =
+        randomized ? permute(set.slot, set.size, absorb(set.key, purpose_strata + col.component))
+                   : set.slot;
+    const uint32_t u = (randomized && jitter)
+                           ? absorb(absorb(set.key, purpose_jitter + col.component), set.slot)
+                           : 0x80000000u;
+    return stratum_point(row, set.size, u);
+}
+
+} // namespace
+
+film_plan::film_plan(const film_config& f, const sample_layout& l)
+    : film(f), layout(l), seed_key(strata::reference::seed_key(f.seed)) {
+    // Halton family: column j gets the j-th prime (Hammersley: column 0 is s/N, then primes).
+    const bool hammersley = is_hammersley(f.sampler);
+    column_base.resize(l.columns.size());
+    for (size_t j = 0; j < l.columns.size(); ++j) {
+        if (hammersley && j == 0) column_base[j] = 0;
+        else column_base[j] = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
+    }
+}
+
+uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t sample,
+                      uint32_t column_index) noexcept {
+    const film_config& film = plan.film;
+    const column& col = plan.layout.columns[column_index];
+    const uint32_t spp = plan.layout.spp;
+    const bool randomized = film.randomize == randomize_mode::standard;
+    const uint32_t pixel_key = absorb(absorb(plan.seed_key, px), py);
+    const uint32_t dim_key = absorb(pixel_key, col.dimension_id);
+
+    switch (film.sampler) {
+    case sampler_kind::random:
+        return absorb(absorb(absorb(dim_key, purpose_random + col.component), sample), col.element);
+    case sampler_kind::stratified:
+        return stratified(col, dim_key, spp, sample, randomized, film.jitter);
+    case sampler_kind::lhs:
+        return latin_hypercube(col, dim_key, spp, sample, randomized, film.jitter);
+    case sampler_kind::zero_two:
+        return zero_two(col, dim_key, spp, sample, randomized);
+    case sampler_kind::halton:
+    case sampler_kind::hammersley:
+    case sampler_kind::halton_zaremba:
+    case sampler_kind::hammersley_zaremba: {
+        const uint32_t base = plan.column_base[column_index];
+        const uint32_t raw =
+            base == 0 ? hammersley_first_fixed32(sample, spp)
+                      : radical_inverse_fixed32(
+                            {base, is_zaremba(film.sampler) ? digit_fold::zaremba : digit_fold::none,
+                             digit_scramble::none, 0},
+                            sample);
+        if (!randomized) return raw;
+        // Cranley-Patterson rotation (Cranley and Patterson 1976) modulo 1 in fixed point: each
+        // pixel gets a shifted copy of the same point set, which keeps its discrepancy within a
+        // factor 2^d and costs one add per value.  Columns are keyed by position because the
+        // family packs the lowest primes onto the columns present.
+        return raw + absorb(absorb(pixel_key, purpose_rotation), column_index);
+    }
+    }
+    return 0;
+}
+
+} // namespace strata::reference

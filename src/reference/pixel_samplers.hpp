@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// Scalar reference of every pixel sampler: one value as a pure function of
+// (film, pixel, sample, column).  This is the specification the vectorized kernels reproduce.
+#pragma once
+
+#include "strata/sampler.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace strata::reference {
+
+/// Per-film constants derived once from the configuration and layout.
+struct film_plan {
+    film_config film;
+    sample_layout layout;
+    uint32_t seed_key = 0;             ///< seed_key(film.seed).
+    std::vector<uint32_t> column_base; ///< halton family: the prime of each column (0 = s/N).
+
+    film_plan(const film_config& f, const sample_layout& l);
+};
+
+/// The 32-bit fraction of column `column`, sample `sample` of pixel (px, py).
+/// @pre px < width, py < height, sample < layout.spp, column < layout.columns.size().
+uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t sample,
+                      uint32_t column) noexcept;
+
+/// A point of stratum `stratum` of n equal strata of [0, 1), as a 32-bit fraction, placed by
+/// `jitter` (uniform 32 bits; 2^31 gives the centre).
+///
+/// The stratum's ends are rounded inward to where a float can represent them: the low end up to a
+/// multiple of 2^-24, the high end is kept exclusive.  Since every value below 2^32 converts to a
+/// float by dropping only bits below 2^-24 (see convert.hpp), the converted float still lies in
+/// [stratum / n, (stratum + 1) / n): stratification survives the conversion exactly, even for n
+/// that are not powers of two.
+/// @pre stratum < n <= 2^24.
+constexpr uint32_t stratum_point(uint32_t stratum, uint32_t n, uint32_t jitter) noexcept {
+    const uint64_t low = (((uint64_t{stratum} << 24) + n - 1) / n) << 8;
+    const uint64_t high = ((uint64_t{stratum + 1} << 32) + n - 1) / n; // exclusive
+    return static_cast<uint32_t>(low + ((uint64_t{jitter} * (high - low)) >> 32));
+}
+
+} // namespace strata::reference

@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+// Scalar reference definitions of the low-discrepancy sequences (the specification).
+#include "strata/sequences.hpp"
+
+#include "exact_fraction.hpp"
+#include "hash.hpp"
+
+#include <vector>
+
+namespace strata {
+
+uint32_t reverse_bits32(uint32_t v) noexcept {
+    // Swap halves, bytes, nibbles, bit pairs and bits: five mask-and-shift steps.
+    v = (v << 16) | (v >> 16);
+    v = ((v & 0x00ff00ffu) << 8) | ((v & 0xff00ff00u) >> 8);
+    v = ((v & 0x0f0f0f0fu) << 4) | ((v & 0xf0f0f0f0u) >> 4);
+    v = ((v & 0x33333333u) << 2) | ((v & 0xccccccccu) >> 2);
+    v = ((v & 0x55555555u) << 1) | ((v & 0xaaaaaaaau) >> 1);
+    return v;
+}
+
+uint64_t reverse_bits64(uint64_t v) noexcept {
+    return (static_cast<uint64_t>(reverse_bits32(static_cast<uint32_t>(v))) << 32) |
+           reverse_bits32(static_cast<uint32_t>(v >> 32));
+}
+
+uint32_t van_der_corput32(uint32_t index, uint32_t scramble) noexcept {
+    return reverse_bits32(index) ^ scramble;
+}
+
+uint64_t van_der_corput64(uint64_t index, uint32_t scramble) noexcept {
+    return reverse_bits64(index) ^ (static_cast<uint64_t>(scramble) << 32);
+}
+
+uint32_t sobol2_32(uint32_t index, uint32_t scramble) noexcept {
+    uint32_t column = 0x80000000u, result = scramble;
+    for (; index != 0; index >>= 1, column ^= column >> 1)
+        if (index & 1u) result ^= column;
+    return result;
+}
+
+uint64_t sobol2_64(uint64_t index, uint32_t scramble) noexcept {
+    uint64_t column = uint64_t{1} << 63, result = static_cast<uint64_t>(scramble) << 32;
+    for (; index != 0; index >>= 1, column ^= column >> 1)
+        if (index & 1u) result ^= column;
+    return result;
+}
+
+namespace {
+
+const std::vector<uint32_t>& prime_table() {
+    static const std::vector<uint32_t> table = [] {
+        constexpr uint32_t limit = 131072;
+        std::vector<bool> composite(limit, false);
+        std::vector<uint32_t> primes;
+        for (uint32_t n = 2; n < limit; ++n) {
+            if (composite[n]) continue;
+            primes.push_back(n);
+            for (uint64_t m = uint64_t{n} * n; m < limit; m += n) composite[m] = true;
+        }
+        return primes;
+    }();
+    return table;
+}
+
+/// The digits e_k of a radical-inverse-family fraction, for one (spec, index).
+class fraction_digits {
+  public:
+    fraction_digits(const radical_inverse_spec& spec, uint64_t index) : spec_(spec) {
+        for (uint64_t n = index; n != 0; n /= spec.base) index_digits_[count_++] =
+            static_cast<uint32_t>(n % spec.base);
+        if (spec.scramble != digit_scramble::none)
+            key_ = reference::absorb(reference::seed_key(spec.seed), spec.base);
+    }
+
+    /// Digits at positions >= known() are zero unless infinite().
+    uint32_t known() const noexcept { return count_; }
+    bool infinite() const noexcept {
+        return spec_.fold == digit_fold::zaremba || spec_.scramble != digit_scramble::none;
+    }
+
+    uint32_t operator()(uint32_t k) const noexcept {
+        const uint32_t b = spec_.base;
+        uint32_t e = k < count_ ? index_digits_[k] : 0u;
+        if (spec_.fold == digit_fold::zaremba) e = static_cast<uint32_t>((e + uint64_t{k}) % b);
+        switch (spec_.scramble) {
+        case digit_scramble::none:
+            break;
+        case digit_scramble::shift:
+            e = static_cast<uint32_t>(
+                (e + uint64_t{reference::reduce(reference::absorb(key_, k), b)}) % b);
+            break;
+        case digit_scramble::permutation:
+            e = reference::permute(e, b, reference::absorb(key_ ^ 0x9c4f0e6du, k));
+            break;
+        }
+        return e;
+    }
+
+  private:
+    radical_inverse_spec spec_;
+    uint32_t index_digits_[64] = {};
+    uint32_t count_ = 0;
+    uint32_t key_ = 0;
+};
+
+} // namespace
+
+uint32_t prime_count() noexcept { return static_cast<uint32_t>(prime_table().size()); }
+
+uint32_t prime(uint32_t i) noexcept { return prime_table()[i]; }
+
+uint32_t radical_inverse_fixed32(const radical_inverse_spec& spec, uint64_t index) noexcept {
+    const fraction_digits digits(spec, index);
+    return reference::fraction_floor(spec.base, digits, digits.known(), digits.infinite(), 1)[0];
+}
+
+uint64_t radical_inverse_fixed64(const radical_inverse_spec& spec, uint64_t index) noexcept {
+    const fraction_digits digits(spec, index);
+    const auto w =
+        reference::fraction_floor(spec.base, digits, digits.known(), digits.infinite(), 2);
+    return (static_cast<uint64_t>(w[0]) << 32) | w[1];
+}
+
+float radical_inverse_float(const radical_inverse_spec& spec, uint64_t index) noexcept {
+    const fraction_digits digits(spec, index);
+    const double v =
+        reference::fraction_truncated(spec.base, digits, digits.known(), digits.infinite(), 24);
+    // Below the smallest normal float the value is flushed to zero on purpose, so that the output
+    // never depends on the FTZ/DAZ state (no strata sequence of a 64-bit index gets near it).
+    return v < 0x1p-126 ? 0.0f : static_cast<float>(v);
+}
+
+double radical_inverse_double(const radical_inverse_spec& spec, uint64_t index) noexcept {
+    const fraction_digits digits(spec, index);
+    return reference::fraction_truncated(spec.base, digits, digits.known(), digits.infinite(), 53);
+}
+
+uint32_t hammersley_first_fixed32(uint64_t i, uint64_t n) noexcept {
+    return static_cast<uint32_t>((static_cast<unsigned __int128>(i) << 32) / n);
+}
+
+float hammersley_first_float(uint64_t i, uint64_t n) noexcept {
+    if (i == 0) return 0.0f;
+    // Long division of i / n, 64 bits at a time, until 24 significant bits are known.
+    unsigned __int128 remainder = i;
+    int exponent = 0;
+    uint64_t bits = 0;
+    while (bits < (uint64_t{1} << 23)) {
+        remainder <<= 1;
+        bits = (bits << 1) | (remainder >= n ? 1u : 0u);
+        if (remainder >= n) remainder -= n;
+        --exponent;
+    }
+    return std::ldexp(static_cast<float>(bits), exponent);
+}
+
+} // namespace strata
