@@ -1,1 +1,38 @@
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
 
+# Exact rational oracles (radical inverse, folded radical inverse) use GMP: independent of the
+# code under test and exact, unlike long double.
+find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+
+add_executable(strata_tests
+  test_convert.cpp
+  test_sequences.cpp
+  test_radical_inverse.cpp
+  test_hash.cpp
+  test_samplers.cpp
+  test_engine.cpp
+  test_cli.cpp)
+target_compile_options(strata_tests PRIVATE -Wall -Wextra)
+target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${GMPXX_INCLUDE_DIR})
+target_link_libraries(strata_tests PRIVATE strata TBB::tbb GTest::gtest_main
+                      ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+target_compile_definitions(strata_tests PRIVATE
+  STRATA_CLI_PATH="$<TARGET_FILE:strata_cli>")
+add_dependencies(strata_tests strata_cli)
+gtest_discover_tests(strata_tests DISCOVERY_MODE PRE_TEST)
+
+# Package test: install to a temporary prefix, then build and run a consumer with find_package.
+add_test(NAME package_install
+         COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${PROJECT_BINARY_DIR}/_install)
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP strata_installed)
+add_test(NAME package_consumer
+         COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${PROJECT_BINARY_DIR}/consumer
+                 --build-generator ${CMAKE_GENERATOR}
+                 --build-options -DCMAKE_PREFIX_PATH=${PROJECT_BINARY_DIR}/_install
+                                 -DCMAKE_BUILD_TYPE=Release
+                 --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED strata_installed)

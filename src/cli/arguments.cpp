@@ -33,7 +33,8 @@ arguments::arguments(std::vector<std::string> args, std::vector<std::string> all
             continue;
         }
         if (!has_value) {
-            if (i + 1 >= args.size()) throw usage_error("option " + name + " needs a value");
+            if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
+                throw usage_error("option " + name + " needs a value");
             value = args[++i];
         }
         given_.emplace_back(name, value);

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// Helpers shared by the sampler and engine tests.
+#pragma once
+
+#include "strata/engine.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace strata::test {
+
+/// The 32-bit fractions of one pixel: values[c][s].
+struct pixel_values {
+    uint32_t spp = 0;
+    std::vector<std::vector<uint32_t>> values;
+};
+
+inline pixel_values fetch_pixel(const engine& e, uint32_t x, uint32_t y) {
+    const uint32_t spp = e.layout().spp;
+    const auto columns = static_cast<uint32_t>(e.layout().columns.size());
+    std::vector<uint32_t> raw(uint64_t{spp} * columns);
+    e.fill_tile_fixed({x, y, 1, 1}, raw);
+    pixel_values out;
+    out.spp = spp;
+    out.values.resize(columns);
+    for (uint32_t c = 0; c < columns; ++c)
+        out.values[c].assign(raw.begin() + uint64_t{c} * spp, raw.begin() + uint64_t{c + 1} * spp);
+    return out;
+}
+
+/// Index of the column named `name` in the engine's layout (or -1).
+inline int column_index(const engine& e, const std::string& name) {
+    const auto& cols = e.layout().columns;
+    for (size_t i = 0; i < cols.size(); ++i)
+        if (cols[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+/// The request used by "full" layouts: lens, time, two 1D arrays and two 2D arrays.
+inline scene_request full_request() {
+    scene_request r;
+    r.lens = true;
+    r.time = true;
+    r.arrays_1d = {3, 4};
+    r.arrays_2d = {4, 5};
+    return r;
+}
+
+inline film_config film_of(sampler_kind kind, uint32_t spp, uint32_t w = 8, uint32_t h = 8,
+                           uint64_t seed = 0) {
+    film_config f;
+    f.sampler = kind;
+    f.spp = spp;
+    f.width = w;
+    f.height = h;
+    f.seed = seed;
+    return f;
+}
+
+} // namespace strata::test

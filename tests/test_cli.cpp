@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: MIT
+// The `strata` command line: outputs, sidecars, and every error path (exit codes, messages, no
+// files left behind).
+#include "sampler_test_util.hpp"
+
+#include "strata/convert.hpp"
+#include "strata/sequences.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <fcntl.h>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct result {
+    int status;
+    std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("strata-cli-" + std::to_string(getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+    result run(const std::string& args) const {
+        const std::string out = path("stdout.txt"), err = path("stderr.txt");
+        const std::string cmd = std::string(STRATA_CLI_PATH) + " " + args + " >" + out + " 2>" + err;
+        const int raw = std::system(cmd.c_str());
+        return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+    }
+
+    static std::string slurp(const std::string& p) {
+        std::ifstream in(p, std::ios::binary);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }
+
+    /// Files in the directory other than the captured stdout / stderr.
+    std::vector<std::string> outputs() const {
+        std::vector<std::string> names;
+        for (const auto& entry : fs::directory_iterator(dir_)) {
+            const std::string n = entry.path().filename().string();
+            if (n != "stdout.txt" && n != "stderr.txt") names.push_back(n);
+        }
+        return names;
+    }
+
+    /// Read a float32 .npy: shape and data.
+    static std::vector<float> read_npy(const std::string& p, std::vector<uint64_t>& shape) {
+        const std::string bytes = slurp(p);
+        EXPECT_EQ(bytes.substr(0, 6), "\x93NUMPY");
+        const size_t header_len = static_cast<unsigned char>(bytes[8]) |
+                                  (static_cast<unsigned char>(bytes[9]) << 8);
+        const std::string header = bytes.substr(10, header_len);
+        EXPECT_EQ((10 + header_len) % 64, 0u);
+        EXPECT_NE(header.find("'descr': '<f4'"), std::string::npos);
+        EXPECT_NE(header.find("'fortran_order': False"), std::string::npos);
+        shape.clear();
+        std::string dims = header.substr(header.find('(') + 1);
+        dims = dims.substr(0, dims.find(')'));
+        std::stringstream ss(dims);
+        for (std::string item; std::getline(ss, item, ',');)
+            if (item.find_first_not_of(' ') != std::string::npos) shape.push_back(std::stoull(item));
+        std::vector<float> data((bytes.size() - 10 - header_len) / 4);
+        std::memcpy(data.data(), bytes.data() + 10 + header_len, data.size() * 4);
+        return data;
+    }
+
+    void expect_usage_error(const std::string& args, const std::string& needle) {
+        const result r = run(args + " --out " + path("x.npy"));
+        EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
+        EXPECT_TRUE(outputs().empty()) << args;
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(Cli, GenerateWritesTheEngineOutputAndSidecar) {
+    const result r = run("generate --sampler stratified --width 5 --height 3 --spp 6 --seed 9 "
+                         "--lens --time --array1d 2 --array2d 3 --tile 2x2 --threads 2 --out " +
+                         path("film.npy"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::vector<uint64_t> shape;
+    const auto data = read_npy(path("film.npy"), shape);
+    ASSERT_EQ(shape, (std::vector<uint64_t>{3, 5, 6, 13}));
+    ASSERT_EQ(data.size(), 3u * 5 * 6 * 13);
+
+    strata::film_config f = strata::test::film_of(strata::sampler_kind::stratified, 6, 5, 3, 9);
+    strata::scene_request req;
+    req.lens = req.time = true;
+    req.arrays_1d = {2};
+    req.arrays_2d = {3};
+    const strata::engine e(f, req);
+    for (uint32_t y = 0; y < 3; ++y)
+        for (uint32_t x = 0; x < 5; ++x) {
+            const auto p = strata::test::fetch_pixel(e, x, y);
+            for (uint32_t s = 0; s < 6; ++s)
+                for (uint32_t c = 0; c < 13; ++c)
+                    ASSERT_EQ(data[((y * 5 + x) * 6 + s) * 13 + c], strata::to_unit_float(p.values[c][s]));
+        }
+    const std::string json = slurp(path("film.json"));
+    for (const char* needle :
+         {"\"sampler\": \"stratified\"", "\"seed\": 9", "\"width\": 5", "\"height\": 3",
+          "\"spp\": 6", "\"strata\": [3, 2]", "\"randomize\": \"default\"", "\"isa\": \"scalar\"",
+          "\"version\": \"0.1.0\"", "\"image.x\", \"image.y\", \"lens.u\", \"lens.v\", \"time\", "
+          "\"array1d[0][0]\", \"array1d[0][1]\", \"array2d[0][0].x\""})
+        EXPECT_NE(json.find(needle), std::string::npos) << needle << "\n" << json;
+    EXPECT_EQ(outputs().size(), 2u); // no temporaries left
+}
+
+TEST_F(Cli, GenerateDefaultsAndZeroTwoRounding) {
+    result r = run("generate --out " + path("d.npy"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::vector<uint64_t> shape;
+    read_npy(path("d.npy"), shape);
+    EXPECT_EQ(shape, (std::vector<uint64_t>{64, 64, 16, 2}));
+    r = run("generate --sampler zero-two --spp 100 --width 2 --height 2 --out " + path("z.npy"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: zero-two needs a power-of-two spp: 100 rounded up to 128"),
+              std::string::npos);
+    const std::string json = slurp(path("z.json"));
+    EXPECT_NE(json.find("\"spp\": 128"), std::string::npos);
+    EXPECT_NE(json.find("\"requested_spp\": 100"), std::string::npos);
+    EXPECT_NE(json.find("rounded up to 128"), std::string::npos);
+}
+
+TEST_F(Cli, RawPatternOption) {
+    const result r = run("generate --sampler lhs --spp 4 --width 1 --height 1 --randomize none "
+                         "--out " + path("l.npy"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::vector<uint64_t> shape;
+    const auto d = read_npy(path("l.npy"), shape);
+    for (int s = 0; s < 4; ++s) EXPECT_NEAR(d[s * 2], (s + 0.5) / 4, 1e-7);
+}
+
+TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
+    expect_usage_error("generate --width 0", "--width must be in [1, 1048576]");
+    expect_usage_error("generate --height 1048577", "--height must be in [1, 1048576]");
+    expect_usage_error("generate --spp abc", "--spp must be an integer in [1, 16777216]");
+    expect_usage_error("generate --spp 16777217", "--spp must be in [1, 16777216]");
+    expect_usage_error("generate --sampler sobol", "--sampler must be one of random|stratified");
+    expect_usage_error("generate --seed -1", "--seed must be an integer in [0, 18446744073709551615]");
+    expect_usage_error("generate --seed 18446744073709551616", "--seed must be an integer");
+    expect_usage_error("generate --sampler random --randomize none", "--randomize none");
+    expect_usage_error("generate --randomize some", "--randomize must be one of default|none");
+    expect_usage_error("generate --tile 0x4", "--tile must be WxH with W and H in [1, 4096]");
+    expect_usage_error("generate --tile 16", "--tile must be WxH");
+    expect_usage_error("generate --threads 5000", "--threads must be in [0, 1024]");
+    expect_usage_error("generate --array1d 0", "--array1d must be in [1, 65536]");
+    expect_usage_error("generate --isa avx9000", "isa must be auto|");
+    expect_usage_error("generate --bogus 1", "unknown option '--bogus'");
+    expect_usage_error("generate --lens=1", "--lens takes no value");
+    expect_usage_error("generate extra", "unexpected argument 'extra'");
+    expect_usage_error("generate --width", "option --width needs a value");
+    expect_usage_error("points --sequence vdc --count 4 --dims 2", "--dims must be in [1, 1]");
+    expect_usage_error("points --sequence sobol02 --count 4 --scramble digit-permutation",
+                       "--scramble must be one of none|xor");
+    expect_usage_error("points --sequence halton", "missing required option --count");
+    expect_usage_error("points --sequence halton --count 0", "--count must be in [1, ");
+    expect_usage_error("points --sequence halton --count 2 --start 18446744073709551615",
+                       "--start must be in [0, 18446744073709551614]");
+    expect_usage_error("points --count 2 --sequence sobol", "--sequence must be one of vdc|sobol02");
+    expect_usage_error("frobnicate", "unknown command 'frobnicate'");
+
+    result r = run("generate");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("missing required option --out"), std::string::npos);
+    r = run("generate --out " + path("film.txt"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--out must name a file ending in .npy"), std::string::npos);
+    r = run("");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("usage:"), std::string::npos);
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(Cli, HugeRequestsAreRefusedUpFront) {
+    // 2^20 x 2^20 pixels x 2^24 spp x 2 columns is 2^69 bytes: beyond 64-bit offsets (usage).
+    expect_usage_error("generate --width 1048576 --height 1048576 --spp 16777216", "2^62 bytes");
+    // 2^40 samples x 2 columns x 4 bytes = 8 TiB: more than the disk holds (runtime failure).
+    const result r = run("generate --width 1048576 --height 1048576 --spp 1 --out " + path("h.npy"));
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("are free"), std::string::npos) << r.err;
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(Cli, RuntimeFailureLeavesNoFiles) {
+    const result r = run("generate --out " + path("missing/dir/film.npy"));
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("cannot create"), std::string::npos) << r.err;
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(Cli, InterruptedRunLeavesNoFiles) {
+    // A film large enough to take a while; SIGINT must remove the temporaries.
+    const std::string out = path("big.npy");
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        const int null_fd = open("/dev/null", O_WRONLY);
+        dup2(null_fd, 2);
+        execl(STRATA_CLI_PATH, "strata", "generate", "--sampler", "halton-zaremba", "--width",
+              "2048", "--height", "2048", "--spp", "64", "--threads", "1", "--out", out.c_str(),
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Wait until the temporary exists, then interrupt.
+    bool started = false;
+    for (int i = 0; i < 200 && !started; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+        for (const auto& name : outputs()) started = started || name.find(".tmp-") != std::string::npos;
+    }
+    kill(child, SIGINT);
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(started);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+    EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(Cli, PointsMatchTheSequences) {
+    result r = run("points --sequence halton --count 50 --start 1000 --dims 4 --out " + path("h.npy"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::vector<uint64_t> shape;
+    auto d = read_npy(path("h.npy"), shape);
+    ASSERT_EQ(shape, (std::vector<uint64_t>{50, 4}));
+    for (uint64_t row = 0; row < 50; ++row)
+        for (uint32_t j = 0; j < 4; ++j)
+            ASSERT_EQ(d[row * 4 + j], strata::radical_inverse_float({strata::prime(j)}, 1000 + row));
+
+    r = run("points --sequence hammersley-zaremba --count 7 --dims 3 --out " + path("z.npy"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    d = read_npy(path("z.npy"), shape);
+    for (uint64_t row = 0; row < 7; ++row) {
+        EXPECT_EQ(d[row * 3], strata::hammersley_first_float(row, 7));
+        EXPECT_EQ(d[row * 3 + 2],
+                  strata::radical_inverse_float({3, strata::digit_fold::zaremba}, row));
+    }
+
+    r = run("points --sequence sobol02 --count 16 --start 4294967288 --out " + path("s.npy"));
+    ASSERT_EQ(r.status, 0) << r.err; // crosses 2^32: handled at 64-bit precision
+    d = read_npy(path("s.npy"), shape);
+    ASSERT_EQ(shape, (std::vector<uint64_t>{16, 2}));
+    for (uint64_t row = 0; row < 16; ++row) {
+        EXPECT_EQ(d[row * 2], strata::to_unit_float(strata::van_der_corput64(4294967288 + row)));
+        EXPECT_EQ(d[row * 2 + 1], strata::to_unit_float(strata::sobol2_64(4294967288 + row)));
+    }
+
+    r = run("points --sequence vdc --count 16 --scramble xor --seed 5 --out " + path("v.npy"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    d = read_npy(path("v.npy"), shape);
+    std::set<int> cells;
+    for (float v : d) cells.insert(static_cast<int>(v * 16));
+    EXPECT_EQ(cells.size(), 16u); // a scrambled vdc prefix of 2^k is still stratified
+    EXPECT_NE(d[0], 0.0f);
+}
+
+TEST_F(Cli, InfoListsImplementations) {
+    const result r = run("info");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.out.find("strata 0.1.0"), std::string::npos);
+    EXPECT_NE(r.out.find("scalar"), std::string::npos);
+    EXPECT_NE(r.out.find("dispatch picks: scalar"), std::string::npos);
+    EXPECT_EQ(run("info --x").status, 2);
+}
+
+} // namespace

@@ -1,0 +1,437 @@
+// SPDX-License-Identifier: MIT
+// Properties of every pixel sampler, each stated so that a wrong implementation fails it.
+#include "sampler_test_util.hpp"
+
+#include "strata/convert.hpp"
+#include "strata/sequences.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+namespace {
+
+using namespace strata;
+using test::column_index;
+using test::fetch_pixel;
+using test::film_of;
+using test::full_request;
+
+/// Cell index floor(x * n) of the float value of fraction u, computed exactly in double.
+uint64_t cell(uint32_t u, uint64_t n) {
+    return static_cast<uint64_t>(std::floor(static_cast<double>(to_unit_float(u)) * n));
+}
+
+bool one_per_cell(const std::vector<uint32_t>& v, uint64_t n) {
+    std::set<uint64_t> cells;
+    for (uint32_t u : v) cells.insert(cell(u, n));
+    return cells.size() == v.size() && v.size() == n && *cells.rbegin() < n;
+}
+
+/// (0,m,2)-net check on 32-bit fractions: every elementary box of area 2^-m holds one point.
+bool is_net(const std::vector<uint32_t>& x, const std::vector<uint32_t>& y) {
+    const int m = std::bit_width(x.size()) - 1;
+    if ((size_t{1} << m) != x.size()) return false;
+    for (int a = 0; a <= m; ++a) {
+        std::set<uint64_t> boxes;
+        for (size_t i = 0; i < x.size(); ++i) {
+            const uint64_t bx = a == 0 ? 0 : x[i] >> (32 - a);
+            const uint64_t by = m - a == 0 ? 0 : y[i] >> (32 - (m - a));
+            boxes.insert((bx << (m - a)) | by);
+        }
+        if (boxes.size() != x.size()) return false;
+    }
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(AllSamplers, InUnitInterval) {
+    for (sampler_kind kind : all_samplers())
+        for (uint32_t spp : {1u, 3u, 16u})
+            for (uint64_t seed : {uint64_t{0}, uint64_t{1}, uint64_t{1} << 63, ~uint64_t{0}}) {
+                const engine e(film_of(kind, spp, 5, 3, seed), full_request());
+                tile_buffer tile;
+                e.fill_tile({0, 0, 5, 3}, tile);
+                for (float v : tile.values) {
+                    ASSERT_TRUE(v >= 0.0f && v < 1.0f)
+                        << sampler_name(kind) << " spp " << spp << " seed " << seed << ": " << v;
+                }
+            }
+}
+
+TEST(AllSamplers, PixelsAndSeedsDecorrelate) {
+    for (sampler_kind kind : all_samplers()) {
+        const engine a(film_of(kind, 16, 4, 4, 1), {});
+        const engine b(film_of(kind, 16, 4, 4, 2), {});
+        const auto p00 = fetch_pixel(a, 0, 0), p10 = fetch_pixel(a, 1, 0),
+                   q00 = fetch_pixel(b, 0, 0);
+        EXPECT_NE(p00.values[0], p10.values[0]) << sampler_name(kind) << ": pixels identical";
+        EXPECT_NE(p00.values[0], q00.values[0]) << sampler_name(kind) << ": seeds identical";
+    }
+}
+
+TEST(AllSamplers, DimensionsKeepTheirValuesWhenEffectsChange) {
+    // Dimensions have identities: adding lens, time or arrays never changes another column.
+    // (Halton-family samplers pack primes onto present columns instead; see HaltonFamily.)
+    for (sampler_kind kind : {sampler_kind::random, sampler_kind::stratified, sampler_kind::lhs,
+                              sampler_kind::zero_two}) {
+        const film_config f = film_of(kind, 8, 3, 2, 42);
+        const engine pinhole(f, {});
+        scene_request lens_only;
+        lens_only.lens = true;
+        scene_request with_arrays = full_request();
+        scene_request fewer = full_request();
+        fewer.lens = false;
+        fewer.arrays_2d.clear();
+        const engine lens(f, lens_only), full(f, with_arrays), partial(f, fewer);
+        const auto a = fetch_pixel(pinhole, 2, 1), b = fetch_pixel(lens, 2, 1),
+                   c = fetch_pixel(full, 2, 1), d = fetch_pixel(partial, 2, 1);
+        const std::string name(sampler_name(kind));
+        for (const char* col : {"image.x", "image.y"}) {
+            EXPECT_EQ(a.values[column_index(pinhole, col)], c.values[column_index(full, col)])
+                << name << " " << col;
+            EXPECT_EQ(a.values[column_index(pinhole, col)], d.values[column_index(partial, col)])
+                << name << " " << col;
+        }
+        EXPECT_EQ(b.values[column_index(lens, "lens.v")], c.values[column_index(full, "lens.v")])
+            << name;
+        for (const char* col : {"time", "array1d[1][2]"})
+            EXPECT_EQ(c.values[column_index(full, col)], d.values[column_index(partial, col)])
+                << name << " " << col;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(ZeroTwo, ElementaryIntervals) {
+    for (uint32_t spp : {1u, 2u, 16u, 64u, 256u}) {
+        const engine e(film_of(sampler_kind::zero_two, spp, 3, 3, 9), full_request());
+        for (uint32_t px = 0; px < 3; ++px) {
+            const auto p = fetch_pixel(e, px, 2);
+            for (const char* dim : {"image", "lens"}) {
+                const std::string x = std::string(dim) + (dim[0] == 'i' ? ".x" : ".u");
+                const std::string y = std::string(dim) + (dim[0] == 'i' ? ".y" : ".v");
+                EXPECT_TRUE(is_net(p.values[column_index(e, x)], p.values[column_index(e, y)]))
+                    << dim << " spp " << spp;
+            }
+            EXPECT_TRUE(one_per_cell(p.values[column_index(e, "time")], spp));
+        }
+    }
+}
+
+TEST(ZeroTwo, ArraysAreNetsWithinAndAcrossSamples) {
+    const uint32_t spp = 16, n = 4;
+    const engine e(film_of(sampler_kind::zero_two, spp, 2, 2, 5), full_request());
+    const auto p = fetch_pixel(e, 1, 1);
+    std::vector<uint32_t> all_x, all_y, all_1d;
+    for (uint32_t s = 0; s < spp; ++s) {
+        std::vector<uint32_t> xs, ys, ones;
+        for (uint32_t k = 0; k < n; ++k) {
+            const std::string base = "array2d[0][" + std::to_string(k) + "]";
+            xs.push_back(p.values[column_index(e, base + ".x")][s]);
+            ys.push_back(p.values[column_index(e, base + ".y")][s]);
+            ones.push_back(p.values[column_index(e, "array1d[1][" + std::to_string(k) + "]")][s]);
+        }
+        EXPECT_TRUE(is_net(xs, ys)) << "sample " << s;
+        EXPECT_TRUE(one_per_cell(ones, n)) << "sample " << s;
+        all_x.insert(all_x.end(), xs.begin(), xs.end());
+        all_y.insert(all_y.end(), ys.begin(), ys.end());
+        all_1d.insert(all_1d.end(), ones.begin(), ones.end());
+    }
+    EXPECT_TRUE(is_net(all_x, all_y));
+    EXPECT_TRUE(one_per_cell(all_1d, n * spp));
+}
+
+TEST(ZeroTwo, RawPatternIsTheSequence) {
+    film_config f = film_of(sampler_kind::zero_two, 8, 2, 2);
+    f.randomize = randomize_mode::none;
+    const engine e(f, full_request());
+    const auto p = fetch_pixel(e, 1, 0);
+    for (uint32_t s = 0; s < 8; ++s) {
+        EXPECT_EQ(p.values[column_index(e, "image.x")][s], van_der_corput32(s));
+        EXPECT_EQ(p.values[column_index(e, "image.y")][s], sobol2_32(s));
+        EXPECT_EQ(p.values[column_index(e, "lens.v")][s], sobol2_32(s));
+        EXPECT_EQ(p.values[column_index(e, "time")][s], van_der_corput32(s));
+        for (uint32_t k = 0; k < 4; ++k) {
+            EXPECT_EQ(p.values[column_index(e, "array2d[0][" + std::to_string(k) + "].y")][s],
+                      sobol2_32(s * 4 + k));
+            EXPECT_EQ(p.values[column_index(e, "array1d[0][" + std::to_string(k % 3) + "]")][s],
+                      van_der_corput32(s * 4 + k % 3)); // array of 3 rounds up to 4
+        }
+    }
+    EXPECT_EQ(fetch_pixel(e, 0, 0).values, p.values) << "raw pattern must not depend on pixel";
+}
+
+TEST(ZeroTwo, RoundsSppAndArraysUpWithWarnings) {
+    scene_request r;
+    r.arrays_1d = {3};
+    const engine e(film_of(sampler_kind::zero_two, 100), r);
+    EXPECT_EQ(e.layout().spp, 128u);
+    EXPECT_EQ(e.layout().columns.size(), 2u + 4u);
+    ASSERT_EQ(e.layout().warnings.size(), 2u);
+    EXPECT_NE(e.layout().warnings[0].find("100 rounded up to 128"), std::string::npos);
+}
+
+TEST(ZeroTwo, ShuffleDecorrelatesDimensions) {
+    // Without the per-dimension shuffle, image.x and lens.u of a pixel are the same van der
+    // Corput points under different XOR masks, strongly correlated sample by sample.
+    const uint32_t spp = 16;
+    scene_request r;
+    r.lens = true;
+    for (auto mode : {randomize_mode::standard, randomize_mode::none}) {
+        film_config f = film_of(sampler_kind::zero_two, spp, 16, 16, 3);
+        f.randomize = mode;
+        const engine e(f, r);
+        double mean_abs_r = 0;
+        for (uint32_t y = 0; y < 16; ++y)
+            for (uint32_t x = 0; x < 16; ++x) {
+                const auto p = fetch_pixel(e, x, y);
+                double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+                for (uint32_t s = 0; s < spp; ++s) {
+                    const double a = to_unit_float(p.values[0][s]),
+                                 b = to_unit_float(p.values[2][s]);
+                    sx += a, sy += b, sxx += a * a, syy += b * b, sxy += a * b;
+                }
+                const double cov = sxy / spp - sx * sy / spp / spp;
+                const double va = sxx / spp - sx * sx / spp / spp,
+                             vb = syy / spp - sy * sy / spp / spp;
+                mean_abs_r += std::abs(cov / std::sqrt(va * vb)) / 256;
+            }
+        if (mode == randomize_mode::standard) EXPECT_LT(mean_abs_r, 0.35);
+        else EXPECT_GT(mean_abs_r, 0.9); // the raw pattern pairs identical values
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(StrataSplit, NearSquare) {
+    using P = std::pair<uint32_t, uint32_t>;
+    EXPECT_EQ(strata_split(1), P(1, 1));
+    EXPECT_EQ(strata_split(2), P(2, 1));
+    EXPECT_EQ(strata_split(12), P(4, 3));
+    EXPECT_EQ(strata_split(16), P(4, 4));
+    EXPECT_EQ(strata_split(17), P(17, 1));
+    EXPECT_EQ(strata_split(100), P(10, 10));
+    EXPECT_EQ(strata_split(1000), P(40, 25));
+}
+
+TEST(Stratified, OneSamplePerStratum) {
+    for (uint32_t spp : {1u, 2u, 3u, 12u, 16u, 17u, 100u, 1000u}) {
+        for (bool jitter : {true, false}) {
+            film_config f = film_of(sampler_kind::stratified, spp, 3, 2, 11);
+            f.jitter = jitter;
+            const engine e(f, full_request());
+            EXPECT_EQ(uint64_t{e.layout().strata_x} * e.layout().strata_y, spp);
+            const auto [nx, ny] = strata_split(spp);
+            for (uint32_t px = 0; px < 3; ++px) {
+                const auto p = fetch_pixel(e, px, 1);
+                for (const auto& [xs, ys] : {std::pair{"image.x", "image.y"},
+                                             std::pair{"lens.u", "lens.v"}}) {
+                    std::set<uint64_t> strata;
+                    const auto& X = p.values[column_index(e, xs)];
+                    const auto& Y = p.values[column_index(e, ys)];
+                    for (uint32_t s = 0; s < spp; ++s) strata.insert(cell(Y[s], ny) * nx + cell(X[s], nx));
+                    EXPECT_EQ(strata.size(), spp) << xs << " spp " << spp;
+                }
+                EXPECT_TRUE(one_per_cell(p.values[column_index(e, "time")], spp)) << spp;
+            }
+        }
+    }
+}
+
+TEST(Stratified, ArraysStratifiedPerSample) {
+    const engine e(film_of(sampler_kind::stratified, 6, 2, 2, 3), full_request());
+    const auto p = fetch_pixel(e, 0, 1);
+    for (uint32_t s = 0; s < 6; ++s) {
+        std::vector<uint32_t> ones;
+        for (uint32_t k = 0; k < 3; ++k)
+            ones.push_back(p.values[column_index(e, "array1d[0][" + std::to_string(k) + "]")][s]);
+        EXPECT_TRUE(one_per_cell(ones, 3));
+        std::set<uint64_t> strata; // 5 values: 5 x 1 strata
+        for (uint32_t k = 0; k < 5; ++k)
+            strata.insert(cell(p.values[column_index(e, "array2d[1][" + std::to_string(k) + "].x")][s], 5));
+        EXPECT_EQ(strata.size(), 5u);
+    }
+}
+
+TEST(Stratified, CentredWithoutJitterAndRowMajorWhenRaw) {
+    for (auto mode : {randomize_mode::standard, randomize_mode::none}) {
+        film_config f = film_of(sampler_kind::stratified, 12, 2, 2, 4);
+        f.jitter = false;
+        f.randomize = mode;
+        const engine e(f, {});
+        const auto p = fetch_pixel(e, 1, 1);
+        for (uint32_t s = 0; s < 12; ++s) {
+            const double x = to_unit_float(p.values[0][s]), y = to_unit_float(p.values[1][s]);
+            const double cx = (std::floor(x * 4) + 0.5) / 4, cy = (std::floor(y * 3) + 0.5) / 3;
+            EXPECT_NEAR(x, cx, 0x1p-23);
+            EXPECT_NEAR(y, cy, 0x1p-23);
+            if (mode == randomize_mode::none) {
+                EXPECT_NEAR(x, (s % 4 + 0.5) / 4, 0x1p-23);
+                EXPECT_NEAR(y, (s / 4 + 0.5) / 3, 0x1p-23);
+            }
+        }
+    }
+}
+
+TEST(Stratified, JitterCoversTheStratum) {
+    // Jitter is uniform inside a stratum: over many pixels, offsets fill all 4 quarters of it.
+    const engine e(film_of(sampler_kind::stratified, 4, 16, 16, 8), {});
+    std::set<uint64_t> quarters;
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) {
+            const auto p = fetch_pixel(e, x, y);
+            for (uint32_t u : p.values[0]) quarters.insert(cell(u, 8) % 4); // 2 strata along x
+        }
+    EXPECT_EQ(quarters.size(), 4u);
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(LatinHypercube, OneSamplePerRowInEveryComponent) {
+    for (uint32_t spp : {1u, 5u, 16u, 97u}) {
+        const engine e(film_of(sampler_kind::lhs, spp, 2, 2, 6), full_request());
+        const auto p = fetch_pixel(e, 1, 0);
+        for (const char* col : {"image.x", "image.y", "lens.u", "lens.v", "time"})
+            EXPECT_TRUE(one_per_cell(p.values[column_index(e, col)], spp)) << col << " " << spp;
+        for (uint32_t s = 0; s < spp; ++s) {
+            std::vector<uint32_t> xs, ys;
+            for (uint32_t k = 0; k < 5; ++k) {
+                const std::string base = "array2d[1][" + std::to_string(k) + "]";
+                xs.push_back(p.values[column_index(e, base + ".x")][s]);
+                ys.push_back(p.values[column_index(e, base + ".y")][s]);
+            }
+            EXPECT_TRUE(one_per_cell(xs, 5) && one_per_cell(ys, 5));
+        }
+    }
+}
+
+TEST(LatinHypercube, ComponentsArePermutedIndependently) {
+    const uint32_t spp = 16;
+    const engine e(film_of(sampler_kind::lhs, spp, 8, 8, 6), {});
+    int diagonal_pixels = 0;
+    for (uint32_t y = 0; y < 8; ++y)
+        for (uint32_t x = 0; x < 8; ++x) {
+            const auto p = fetch_pixel(e, x, y);
+            bool diagonal = true;
+            for (uint32_t s = 0; s < spp; ++s)
+                diagonal = diagonal && cell(p.values[0][s], spp) == cell(p.values[1][s], spp);
+            diagonal_pixels += diagonal;
+        }
+    EXPECT_EQ(diagonal_pixels, 0);
+}
+
+TEST(LatinHypercube, RawIsCentredDiagonal) {
+    film_config f = film_of(sampler_kind::lhs, 7);
+    f.randomize = randomize_mode::none;
+    const engine e(f, {});
+    const auto p = fetch_pixel(e, 3, 3);
+    for (uint32_t s = 0; s < 7; ++s) {
+        EXPECT_NEAR(to_unit_float(p.values[0][s]), (s + 0.5) / 7, 0x1p-23);
+        EXPECT_EQ(p.values[0][s], p.values[1][s]);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(Random, UniformAndDistinct) {
+    const engine e(film_of(sampler_kind::random, 64, 16, 16, 1), full_request());
+    double sum = 0;
+    uint64_t count = 0, low_quarter = 0;
+    for (uint32_t y = 0; y < 16; ++y)
+        for (uint32_t x = 0; x < 16; ++x) {
+            const auto p = fetch_pixel(e, x, y);
+            for (const auto& col : p.values) {
+                std::set<uint32_t> distinct(col.begin(), col.end());
+                ASSERT_GE(distinct.size(), col.size() - 1);
+                for (uint32_t u : col) {
+                    sum += to_unit_float(u);
+                    low_quarter += u < 0x40000000u;
+                    ++count;
+                }
+            }
+        }
+    // Mean 1/2 with standard error sqrt(1/12 / count); 6 sigma bounds.
+    EXPECT_NEAR(sum / count, 0.5, 6 * std::sqrt(1.0 / 12 / count));
+    EXPECT_NEAR(double(low_quarter) / count, 0.25, 6 * std::sqrt(0.25 * 0.75 / count));
+}
+
+TEST(Random, RawPatternIsRefused) {
+    film_config f = film_of(sampler_kind::random, 4);
+    f.randomize = randomize_mode::none;
+    EXPECT_THROW(engine(f, {}), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(HaltonFamily, RawColumnsAreTheSequenceDimensions) {
+    for (sampler_kind kind : {sampler_kind::halton, sampler_kind::hammersley,
+                              sampler_kind::halton_zaremba, sampler_kind::hammersley_zaremba}) {
+        film_config f = film_of(kind, 12, 2, 2);
+        f.randomize = randomize_mode::none;
+        const engine e(f, full_request());
+        const bool hammersley = kind == sampler_kind::hammersley ||
+                                kind == sampler_kind::hammersley_zaremba;
+        const bool folded = kind == sampler_kind::halton_zaremba ||
+                            kind == sampler_kind::hammersley_zaremba;
+        const auto p = fetch_pixel(e, 1, 1);
+        for (uint32_t c = 0; c < p.values.size(); ++c)
+            for (uint32_t s = 0; s < 12; ++s) {
+                uint32_t expected;
+                if (hammersley && c == 0) expected = hammersley_first_fixed32(s, 12);
+                else
+                    expected = radical_inverse_fixed32(
+                        {prime(hammersley ? c - 1 : c),
+                         folded ? digit_fold::zaremba : digit_fold::none},
+                        s);
+                ASSERT_EQ(p.values[c][s], expected) << sampler_name(kind) << " col " << c;
+            }
+    }
+}
+
+TEST(HaltonFamily, FirstPointsOfHaltonTwoThree) {
+    // (0,0) (1/2,1/3) (1/4,2/3) (3/4,1/9) (1/8,4/9): exact 32-bit floors.
+    film_config f = film_of(sampler_kind::halton, 5);
+    f.randomize = randomize_mode::none;
+    const auto p = fetch_pixel(engine(f, {}), 0, 0);
+    const uint32_t x[5] = {0, 0x80000000u, 0x40000000u, 0xC0000000u, 0x20000000u};
+    const uint32_t y[5] = {0, 0x55555555u, 0xAAAAAAAAu, 0x1C71C71Cu, 0x71C71C71u};
+    for (int s = 0; s < 5; ++s) {
+        EXPECT_EQ(p.values[0][s], x[s]);
+        EXPECT_EQ(p.values[1][s], y[s]);
+    }
+}
+
+TEST(HaltonFamily, RotationIsOneShiftPerPixelAndColumn) {
+    for (sampler_kind kind : {sampler_kind::halton, sampler_kind::hammersley_zaremba}) {
+        film_config raw_f = film_of(kind, 16, 4, 4, 77);
+        raw_f.randomize = randomize_mode::none;
+        const engine rotated(film_of(kind, 16, 4, 4, 77), full_request()), raw(raw_f, full_request());
+        std::set<uint32_t> shifts;
+        for (uint32_t px = 0; px < 4; ++px) {
+            const auto a = fetch_pixel(rotated, px, 2), b = fetch_pixel(raw, px, 2);
+            for (uint32_t c = 0; c < a.values.size(); ++c) {
+                const uint32_t shift = a.values[c][0] - b.values[c][0];
+                for (uint32_t s = 1; s < 16; ++s) ASSERT_EQ(a.values[c][s] - b.values[c][s], shift);
+                shifts.insert(shift);
+            }
+        }
+        EXPECT_GT(shifts.size(), 4 * rotated.layout().columns.size() - 2);
+    }
+}
+
+TEST(HaltonFamily, HammersleyFirstColumnIsStratified) {
+    const engine e(film_of(sampler_kind::hammersley, 10, 2, 2, 3), {});
+    // A rotation of s/N keeps one sample per 1/N interval (mod 1).
+    EXPECT_TRUE(one_per_cell(fetch_pixel(e, 1, 1).values[0], 10));
+}
+
+TEST(HaltonFamily, TooManyColumnsAreRefused) {
+    scene_request r;
+    r.arrays_1d = std::vector<uint32_t>(200, 64); // 12800 + 2 columns > 12251 primes
+    EXPECT_THROW(engine(film_of(sampler_kind::halton, 1), r), std::invalid_argument);
+    r.arrays_1d.resize(15); // 16 arrays of 64: 1026 columns, Halton past 1000 dimensions
+    r.arrays_1d.push_back(64);
+    const engine e(film_of(sampler_kind::halton, 2), r);
+    EXPECT_EQ(e.layout().columns.size(), 2u + 16u * 64u);
+    const auto p = fetch_pixel(e, 0, 0);
+    EXPECT_EQ(p.values.size(), 1026u);
+}
+
+} // namespace
