@@ -24,7 +24,9 @@ void scalar_fill_fixed(const reference::film_plan& plan, const tile_rect& rect,
             }
 }
 
-bool always() { return true; }
+bool always() {
+    return true;
+}
 
 const std::array<implementation, 1> implementations{{
     {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed},
@@ -32,7 +34,9 @@ const std::array<implementation, 1> implementations{{
 
 } // namespace
 
-std::span<const implementation> registry() { return implementations; }
+std::span<const implementation> registry() {
+    return implementations;
+}
 
 const implementation& select(std::string_view name) {
     std::string wanted(name), source = "isa";
@@ -40,8 +44,7 @@ const implementation& select(std::string_view name) {
         if (const char* env = std::getenv("STRATA_ISA"); env != nullptr && *env != '\0') {
             wanted = env;
             source = "STRATA_ISA";
-        }
-        else
+        } else
             for (const implementation& impl : implementations)
                 if (impl.supported()) return impl;
     }
@@ -49,7 +52,8 @@ const implementation& select(std::string_view name) {
     for (const implementation& impl : implementations) {
         if (impl.name == wanted) {
             if (!impl.supported())
-                throw std::invalid_argument(source + " '" + wanted + "' is compiled in but this CPU "
+                throw std::invalid_argument(source + " '" + wanted +
+                                            "' is compiled in but this CPU "
                                             "lacks the instructions it needs");
             return impl;
         }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The tile engine: validation, tile filling through the dispatch registry, and the oneTBB film walk.
+// The tile engine: validation, tile filling through the dispatch registry, and the oneTBB film
+// walk.
 #include "strata/engine.hpp"
 
 #include "dispatch.hpp"
@@ -32,11 +33,10 @@ struct engine::impl {
             throw std::invalid_argument("tile must be at least 1x1 pixels");
         if (uint64_t{rect.x0} + rect.width > film.width ||
             uint64_t{rect.y0} + rect.height > film.height)
-            throw std::invalid_argument("tile " + std::to_string(rect.width) + "x" +
-                                        std::to_string(rect.height) + " at (" +
-                                        std::to_string(rect.x0) + ", " + std::to_string(rect.y0) +
-                                        ") leaves the " + std::to_string(film.width) + "x" +
-                                        std::to_string(film.height) + " film");
+            throw std::invalid_argument(
+                "tile " + std::to_string(rect.width) + "x" + std::to_string(rect.height) + " at (" +
+                std::to_string(rect.x0) + ", " + std::to_string(rect.y0) + ") leaves the " +
+                std::to_string(film.width) + "x" + std::to_string(film.height) + " film");
     }
 
     uint64_t values_in(const tile_rect& rect) const {
@@ -50,9 +50,15 @@ engine::~engine() = default;
 engine::engine(engine&&) noexcept = default;
 engine& engine::operator=(engine&&) noexcept = default;
 
-const film_config& engine::film() const noexcept { return impl_->film; }
-const sample_layout& engine::layout() const noexcept { return impl_->layout; }
-std::string_view engine::isa() const noexcept { return impl_->implementation->name; }
+const film_config& engine::film() const noexcept {
+    return impl_->film;
+}
+const sample_layout& engine::layout() const noexcept {
+    return impl_->layout;
+}
+std::string_view engine::isa() const noexcept {
+    return impl_->implementation->name;
+}
 
 void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) const {
     impl_->check(rect);
@@ -73,7 +79,8 @@ void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
     std::vector<uint32_t> fixed(count);
     impl_->implementation->fill_fixed(impl_->plan, rect, fixed);
     out.values.resize(count);
-    for (uint64_t i = 0; i < count; ++i) out.values[i] = to_unit_float(fixed[i]);
+    for (uint64_t i = 0; i < count; ++i)
+        out.values[i] = to_unit_float(fixed[i]);
 }
 
 void engine::generate(const generate_options& options, const tile_consumer& consumer) const {
@@ -100,8 +107,8 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
             if (options.progress) options.progress(finished, tiles);
         }
     };
-    const int threads = options.threads == 0 ? tbb::info::default_concurrency()
-                                             : static_cast<int>(options.threads);
+    const int threads =
+        options.threads == 0 ? tbb::info::default_concurrency() : static_cast<int>(options.threads);
     tbb::task_arena arena(threads);
     arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<uint64_t>(0, tiles, 1), body,
@@ -116,6 +123,8 @@ std::vector<isa_info> list_isas() {
     return out;
 }
 
-std::string default_isa() { return std::string(dispatch::select("auto").name); }
+std::string default_isa() {
+    return std::string(dispatch::select("auto").name);
+}
 
 } // namespace strata

@@ -50,7 +50,8 @@ std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept {
 const std::vector<sampler_kind>& all_samplers() {
     static const std::vector<sampler_kind> all = [] {
         std::vector<sampler_kind> v;
-        for (const auto& entry : sampler_names) v.push_back(entry.first);
+        for (const auto& entry : sampler_names)
+            v.push_back(entry.first);
         return v;
     }();
     return all;
@@ -69,8 +70,8 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
             "width must be in " + range_side + ", got " + std::to_string(film.width));
     require(film.height >= 1 && film.height <= max_film_side,
             "height must be in " + range_side + ", got " + std::to_string(film.height));
-    require(film.spp >= 1 && film.spp <= max_spp, "spp must be in [1, " + std::to_string(max_spp) +
-                                                      "], got " + std::to_string(film.spp));
+    require(film.spp >= 1 && film.spp <= max_spp,
+            "spp must be in [1, " + std::to_string(max_spp) + "], got " + std::to_string(film.spp));
     require(!(film.sampler == sampler_kind::random && film.randomize == randomize_mode::none),
             "randomize must be 'default' for the random sampler (it has no raw pattern)");
     require(request.arrays_1d.size() <= max_arrays && request.arrays_2d.size() <= max_arrays,
@@ -81,16 +82,16 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
     const bool zero_two = film.sampler == sampler_kind::zero_two;
     if (zero_two && !std::has_single_bit(film.spp)) {
         layout.spp = std::bit_ceil(film.spp);
-        layout.warnings.push_back("zero-two needs a power-of-two spp: " +
-                                  std::to_string(film.spp) + " rounded up to " +
-                                  std::to_string(layout.spp));
+        layout.warnings.push_back("zero-two needs a power-of-two spp: " + std::to_string(film.spp) +
+                                  " rounded up to " + std::to_string(layout.spp));
     }
     if (film.sampler == sampler_kind::stratified)
         std::tie(layout.strata_x, layout.strata_y) = strata_split(layout.spp);
 
     auto add = [&](dimension_kind kind, uint32_t id, uint32_t component, uint32_t array_index,
                    uint32_t element, uint32_t size, std::string name) {
-        layout.columns.push_back({kind, id, component, array_index, element, size, std::move(name)});
+        layout.columns.push_back(
+            {kind, id, component, array_index, element, size, std::move(name)});
     };
     add(dimension_kind::image, dimension_id_image, 0, 0, 0, 1, "image.x");
     add(dimension_kind::image, dimension_id_image, 1, 0, 0, 1, "image.y");
@@ -101,9 +102,9 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
     if (request.time) add(dimension_kind::time, dimension_id_time, 0, 0, 0, 1, "time");
 
     auto effective_array_size = [&](uint32_t n, const char* option, size_t i) {
-        require(n >= 1 && n <= max_array_size,
-                std::string(option) + " size must be in [1, " + std::to_string(max_array_size) +
-                    "], got " + std::to_string(n));
+        require(n >= 1 && n <= max_array_size, std::string(option) + " size must be in [1, " +
+                                                   std::to_string(max_array_size) + "], got " +
+                                                   std::to_string(n));
         uint32_t eff = n;
         if (zero_two && !std::has_single_bit(n)) {
             eff = std::bit_ceil(n);

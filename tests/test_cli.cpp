@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
-#include <fcntl.h>
 #include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -44,7 +44,8 @@ class Cli : public ::testing::Test {
 
     result run(const std::string& args) const {
         const std::string out = path("stdout.txt"), err = path("stderr.txt");
-        const std::string cmd = std::string(STRATA_CLI_PATH) + " " + args + " >" + out + " 2>" + err;
+        const std::string cmd =
+            std::string(STRATA_CLI_PATH) + " " + args + " >" + out + " 2>" + err;
         const int raw = std::system(cmd.c_str());
         return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
     }
@@ -70,8 +71,8 @@ class Cli : public ::testing::Test {
     static std::vector<float> read_npy(const std::string& p, std::vector<uint64_t>& shape) {
         const std::string bytes = slurp(p);
         EXPECT_EQ(bytes.substr(0, 6), "\x93NUMPY");
-        const size_t header_len = static_cast<unsigned char>(bytes[8]) |
-                                  (static_cast<unsigned char>(bytes[9]) << 8);
+        const size_t header_len =
+            static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
         const std::string header = bytes.substr(10, header_len);
         EXPECT_EQ((10 + header_len) % 64, 0u);
         EXPECT_NE(header.find("'descr': '<f4'"), std::string::npos);
@@ -81,7 +82,8 @@ class Cli : public ::testing::Test {
         dims = dims.substr(0, dims.find(')'));
         std::stringstream ss(dims);
         for (std::string item; std::getline(ss, item, ',');)
-            if (item.find_first_not_of(' ') != std::string::npos) shape.push_back(std::stoull(item));
+            if (item.find_first_not_of(' ') != std::string::npos)
+                shape.push_back(std::stoull(item));
         std::vector<float> data((bytes.size() - 10 - header_len) / 4);
         std::memcpy(data.data(), bytes.data() + 10 + header_len, data.size() * 4);
         return data;
@@ -118,13 +120,15 @@ TEST_F(Cli, GenerateWritesTheEngineOutputAndSidecar) {
             const auto p = strata::test::fetch_pixel(e, x, y);
             for (uint32_t s = 0; s < 6; ++s)
                 for (uint32_t c = 0; c < 13; ++c)
-                    ASSERT_EQ(data[((y * 5 + x) * 6 + s) * 13 + c], strata::to_unit_float(p.values[c][s]));
+                    ASSERT_EQ(data[((y * 5 + x) * 6 + s) * 13 + c],
+                              strata::to_unit_float(p.values[c][s]));
         }
     const std::string json = slurp(path("film.json"));
     for (const char* needle :
          {"\"sampler\": \"stratified\"", "\"seed\": 9", "\"width\": 5", "\"height\": 3",
           "\"spp\": 6", "\"strata\": [3, 2]", "\"randomize\": \"default\"", "\"isa\": \"scalar\"",
-          "\"version\": \"0.1.0\"", "\"image.x\", \"image.y\", \"lens.u\", \"lens.v\", \"time\", "
+          "\"version\": \"0.1.0\"",
+          "\"image.x\", \"image.y\", \"lens.u\", \"lens.v\", \"time\", "
           "\"array1d[0][0]\", \"array1d[0][1]\", \"array2d[0][0].x\""})
         EXPECT_NE(json.find(needle), std::string::npos) << needle << "\n" << json;
     EXPECT_EQ(outputs().size(), 2u); // no temporaries left
@@ -148,11 +152,13 @@ TEST_F(Cli, GenerateDefaultsAndZeroTwoRounding) {
 
 TEST_F(Cli, RawPatternOption) {
     const result r = run("generate --sampler lhs --spp 4 --width 1 --height 1 --randomize none "
-                         "--out " + path("l.npy"));
+                         "--out " +
+                         path("l.npy"));
     ASSERT_EQ(r.status, 0) << r.err;
     std::vector<uint64_t> shape;
     const auto d = read_npy(path("l.npy"), shape);
-    for (int s = 0; s < 4; ++s) EXPECT_NEAR(d[s * 2], (s + 0.5) / 4, 1e-7);
+    for (int s = 0; s < 4; ++s)
+        EXPECT_NEAR(d[s * 2], (s + 0.5) / 4, 1e-7);
 }
 
 TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
@@ -161,7 +167,8 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("generate --spp abc", "--spp must be an integer in [1, 16777216]");
     expect_usage_error("generate --spp 16777217", "--spp must be in [1, 16777216]");
     expect_usage_error("generate --sampler sobol", "--sampler must be one of random|stratified");
-    expect_usage_error("generate --seed -1", "--seed must be an integer in [0, 18446744073709551615]");
+    expect_usage_error("generate --seed -1",
+                       "--seed must be an integer in [0, 18446744073709551615]");
     expect_usage_error("generate --seed 18446744073709551616", "--seed must be an integer");
     expect_usage_error("generate --sampler random --randomize none", "--randomize none");
     expect_usage_error("generate --randomize some", "--randomize must be one of default|none");
@@ -181,7 +188,8 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("points --sequence halton --count 0", "--count must be in [1, ");
     expect_usage_error("points --sequence halton --count 2 --start 18446744073709551615",
                        "--start must be in [0, 18446744073709551614]");
-    expect_usage_error("points --count 2 --sequence sobol", "--sequence must be one of vdc|sobol02");
+    expect_usage_error("points --count 2 --sequence sobol",
+                       "--sequence must be one of vdc|sobol02");
     expect_usage_error("frobnicate", "unknown command 'frobnicate'");
 
     result r = run("generate");
@@ -200,7 +208,8 @@ TEST_F(Cli, HugeRequestsAreRefusedUpFront) {
     // 2^20 x 2^20 pixels x 2^24 spp x 2 columns is 2^69 bytes: beyond 64-bit offsets (usage).
     expect_usage_error("generate --width 1048576 --height 1048576 --spp 16777216", "2^62 bytes");
     // 2^40 samples x 2 columns x 4 bytes = 8 TiB: more than the disk holds (runtime failure).
-    const result r = run("generate --width 1048576 --height 1048576 --spp 1 --out " + path("h.npy"));
+    const result r =
+        run("generate --width 1048576 --height 1048576 --spp 1 --out " + path("h.npy"));
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(r.err.find("are free"), std::string::npos) << r.err;
     EXPECT_TRUE(outputs().empty());
@@ -230,7 +239,8 @@ TEST_F(Cli, InterruptedRunLeavesNoFiles) {
     bool started = false;
     for (int i = 0; i < 200 && !started; ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(25));
-        for (const auto& name : outputs()) started = started || name.find(".tmp-") != std::string::npos;
+        for (const auto& name : outputs())
+            started = started || name.find(".tmp-") != std::string::npos;
     }
     kill(child, SIGINT);
     int status = 0;
@@ -242,14 +252,16 @@ TEST_F(Cli, InterruptedRunLeavesNoFiles) {
 }
 
 TEST_F(Cli, PointsMatchTheSequences) {
-    result r = run("points --sequence halton --count 50 --start 1000 --dims 4 --out " + path("h.npy"));
+    result r =
+        run("points --sequence halton --count 50 --start 1000 --dims 4 --out " + path("h.npy"));
     ASSERT_EQ(r.status, 0) << r.err;
     std::vector<uint64_t> shape;
     auto d = read_npy(path("h.npy"), shape);
     ASSERT_EQ(shape, (std::vector<uint64_t>{50, 4}));
     for (uint64_t row = 0; row < 50; ++row)
         for (uint32_t j = 0; j < 4; ++j)
-            ASSERT_EQ(d[row * 4 + j], strata::radical_inverse_float({strata::prime(j)}, 1000 + row));
+            ASSERT_EQ(d[row * 4 + j],
+                      strata::radical_inverse_float({strata::prime(j)}, 1000 + row));
 
     r = run("points --sequence hammersley-zaremba --count 7 --dims 3 --out " + path("z.npy"));
     ASSERT_EQ(r.status, 0) << r.err;
@@ -273,7 +285,8 @@ TEST_F(Cli, PointsMatchTheSequences) {
     ASSERT_EQ(r.status, 0) << r.err;
     d = read_npy(path("v.npy"), shape);
     std::set<int> cells;
-    for (float v : d) cells.insert(static_cast<int>(v * 16));
+    for (float v : d)
+        cells.insert(static_cast<int>(v * 16));
     EXPECT_EQ(cells.size(), 16u); // a scrambled vdc prefix of 2^k is still stratified
     EXPECT_NE(d[0], 0.0f);
 }

@@ -25,7 +25,8 @@ void expect_truncation(uint32_t u) {
 
 TEST(Convert, InUnitIntervalAtTheTop) {
     EXPECT_EQ(strata::to_unit_float(0xFFFFFFFFu), strata::one_minus_epsilon_float);
-    for (uint32_t u = 0xFFFFFF00u; u != 0; ++u) EXPECT_LT(strata::to_unit_float(u), 1.0f);
+    for (uint32_t u = 0xFFFFFF00u; u != 0; ++u)
+        EXPECT_LT(strata::to_unit_float(u), 1.0f);
     EXPECT_EQ(strata::to_unit_float(~uint64_t{0}), strata::one_minus_epsilon_float);
     EXPECT_EQ(strata::to_unit_double(~uint64_t{0}), strata::one_minus_epsilon_double);
 }
@@ -46,11 +47,12 @@ TEST(Convert, ExactOnDyadicValues) {
 }
 
 TEST(Convert, RoundsTowardZero) {
-    for (uint32_t u : {0x01000001u, 0x7FFFFFFFu, 0x80000001u, 0xFFFFFF7Fu, 0xFFFFFF80u,
-                       0x00FFFFFFu, 0x01FFFFFFu})
+    for (uint32_t u : {0x01000001u, 0x7FFFFFFFu, 0x80000001u, 0xFFFFFF7Fu, 0xFFFFFF80u, 0x00FFFFFFu,
+                       0x01FFFFFFu})
         expect_truncation(u);
     std::mt19937 rng(12345);
-    for (int i = 0; i < 200000; ++i) expect_truncation(static_cast<uint32_t>(rng()));
+    for (int i = 0; i < 200000; ++i)
+        expect_truncation(static_cast<uint32_t>(rng()));
 }
 
 TEST(Convert, Monotone) {
@@ -72,9 +74,11 @@ TEST(Convert, IndependentOfRoundingMode) {
     const int modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
     std::mt19937 rng(99);
     std::vector<uint32_t> inputs(10000);
-    for (auto& u : inputs) u = static_cast<uint32_t>(rng());
+    for (auto& u : inputs)
+        u = static_cast<uint32_t>(rng());
     std::vector<float> expected;
-    for (uint32_t u : inputs) expected.push_back(strata::to_unit_float(u));
+    for (uint32_t u : inputs)
+        expected.push_back(strata::to_unit_float(u));
     for (int mode : modes) {
         std::fesetround(mode);
         for (size_t i = 0; i < inputs.size(); ++i) {

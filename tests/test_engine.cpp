@@ -41,7 +41,8 @@ std::vector<uint32_t> film_bits(const engine& e, uint32_t tile_w, uint32_t tile_
                         uint32_t bits;
                         std::memcpy(&bits, &v, 4);
                         out[(((uint64_t{t.rect.y0} + y) * f.width + t.rect.x0 + x) * spp + s) *
-                                columns + c] = bits;
+                                columns +
+                            c] = bits;
                     }
     });
     return out;
@@ -62,7 +63,8 @@ TEST(Engine, TileSizeInvariant) {
         const engine e(film_of(kind, 3, 19, 11, 8), full_request());
         const auto reference = film_bits(e, 16, 16, 0);
         for (auto [w, h] : {std::pair{1u, 1u}, {5u, 3u}, {19u, 11u}, {64u, 64u}, {7u, 1u}})
-            EXPECT_EQ(film_bits(e, w, h, 0), reference) << sampler_name(kind) << " " << w << "x" << h;
+            EXPECT_EQ(film_bits(e, w, h, 0), reference)
+                << sampler_name(kind) << " " << w << "x" << h;
     }
 }
 
@@ -83,8 +85,8 @@ TEST(Engine, ConsistentValuesForAPixelAlone) {
 TEST(Engine, FarCornerOfAHugeFilmUses64BitAddressing) {
     // 16384 x 16384 pixels at 65536 spp is 2^44 samples: generate only the far corner pixel and
     // check it against the per-value specification and against its own (0,2)-net property.
-    for (sampler_kind kind : {sampler_kind::zero_two, sampler_kind::stratified,
-                              sampler_kind::halton}) {
+    for (sampler_kind kind :
+         {sampler_kind::zero_two, sampler_kind::stratified, sampler_kind::halton}) {
         const film_config f = film_of(kind, 65536, 16384, 16384, 1);
         const engine e(f, {});
         const auto p = fetch_pixel(e, 16383, 16383);

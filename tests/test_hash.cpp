@@ -45,11 +45,13 @@ TEST(Permute, KeysChooseDifferentPermutations) {
         const uint32_t key = mix32(k + 1);
         count[permute(0, n, key)] += 1;
         bool identity = true;
-        for (uint32_t i = 0; i < n; ++i) identity = identity && permute(i, n, key) == i;
+        for (uint32_t i = 0; i < n; ++i)
+            identity = identity && permute(i, n, key) == i;
         identities += identity;
     }
     double chi2 = 0;
-    for (double c : count) chi2 += (c - keys / n) * (c - keys / n) / (keys / n);
+    for (double c : count)
+        chi2 += (c - keys / n) * (c - keys / n) / (keys / n);
     EXPECT_LT(chi2, 60.0);
     EXPECT_LT(identities, 4);
 }
@@ -57,7 +59,8 @@ TEST(Permute, KeysChooseDifferentPermutations) {
 TEST(Permute, SingleElement) {
     EXPECT_EQ(permute(0, 1, 123), 0u);
     std::vector<int> seen(2, 0);
-    for (uint32_t k = 0; k < 100; ++k) seen[permute(0, 2, mix32(k))]++;
+    for (uint32_t k = 0; k < 100; ++k)
+        seen[permute(0, 2, mix32(k))]++;
     EXPECT_GT(seen[0], 20);
     EXPECT_GT(seen[1], 20);
 }
@@ -69,7 +72,8 @@ TEST(Hash, AbsorbSeparatesTuples) {
     EXPECT_NE(absorb(0, 0), 0u);
     // Bijective in the key for a fixed word: distinct keys stay distinct.
     std::vector<uint32_t> out;
-    for (uint32_t k = 0; k < 1u << 16; ++k) out.push_back(absorb(k, 42));
+    for (uint32_t k = 0; k < 1u << 16; ++k)
+        out.push_back(absorb(k, 42));
     std::sort(out.begin(), out.end());
     EXPECT_EQ(std::adjacent_find(out.begin(), out.end()), out.end());
 }

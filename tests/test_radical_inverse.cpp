@@ -21,7 +21,8 @@ mpz_class from_u64(uint64_t v) {
 
 std::vector<uint32_t> digits_of(uint64_t n, uint32_t b) {
     std::vector<uint32_t> d;
-    for (; n != 0; n /= b) d.push_back(static_cast<uint32_t>(n % b));
+    for (; n != 0; n /= b)
+        d.push_back(static_cast<uint32_t>(n % b));
     return d;
 }
 
@@ -81,9 +82,16 @@ void expect_fixed(const strata::radical_inverse_spec& spec, uint64_t n, const mp
 }
 
 std::vector<uint64_t> hard_indices(uint32_t b) {
-    std::vector<uint64_t> out = {0, 1, 2, (uint64_t{1} << 31) - 1, (uint64_t{1} << 32) - 1,
-                                 uint64_t{1} << 32, (uint64_t{1} << 32) + 1, uint64_t{1} << 53,
-                                 ~uint64_t{0}, ~uint64_t{0} - 1};
+    std::vector<uint64_t> out = {0,
+                                 1,
+                                 2,
+                                 (uint64_t{1} << 31) - 1,
+                                 (uint64_t{1} << 32) - 1,
+                                 uint64_t{1} << 32,
+                                 (uint64_t{1} << 32) + 1,
+                                 uint64_t{1} << 53,
+                                 ~uint64_t{0},
+                                 ~uint64_t{0} - 1};
     // b^k - 1 and b^k for every k that fits.
     unsigned __int128 p = b;
     while (p <= ~uint64_t{0}) {
@@ -96,7 +104,8 @@ std::vector<uint64_t> hard_indices(uint32_t b) {
 
 std::vector<uint32_t> test_bases() {
     std::vector<uint32_t> bases;
-    for (uint32_t i = 0; i < 16; ++i) bases.push_back(strata::prime(i));
+    for (uint32_t i = 0; i < 16; ++i)
+        bases.push_back(strata::prime(i));
     for (uint32_t i : {100u, 511u, 1000u, 1021u, 1022u, 1023u, 1024u, 4095u, 12250u})
         bases.push_back(strata::prime(i));
     return bases;

@@ -25,7 +25,8 @@ uint64_t cell(uint32_t u, uint64_t n) {
 
 bool one_per_cell(const std::vector<uint32_t>& v, uint64_t n) {
     std::set<uint64_t> cells;
-    for (uint32_t u : v) cells.insert(cell(u, n));
+    for (uint32_t u : v)
+        cells.insert(cell(u, n));
     return cells.size() == v.size() && v.size() == n && *cells.rbegin() < n;
 }
 
@@ -197,8 +198,10 @@ TEST(ZeroTwo, ShuffleDecorrelatesDimensions) {
                              vb = syy / spp - sy * sy / spp / spp;
                 mean_abs_r += std::abs(cov / std::sqrt(va * vb)) / 256;
             }
-        if (mode == randomize_mode::standard) EXPECT_LT(mean_abs_r, 0.35);
-        else EXPECT_GT(mean_abs_r, 0.9); // the raw pattern pairs identical values
+        if (mode == randomize_mode::standard)
+            EXPECT_LT(mean_abs_r, 0.35);
+        else
+            EXPECT_GT(mean_abs_r, 0.9); // the raw pattern pairs identical values
     }
 }
 
@@ -224,12 +227,13 @@ TEST(Stratified, OneSamplePerStratum) {
             const auto [nx, ny] = strata_split(spp);
             for (uint32_t px = 0; px < 3; ++px) {
                 const auto p = fetch_pixel(e, px, 1);
-                for (const auto& [xs, ys] : {std::pair{"image.x", "image.y"},
-                                             std::pair{"lens.u", "lens.v"}}) {
+                for (const auto& [xs, ys] :
+                     {std::pair{"image.x", "image.y"}, std::pair{"lens.u", "lens.v"}}) {
                     std::set<uint64_t> strata;
                     const auto& X = p.values[column_index(e, xs)];
                     const auto& Y = p.values[column_index(e, ys)];
-                    for (uint32_t s = 0; s < spp; ++s) strata.insert(cell(Y[s], ny) * nx + cell(X[s], nx));
+                    for (uint32_t s = 0; s < spp; ++s)
+                        strata.insert(cell(Y[s], ny) * nx + cell(X[s], nx));
                     EXPECT_EQ(strata.size(), spp) << xs << " spp " << spp;
                 }
                 EXPECT_TRUE(one_per_cell(p.values[column_index(e, "time")], spp)) << spp;
@@ -248,7 +252,8 @@ TEST(Stratified, ArraysStratifiedPerSample) {
         EXPECT_TRUE(one_per_cell(ones, 3));
         std::set<uint64_t> strata; // 5 values: 5 x 1 strata
         for (uint32_t k = 0; k < 5; ++k)
-            strata.insert(cell(p.values[column_index(e, "array2d[1][" + std::to_string(k) + "].x")][s], 5));
+            strata.insert(
+                cell(p.values[column_index(e, "array2d[1][" + std::to_string(k) + "].x")][s], 5));
         EXPECT_EQ(strata.size(), 5u);
     }
 }
@@ -280,7 +285,8 @@ TEST(Stratified, JitterCoversTheStratum) {
     for (uint32_t y = 0; y < 16; ++y)
         for (uint32_t x = 0; x < 16; ++x) {
             const auto p = fetch_pixel(e, x, y);
-            for (uint32_t u : p.values[0]) quarters.insert(cell(u, 8) % 4); // 2 strata along x
+            for (uint32_t u : p.values[0])
+                quarters.insert(cell(u, 8) % 4); // 2 strata along x
         }
     EXPECT_EQ(quarters.size(), 4u);
 }
@@ -366,20 +372,21 @@ TEST(HaltonFamily, RawColumnsAreTheSequenceDimensions) {
         film_config f = film_of(kind, 12, 2, 2);
         f.randomize = randomize_mode::none;
         const engine e(f, full_request());
-        const bool hammersley = kind == sampler_kind::hammersley ||
-                                kind == sampler_kind::hammersley_zaremba;
-        const bool folded = kind == sampler_kind::halton_zaremba ||
-                            kind == sampler_kind::hammersley_zaremba;
+        const bool hammersley =
+            kind == sampler_kind::hammersley || kind == sampler_kind::hammersley_zaremba;
+        const bool folded =
+            kind == sampler_kind::halton_zaremba || kind == sampler_kind::hammersley_zaremba;
         const auto p = fetch_pixel(e, 1, 1);
         for (uint32_t c = 0; c < p.values.size(); ++c)
             for (uint32_t s = 0; s < 12; ++s) {
                 uint32_t expected;
-                if (hammersley && c == 0) expected = hammersley_first_fixed32(s, 12);
+                if (hammersley && c == 0)
+                    expected = hammersley_first_fixed32(s, 12);
                 else
-                    expected = radical_inverse_fixed32(
-                        {prime(hammersley ? c - 1 : c),
-                         folded ? digit_fold::zaremba : digit_fold::none},
-                        s);
+                    expected =
+                        radical_inverse_fixed32({prime(hammersley ? c - 1 : c),
+                                                 folded ? digit_fold::zaremba : digit_fold::none},
+                                                s);
                 ASSERT_EQ(p.values[c][s], expected) << sampler_name(kind) << " col " << c;
             }
     }
@@ -402,13 +409,15 @@ TEST(HaltonFamily, RotationIsOneShiftPerPixelAndColumn) {
     for (sampler_kind kind : {sampler_kind::halton, sampler_kind::hammersley_zaremba}) {
         film_config raw_f = film_of(kind, 16, 4, 4, 77);
         raw_f.randomize = randomize_mode::none;
-        const engine rotated(film_of(kind, 16, 4, 4, 77), full_request()), raw(raw_f, full_request());
+        const engine rotated(film_of(kind, 16, 4, 4, 77), full_request()),
+            raw(raw_f, full_request());
         std::set<uint32_t> shifts;
         for (uint32_t px = 0; px < 4; ++px) {
             const auto a = fetch_pixel(rotated, px, 2), b = fetch_pixel(raw, px, 2);
             for (uint32_t c = 0; c < a.values.size(); ++c) {
                 const uint32_t shift = a.values[c][0] - b.values[c][0];
-                for (uint32_t s = 1; s < 16; ++s) ASSERT_EQ(a.values[c][s] - b.values[c][s], shift);
+                for (uint32_t s = 1; s < 16; ++s)
+                    ASSERT_EQ(a.values[c][s] - b.values[c][s], shift);
                 shifts.insert(shift);
             }
         }

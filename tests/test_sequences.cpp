@@ -12,7 +12,8 @@ namespace {
 
 uint32_t reverse_by_bit_loop(uint32_t v) {
     uint32_t r = 0;
-    for (int i = 0; i < 32; ++i) r |= ((v >> i) & 1u) << (31 - i);
+    for (int i = 0; i < 32; ++i)
+        r |= ((v >> i) & 1u) << (31 - i);
     return r;
 }
 
@@ -31,9 +32,8 @@ TEST(BitReversal, MatchesBitLoopAndIsAnInvolution) {
 
 TEST(VanDerCorput, ExactDyadicValues) {
     // 0.1, 0.01, 0.11, 0.001, ... in binary: n-th value is n with its bits mirrored.
-    const double expected[16] = {0,      0.5,    0.25,   0.75,   0.125,  0.625,
-                                 0.375,  0.875,  0.0625, 0.5625, 0.3125, 0.8125,
-                                 0.1875, 0.6875, 0.4375, 0.9375};
+    const double expected[16] = {0,      0.5,    0.25,   0.75,   0.125,  0.625,  0.375,  0.875,
+                                 0.0625, 0.5625, 0.3125, 0.8125, 0.1875, 0.6875, 0.4375, 0.9375};
     for (uint32_t n = 0; n < 16; ++n) {
         EXPECT_EQ(strata::to_unit_float(strata::van_der_corput32(n)), expected[n]);
         EXPECT_EQ(strata::to_unit_double(strata::van_der_corput64(n)), expected[n]);
@@ -68,7 +68,8 @@ TEST(Sobol2, FirstSixteenValues) {
                                    0xa0000000, 0x20000000, 0x60000000, 0xe0000000,
                                    0xf0000000, 0x70000000, 0x30000000, 0xb0000000,
                                    0x50000000, 0xd0000000, 0x90000000, 0x10000000};
-    for (uint32_t n = 0; n < 16; ++n) EXPECT_EQ(strata::sobol2_32(n), expected[n]) << n;
+    for (uint32_t n = 0; n < 16; ++n)
+        EXPECT_EQ(strata::sobol2_32(n), expected[n]) << n;
 }
 
 TEST(Sobol2, LinearOverGF2) {
@@ -82,7 +83,9 @@ TEST(Sobol2, LinearOverGF2) {
 
 // Each elementary interval [i 2^-a, (i+1) 2^-a) x [j 2^-(m-a), (j+1) 2^-(m-a)) holds exactly one
 // of the 2^m points.
-uint64_t top_bits(uint64_t v, int k, int bits) { return k == 0 ? 0 : v >> (bits - k); }
+uint64_t top_bits(uint64_t v, int k, int bits) {
+    return k == 0 ? 0 : v >> (bits - k);
+}
 
 bool is_zero_m_two_net(const std::vector<std::pair<uint64_t, uint64_t>>& points, int m, int bits) {
     for (int a = 0; a <= m; ++a) {
@@ -135,13 +138,14 @@ TEST(Primes, TableIsThePrimes) {
     EXPECT_EQ(strata::prime(0), 2u);
     EXPECT_EQ(strata::prime(1), 3u);
     EXPECT_EQ(strata::prime(9), 29u);
-    EXPECT_EQ(strata::prime(999), 7919u); // the 1000th prime
+    EXPECT_EQ(strata::prime(999), 7919u);  // the 1000th prime
     EXPECT_EQ(strata::prime(1023), 8161u); // the 1024th prime
     EXPECT_GE(strata::prime_count(), 12251u);
     for (uint32_t i = 1; i < strata::prime_count(); ++i) {
         const uint32_t p = strata::prime(i);
         ASSERT_GT(p, strata::prime(i - 1));
-        for (uint32_t d = 2; d * d <= p; ++d) ASSERT_NE(p % d, 0u) << p;
+        for (uint32_t d = 2; d * d <= p; ++d)
+            ASSERT_NE(p % d, 0u) << p;
     }
 }
 

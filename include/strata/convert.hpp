@@ -18,8 +18,8 @@
 /// Rationale.  The classic `float(u) * 0x1p-32f` rounds to nearest and returns exactly 1.0f for the
 /// 128 inputs u >= 0xFFFFFF80 (pbrt-v1; pbrt-v3 needed an explicit clamp, commit 98dc654).  The
 /// pbrt-v2 form `(u >> 8) * 2^-24` is safe but throws away all precision below 2^-24, which hurts
-/// small values (a radical inverse near 0).  Rounding toward zero keeps 24 significant bits at every
-/// magnitude and needs no clamp (the same choice as OpenQMC's round-down conversion).
+/// small values (a radical inverse near 0).  Rounding toward zero keeps 24 significant bits at
+/// every magnitude and needs no clamp (the same choice as OpenQMC's round-down conversion).
 #pragma once
 
 #include <bit>

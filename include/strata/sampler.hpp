@@ -41,19 +41,19 @@ enum class randomize_mode {
 
 /// What a scene needs from the sampler per camera sample.  Image samples are always present.
 struct scene_request {
-    bool lens = false;                ///< Thin-lens camera with aperture > 0: lens (u, v).
-    bool time = false;                ///< Shutter open < close: one time value.
-    std::vector<uint32_t> arrays_1d;  ///< Integrator arrays of n 1D values each, request order.
-    std::vector<uint32_t> arrays_2d;  ///< Integrator arrays of n 2D values each, request order.
+    bool lens = false;               ///< Thin-lens camera with aperture > 0: lens (u, v).
+    bool time = false;               ///< Shutter open < close: one time value.
+    std::vector<uint32_t> arrays_1d; ///< Integrator arrays of n 1D values each, request order.
+    std::vector<uint32_t> arrays_2d; ///< Integrator arrays of n 2D values each, request order.
 };
 
 /// The film and sampler.
 struct film_config {
-    sampler_kind sampler = sampler_kind::zero_two; ///< Which pattern.
-    uint64_t seed = 0;                             ///< Randomization seed.
-    uint32_t width = 1;                            ///< Film width in pixels, >= 1.
-    uint32_t height = 1;                           ///< Film height in pixels, >= 1.
-    uint32_t spp = 1;                              ///< Requested samples per pixel, >= 1.
+    sampler_kind sampler = sampler_kind::zero_two;       ///< Which pattern.
+    uint64_t seed = 0;                                   ///< Randomization seed.
+    uint32_t width = 1;                                  ///< Film width in pixels, >= 1.
+    uint32_t height = 1;                                 ///< Film height in pixels, >= 1.
+    uint32_t spp = 1;                                    ///< Requested samples per pixel, >= 1.
     randomize_mode randomize = randomize_mode::standard; ///< Raw or randomized pattern.
     bool jitter = true; ///< stratified/lhs: false puts each sample at its stratum's centre.
 };
@@ -63,22 +63,22 @@ enum class dimension_kind { image, lens, time, array_1d, array_2d };
 
 /// One float column of the output: a component of a dimension, possibly one array element.
 struct column {
-    dimension_kind kind;  ///< The effect this column belongs to.
+    dimension_kind kind;   ///< The effect this column belongs to.
     uint32_t dimension_id; ///< Stable identity of the dimension (independent of other effects).
-    uint32_t component;   ///< 0 (x / u / the value) or 1 (y / v) for 2D dimensions.
-    uint32_t array_index; ///< Which array of its kind (request order); 0 otherwise.
-    uint32_t element;     ///< Element k of an array; 0 otherwise.
-    uint32_t array_size;  ///< Values per sample n of the array (effective); 1 otherwise.
-    std::string name;     ///< e.g. "image.x", "lens.v", "time", "array1d[0][3]", "array2d[1][2].y".
+    uint32_t component;    ///< 0 (x / u / the value) or 1 (y / v) for 2D dimensions.
+    uint32_t array_index;  ///< Which array of its kind (request order); 0 otherwise.
+    uint32_t element;      ///< Element k of an array; 0 otherwise.
+    uint32_t array_size;   ///< Values per sample n of the array (effective); 1 otherwise.
+    std::string name; ///< e.g. "image.x", "lens.v", "time", "array1d[0][3]", "array2d[1][2].y".
 };
 
 /// The resolved layout of a film: effective counts and the column list, in output order:
 /// image.x, image.y, lens.u, lens.v, time, 1D arrays, then 2D arrays as (x, y) pairs.
 struct sample_layout {
-    uint32_t spp = 1;              ///< Effective samples per pixel (zero-two rounds up to 2^k).
-    uint32_t strata_x = 1;         ///< stratified: strata along x of 2D camera dimensions.
-    uint32_t strata_y = 1;         ///< stratified: strata along y; strata_x * strata_y == spp.
-    std::vector<column> columns;   ///< The output columns.
+    uint32_t spp = 1;                  ///< Effective samples per pixel (zero-two rounds up to 2^k).
+    uint32_t strata_x = 1;             ///< stratified: strata along x of 2D camera dimensions.
+    uint32_t strata_y = 1;             ///< stratified: strata along y; strata_x * strata_y == spp.
+    std::vector<column> columns;       ///< The output columns.
     std::vector<std::string> warnings; ///< Roundings applied (e.g. spp 100 -> 128 for zero-two).
 };
 
@@ -86,8 +86,8 @@ struct sample_layout {
 /// Identities depend only on the effect itself, so adding or removing one effect never changes the
 /// values of another (halton-family samplers excepted: they pack primes onto present columns).
 inline constexpr uint32_t dimension_id_image = 0;
-inline constexpr uint32_t dimension_id_lens = 1;   ///< See dimension_id_image.
-inline constexpr uint32_t dimension_id_time = 2;   ///< See dimension_id_image.
+inline constexpr uint32_t dimension_id_lens = 1;        ///< See dimension_id_image.
+inline constexpr uint32_t dimension_id_time = 2;        ///< See dimension_id_image.
 inline constexpr uint32_t dimension_id_array_1d = 1024; ///< Plus the array's request index.
 inline constexpr uint32_t dimension_id_array_2d = 2048; ///< Plus the array's request index.
 

@@ -66,10 +66,10 @@ enum class digit_scramble {
 
 /// A radical-inverse family member: base, folding and randomization.  Small value type.
 struct radical_inverse_spec {
-    uint32_t base = 2;                            ///< Prime base, 2 <= base < 131072.
-    digit_fold fold = digit_fold::none;           ///< Plain or Zaremba-folded.
+    uint32_t base = 2;                              ///< Prime base, 2 <= base < 131072.
+    digit_fold fold = digit_fold::none;             ///< Plain or Zaremba-folded.
     digit_scramble scramble = digit_scramble::none; ///< Digit randomization.
-    uint64_t seed = 0;                            ///< Seed of the randomization (ignored for none).
+    uint64_t seed = 0; ///< Seed of the randomization (ignored for none).
 };
 
 /// The radical inverse as a 32-bit fraction: floor(Phi(index) * 2^32), exact.

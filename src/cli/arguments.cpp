@@ -42,7 +42,8 @@ arguments::arguments(std::vector<std::string> args, std::vector<std::string> all
 }
 
 bool arguments::flag(std::string_view name) const {
-    return std::any_of(given_.begin(), given_.end(), [&](const auto& g) { return g.first == name; });
+    return std::any_of(given_.begin(), given_.end(),
+                       [&](const auto& g) { return g.first == name; });
 }
 
 std::optional<std::string> arguments::value(std::string_view name) const {
@@ -95,7 +96,8 @@ std::string parse_choice(std::string_view option, const std::string& text,
 
 std::string join(const std::vector<std::string>& words, std::string_view separator) {
     std::string out;
-    for (size_t i = 0; i < words.size(); ++i) out += (i ? std::string(separator) : "") + words[i];
+    for (size_t i = 0; i < words.size(); ++i)
+        out += (i ? std::string(separator) : "") + words[i];
     return out;
 }
 

@@ -67,7 +67,8 @@ std::string json_string(std::string_view s) {
 
 std::string json_strings(const std::vector<std::string>& items) {
     std::string out = "[";
-    for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + json_string(items[i]);
+    for (size_t i = 0; i < items.size(); ++i)
+        out += (i ? ", " : "") + json_string(items[i]);
     return out + "]";
 }
 
@@ -123,10 +124,10 @@ int command_generate(const std::vector<std::string>& words) {
                          {"--lens", "--time", "--no-jitter"});
     film_config film;
     std::vector<std::string> sampler_choices;
-    for (sampler_kind k : all_samplers()) sampler_choices.emplace_back(sampler_name(k));
-    film.sampler =
-        *parse_sampler(parse_choice("--sampler", args.value("--sampler").value_or("zero-two"),
-                                    sampler_choices));
+    for (sampler_kind k : all_samplers())
+        sampler_choices.emplace_back(sampler_name(k));
+    film.sampler = *parse_sampler(
+        parse_choice("--sampler", args.value("--sampler").value_or("zero-two"), sampler_choices));
     film.width = static_cast<uint32_t>(
         parse_unsigned("--width", args.value("--width").value_or("64"), 1, max_film_side));
     film.height = static_cast<uint32_t>(
@@ -134,9 +135,8 @@ int command_generate(const std::vector<std::string>& words) {
     film.spp = static_cast<uint32_t>(
         parse_unsigned("--spp", args.value("--spp").value_or("16"), 1, max_spp));
     film.seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
-    const std::string randomize =
-        parse_choice("--randomize", args.value("--randomize").value_or("default"),
-                     {"default", "none"});
+    const std::string randomize = parse_choice(
+        "--randomize", args.value("--randomize").value_or("default"), {"default", "none"});
     film.randomize = randomize == "none" ? randomize_mode::none : randomize_mode::standard;
     film.jitter = !args.flag("--no-jitter");
     if (film.sampler == sampler_kind::random && film.randomize == randomize_mode::none)
@@ -169,7 +169,8 @@ int command_generate(const std::vector<std::string>& words) {
     const unsigned __int128 elements =
         static_cast<unsigned __int128>(film.width) * film.height * layout.spp * columns;
     const uint64_t bytes = checked_bytes(elements, "this film");
-    for (const std::string& w : layout.warnings) std::fprintf(stderr, "strata: warning: %s\n", w.c_str());
+    for (const std::string& w : layout.warnings)
+        std::fprintf(stderr, "strata: warning: %s\n", w.c_str());
 
     // Tiles: bounded memory.  8 bytes per value in flight (fractions and floats).
     const uint64_t pixel_bytes = uint64_t{layout.spp} * columns * 8;
@@ -182,13 +183,16 @@ int command_generate(const std::vector<std::string>& words) {
     if (const auto tile = args.value("--tile")) {
         std::tie(options.tile_width, options.tile_height) = parse_tile(*tile);
         if (uint64_t{options.tile_width} * options.tile_height * pixel_bytes > tile_limit)
-            throw usage_error("--tile " + *tile + " needs more than 1 GiB per tile at this spp; "
+            throw usage_error("--tile " + *tile +
+                              " needs more than 1 GiB per tile at this spp; "
                               "use a smaller tile");
     } else {
         while ((options.tile_width > 1 || options.tile_height > 1) &&
                uint64_t{options.tile_width} * options.tile_height * pixel_bytes > tile_budget) {
-            if (options.tile_width >= options.tile_height) options.tile_width /= 2;
-            else options.tile_height /= 2;
+            if (options.tile_width >= options.tile_height)
+                options.tile_width /= 2;
+            else
+                options.tile_height /= 2;
         }
     }
     check_disk(out, bytes);
@@ -215,7 +219,8 @@ int command_generate(const std::vector<std::string>& words) {
     });
 
     std::vector<std::string> names;
-    for (const column& c : layout.columns) names.push_back(c.name);
+    for (const column& c : layout.columns)
+        names.push_back(c.name);
     std::ostringstream json;
     json << "{\n";
     json << "  \"version\": " << json_string(version_string) << ",\n";
@@ -240,22 +245,23 @@ int command_generate(const std::vector<std::string>& words) {
 }
 
 int command_points(const std::vector<std::string>& words) {
-    const arguments args(words, {"--sequence", "--count", "--start", "--dims", "--scramble",
-                                 "--seed", "--out"});
-    const std::string sequence =
-        parse_choice("--sequence", args.required("--sequence"),
-                     {"vdc", "sobol02", "halton", "hammersley", "halton-zaremba",
-                      "hammersley-zaremba"});
-    const uint64_t count = parse_unsigned("--count", args.required("--count"), 1, uint64_t{1} << 40);
-    const uint64_t start = parse_unsigned("--start", args.value("--start").value_or("0"), 0,
-                                          UINT64_MAX - (count - 1));
+    const arguments args(
+        words, {"--sequence", "--count", "--start", "--dims", "--scramble", "--seed", "--out"});
+    const std::string sequence = parse_choice(
+        "--sequence", args.required("--sequence"),
+        {"vdc", "sobol02", "halton", "hammersley", "halton-zaremba", "hammersley-zaremba"});
+    const uint64_t count =
+        parse_unsigned("--count", args.required("--count"), 1, uint64_t{1} << 40);
+    const uint64_t start =
+        parse_unsigned("--start", args.value("--start").value_or("0"), 0, UINT64_MAX - (count - 1));
     const bool binary = sequence == "vdc" || sequence == "sobol02";
     const bool hammersley = sequence.rfind("hammersley", 0) == 0;
     const std::string scramble =
         parse_choice("--scramble", args.value("--scramble").value_or("none"),
                      binary ? std::vector<std::string>{"none", "xor"}
                             : std::vector<std::string>{"none", "xor", "digit-permutation"});
-    const uint64_t seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
+    const uint64_t seed =
+        parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
     uint64_t dims = sequence == "sobol02" ? 2 : sequence == "vdc" ? 1 : 2;
     if (const auto d = args.value("--dims")) {
         // vdc and sobol02 have a fixed dimension; the parse only accepts that value.
@@ -268,8 +274,8 @@ int command_points(const std::vector<std::string>& words) {
     check_disk(out, bytes);
 
     radical_inverse_spec spec;
-    spec.fold = sequence.find("zaremba") != std::string::npos ? digit_fold::zaremba
-                                                               : digit_fold::none;
+    spec.fold =
+        sequence.find("zaremba") != std::string::npos ? digit_fold::zaremba : digit_fold::none;
     spec.scramble = scramble == "none"  ? digit_scramble::none
                     : scramble == "xor" ? digit_scramble::shift
                                         : digit_scramble::permutation;
@@ -323,8 +329,8 @@ int command_info() {
     std::printf("strata %s\n", version_string);
     std::printf("isas compiled in:\n");
     for (const isa_info& isa : list_isas())
-        std::printf("  %-10s %-9s %s\n", isa.name.c_str(),
-                    isa.supported ? "supported" : "no-cpu", isa.description.c_str());
+        std::printf("  %-10s %-9s %s\n", isa.name.c_str(), isa.supported ? "supported" : "no-cpu",
+                    isa.description.c_str());
     std::printf("dispatch picks: %s\n", default_isa().c_str());
     return 0;
 }
@@ -353,7 +359,8 @@ int run(int argc, char** argv) {
             std::printf("strata %s\n", version_string);
             return 0;
         }
-        throw usage_error("unknown command '" + command + "' (commands: points generate info help)");
+        throw usage_error("unknown command '" + command +
+                          "' (commands: points generate info help)");
     } catch (const usage_error& e) {
         std::fprintf(stderr, "strata: error: %s\n(run 'strata help' for usage)\n", e.what());
         return 2;
@@ -365,4 +372,6 @@ int run(int argc, char** argv) {
 
 } // namespace strata::cli
 
-int main(int argc, char** argv) { return strata::cli::run(argc, argv); }
+int main(int argc, char** argv) {
+    return strata::cli::run(argc, argv);
+}

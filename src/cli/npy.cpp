@@ -42,7 +42,8 @@ std::string directory_of(const std::string& path) {
 
 std::string npy_header(const std::vector<uint64_t>& shape) {
     std::string dims;
-    for (size_t i = 0; i < shape.size(); ++i) dims += (i ? ", " : "") + std::to_string(shape[i]);
+    for (size_t i = 0; i < shape.size(); ++i)
+        dims += (i ? ", " : "") + std::to_string(shape[i]);
     if (shape.size() == 1) dims += ","; // a one-element tuple
     std::string dict = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + dims + "), }";
     const size_t preamble = 10; // magic (6) + version (2) + header length (2)
@@ -71,7 +72,8 @@ atomic_output::atomic_output(std::string npy_path, std::string json_path,
     const std::string header = npy_header(shape);
     data_offset_ = header.size();
     uint64_t elements = 1;
-    for (uint64_t d : shape) elements *= d;
+    for (uint64_t d : shape)
+        elements *= d;
     if (pwrite(fd_, header.data(), header.size(), 0) != static_cast<ssize_t>(header.size()) ||
         ftruncate(fd_, static_cast<off_t>(data_offset_ + elements * sizeof(float))) != 0)
         throw std::runtime_error(os_error("cannot write", npy_tmp_));
@@ -108,9 +110,10 @@ void atomic_output::commit(const std::string& sidecar_json) {
     fd_ = -1;
     FILE* json = std::fopen(json_tmp_.c_str(), "w");
     if (json == nullptr) throw std::runtime_error(os_error("cannot create", json_tmp_));
-    const bool ok = std::fwrite(sidecar_json.data(), 1, sidecar_json.size(), json) ==
-                    sidecar_json.size();
-    if (std::fclose(json) != 0 || !ok) throw std::runtime_error(os_error("cannot write", json_tmp_));
+    const bool ok =
+        std::fwrite(sidecar_json.data(), 1, sidecar_json.size(), json) == sidecar_json.size();
+    if (std::fclose(json) != 0 || !ok)
+        throw std::runtime_error(os_error("cannot write", json_tmp_));
     if (std::rename(npy_tmp_.c_str(), npy_path_.c_str()) != 0)
         throw std::runtime_error(os_error("cannot rename into", npy_path_));
     if (std::rename(json_tmp_.c_str(), json_path_.c_str()) != 0) {

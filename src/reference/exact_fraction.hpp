@@ -107,7 +107,8 @@ fraction_words fraction_floor(uint32_t base, DigitFn&& digit, uint32_t known, bo
         }
         // Upper bound x_M + b^-M: add one unit in the last digit position.
         uint64_t upper[detail::max_chunks];
-        for (int c = 0; c < count; ++c) upper[c] = lower[c];
+        for (int c = 0; c < count; ++c)
+            upper[c] = lower[c];
         bool reaches_one = true;
         for (int c = count - 1; c >= 0; --c) {
             if (++upper[c] < ch.chunk_base) {
@@ -123,7 +124,8 @@ fraction_words fraction_floor(uint32_t base, DigitFn&& digit, uint32_t known, bo
             high.fill(0);
             // x < 1 = upper: the floor is the all-ones word string iff the lower bound says so.
             fraction_words ones{};
-            for (int w = 0; w < words; ++w) ones[w] = ~0u;
+            for (int w = 0; w < words; ++w)
+                ones[w] = ~0u;
             if (result == ones) return result;
         } else {
             high_exact = detail::extract_words(upper, count, ch.chunk_base, words, high.data());
@@ -147,7 +149,8 @@ double fraction_truncated(uint32_t base, DigitFn&& digit, uint32_t known, bool i
     for (int words = 2; words <= max_fraction_words; ++words) {
         const fraction_words w = fraction_floor(base, digit, known, infinite, words);
         int lead = 0;
-        while (lead < words && w[lead] == 0) ++lead;
+        while (lead < words && w[lead] == 0)
+            ++lead;
         if (lead == words) continue;
         const int lead_bits = std::bit_width(w[lead]);
         const int available = lead_bits + 32 * (words - lead - 1);

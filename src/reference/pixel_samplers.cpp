@@ -15,15 +15,15 @@ namespace {
 
 /// Purpose tags: which random choice a key feeds.
 enum purpose : uint32_t {
-    purpose_shuffle = 0x1001,      // zero-two: order of the pixel's samples (blocks)
+    purpose_shuffle = 0x1001,       // zero-two: order of the pixel's samples (blocks)
     purpose_shuffle_block = 0x1002, // zero-two: order inside one array block
-    purpose_scramble_x = 0x1003,   // zero-two: XOR scramble of component 0
-    purpose_scramble_y = 0x1004,   // zero-two: XOR scramble of component 1
-    purpose_strata = 0x1005,       // stratified / lhs: stratum of each slot (+ component for lhs)
-    purpose_jitter = 0x1007,       // stratified / lhs: jitter (+ component)
-    purpose_array_set = 0x1009,    // stratified / lhs: per-sample set of an array
-    purpose_random = 0x100a,       // random: the value (+ component)
-    purpose_rotation = 0x100c,     // halton family: Cranley-Patterson shift of a column
+    purpose_scramble_x = 0x1003,    // zero-two: XOR scramble of component 0
+    purpose_scramble_y = 0x1004,    // zero-two: XOR scramble of component 1
+    purpose_strata = 0x1005,        // stratified / lhs: stratum of each slot (+ component for lhs)
+    purpose_jitter = 0x1007,        // stratified / lhs: jitter (+ component)
+    purpose_array_set = 0x1009,     // stratified / lhs: per-sample set of an array
+    purpose_random = 0x100a,        // random: the value (+ component)
+    purpose_rotation = 0x100c,      // halton family: Cranley-Patterson shift of a column
 };
 
 bool is_hammersley(sampler_kind k) {
@@ -109,8 +109,10 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
     const bool hammersley = is_hammersley(f.sampler);
     column_base.resize(l.columns.size());
     for (size_t j = 0; j < l.columns.size(); ++j) {
-        if (hammersley && j == 0) column_base[j] = 0;
-        else column_base[j] = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
+        if (hammersley && j == 0)
+            column_base[j] = 0;
+        else
+            column_base[j] = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
     }
 }
 
@@ -138,11 +140,12 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
     case sampler_kind::hammersley_zaremba: {
         const uint32_t base = plan.column_base[column_index];
         const uint32_t raw =
-            base == 0 ? hammersley_first_fixed32(sample, spp)
-                      : radical_inverse_fixed32(
-                            {base, is_zaremba(film.sampler) ? digit_fold::zaremba : digit_fold::none,
-                             digit_scramble::none, 0},
-                            sample);
+            base == 0
+                ? hammersley_first_fixed32(sample, spp)
+                : radical_inverse_fixed32(
+                      {base, is_zaremba(film.sampler) ? digit_fold::zaremba : digit_fold::none,
+                       digit_scramble::none, 0},
+                      sample);
         if (!randomized) return raw;
         // Cranley-Patterson rotation (Cranley and Patterson 1976) modulo 1 in fixed point: each
         // pixel gets a shifted copy of the same point set, which keeps its discrepancy within a

@@ -56,7 +56,8 @@ const std::vector<uint32_t>& prime_table() {
         for (uint32_t n = 2; n < limit; ++n) {
             if (composite[n]) continue;
             primes.push_back(n);
-            for (uint64_t m = uint64_t{n} * n; m < limit; m += n) composite[m] = true;
+            for (uint64_t m = uint64_t{n} * n; m < limit; m += n)
+                composite[m] = true;
         }
         return primes;
     }();
@@ -67,8 +68,8 @@ const std::vector<uint32_t>& prime_table() {
 class fraction_digits {
   public:
     fraction_digits(const radical_inverse_spec& spec, uint64_t index) : spec_(spec) {
-        for (uint64_t n = index; n != 0; n /= spec.base) index_digits_[count_++] =
-            static_cast<uint32_t>(n % spec.base);
+        for (uint64_t n = index; n != 0; n /= spec.base)
+            index_digits_[count_++] = static_cast<uint32_t>(n % spec.base);
         if (spec.scramble != digit_scramble::none)
             key_ = reference::absorb(reference::seed_key(spec.seed), spec.base);
     }
@@ -106,9 +107,13 @@ class fraction_digits {
 
 } // namespace
 
-uint32_t prime_count() noexcept { return static_cast<uint32_t>(prime_table().size()); }
+uint32_t prime_count() noexcept {
+    return static_cast<uint32_t>(prime_table().size());
+}
 
-uint32_t prime(uint32_t i) noexcept { return prime_table()[i]; }
+uint32_t prime(uint32_t i) noexcept {
+    return prime_table()[i];
+}
 
 uint32_t radical_inverse_fixed32(const radical_inverse_spec& spec, uint64_t index) noexcept {
     const fraction_digits digits(spec, index);

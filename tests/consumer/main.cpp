@@ -15,9 +15,9 @@ int main() {
     film.seed = 7;
 
     strata::scene_request scene;
-    scene.lens = true;          // aperture > 0
-    scene.time = true;          // shutter open < close
-    scene.arrays_2d = {4};      // 4 area-light samples per camera sample
+    scene.lens = true;     // aperture > 0
+    scene.time = true;     // shutter open < close
+    scene.arrays_2d = {4}; // 4 area-light samples per camera sample
 
     const strata::engine engine(film, scene);
     const auto& layout = engine.layout(); // columns: image.x image.y lens.u lens.v time ...
