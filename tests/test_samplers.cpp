@@ -2,6 +2,7 @@
 // Properties of every pixel sampler, each stated so that a wrong implementation fails it.
 #include "sampler_test_util.hpp"
 
+#include "reference/pixel_samplers.hpp"
 #include "strata/convert.hpp"
 #include "strata/sequences.hpp"
 
@@ -143,6 +144,30 @@ TEST(ZeroTwo, ArraysAreNetsWithinAndAcrossSamples) {
     EXPECT_TRUE(one_per_cell(all_1d, n * spp));
 }
 
+TEST(ZeroTwo, ArrayElementsShuffledWithinBlocks) {
+    // Element k of a sample's block of n = 4 points is point pi(k) of the block.  The top two
+    // bits of a van der Corput value are the mirrored low two index bits, XOR a per-pixel mask, so
+    // without the within-block shuffle every sample of a pixel shows the same top-bit pattern.
+    const engine e(film_of(sampler_kind::zero_two, 16, 4, 4, 12), full_request());
+    int shuffled_pixels = 0;
+    for (uint32_t y = 0; y < 4; ++y)
+        for (uint32_t x = 0; x < 4; ++x) {
+            const auto p = fetch_pixel(e, x, y);
+            std::set<uint32_t> patterns;
+            for (uint32_t s = 0; s < 16; ++s) {
+                uint32_t pattern = 0;
+                for (uint32_t k = 0; k < 4; ++k)
+                    pattern =
+                        pattern * 4 +
+                        (p.values[column_index(e, "array1d[1][" + std::to_string(k) + "]")][s] >>
+                         30);
+                patterns.insert(pattern);
+            }
+            shuffled_pixels += patterns.size() > 1;
+        }
+    EXPECT_EQ(shuffled_pixels, 16);
+}
+
 TEST(ZeroTwo, RawPatternIsTheSequence) {
     film_config f = film_of(sampler_kind::zero_two, 8, 2, 2);
     f.randomize = randomize_mode::none;
@@ -215,6 +240,20 @@ TEST(StrataSplit, NearSquare) {
     EXPECT_EQ(strata_split(17), P(17, 1));
     EXPECT_EQ(strata_split(100), P(10, 10));
     EXPECT_EQ(strata_split(1000), P(40, 25));
+}
+
+TEST(StratumPoint, StaysInsideItsStratumAfterConversion) {
+    // The extreme jitters put the value at the very ends of its stratum; after the float
+    // conversion it must still be inside: stratum <= f * n < stratum + 1 (exact in double).
+    for (uint32_t n : {1u, 2u, 3u, 5u, 7u, 12u, 100u, 1000u, 65535u, (1u << 24) - 1, 1u << 24}) {
+        const uint32_t step = n > 4096 ? n / 4093 : 1;
+        for (uint32_t i = 0; i < n; i += (i + 2 >= n ? 1 : step))
+            for (uint32_t jitter : {0u, 1u, 0x80000000u, 0xFFFFFFFEu, 0xFFFFFFFFu}) {
+                const double f = to_unit_float(reference::stratum_point(i, n, jitter));
+                ASSERT_EQ(std::floor(f * n), i)
+                    << "n=" << n << " stratum " << i << " jitter " << jitter;
+            }
+    }
 }
 
 TEST(Stratified, OneSamplePerStratum) {

@@ -68,7 +68,9 @@ std::string arguments::required(std::string_view name) const {
 
 uint64_t parse_unsigned(std::string_view option, const std::string& text, uint64_t min,
                         uint64_t max) {
-    const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    // Built by appending: g++ 12 warns falsely (-Wrestrict, GCC PR 105329) on "[" + string.
+    std::string range(1, '[');
+    range.append(std::to_string(min)).append(", ").append(std::to_string(max)).append("]");
     const char* first = text.data();
     const char* last = text.data() + text.size();
     int base = 10;
