@@ -76,7 +76,8 @@ std::string json_strings(const std::vector<std::string>& items) {
 /// every few seconds.
 class progress_meter {
   public:
-    explicit progress_meter(std::string label) : label_(std::move(label)), tty_(isatty(2)) {}
+    progress_meter(std::string label, std::string unit)
+        : label_(std::move(label)), unit_(std::move(unit)), tty_(isatty(2)) {}
 
     void update(uint64_t done, uint64_t total) {
         std::lock_guard lock(mutex_);
@@ -86,10 +87,10 @@ class progress_meter {
         if (elapsed < 1.0 || (since < (tty_ ? 0.2 : 5.0) && done != total)) return;
         last_ = now;
         shown_ = true;
-        std::fprintf(stderr, "%sstrata: %s %5.1f%% (%llu/%llu tiles, %.1f s)%s", tty_ ? "\r" : "",
+        std::fprintf(stderr, "%sstrata: %s %5.1f%% (%llu/%llu %s, %.1f s)%s", tty_ ? "\r" : "",
                      label_.c_str(), 100.0 * static_cast<double>(done) / static_cast<double>(total),
                      static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-                     elapsed, tty_ ? "" : "\n");
+                     unit_.c_str(), elapsed, tty_ ? "" : "\n");
     }
     ~progress_meter() {
         if (shown_ && tty_) std::fputc('\n', stderr);
@@ -97,7 +98,7 @@ class progress_meter {
 
   private:
     using clock = std::chrono::steady_clock;
-    std::string label_;
+    std::string label_, unit_;
     bool tty_;
     bool shown_ = false;
     std::mutex mutex_;
@@ -199,7 +200,7 @@ int command_generate(const std::vector<std::string>& words) {
 
     install_interrupt_cleanup();
     atomic_output file(out, sidecar, {film.height, film.width, layout.spp, columns});
-    progress_meter meter("generate");
+    progress_meter meter("generate", "tiles");
     options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
     const uint64_t spp = layout.spp;
     eng.generate(options, [&](const tile_buffer& tile) {
@@ -286,7 +287,7 @@ int command_points(const std::vector<std::string>& words) {
 
     install_interrupt_cleanup();
     atomic_output file(out, sidecar, {count, dims});
-    progress_meter meter("points");
+    progress_meter meter("points", "points");
     constexpr uint64_t chunk_rows = 1 << 16;
     std::vector<float> chunk;
     for (uint64_t first = 0; first < count; first += chunk_rows) {
