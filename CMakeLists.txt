@@ -16,8 +16,11 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(TBB 2021 REQUIRED)
+add_subdirectory(kernels)
 
 add_library(strata
+  ${STRATA_KERNEL_OBJECTS}
+  src/prepared_film.cpp
   src/reference/sequences.cpp
   src/reference/pixel_samplers.cpp
   src/layout.cpp
@@ -29,7 +32,7 @@ target_compile_options(strata PRIVATE -Wall -Wextra)
 target_include_directories(strata
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(strata PRIVATE TBB::tbb)
 set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dispatch.hpp"
 
+#include "kernels/kernels.hpp"
+#include "strata/convert.hpp"
+
 #include <array>
 #include <cstdlib>
 #include <stdexcept>
@@ -10,8 +13,8 @@ namespace strata::dispatch {
 
 namespace {
 
-void scalar_fill_fixed(const reference::film_plan& plan, const tile_rect& rect,
-                       std::span<uint32_t> out) {
+void scalar_fill_fixed(const prepared_film& film, const tile_rect& rect, std::span<uint32_t> out) {
+    const reference::film_plan& plan = film.reference();
     const uint32_t spp = plan.layout.spp;
     const uint64_t plane = uint64_t{rect.width} * rect.height * spp;
     const auto columns = static_cast<uint32_t>(plan.layout.columns.size());
@@ -24,12 +27,42 @@ void scalar_fill_fixed(const reference::film_plan& plan, const tile_rect& rect,
             }
 }
 
-bool always() {
-    return true;
+void scalar_convert(const uint32_t* in, float* out, uint64_t count) {
+    for (uint64_t i = 0; i < count; ++i) out[i] = to_unit_float(in[i]);
 }
 
-const std::array<implementation, 1> implementations{{
-    {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed},
+template <void (*Kernel)(const kernels::kernel_plan&, const kernels::kernel_tile&)>
+void kernel_fill_fixed(const prepared_film& film, const tile_rect& rect, std::span<uint32_t> out) {
+    const kernels::kernel_tile tile{rect.x0, rect.y0, rect.width, rect.height, out.data(),
+                                    uint64_t{rect.width} * rect.height * film.kernel().spp};
+    Kernel(film.kernel(), tile);
+}
+
+// __builtin_cpu_supports checks the OS-enabled state (XCR0) too, unlike xsimd 8.1's detection.
+bool has_sse4_2() { return __builtin_cpu_supports("sse4.2"); }
+bool has_avx2() { return __builtin_cpu_supports("avx2"); }
+bool has_avx512() {
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512cd");
+}
+bool has_avx512icl() {
+    return has_avx512() && __builtin_cpu_supports("gfni") && __builtin_cpu_supports("avx512vbmi");
+}
+bool always() { return true; }
+
+const std::array<implementation, 5> implementations{{
+    {"avx512icl", "AVX-512BW + GFNI + VBMI (Ice Lake / Zen 4 class): 16 lanes, GFNI bit reversal",
+     &has_avx512icl, &kernel_fill_fixed<&kernels::avx512icl::fill_tile>,
+     &kernels::avx512icl::convert_to_float},
+    {"avx512", "AVX-512F/BW/DQ/VL/CD: 16 lanes, masked tail stores", &has_avx512,
+     &kernel_fill_fixed<&kernels::avx512::fill_tile>,
+     &kernels::avx512::convert_to_float},
+    {"avx2", "AVX2: 8 lanes", &has_avx2, &kernel_fill_fixed<&kernels::avx2::fill_tile>,
+     &kernels::avx2::convert_to_float},
+    {"sse4.2", "SSE4.2: 4 lanes", &has_sse4_2, &kernel_fill_fixed<&kernels::sse4_2::fill_tile>,
+     &kernels::sse4_2::convert_to_float},
+    {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed, &scalar_convert},
 }};
 
 } // namespace
@@ -57,7 +90,8 @@ const implementation& select(std::string_view name) {
                                             "lacks the instructions it needs");
             return impl;
         }
-        known += (known.empty() ? "" : "|") + std::string(impl.name);
+        if (!known.empty()) known += '|';
+        known += impl.name;
     }
     throw std::invalid_argument(source + " must be auto|" + known + ", got '" + wanted + "'");
 }

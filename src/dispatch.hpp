@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The single registry of implementations.  The scalar reference is an implementation of its own;
-// vectorized ones register here with the CPU features they need.
+// each vectorized one registers with the CPU features it needs.
 #pragma once
 
-#include "reference/pixel_samplers.hpp"
+#include "prepared_film.hpp"
 #include "strata/engine.hpp"
 
 #include <cstdint>
@@ -13,21 +13,25 @@
 namespace strata::dispatch {
 
 /// Fill the 32-bit fractions of one tile (plane layout as in tile_buffer).
-using fill_fixed_fn = void (*)(const reference::film_plan& plan, const tile_rect& rect,
+using fill_fixed_fn = void (*)(const prepared_film& film, const tile_rect& rect,
                                std::span<uint32_t> out);
+
+/// Convert fractions to floats exactly as strata::to_unit_float does.
+using convert_fn = void (*)(const uint32_t* in, float* out, uint64_t count);
 
 /// One implementation: a name, what it needs, and its function table.
 struct implementation {
-    std::string_view name;
-    std::string_view description;
-    bool (*supported)();
-    fill_fixed_fn fill_fixed;
+    std::string_view name;        ///< e.g. "avx512icl"; what STRATA_ISA and --isa accept.
+    std::string_view description; ///< For `strata info`.
+    bool (*supported)();          ///< Whether this CPU (and OS) can run it.
+    fill_fixed_fn fill_fixed;     ///< Fill a tile's fractions.
+    convert_fn convert;           ///< The final uint -> float conversion.
 };
 
 /// All implementations compiled in, best first; the last is always "scalar".
 std::span<const implementation> registry();
 
-/// Resolve "auto" (STRATA_ISA, else the best supported) or a name.
+/// Resolve "auto" (STRATA_ISA if set, else the best supported) or a name.
 /// @throws std::invalid_argument for an unknown name or one this CPU cannot run.
 const implementation& select(std::string_view name);
 

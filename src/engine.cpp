@@ -21,11 +21,11 @@ namespace strata {
 struct engine::impl {
     film_config film;
     sample_layout layout;
-    reference::film_plan plan;
+    prepared_film prepared;
     const dispatch::implementation* implementation;
 
     impl(const film_config& f, const scene_request& r, std::string_view isa)
-        : film(f), layout(resolve_layout(f, r)), plan(f, layout),
+        : film(f), layout(resolve_layout(f, r)), prepared(f, layout),
           implementation(&dispatch::select(isa)) {}
 
     void check(const tile_rect& rect) const {
@@ -66,7 +66,7 @@ void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) con
         throw std::invalid_argument("output span holds " + std::to_string(out.size()) +
                                     " values, the tile needs " +
                                     std::to_string(impl_->values_in(rect)));
-    impl_->implementation->fill_fixed(impl_->plan, rect, out);
+    impl_->implementation->fill_fixed(impl_->prepared, rect, out);
 }
 
 void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
@@ -77,7 +77,7 @@ void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
     const uint64_t count = impl_->values_in(rect);
     // Integers first, floats last: generate the fractions, then convert each exactly once.
     std::vector<uint32_t> fixed(count);
-    impl_->implementation->fill_fixed(impl_->plan, rect, fixed);
+    impl_->implementation->fill_fixed(impl_->prepared, rect, fixed);
     out.values.resize(count);
     for (uint64_t i = 0; i < count; ++i)
         out.values[i] = to_unit_float(fixed[i]);

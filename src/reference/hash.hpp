@@ -7,6 +7,8 @@
 // dimension can be generated alone, in any order, on any thread.
 #pragma once
 
+#include "purposes.hpp"
+
 #include <bit>
 #include <cstdint>
 
@@ -57,15 +59,15 @@ constexpr uint32_t permute(uint32_t index, uint32_t n, uint32_t key) noexcept {
     const int width = std::bit_width(n - 1);
     const uint32_t mask = width == 32 ? ~0u : (1u << width) - 1u;
     const int half = (width + 1) / 2;
-    const uint32_t k0 = absorb(key, 0x51ed270bu), k1 = absorb(key, 0xa3d4b2f1u),
-                   k2 = absorb(key, 0x6c8e9cf5u);
+    const uint32_t k0 = absorb(key, permute_round_0), k1 = absorb(key, permute_round_1),
+                   k2 = absorb(key, permute_round_2);
     uint32_t x = index;
     do {
         x = (x ^ k0) & mask;
         x = (x * (k1 | 1u)) & mask;
         x ^= x >> half;
         x = (x + k2) & mask;
-        x = (x * 0x2c1b3c6du) & mask;
+        x = (x * permute_multiplier) & mask;
         x ^= x >> half;
         x = (x ^ (k1 >> 7)) & mask;
         x = (x * ((k0 >> 3) | 1u)) & mask;

@@ -7,24 +7,12 @@
 #include "pixel_samplers.hpp"
 
 #include "hash.hpp"
+#include "purposes.hpp"
 #include "strata/sequences.hpp"
 
 namespace strata::reference {
 
 namespace {
-
-/// Purpose tags: which random choice a key feeds.
-enum purpose : uint32_t {
-    purpose_shuffle = 0x1001,       // zero-two: order of the pixel's samples (blocks)
-    purpose_shuffle_block = 0x1002, // zero-two: order inside one array block
-    purpose_scramble_x = 0x1003,    // zero-two: XOR scramble of component 0
-    purpose_scramble_y = 0x1004,    // zero-two: XOR scramble of component 1
-    purpose_strata = 0x1005,        // stratified / lhs: stratum of each slot (+ component for lhs)
-    purpose_jitter = 0x1007,        // stratified / lhs: jitter (+ component)
-    purpose_array_set = 0x1009,     // stratified / lhs: per-sample set of an array
-    purpose_random = 0x100a,        // random: the value (+ component)
-    purpose_rotation = 0x100c,      // halton family: Cranley-Patterson shift of a column
-};
 
 bool is_hammersley(sampler_kind k) {
     return k == sampler_kind::hammersley || k == sampler_kind::hammersley_zaremba;

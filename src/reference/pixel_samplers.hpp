@@ -25,19 +25,36 @@ struct film_plan {
 uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t sample,
                       uint32_t column) noexcept;
 
-/// A point of stratum `stratum` of n equal strata of [0, 1), as a 32-bit fraction, placed by
-/// `jitter` (uniform 32 bits; 2^31 gives the centre).
+/// High 32 bits of the 64-bit product a * b: the fixed-point product of two fractions of 2^32.
+constexpr uint32_t mulhi32(uint32_t a, uint32_t b) noexcept {
+    return static_cast<uint32_t>((uint64_t{a} * b) >> 32);
+}
+
+/// Where stratum `stratum` of n equal strata of [0, 1) may put a value: low + mulhi32(jitter, span).
 ///
 /// The stratum's ends are rounded inward to where a float can represent them: the low end up to a
-/// multiple of 2^-24, the high end is kept exclusive.  Since every value below 2^32 converts to a
-/// float by dropping only bits below 2^-24 (see convert.hpp), the converted float still lies in
-/// [stratum / n, (stratum + 1) / n): stratification survives the conversion exactly, even for n
-/// that are not powers of two.
+/// multiple of 2^-24, and the value stays below the exclusive high end ceil((stratum+1) 2^32 / n).
+/// Since every value below 2^32 converts to a float by dropping only bits below 2^-24 (see
+/// convert.hpp), the converted float still lies in [stratum / n, (stratum + 1) / n): stratification
+/// survives the conversion exactly, even for n that are not powers of two.  Bounds depend only on
+/// (stratum, n), so vectorized kernels read them from a per-film table built with this function.
+struct stratum_bounds {
+    uint32_t low;  ///< Smallest value of the stratum (a multiple of 256).
+    uint32_t span; ///< Values are low + mulhi32(jitter, span), all below the exclusive high end.
+};
+
 /// @pre stratum < n <= 2^24.
-constexpr uint32_t stratum_point(uint32_t stratum, uint32_t n, uint32_t jitter) noexcept {
+constexpr stratum_bounds bounds_of(uint32_t stratum, uint32_t n) noexcept {
     const uint64_t low = (((uint64_t{stratum} << 24) + n - 1) / n) << 8;
     const uint64_t high = ((uint64_t{stratum + 1} << 32) + n - 1) / n; // exclusive
-    return static_cast<uint32_t>(low + ((uint64_t{jitter} * (high - low)) >> 32));
+    return {static_cast<uint32_t>(low), static_cast<uint32_t>(high - low - 1)};
+}
+
+/// A point of stratum `stratum` of n, placed by 32 random bits `jitter` (2^31: the centre).
+/// @pre stratum < n <= 2^24.
+constexpr uint32_t stratum_point(uint32_t stratum, uint32_t n, uint32_t jitter) noexcept {
+    const stratum_bounds b = bounds_of(stratum, n);
+    return b.low + mulhi32(jitter, b.span);
 }
 
 } // namespace strata::reference

@@ -1,0 +1,312 @@
+// SPDX-License-Identifier: MIT
+// The vectorized pixel samplers, written once against xsimd and compiled once per ISA.
+//
+// Include this file from exactly one translation unit per ISA after defining
+//   STRATA_KERNEL_NS    the namespace of that ISA (sse4_2, avx2, avx512, avx512icl),
+//   STRATA_KERNEL_ARCH  the xsimd architecture tag,
+//   STRATA_KERNEL_GFNI  (optional) 1 to reverse bits with GFNI + a byte shuffle,
+//   STRATA_KERNEL_MASKED_STORE (optional) 1 to store tails with AVX-512 masked stores.
+// Everything it defines lives in strata::kernels::STRATA_KERNEL_NS, so no inline function compiled
+// with one ISA's flags can be merged with another's by the linker.
+//
+// Each function mirrors one function of src/reference/ lane by lane; the reference is the
+// specification and tests/test_kernels.cpp compares every bit.
+#include "kernels/kernel_plan.hpp"
+#include "reference/purposes.hpp"
+
+#include <xsimd/xsimd.hpp>
+
+#include <cstdint>
+#include <cstring>
+
+#if defined(STRATA_KERNEL_GFNI) || defined(STRATA_KERNEL_MASKED_STORE)
+#include <immintrin.h>
+#endif
+
+namespace strata::kernels::STRATA_KERNEL_NS {
+
+namespace {
+
+using arch = STRATA_KERNEL_ARCH;
+using vec = xsimd::batch<uint32_t, arch>;
+using mask = xsimd::batch_bool<uint32_t, arch>;
+constexpr int lanes = static_cast<int>(vec::size);
+
+using namespace strata::reference; // purpose tags and permutation constants only
+
+// --- hashing (reference: src/reference/hash.hpp) ---------------------------------------------
+
+inline vec mix32(vec x) {
+    x ^= x >> 16;
+    x *= vec(0x7feb352du);
+    x ^= x >> 15;
+    x *= vec(0x846ca68bu);
+    x ^= x >> 16;
+    return x;
+}
+
+inline vec absorb(vec key, vec word) { return mix32(key ^ (word * vec(0x9e3779b9u) + vec(0x7f4a7c15u))); }
+
+inline vec absorb(vec key, uint32_t word) { return mix32(key ^ vec(word * 0x9e3779b9u + 0x7f4a7c15u)); }
+
+/// Cycle-walking hash permutation of [0, n), lane by lane: lanes that land outside [0, n) walk
+/// again while the others keep their result (reference: permute).
+inline vec permute(vec index, uint32_t n, vec key) {
+    if (n <= 1) return vec(0u);
+    const int width = 32 - __builtin_clz(n - 1);
+    const vec m(width == 32 ? ~0u : (1u << width) - 1u);
+    const int half = (width + 1) / 2;
+    const vec k0 = absorb(key, permute_round_0), k1 = absorb(key, permute_round_1),
+              k2 = absorb(key, permute_round_2);
+    const vec odd1 = k1 | vec(1u), odd0 = (k0 >> 3) | vec(1u), k1s = k1 >> 7;
+    const vec limit(n);
+    vec x = index;
+    mask walking(true);
+    do {
+        vec y = (x ^ k0) & m;
+        y = (y * odd1) & m;
+        y ^= y >> half;
+        y = (y + k2) & m;
+        y = (y * vec(permute_multiplier)) & m;
+        y ^= y >> half;
+        y = (y ^ k1s) & m;
+        y = (y * odd0) & m;
+        y ^= y >> half;
+        x = xsimd::select(walking, y, x);
+        walking = walking & (x >= limit);
+    } while (xsimd::any(walking));
+    return x;
+}
+
+// --- base-2 sequences (reference: src/reference/sequences.cpp) -------------------------------
+
+inline vec reverse_bits(vec v) {
+#if defined(STRATA_KERNEL_GFNI)
+    // Reverse the bits of every byte with one affine transform over GF(2), then the bytes of each
+    // 32-bit lane with one shuffle: 2 instructions for 16 lanes.
+    const __m512i bytes = _mm512_gf2p8affine_epi64_epi8(v, _mm512_set1_epi64(0x8040201008040201), 0);
+    return _mm512_shuffle_epi8(bytes, _mm512_set4_epi32(0x0c0d0e0f, 0x08090a0b, 0x04050607,
+                                                        0x00010203));
+#else
+    v = (v << 16) | (v >> 16);
+    v = ((v & vec(0x00ff00ffu)) << 8) | ((v >> 8) & vec(0x00ff00ffu));
+    v = ((v & vec(0x0f0f0f0fu)) << 4) | ((v >> 4) & vec(0x0f0f0f0fu));
+    v = ((v & vec(0x33333333u)) << 2) | ((v >> 2) & vec(0x33333333u));
+    v = ((v & vec(0x55555555u)) << 1) | ((v >> 1) & vec(0x55555555u));
+    return v;
+#endif
+}
+
+/// Sobol' second dimension.  Column k has bit 31 - j set iff binomial(k, j) is odd iff j is a
+/// submask of k (Lucas), so the bit-reversed result is the superset-XOR (zeta) transform of the
+/// index: five shift/mask/xor stages and one bit reversal replace the 32-step column loop.
+inline vec sobol2(vec index) {
+    vec z = index;
+    z ^= (z >> 1) & vec(0x55555555u);
+    z ^= (z >> 2) & vec(0x33333333u);
+    z ^= (z >> 4) & vec(0x0f0f0f0fu);
+    z ^= (z >> 8) & vec(0x00ff00ffu);
+    z ^= (z >> 16) & vec(0x0000ffffu);
+    return reverse_bits(z);
+}
+
+/// High 32 bits of a * b per lane, from four 16 x 16-bit partial products (exact).
+inline vec mulhi32(vec a, vec b) {
+    const vec lo16(0xffffu);
+    const vec al = a & lo16, ah = a >> 16, bl = b & lo16, bh = b >> 16;
+    const vec ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+    const vec middle = (ll >> 16) + (lh & lo16) + (hl & lo16);
+    return hh + (lh >> 16) + (hl >> 16) + (middle >> 16);
+}
+
+inline vec gather(const uint32_t* table, vec index) {
+    return vec::gather(table, xsimd::bitwise_cast<xsimd::batch<int32_t, arch>>(index));
+}
+
+// --- per-sampler bodies (reference: src/reference/pixel_samplers.cpp) ------------------------
+
+struct lane_state {
+    vec sample;    ///< sample index s of each lane
+    vec pixel_key; ///< key of the lane's pixel
+};
+
+inline vec stratum_value(const kernel_column& col, vec stratum, vec jitter) {
+    return gather(col.low, stratum) + mulhi32(jitter, gather(col.span, stratum));
+}
+
+struct random_body {
+    inline vec operator()(const kernel_plan&, const kernel_column& col, const lane_state& l) const {
+        const vec dim_key = absorb(l.pixel_key, col.dimension_id);
+        return absorb(absorb(absorb(dim_key, purpose_random + col.component), l.sample),
+                      col.element);
+    }
+};
+
+struct zero_two_body {
+    inline vec operator()(const kernel_plan& plan, const kernel_column& col,
+                          const lane_state& l) const {
+        const vec dim_key = absorb(l.pixel_key, col.dimension_id);
+        vec index, scramble(0u);
+        if (plan.randomized) {
+            const vec block = permute(l.sample, plan.spp, absorb(dim_key, purpose_shuffle));
+            index = block * vec(col.array_size);
+            if (col.array_size > 1)
+                index += permute(vec(col.element), col.array_size,
+                                 absorb(absorb(dim_key, purpose_shuffle_block), block));
+            scramble = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
+        } else {
+            index = l.sample * vec(col.array_size) + vec(col.element);
+        }
+        const vec point = (col.two_d && col.component == 1) ? sobol2(index) : reverse_bits(index);
+        return point ^ scramble;
+    }
+};
+
+/// stratified and lhs differ only in which permutation picks the stratum.
+template <bool latin>
+struct strata_body {
+    inline vec operator()(const kernel_plan& plan, const kernel_column& col,
+                          const lane_state& l) const {
+        const vec dim_key = absorb(l.pixel_key, col.dimension_id);
+        vec set_key = dim_key, slot = l.sample;
+        if (col.is_array) {
+            set_key = absorb(absorb(dim_key, purpose_array_set), l.sample);
+            slot = vec(col.element);
+        }
+        const uint32_t permutation_tag = latin ? purpose_strata + col.component : purpose_strata;
+        const vec stratum =
+            plan.randomized ? permute(slot, col.set_size, absorb(set_key, permutation_tag)) : slot;
+        const vec jitter = (plan.randomized && plan.jitter)
+                               ? absorb(absorb(set_key, purpose_jitter + col.component), slot)
+                               : vec(0x80000000u);
+        const vec along = (!latin && col.index_along != nullptr) ? gather(col.index_along, stratum)
+                                                                  : stratum;
+        return stratum_value(col, along, jitter);
+    }
+};
+
+struct radical_inverse_body {
+    inline vec operator()(const kernel_plan& plan, const kernel_column& col,
+                          const lane_state& l) const {
+        const vec raw = gather(col.raw, l.sample);
+        if (!plan.randomized) return raw;
+        return raw + absorb(absorb(l.pixel_key, purpose_rotation), col.column_index);
+    }
+};
+
+// --- the tile walk ---------------------------------------------------------------------------
+
+inline void store(uint32_t* dst, vec v, uint32_t count) {
+    if (count == static_cast<uint32_t>(lanes)) {
+        v.store_unaligned(dst);
+        return;
+    }
+#if defined(STRATA_KERNEL_MASKED_STORE)
+    _mm512_mask_storeu_epi32(dst, static_cast<__mmask16>((1u << count) - 1u), v);
+#else
+    // Tail: the full vector was computed by the same code; only the first `count` lanes land.
+    alignas(64) uint32_t lanes_out[lanes];
+    v.store_aligned(lanes_out);
+    std::memcpy(dst, lanes_out, count * sizeof(uint32_t));
+#endif
+}
+
+/// Walk the tile's (pixel, sample) pairs `lanes` at a time, in output order, and evaluate `body`
+/// for every column.  Pixel coordinates and sample indices advance by constant steps with one
+/// conditional wrap each, so no lane needs a division.
+template <class Body>
+void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
+    const uint32_t spp = plan.spp;
+    const uint64_t total = tile.plane_size;
+    const uint32_t ds = lanes % spp, dp = lanes / spp;
+    const uint32_t dpx = dp % tile.width, dpy = dp / tile.width;
+    alignas(64) uint32_t s0[lanes], px0[lanes], py0[lanes];
+    for (int i = 0; i < lanes; ++i) {
+        const uint32_t p = static_cast<uint32_t>(i) / spp;
+        s0[i] = static_cast<uint32_t>(i) % spp;
+        px0[i] = p % tile.width;
+        py0[i] = p / tile.width;
+    }
+    vec s = vec::load_aligned(s0), px = vec::load_aligned(px0), py = vec::load_aligned(py0);
+    const vec spp_v(spp), width_v(tile.width), seed(plan.seed_key);
+    const vec x0(tile.x0), y0(tile.y0);
+    for (uint64_t first = 0; first < total; first += lanes) {
+        const auto count = static_cast<uint32_t>(total - first < static_cast<uint64_t>(lanes)
+                                                     ? total - first
+                                                     : lanes);
+        lane_state state;
+        state.sample = s;
+        state.pixel_key = absorb(absorb(seed, x0 + px), y0 + py);
+        for (uint32_t c = 0; c < plan.column_count; ++c)
+            store(tile.out + c * tile.plane_size + first, body(plan, plan.columns[c], state), count);
+        // Advance every lane by `lanes` positions: s += lanes mod spp, with carry into the pixel.
+        s += vec(ds);
+        const mask carry = s >= spp_v;
+        s = xsimd::select(carry, s - spp_v, s);
+        px += vec(dpx) + xsimd::select(carry, vec(1u), vec(0u));
+        py += vec(dpy);
+        const mask wrap = px >= width_v;
+        px = xsimd::select(wrap, px - width_v, px);
+        py = xsimd::select(wrap, py + vec(1u), py);
+    }
+}
+
+/// to_unit_float lane by lane: the largest float <= u / 2^32 (reference: include/strata/convert.hpp).
+inline xsimd::batch<float, arch> unit_float(vec u) {
+    const xsimd::batch<float, arch> scale(0x1p-32f);
+#if defined(STRATA_KERNEL_MASKED_STORE)
+    // AVX-512 converts with an explicit rounding mode: toward zero is exactly the definition, and
+    // the embedded mode ignores MXCSR, so FTZ/DAZ and the current rounding mode cannot interfere.
+    return xsimd::batch<float, arch>(
+               _mm512_cvt_roundepu32_ps(u, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC)) *
+           scale;
+#else
+    // Clear the bits below the 24 most significant: smear the top bit down, shift the smear past
+    // the 24 bits that stay, and mask.  The conversion of what is left is then exact.
+    vec smear = u | (u >> 1);
+    smear |= smear >> 2;
+    smear |= smear >> 4;
+    smear |= smear >> 8;
+    smear |= smear >> 16;
+    const vec kept = u & ~(smear >> 24);
+    return xsimd::batch_cast<float>(kept) * scale;
+#endif
+}
+
+} // namespace
+
+/// Convert `count` fractions to floats (see convert.hpp); `in` and `out` may not overlap.
+void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
+    uint64_t i = 0;
+    for (; i + lanes <= count; i += lanes) unit_float(vec::load_unaligned(in + i)).store_unaligned(out + i);
+    if (i < count) {
+        alignas(64) uint32_t tail_in[lanes] = {};
+        alignas(64) float tail_out[lanes];
+        std::memcpy(tail_in, in + i, (count - i) * sizeof(uint32_t));
+        unit_float(vec::load_aligned(tail_in)).store_aligned(tail_out);
+        std::memcpy(out + i, tail_out, (count - i) * sizeof(float));
+    }
+}
+
+/// Fill every column of one tile (see kernel_plan.hpp).
+void fill_tile(const kernel_plan& plan, const kernel_tile& tile) {
+    switch (plan.sampler) {
+    case kernel_sampler::random:
+        walk(plan, tile, random_body{});
+        break;
+    case kernel_sampler::stratified:
+        walk(plan, tile, strata_body<false>{});
+        break;
+    case kernel_sampler::lhs:
+        walk(plan, tile, strata_body<true>{});
+        break;
+    case kernel_sampler::zero_two:
+        walk(plan, tile, zero_two_body{});
+        break;
+    case kernel_sampler::radical_inverse:
+        walk(plan, tile, radical_inverse_body{});
+        break;
+    }
+}
+
+} // namespace strata::kernels::STRATA_KERNEL_NS

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// What a vectorized kernel needs to fill a tile: plain data only (no STL), so kernel translation
+// units hold kernel code only.  Built once per film by the engine from the reference plan.
+#pragma once
+
+#include <cstdint>
+
+namespace strata::kernels {
+
+/// Sampler selector (mirrors strata::sampler_kind; the halton family shares one body).
+enum class kernel_sampler : uint32_t { random, stratified, lhs, zero_two, radical_inverse };
+
+/// One output column.
+struct kernel_column {
+    uint32_t dimension_id; ///< Stable identity (see sampler.hpp).
+    uint32_t component;    ///< 0 or 1.
+    uint32_t element;      ///< Array element k (0 otherwise).
+    uint32_t array_size;   ///< n of the array (1 otherwise).
+    uint32_t is_array;     ///< 1 for array columns.
+    uint32_t two_d;        ///< 1 for components of 2D dimensions.
+    uint32_t set_size;     ///< stratified / lhs: values stratified together (spp or n).
+    uint32_t strata;       ///< strata along this component (set_size, or nx / ny for stratified 2D).
+    uint32_t strata_x;     ///< stratified 2D: nx of the set (stratum t -> t % nx, t / nx).
+    const uint32_t* low;   ///< stratified / lhs: stratum lower bounds, `strata` entries.
+    const uint32_t* span;  ///< stratified / lhs: stratum spans, `strata` entries.
+    const uint32_t* index_along; ///< stratified 2D: t % nx (x) or t / nx (y), set_size entries.
+    const uint32_t* raw;   ///< radical inverse family: the unrotated value of each sample.
+    uint32_t column_index; ///< Position of the column in the layout.
+};
+
+/// The per-film constants.
+struct kernel_plan {
+    kernel_sampler sampler;
+    uint32_t seed_key;
+    uint32_t spp;
+    uint32_t randomized; ///< 0 for the raw pattern.
+    uint32_t jitter;     ///< stratified / lhs jitter on.
+    uint32_t column_count;
+    const kernel_column* columns;
+};
+
+/// Where to write: planes of plane_size values each, pixel-major, samples contiguous.
+struct kernel_tile {
+    uint32_t x0, y0, width, height;
+    uint32_t* out;
+    uint64_t plane_size;
+};
+
+} // namespace strata::kernels

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+#include "prepared_film.hpp"
+
+namespace strata {
+
+namespace {
+
+kernels::kernel_sampler kernel_sampler_of(sampler_kind kind) {
+    switch (kind) {
+    case sampler_kind::random:
+        return kernels::kernel_sampler::random;
+    case sampler_kind::stratified:
+        return kernels::kernel_sampler::stratified;
+    case sampler_kind::lhs:
+        return kernels::kernel_sampler::lhs;
+    case sampler_kind::zero_two:
+        return kernels::kernel_sampler::zero_two;
+    default:
+        return kernels::kernel_sampler::radical_inverse;
+    }
+}
+
+bool is_two_d(dimension_kind k) {
+    return k == dimension_kind::image || k == dimension_kind::lens || k == dimension_kind::array_2d;
+}
+
+} // namespace
+
+const uint32_t* prepared_film::store(std::vector<uint32_t> table) {
+    tables_.push_back(std::move(table));
+    return tables_.back().data();
+}
+
+const uint32_t* prepared_film::bounds_table(uint32_t strata, bool spans) {
+    const uint64_t key = (uint64_t{spans ? 1u : 0u} << 40) | strata;
+    if (auto it = shared_.find(key); it != shared_.end()) return it->second;
+    std::vector<uint32_t> table(strata);
+    for (uint32_t i = 0; i < strata; ++i) {
+        const reference::stratum_bounds b = reference::bounds_of(i, strata);
+        table[i] = spans ? b.span : b.low;
+    }
+    return shared_[key] = store(std::move(table));
+}
+
+const uint32_t* prepared_film::along_table(uint32_t set_size, uint32_t component) {
+    const uint64_t key = (uint64_t{2u + component} << 40) | set_size;
+    if (auto it = shared_.find(key); it != shared_.end()) return it->second;
+    const uint32_t nx = strata_split(set_size).first;
+    std::vector<uint32_t> table(set_size);
+    for (uint32_t t = 0; t < set_size; ++t) table[t] = component == 0 ? t % nx : t / nx;
+    return shared_[key] = store(std::move(table));
+}
+
+prepared_film::prepared_film(const film_config& film, const sample_layout& layout)
+    : reference_(film, layout) {
+    const uint32_t spp = layout.spp;
+    const bool strata_sampler =
+        film.sampler == sampler_kind::stratified || film.sampler == sampler_kind::lhs;
+    const bool radical = kernel_sampler_of(film.sampler) == kernels::kernel_sampler::radical_inverse;
+    // The radical-inverse family's unrotated pattern is the same in every pixel: evaluate it once
+    // per film with the reference itself, so the kernels only add each pixel's rotation.
+    film_config raw_film = film;
+    raw_film.randomize = randomize_mode::none;
+    const reference::film_plan raw_plan(raw_film, layout);
+
+    columns_.reserve(layout.columns.size());
+    for (uint32_t c = 0; c < layout.columns.size(); ++c) {
+        const column& col = layout.columns[c];
+        kernels::kernel_column k{};
+        k.dimension_id = col.dimension_id;
+        k.component = col.component;
+        k.element = col.element;
+        k.array_size = col.array_size;
+        k.is_array =
+            col.kind == dimension_kind::array_1d || col.kind == dimension_kind::array_2d ? 1 : 0;
+        k.two_d = is_two_d(col.kind) ? 1 : 0;
+        k.column_index = c;
+        if (strata_sampler) {
+            k.set_size = k.is_array ? col.array_size : spp;
+            k.strata = k.set_size;
+            if (film.sampler == sampler_kind::stratified && k.two_d) {
+                const auto [nx, ny] = strata_split(k.set_size);
+                k.strata = col.component == 0 ? nx : ny;
+                k.strata_x = nx;
+                k.index_along = along_table(k.set_size, col.component);
+            }
+            k.low = bounds_table(k.strata, false);
+            k.span = bounds_table(k.strata, true);
+        }
+        if (radical) {
+            std::vector<uint32_t> raw(spp);
+            for (uint32_t s = 0; s < spp; ++s) raw[s] = reference::sample_fixed(raw_plan, 0, 0, s, c);
+            k.raw = store(std::move(raw));
+        }
+        columns_.push_back(k);
+    }
+    kernel_.sampler = kernel_sampler_of(film.sampler);
+    kernel_.seed_key = reference_.seed_key;
+    kernel_.spp = spp;
+    kernel_.randomized = film.randomize == randomize_mode::standard ? 1 : 0;
+    kernel_.jitter = film.jitter ? 1 : 0;
+    kernel_.column_count = static_cast<uint32_t>(columns_.size());
+    kernel_.columns = columns_.data();
+}
+
+} // namespace strata

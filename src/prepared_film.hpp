@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// Everything derived once per film: the reference plan and the plain-data plan the kernels read,
+// with the tables it points into (stratum bounds, 2D stratum splits, the radical-inverse pattern).
+#pragma once
+
+#include "kernels/kernel_plan.hpp"
+#include "reference/pixel_samplers.hpp"
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+namespace strata {
+
+/// A film prepared for generation.  Not copyable: the kernel plan points into its own tables.
+class prepared_film {
+  public:
+    prepared_film(const film_config& film, const sample_layout& layout);
+    prepared_film(const prepared_film&) = delete;
+    prepared_film& operator=(const prepared_film&) = delete;
+
+    const reference::film_plan& reference() const noexcept { return reference_; }
+    const kernels::kernel_plan& kernel() const noexcept { return kernel_; }
+
+  private:
+    const uint32_t* bounds_table(uint32_t strata, bool spans);
+    const uint32_t* along_table(uint32_t set_size, uint32_t component);
+    const uint32_t* store(std::vector<uint32_t> table);
+
+    reference::film_plan reference_;
+    std::vector<std::vector<uint32_t>> tables_; // stable storage (inner buffers never move)
+    std::map<uint64_t, const uint32_t*> shared_;
+    std::vector<kernels::kernel_column> columns_;
+    kernels::kernel_plan kernel_{};
+};
+
+} // namespace strata

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+// Purpose tags: which random choice a key feeds.  Shared by the reference and every kernel; only
+// constants here, so kernel translation units include it without pulling in any inline code.
+#pragma once
+
+#include <cstdint>
+
+namespace strata::reference {
+
+enum purpose : uint32_t {
+    purpose_shuffle = 0x1001,       ///< zero-two: order of the pixel's samples (blocks)
+    purpose_shuffle_block = 0x1002, ///< zero-two: order inside one array block
+    purpose_scramble_x = 0x1003,    ///< zero-two: XOR scramble of component 0
+    purpose_scramble_y = 0x1004,    ///< zero-two: XOR scramble of component 1
+    purpose_strata = 0x1005,        ///< stratified / lhs: stratum of each slot (+ component for lhs)
+    purpose_jitter = 0x1007,        ///< stratified / lhs: jitter (+ component)
+    purpose_array_set = 0x1009,     ///< stratified / lhs: per-sample set of an array
+    purpose_random = 0x100a,        ///< random: the value (+ component)
+    purpose_rotation = 0x100c,      ///< halton family: Cranley-Patterson shift of a column
+};
+
+/// Constants of the hash permutation's round keys and multiplier (see hash.hpp: permute).
+inline constexpr uint32_t permute_round_0 = 0x51ed270bu;
+inline constexpr uint32_t permute_round_1 = 0xa3d4b2f1u;
+inline constexpr uint32_t permute_round_2 = 0x6c8e9cf5u;
+inline constexpr uint32_t permute_multiplier = 0x2c1b3c6du;
+
+} // namespace strata::reference
