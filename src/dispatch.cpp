@@ -28,19 +28,25 @@ void scalar_fill_fixed(const prepared_film& film, const tile_rect& rect, std::sp
 }
 
 void scalar_convert(const uint32_t* in, float* out, uint64_t count) {
-    for (uint64_t i = 0; i < count; ++i) out[i] = to_unit_float(in[i]);
+    for (uint64_t i = 0; i < count; ++i)
+        out[i] = to_unit_float(in[i]);
 }
 
 template <void (*Kernel)(const kernels::kernel_plan&, const kernels::kernel_tile&)>
 void kernel_fill_fixed(const prepared_film& film, const tile_rect& rect, std::span<uint32_t> out) {
-    const kernels::kernel_tile tile{rect.x0, rect.y0, rect.width, rect.height, out.data(),
-                                    uint64_t{rect.width} * rect.height * film.kernel().spp};
+    const kernels::kernel_tile tile{
+        rect.x0,     rect.y0,    rect.width,
+        rect.height, out.data(), uint64_t{rect.width} * rect.height * film.kernel().spp};
     Kernel(film.kernel(), tile);
 }
 
 // __builtin_cpu_supports checks the OS-enabled state (XCR0) too, unlike xsimd 8.1's detection.
-bool has_sse4_2() { return __builtin_cpu_supports("sse4.2"); }
-bool has_avx2() { return __builtin_cpu_supports("avx2"); }
+bool has_sse4_2() {
+    return __builtin_cpu_supports("sse4.2");
+}
+bool has_avx2() {
+    return __builtin_cpu_supports("avx2");
+}
 bool has_avx512() {
     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
            __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
@@ -49,20 +55,22 @@ bool has_avx512() {
 bool has_avx512icl() {
     return has_avx512() && __builtin_cpu_supports("gfni") && __builtin_cpu_supports("avx512vbmi");
 }
-bool always() { return true; }
+bool always() {
+    return true;
+}
 
 const std::array<implementation, 5> implementations{{
     {"avx512icl", "AVX-512BW + GFNI + VBMI (Ice Lake / Zen 4 class): 16 lanes, GFNI bit reversal",
      &has_avx512icl, &kernel_fill_fixed<&kernels::avx512icl::fill_tile>,
      &kernels::avx512icl::convert_to_float},
     {"avx512", "AVX-512F/BW/DQ/VL/CD: 16 lanes, masked tail stores", &has_avx512,
-     &kernel_fill_fixed<&kernels::avx512::fill_tile>,
-     &kernels::avx512::convert_to_float},
+     &kernel_fill_fixed<&kernels::avx512::fill_tile>, &kernels::avx512::convert_to_float},
     {"avx2", "AVX2: 8 lanes", &has_avx2, &kernel_fill_fixed<&kernels::avx2::fill_tile>,
      &kernels::avx2::convert_to_float},
     {"sse4.2", "SSE4.2: 4 lanes", &has_sse4_2, &kernel_fill_fixed<&kernels::sse4_2::fill_tile>,
      &kernels::sse4_2::convert_to_float},
-    {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed, &scalar_convert},
+    {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed,
+     &scalar_convert},
 }};
 
 } // namespace

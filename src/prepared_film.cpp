@@ -47,7 +47,8 @@ const uint32_t* prepared_film::along_table(uint32_t set_size, uint32_t component
     if (auto it = shared_.find(key); it != shared_.end()) return it->second;
     const uint32_t nx = strata_split(set_size).first;
     std::vector<uint32_t> table(set_size);
-    for (uint32_t t = 0; t < set_size; ++t) table[t] = component == 0 ? t % nx : t / nx;
+    for (uint32_t t = 0; t < set_size; ++t)
+        table[t] = component == 0 ? t % nx : t / nx;
     return shared_[key] = store(std::move(table));
 }
 
@@ -56,7 +57,8 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     const uint32_t spp = layout.spp;
     const bool strata_sampler =
         film.sampler == sampler_kind::stratified || film.sampler == sampler_kind::lhs;
-    const bool radical = kernel_sampler_of(film.sampler) == kernels::kernel_sampler::radical_inverse;
+    const bool radical =
+        kernel_sampler_of(film.sampler) == kernels::kernel_sampler::radical_inverse;
     // The radical-inverse family's unrotated pattern is the same in every pixel: evaluate it once
     // per film with the reference itself, so the kernels only add each pixel's rotation.
     film_config raw_film = film;
@@ -89,7 +91,8 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
         }
         if (radical) {
             std::vector<uint32_t> raw(spp);
-            for (uint32_t s = 0; s < spp; ++s) raw[s] = reference::sample_fixed(raw_plan, 0, 0, s, c);
+            for (uint32_t s = 0; s < spp; ++s)
+                raw[s] = reference::sample_fixed(raw_plan, 0, 0, s, c);
             k.raw = store(std::move(raw));
         }
         columns_.push_back(k);

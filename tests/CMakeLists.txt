@@ -14,9 +14,11 @@ add_executable(strata_tests
   test_hash.cpp
   test_samplers.cpp
   test_engine.cpp
+  test_kernels.cpp
   test_cli.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)
-target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${GMPXX_INCLUDE_DIR})
+target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
+                           ${GMPXX_INCLUDE_DIR})
 target_link_libraries(strata_tests PRIVATE strata TBB::tbb GTest::gtest_main
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(strata_tests PRIVATE

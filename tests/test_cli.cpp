@@ -124,13 +124,13 @@ TEST_F(Cli, GenerateWritesTheEngineOutputAndSidecar) {
                               strata::to_unit_float(p.values[c][s]));
         }
     const std::string json = slurp(path("film.json"));
-    for (const char* needle :
-         {"\"sampler\": \"stratified\"", "\"seed\": 9", "\"width\": 5", "\"height\": 3",
-          "\"spp\": 6", "\"strata\": [3, 2]", "\"randomize\": \"default\"", "\"isa\": \"scalar\"",
-          "\"version\": \"0.1.0\"",
-          "\"image.x\", \"image.y\", \"lens.u\", \"lens.v\", \"time\", "
-          "\"array1d[0][0]\", \"array1d[0][1]\", \"array2d[0][0].x\""})
+    for (const char* needle : {"\"sampler\": \"stratified\"", "\"seed\": 9", "\"width\": 5",
+                               "\"height\": 3", "\"spp\": 6", "\"strata\": [3, 2]",
+                               "\"randomize\": \"default\"", "\"version\": \"0.1.0\"",
+                               "\"image.x\", \"image.y\", \"lens.u\", \"lens.v\", \"time\", "
+                               "\"array1d[0][0]\", \"array1d[0][1]\", \"array2d[0][0].x\""})
         EXPECT_NE(json.find(needle), std::string::npos) << needle << "\n" << json;
+    EXPECT_NE(json.find("\"isa\": \"" + strata::default_isa() + "\""), std::string::npos) << json;
     EXPECT_EQ(outputs().size(), 2u); // no temporaries left
 }
 
@@ -296,7 +296,7 @@ TEST_F(Cli, InfoListsImplementations) {
     EXPECT_EQ(r.status, 0);
     EXPECT_NE(r.out.find("strata 0.1.0"), std::string::npos);
     EXPECT_NE(r.out.find("scalar"), std::string::npos);
-    EXPECT_NE(r.out.find("dispatch picks: scalar"), std::string::npos);
+    EXPECT_NE(r.out.find("dispatch picks: " + strata::default_isa()), std::string::npos);
     EXPECT_EQ(run("info --x").status, 2);
 }
 

@@ -17,36 +17,9 @@ namespace {
 
 using namespace strata;
 using test::fetch_pixel;
+using test::film_bits;
 using test::film_of;
 using test::full_request;
-
-/// The whole film as one (H, W, spp, columns) array of float bits, via generate().
-std::vector<uint32_t> film_bits(const engine& e, uint32_t tile_w, uint32_t tile_h,
-                                uint32_t threads) {
-    const auto& f = e.film();
-    const uint64_t spp = e.layout().spp, columns = e.layout().columns.size();
-    std::vector<uint32_t> out(uint64_t{f.width} * f.height * spp * columns, 0xFFFFFFFFu);
-    std::mutex m;
-    generate_options options;
-    options.tile_width = tile_w;
-    options.tile_height = tile_h;
-    options.threads = threads;
-    e.generate(options, [&](const tile_buffer& t) {
-        std::lock_guard lock(m);
-        for (uint32_t y = 0; y < t.rect.height; ++y)
-            for (uint32_t x = 0; x < t.rect.width; ++x)
-                for (uint32_t s = 0; s < spp; ++s)
-                    for (uint32_t c = 0; c < columns; ++c) {
-                        const float v = t.at(x, y, s, c);
-                        uint32_t bits;
-                        std::memcpy(&bits, &v, 4);
-                        out[(((uint64_t{t.rect.y0} + y) * f.width + t.rect.x0 + x) * spp + s) *
-                                columns +
-                            c] = bits;
-                    }
-    });
-    return out;
-}
 
 TEST(Engine, DeterministicAcrossThreads) {
     for (sampler_kind kind : all_samplers()) {

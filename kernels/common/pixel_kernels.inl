@@ -45,9 +45,13 @@ inline vec mix32(vec x) {
     return x;
 }
 
-inline vec absorb(vec key, vec word) { return mix32(key ^ (word * vec(0x9e3779b9u) + vec(0x7f4a7c15u))); }
+inline vec absorb(vec key, vec word) {
+    return mix32(key ^ (word * vec(0x9e3779b9u) + vec(0x7f4a7c15u)));
+}
 
-inline vec absorb(vec key, uint32_t word) { return mix32(key ^ vec(word * 0x9e3779b9u + 0x7f4a7c15u)); }
+inline vec absorb(vec key, uint32_t word) {
+    return mix32(key ^ vec(word * 0x9e3779b9u + 0x7f4a7c15u));
+}
 
 /// Cycle-walking hash permutation of [0, n), lane by lane: lanes that land outside [0, n) walk
 /// again while the others keep their result (reference: permute).
@@ -84,9 +88,10 @@ inline vec reverse_bits(vec v) {
 #if defined(STRATA_KERNEL_GFNI)
     // Reverse the bits of every byte with one affine transform over GF(2), then the bytes of each
     // 32-bit lane with one shuffle: 2 instructions for 16 lanes.
-    const __m512i bytes = _mm512_gf2p8affine_epi64_epi8(v, _mm512_set1_epi64(0x8040201008040201), 0);
-    return _mm512_shuffle_epi8(bytes, _mm512_set4_epi32(0x0c0d0e0f, 0x08090a0b, 0x04050607,
-                                                        0x00010203));
+    const __m512i bytes =
+        _mm512_gf2p8affine_epi64_epi8(v, _mm512_set1_epi64(0x8040201008040201), 0);
+    return _mm512_shuffle_epi8(bytes,
+                               _mm512_set4_epi32(0x0c0d0e0f, 0x08090a0b, 0x04050607, 0x00010203));
 #else
     v = (v << 16) | (v >> 16);
     v = ((v & vec(0x00ff00ffu)) << 8) | ((v >> 8) & vec(0x00ff00ffu));
@@ -153,7 +158,8 @@ struct zero_two_body {
             if (col.array_size > 1)
                 index += permute(vec(col.element), col.array_size,
                                  absorb(absorb(dim_key, purpose_shuffle_block), block));
-            scramble = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
+            scramble =
+                absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
         } else {
             index = l.sample * vec(col.array_size) + vec(col.element);
         }
@@ -179,8 +185,8 @@ struct strata_body {
         const vec jitter = (plan.randomized && plan.jitter)
                                ? absorb(absorb(set_key, purpose_jitter + col.component), slot)
                                : vec(0x80000000u);
-        const vec along = (!latin && col.index_along != nullptr) ? gather(col.index_along, stratum)
-                                                                  : stratum;
+        const vec along =
+            (!latin && col.index_along != nullptr) ? gather(col.index_along, stratum) : stratum;
         return stratum_value(col, along, jitter);
     }
 };
@@ -231,14 +237,14 @@ void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
     const vec spp_v(spp), width_v(tile.width), seed(plan.seed_key);
     const vec x0(tile.x0), y0(tile.y0);
     for (uint64_t first = 0; first < total; first += lanes) {
-        const auto count = static_cast<uint32_t>(total - first < static_cast<uint64_t>(lanes)
-                                                     ? total - first
-                                                     : lanes);
+        const auto count = static_cast<uint32_t>(
+            total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
         lane_state state;
         state.sample = s;
         state.pixel_key = absorb(absorb(seed, x0 + px), y0 + py);
         for (uint32_t c = 0; c < plan.column_count; ++c)
-            store(tile.out + c * tile.plane_size + first, body(plan, plan.columns[c], state), count);
+            store(tile.out + c * tile.plane_size + first, body(plan, plan.columns[c], state),
+                  count);
         // Advance every lane by `lanes` positions: s += lanes mod spp, with carry into the pixel.
         s += vec(ds);
         const mask carry = s >= spp_v;
@@ -251,7 +257,8 @@ void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
     }
 }
 
-/// to_unit_float lane by lane: the largest float <= u / 2^32 (reference: include/strata/convert.hpp).
+/// to_unit_float lane by lane: the largest float <= u / 2^32 (reference:
+/// include/strata/convert.hpp).
 inline xsimd::batch<float, arch> unit_float(vec u) {
     const xsimd::batch<float, arch> scale(0x1p-32f);
 #if defined(STRATA_KERNEL_MASKED_STORE)
@@ -278,7 +285,8 @@ inline xsimd::batch<float, arch> unit_float(vec u) {
 /// Convert `count` fractions to floats (see convert.hpp); `in` and `out` may not overlap.
 void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
     uint64_t i = 0;
-    for (; i + lanes <= count; i += lanes) unit_float(vec::load_unaligned(in + i)).store_unaligned(out + i);
+    for (; i + lanes <= count; i += lanes)
+        unit_float(vec::load_unaligned(in + i)).store_unaligned(out + i);
     if (i < count) {
         alignas(64) uint32_t tail_in[lanes] = {};
         alignas(64) float tail_out[lanes];

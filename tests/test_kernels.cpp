@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: MIT
+// Every vectorized implementation against the scalar reference, bit for bit, on every ISA this
+// CPU has (the others are skipped with the reason): all samplers, raw and randomized, awkward
+// films, spp values around the lane counts, tiles that do not divide the film, and every tail
+// length from 1 to 17 values.
+#include "sampler_test_util.hpp"
+
+#include "dispatch.hpp"
+#include "strata/convert.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cfenv>
+#include <xmmintrin.h>
+
+namespace {
+
+using namespace strata;
+using test::film_bits;
+using test::film_of;
+using test::full_request;
+
+std::vector<std::string> compiled_isas() {
+    std::vector<std::string> names;
+    for (const isa_info& i : list_isas())
+        names.push_back(i.name);
+    return names;
+}
+
+bool cpu_has(const std::string& isa) {
+    for (const isa_info& i : list_isas())
+        if (i.name == isa) return i.supported;
+    return false;
+}
+
+class IsaMatchesReference : public ::testing::TestWithParam<std::string> {
+  protected:
+    void SetUp() override {
+        if (GetParam() == "scalar") GTEST_SKIP() << "scalar is the reference itself";
+        if (!cpu_has(GetParam()))
+            GTEST_SKIP() << GetParam() << " is compiled in but this CPU lacks it";
+    }
+
+    /// Compare every tile of a tiling of the film between this ISA and the scalar reference.
+    void compare(const film_config& f, const scene_request& r, uint32_t tile_w, uint32_t tile_h) {
+        const engine vector(f, r, GetParam()), scalar(f, r, "scalar");
+        const uint64_t columns = scalar.layout().columns.size(), spp = scalar.layout().spp;
+        for (uint32_t y0 = 0; y0 < f.height; y0 += tile_h)
+            for (uint32_t x0 = 0; x0 < f.width; x0 += tile_w) {
+                const tile_rect rect{x0, y0, std::min(tile_w, f.width - x0),
+                                     std::min(tile_h, f.height - y0)};
+                const uint64_t n = uint64_t{rect.width} * rect.height * spp * columns;
+                std::vector<uint32_t> a(n, 0xDEADBEEFu), b(n, 0xDEADBEEFu);
+                vector.fill_tile_fixed(rect, a);
+                scalar.fill_tile_fixed(rect, b);
+                ASSERT_EQ(a, b) << GetParam() << " " << sampler_name(f.sampler) << " spp " << f.spp
+                                << " film " << f.width << "x" << f.height << " tile " << rect.x0
+                                << "," << rect.y0 << " " << rect.width << "x" << rect.height;
+                tile_buffer fa, fb;
+                vector.fill_tile(rect, fa);
+                scalar.fill_tile(rect, fb);
+                ASSERT_EQ(0, std::memcmp(fa.values.data(), fb.values.data(), n * sizeof(float)));
+            }
+    }
+};
+
+TEST_P(IsaMatchesReference, EverySamplerLayoutAndSize) {
+    scene_request camera;
+    camera.lens = camera.time = true;
+    scene_request odd_arrays;
+    odd_arrays.arrays_1d = {1, 7};
+    odd_arrays.arrays_2d = {3};
+    for (sampler_kind kind : all_samplers())
+        for (auto mode : {randomize_mode::standard, randomize_mode::none}) {
+            if (kind == sampler_kind::random && mode == randomize_mode::none) continue;
+            for (const scene_request& r : {scene_request{}, camera, full_request(), odd_arrays})
+                for (uint32_t spp : {1u, 3u, 16u, 17u})
+                    for (auto [w, h] : {std::pair{1u, 1u}, {7u, 3u}, {17u, 5u}}) {
+                        film_config f = film_of(kind, spp, w, h, 0x9e3779b97f4a7c15ull);
+                        f.randomize = mode;
+                        compare(f, r, 3, 2);
+                        if (HasFatalFailure()) return;
+                    }
+        }
+}
+
+TEST_P(IsaMatchesReference, EveryTailLength) {
+    // One pixel of spp 1..33 values per plane: every remainder modulo 4, 8 and 16 lanes.
+    for (sampler_kind kind : all_samplers())
+        for (uint32_t spp = 1; spp <= 33; ++spp) {
+            compare(film_of(kind, spp, 1, 1, spp), full_request(), 1, 1);
+            if (HasFatalFailure()) return;
+        }
+}
+
+TEST_P(IsaMatchesReference, NoJitterLargeSppAndFarPixels) {
+    for (sampler_kind kind : {sampler_kind::stratified, sampler_kind::lhs}) {
+        film_config f = film_of(kind, 100, 5, 3, 1);
+        f.jitter = false;
+        compare(f, full_request(), 4, 4);
+    }
+    for (sampler_kind kind : all_samplers()) {
+        const film_config f = film_of(kind, 1024, 2, 1, ~0ull);
+        compare(f, {}, 2, 1);
+    }
+    // Pixels past 2^16 in x and y (hash inputs are full 32-bit coordinates).
+    for (sampler_kind kind : all_samplers()) {
+        const film_config f = film_of(kind, 4, 1u << 20, 1u << 20, 3);
+        const engine vector(f, full_request(), GetParam()), scalar(f, full_request(), "scalar");
+        const tile_rect rect{(1u << 20) - 5, (1u << 20) - 2, 5, 2};
+        std::vector<uint32_t> a(5 * 2 * 4 * scalar.layout().columns.size()), b(a.size());
+        vector.fill_tile_fixed(rect, a);
+        scalar.fill_tile_fixed(rect, b);
+        EXPECT_EQ(a, b) << sampler_name(kind);
+    }
+}
+
+/// Runs for every ISA, scalar included: thread count, tiling and FP state never change the bits.
+class IsaDeterministic : public ::testing::TestWithParam<std::string> {
+  protected:
+    void SetUp() override {
+        if (!cpu_has(GetParam()))
+            GTEST_SKIP() << GetParam() << " is compiled in but this CPU lacks it";
+    }
+};
+
+TEST_P(IsaDeterministic, AcrossThreadsTilesAndFloatingPointEnvironment) {
+    for (sampler_kind kind : {sampler_kind::zero_two, sampler_kind::stratified, sampler_kind::lhs,
+                              sampler_kind::halton_zaremba, sampler_kind::random}) {
+        const film_config f = film_of(kind, 16, 23, 13, 77);
+        const engine vector(f, full_request(), GetParam()), scalar(f, full_request(), "scalar");
+        const auto expected = film_bits(scalar, 16, 16, 1);
+        EXPECT_EQ(film_bits(vector, 16, 16, 1), expected);
+        EXPECT_EQ(film_bits(vector, 5, 3, 2), expected);
+        EXPECT_EQ(film_bits(vector, 64, 1, 8), expected);
+        const unsigned int saved = _mm_getcsr();
+        for (int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+            std::fesetround(mode);
+            _mm_setcsr(_mm_getcsr() | 0x8040); // flush-to-zero and denormals-are-zero
+            EXPECT_EQ(film_bits(vector, 7, 7, 1), expected) << "rounding mode " << mode;
+        }
+        _mm_setcsr(saved);
+    }
+}
+
+std::string isa_test_name(const ::testing::TestParamInfo<std::string>& info) {
+    std::string name = info.param;
+    for (char& c : name)
+        if (c == '.') c = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllIsas, IsaMatchesReference, ::testing::ValuesIn(compiled_isas()),
+                         isa_test_name);
+INSTANTIATE_TEST_SUITE_P(AllIsas, IsaDeterministic, ::testing::ValuesIn(compiled_isas()),
+                         isa_test_name);
+
+} // namespace
+
+TEST(Conversion, EveryIsaMatchesReferenceOnAll32BitInputs) {
+    // All 2^32 inputs, in chunks, through every supported ISA's vector conversion, against the
+    // scalar reference computed once per chunk.  Equality with to_unit_float makes each ISA's
+    // conversion exhaustively [0, 1) and monotone, as tests/test_convert.cpp shows the reference
+    // is.
+    std::vector<const dispatch::implementation*> isas;
+    for (const dispatch::implementation& impl : dispatch::registry())
+        if (impl.supported() && impl.name != "scalar") isas.push_back(&impl);
+    const dispatch::implementation& scalar = dispatch::select("scalar");
+    constexpr uint64_t chunk = uint64_t{1} << 22;
+    std::vector<uint32_t> in(chunk);
+    std::vector<float> expected(chunk), got(chunk);
+    for (uint64_t first = 0; first < (uint64_t{1} << 32); first += chunk) {
+        for (uint64_t i = 0; i < chunk; ++i)
+            in[i] = static_cast<uint32_t>(first + i);
+        scalar.convert(in.data(), expected.data(), chunk);
+        for (const dispatch::implementation* impl : isas) {
+            // Odd split once, so the vector tail path is covered too.
+            const uint64_t head = first == 0 ? chunk - 3 : chunk;
+            impl->convert(in.data(), got.data(), head);
+            impl->convert(in.data() + head, got.data() + head, chunk - head);
+            ASSERT_EQ(0, std::memcmp(expected.data(), got.data(), chunk * sizeof(float)))
+                << impl->name << " differs in inputs [" << first << ", " << first + chunk << ")";
+        }
+    }
+    EXPECT_FALSE(isas.empty());
+}
