@@ -38,7 +38,8 @@ set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
 
 if(STRATA_BUILD_CLI)
-  add_executable(strata_cli src/cli/main.cpp src/cli/npy.cpp src/cli/arguments.cpp)
+  add_executable(strata_cli src/cli/main.cpp src/cli/npy.cpp src/cli/arguments.cpp
+                 src/cli/verify.cpp)
   set_target_properties(strata_cli PROPERTIES OUTPUT_NAME strata)
   target_compile_options(strata_cli PRIVATE -Wall -Wextra)
   target_include_directories(strata_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -42,10 +42,11 @@ class Cli : public ::testing::Test {
 
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-    result run(const std::string& args) const {
+    /// Run strata with `args`, optionally under extra environment assignments `env`.
+    result run(const std::string& args, const std::string& env = "") const {
         const std::string out = path("stdout.txt"), err = path("stderr.txt");
-        const std::string cmd =
-            std::string(STRATA_CLI_PATH) + " " + args + " >" + out + " 2>" + err;
+        const std::string cmd = (env.empty() ? std::string() : "env " + env + " ") +
+                                STRATA_CLI_PATH + " " + args + " >" + out + " 2>" + err;
         const int raw = std::system(cmd.c_str());
         return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
     }
@@ -289,6 +290,39 @@ TEST_F(Cli, PointsMatchTheSequences) {
         cells.insert(static_cast<int>(v * 16));
     EXPECT_EQ(cells.size(), 16u); // a scrambled vdc prefix of 2^k is still stratified
     EXPECT_NE(d[0], 0.0f);
+}
+
+TEST_F(Cli, VerifyComparesEveryIsaAndCanFail) {
+    result r = run("verify --quick");
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("| sampler | isa | values compared | mismatches |"), std::string::npos);
+    EXPECT_NE(r.out.find("OK: "), std::string::npos) << r.out;
+    for (const strata::isa_info& isa : strata::list_isas()) {
+        if (isa.supported && isa.name != "scalar") {
+            EXPECT_NE(r.out.find("| zero-two | " + isa.name + " |"), std::string::npos) << isa.name;
+        }
+    }
+    // The test hook flips one bit of every vector result: the sweep must notice and exit 1.
+    r = run("verify --quick", "STRATA_VERIFY_CORRUPT=1");
+    bool any_vector = false;
+    for (const strata::isa_info& isa : strata::list_isas())
+        any_vector = any_vector || (isa.supported && isa.name != "scalar");
+    if (any_vector) {
+        EXPECT_EQ(r.status, 1) << r.out;
+        EXPECT_NE(r.out.find("FAIL: "), std::string::npos);
+        EXPECT_NE(r.out.find("first mismatch"), std::string::npos);
+    }
+    EXPECT_EQ(run("verify --slow").status, 2);
+}
+
+TEST_F(Cli, IsaOverrideFromEnvironment) {
+    result r = run("generate --width 2 --height 2 --out " + path("e.npy"), "STRATA_ISA=scalar");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(slurp(path("e.json")).find("\"isa\": \"scalar\""), std::string::npos);
+    r = run("generate --width 2 --height 2 --out " + path("f.npy"), "STRATA_ISA=mmx");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("STRATA_ISA must be auto|"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("f.npy")));
 }
 
 TEST_F(Cli, InfoListsImplementations) {

@@ -4,6 +4,7 @@
 // Exit status: 0 success, 2 usage error (the message names the option and its allowed range),
 // 1 runtime failure.  Output files appear only complete (see npy.hpp).
 #include "arguments.hpp"
+#include "commands.hpp"
 #include "npy.hpp"
 
 #include "reference/hash.hpp"
@@ -28,6 +29,7 @@ constexpr const char* usage_text = R"(usage:
                    hammersley-zaremba] [--width W] [--height H] [--spp N] [--seed S]
                   [--lens] [--time] [--array1d n]... [--array2d n]... [--randomize default|none]
                   [--no-jitter] [--threads T] [--tile WxH] [--isa auto|scalar|...] --out FILE.npy
+  strata verify   [--quick]   # every vectorized ISA against the scalar reference, bit for bit
   strata info
   strata help
 
@@ -348,6 +350,7 @@ int run(int argc, char** argv) {
     try {
         if (command == "generate") return command_generate(words);
         if (command == "points") return command_points(words);
+        if (command == "verify") return command_verify(words);
         if (command == "info") {
             if (!words.empty()) throw usage_error("info takes no options");
             return command_info();
@@ -361,7 +364,7 @@ int run(int argc, char** argv) {
             return 0;
         }
         throw usage_error("unknown command '" + command +
-                          "' (commands: points generate info help)");
+                          "' (commands: points generate verify info help)");
     } catch (const usage_error& e) {
         std::fprintf(stderr, "strata: error: %s\n(run 'strata help' for usage)\n", e.what());
         return 2;

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// `strata verify [--quick]`: every sampler x every ISA this CPU supports x layouts x awkward
+// sizes, compared bit for bit with the scalar reference.
+#include "commands.hpp"
+
+#include "arguments.hpp"
+#include "strata/strata.hpp"
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace strata::cli {
+
+namespace {
+
+struct verify_case {
+    film_config film;
+    scene_request request;
+    uint32_t tile_w, tile_h;
+};
+
+std::vector<verify_case> build_cases(bool quick) {
+    scene_request pinhole, camera, arrays, full;
+    camera.lens = camera.time = true;
+    arrays.arrays_1d = {3, 4};
+    arrays.arrays_2d = {5};
+    full = camera;
+    full.arrays_1d = {1, 7};
+    full.arrays_2d = {4, 3};
+    const std::vector<scene_request> layouts = {pinhole, camera, arrays, full};
+    struct size {
+        uint32_t w, h, spp, tile_w, tile_h;
+    };
+    std::vector<size> sizes = {
+        {1, 1, 1, 1, 1}, {7, 5, 3, 4, 3}, {13, 3, 16, 5, 2}, {3, 2, 1000, 2, 2}};
+    if (!quick) {
+        // Tails: one pixel of 1 .. 33 values per plane covers every remainder for 4, 8, 16 lanes.
+        for (uint32_t spp = 1; spp <= 33; ++spp)
+            sizes.push_back({1, 1, spp, 1, 1});
+        // Prime widths, tiles that do not divide the film, spp around and above the lane counts.
+        for (uint32_t spp : {2u, 5u, 8u, 16u, 17u, 31u, 64u, 100u, 256u})
+            for (const auto& [w, h, tw, th] : {std::array<uint32_t, 4>{31, 2, 16, 16},
+                                               {17, 11, 5, 4},
+                                               {2, 3, 1, 3},
+                                               {64, 3, 7, 2}})
+                sizes.push_back({w, h, spp, tw, th});
+        sizes.push_back({3, 2, 4096, 2, 1});
+    }
+    std::vector<verify_case> cases;
+    for (sampler_kind kind : all_samplers())
+        for (auto mode : {randomize_mode::standard, randomize_mode::none}) {
+            if (kind == sampler_kind::random && mode == randomize_mode::none) continue;
+            for (const size& sz : sizes)
+                for (size_t l = 0; l < layouts.size(); ++l) {
+                    if (quick && l != 0 && l != 3) continue;
+                    verify_case c;
+                    c.film.sampler = kind;
+                    c.film.width = sz.w;
+                    c.film.height = sz.h;
+                    c.film.spp = sz.spp;
+                    c.film.seed = 0x5eed0000ull + cases.size();
+                    c.film.randomize = mode;
+                    c.film.jitter = cases.size() % 5 != 4; // some centred stratified / lhs
+                    c.request = layouts[l];
+                    c.tile_w = sz.tile_w;
+                    c.tile_h = sz.tile_h;
+                    cases.push_back(c);
+                }
+        }
+    return cases;
+}
+
+} // namespace
+
+int command_verify(const std::vector<std::string>& words) {
+    const arguments args(words, {"--quick"}, {"--quick"});
+    const bool quick = args.flag("--quick");
+    // Test hook: flip one bit of every vector result, to prove the sweep can fail.
+    const bool corrupt = std::getenv("STRATA_VERIFY_CORRUPT") != nullptr;
+    std::vector<std::string> isas;
+    for (const isa_info& i : list_isas())
+        if (i.supported && i.name != "scalar") isas.push_back(i.name);
+    const std::vector<verify_case> cases = build_cases(quick);
+
+    struct tally {
+        uint64_t values = 0, mismatches = 0;
+        std::string first;
+    };
+    std::map<std::pair<std::string, std::string>, tally> table;
+    const bool tty = isatty(2);
+    uint64_t done = 0;
+    for (const verify_case& c : cases) {
+        const engine scalar(c.film, c.request, "scalar");
+        const uint64_t columns = scalar.layout().columns.size(), spp = scalar.layout().spp;
+        for (uint32_t y0 = 0; y0 < c.film.height; y0 += c.tile_h)
+            for (uint32_t x0 = 0; x0 < c.film.width; x0 += c.tile_w) {
+                const tile_rect rect{x0, y0, std::min(c.tile_w, c.film.width - x0),
+                                     std::min(c.tile_h, c.film.height - y0)};
+                const uint64_t n = uint64_t{rect.width} * rect.height * spp * columns;
+                std::vector<uint32_t> expected(n), got(n);
+                scalar.fill_tile_fixed(rect, expected);
+                for (const std::string& isa : isas) {
+                    const engine vector(c.film, c.request, isa);
+                    vector.fill_tile_fixed(rect, got);
+                    if (corrupt) got[n / 2] ^= 1u;
+                    tally& t = table[{std::string(sampler_name(c.film.sampler)), isa}];
+                    t.values += n;
+                    for (uint64_t i = 0; i < n; ++i) {
+                        if (got[i] == expected[i]) continue;
+                        if (t.mismatches++ == 0) {
+                            char where[256];
+                            std::snprintf(where, sizeof where,
+                                          "%ux%u spp %u tile %u,%u value %llu: %08x != %08x",
+                                          c.film.width, c.film.height, c.film.spp, x0, y0,
+                                          static_cast<unsigned long long>(i), got[i], expected[i]);
+                            t.first = where;
+                        }
+                    }
+                }
+            }
+        ++done;
+        if (tty)
+            std::fprintf(stderr, "\rstrata: verify %5.1f%% (%llu/%zu cases)",
+                         100.0 * static_cast<double>(done) / static_cast<double>(cases.size()),
+                         static_cast<unsigned long long>(done), cases.size());
+    }
+    if (tty) std::fputc('\n', stderr);
+
+    uint64_t total_mismatches = 0;
+    std::printf("| sampler | isa | values compared | mismatches |\n|---|---|---:|---:|\n");
+    for (const auto& [key, t] : table) {
+        std::printf("| %s | %s | %llu | %llu |\n", key.first.c_str(), key.second.c_str(),
+                    static_cast<unsigned long long>(t.values),
+                    static_cast<unsigned long long>(t.mismatches));
+        total_mismatches += t.mismatches;
+    }
+    for (const auto& [key, t] : table)
+        if (t.mismatches)
+            std::printf("first mismatch, %s on %s: %s\n", key.first.c_str(), key.second.c_str(),
+                        t.first.c_str());
+    if (isas.empty()) std::printf("no vectorized ISA runs on this CPU: nothing to compare\n");
+    std::printf("%s: %zu cases, %zu ISAs, %llu mismatches\n", total_mismatches ? "FAIL" : "OK",
+                cases.size(), isas.size(), static_cast<unsigned long long>(total_mismatches));
+    return total_mismatches ? 1 : 0;
+}
+
+} // namespace strata::cli
