@@ -11,6 +11,7 @@ endif()
 
 option(STRATA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STRATA_BUILD_CLI "Build the strata command-line tool" ON)
+option(STRATA_BUILD_BENCH "Build the Google Benchmark suite (strata_bench)" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -60,6 +61,10 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/strataConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/strataConfig.cmake ${PROJECT_BINARY_DIR}/strataConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/strata)
+
+if(STRATA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(STRATA_BUILD_TESTS)
   enable_testing()

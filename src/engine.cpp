@@ -76,11 +76,12 @@ void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
     out.columns = static_cast<uint32_t>(impl_->layout.columns.size());
     const uint64_t count = impl_->values_in(rect);
     // Integers first, floats last: generate the fractions, then convert each exactly once.
-    std::vector<uint32_t> fixed(count);
-    impl_->implementation->fill_fixed(impl_->prepared, rect, fixed);
+    // The scratch lives per thread, so steady-state tiles allocate nothing.
+    thread_local std::vector<uint32_t> fixed;
+    fixed.resize(count);
+    impl_->implementation->fill_fixed(impl_->prepared, rect, std::span(fixed.data(), count));
     out.values.resize(count);
-    for (uint64_t i = 0; i < count; ++i)
-        out.values[i] = to_unit_float(fixed[i]);
+    impl_->implementation->convert(fixed.data(), out.values.data(), count);
 }
 
 void engine::generate(const generate_options& options, const tile_consumer& consumer) const {

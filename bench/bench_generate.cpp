@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+// Throughput of the public engine API: generate/<sampler>/<isa>/<layout>/spp:<N>/threads:<T>.
+//
+// Each iteration streams a whole film through engine::generate to a consumer that reads one value
+// per tile (so nothing is optimized away).  items_per_second counts float values written,
+// bytes_per_second their bytes.  The film is sized for about 2^20 values per iteration; its size
+// and the tile size are in the label.  Threaded cases use real time.
+#include "strata/strata.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <oneapi/tbb/info.h>
+
+#include <atomic>
+#include <cstring>
+#include <cmath>
+#include <string>
+
+namespace {
+
+struct layout_choice {
+    const char* name;
+    strata::scene_request request;
+};
+
+std::vector<layout_choice> layouts() {
+    strata::scene_request camera;
+    camera.lens = camera.time = true;
+    strata::scene_request full = camera;
+    full.arrays_1d = {4, 4};
+    full.arrays_2d = {4, 4};
+    return {{"pinhole", {}}, {"camera", camera}, {"full", full}};
+}
+
+void run_generate(benchmark::State& state, strata::sampler_kind kind, std::string isa,
+                  strata::scene_request request, uint32_t spp, uint32_t threads) {
+    strata::film_config film;
+    film.sampler = kind;
+    film.spp = spp;
+    film.seed = 1;
+    // About 2^20 values per iteration, at least one 16x16 tile.
+    const strata::engine probe(film, request, isa);
+    const double per_pixel = static_cast<double>(probe.layout().spp) * probe.layout().columns.size();
+    const auto side = static_cast<uint32_t>(std::max(16.0, std::sqrt((1 << 20) / per_pixel)));
+    film.width = film.height = side;
+    const strata::engine engine(film, request, isa);
+    strata::generate_options options;
+    options.threads = threads;
+    options.tile_width = options.tile_height = spp >= 256 ? 4 : 16;
+    const uint64_t values =
+        uint64_t{side} * side * engine.layout().spp * engine.layout().columns.size();
+    std::atomic<uint32_t> sink{0};
+    for (auto _ : state) {
+        engine.generate(options, [&](const strata::tile_buffer& tile) {
+            uint32_t bits;
+            std::memcpy(&bits, &tile.values[tile.values.size() / 2], 4);
+            sink.fetch_xor(bits, std::memory_order_relaxed);
+        });
+    }
+    benchmark::DoNotOptimize(sink.load());
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * values));
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * values * sizeof(float)));
+    state.SetLabel("film " + std::to_string(side) + "x" + std::to_string(side) + ", tile " +
+                   std::to_string(options.tile_width) + "x" + std::to_string(options.tile_height));
+}
+
+void register_generate() {
+    const auto all_threads = static_cast<uint32_t>(tbb::info::default_concurrency());
+    for (strata::sampler_kind kind : strata::all_samplers())
+        for (const strata::isa_info& isa : strata::list_isas()) {
+            if (!isa.supported) continue;
+            for (const layout_choice& layout : layouts())
+                for (uint32_t spp : {1u, 16u, 64u, 256u})
+                    for (uint32_t threads : {1u, all_threads}) {
+                        const std::string name = "generate/" + std::string(strata::sampler_name(kind)) +
+                                                 "/" + isa.name + "/" + layout.name +
+                                                 "/spp:" + std::to_string(spp) +
+                                                 "/threads:" + std::to_string(threads);
+                        auto* b = benchmark::RegisterBenchmark(name.c_str(), run_generate, kind,
+                                                               isa.name, layout.request, spp, threads);
+                        b->Unit(benchmark::kMillisecond)->UseRealTime();
+                        if (all_threads == 1) break; // "all" is 1: register once
+                    }
+        }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    register_generate();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::AddCustomContext("strata_version", strata::version_string);
+    benchmark::AddCustomContext("strata_default_isa", strata::default_isa());
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
