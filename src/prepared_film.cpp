@@ -5,6 +5,8 @@ namespace strata {
 
 namespace {
 
+constexpr size_t min_table_entries = 16; // the widest vector: 16 lanes
+
 kernels::kernel_sampler kernel_sampler_of(sampler_kind kind) {
     switch (kind) {
     case sampler_kind::random:
@@ -27,6 +29,8 @@ bool is_two_d(dimension_kind k) {
 } // namespace
 
 const uint32_t* prepared_film::store(std::vector<uint32_t> table) {
+    // Kernels may load a whole vector of a short table (see lookup in pixel_kernels.inl).
+    if (table.size() < min_table_entries) table.resize(min_table_entries, 0);
     tables_.push_back(std::move(table));
     return tables_.back().data();
 }

@@ -4,8 +4,12 @@
 // Include this file from exactly one translation unit per ISA after defining
 //   STRATA_KERNEL_NS    the namespace of that ISA (sse4_2, avx2, avx512, avx512icl),
 //   STRATA_KERNEL_ARCH  the xsimd architecture tag,
-//   STRATA_KERNEL_GFNI  (optional) 1 to reverse bits with GFNI + a byte shuffle,
-//   STRATA_KERNEL_MASKED_STORE (optional) 1 to store tails with AVX-512 masked stores.
+//   STRATA_KERNEL_AVX2  (optional) 1 for AVX2 helpers (hardware gather, vpermd, vpmuludq),
+//   STRATA_KERNEL_AVX512 (optional) 1 for AVX-512 helpers (the above plus masked stores and
+//                       conversion with an embedded rounding mode),
+//   STRATA_KERNEL_GFNI  (optional) 1 to reverse bits with GFNI + a byte shuffle.
+// The helpers under those macros are small raw-intrinsic siblings of portable xsimd code that sits
+// right next to them.
 // Everything it defines lives in strata::kernels::STRATA_KERNEL_NS, so no inline function compiled
 // with one ISA's flags can be merged with another's by the linker.
 //
@@ -19,7 +23,7 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(STRATA_KERNEL_GFNI) || defined(STRATA_KERNEL_MASKED_STORE)
+#if defined(STRATA_KERNEL_GFNI) || defined(STRATA_KERNEL_AVX512) || defined(STRATA_KERNEL_AVX2)
 #include <immintrin.h>
 #endif
 
@@ -115,17 +119,45 @@ inline vec sobol2(vec index) {
     return reverse_bits(z);
 }
 
-/// High 32 bits of a * b per lane, from four 16 x 16-bit partial products (exact).
+/// High 32 bits of a * b per lane.
 inline vec mulhi32(vec a, vec b) {
+#if defined(STRATA_KERNEL_AVX512)
+    // 32 x 32 -> 64-bit products of the even lanes, then of the odd lanes shifted down; keep the
+    // high halves.
+    const __m512i even = _mm512_srli_epi64(_mm512_mul_epu32(a, b), 32);
+    const __m512i odd = _mm512_mul_epu32(_mm512_srli_epi64(a, 32), _mm512_srli_epi64(b, 32));
+    return _mm512_mask_blend_epi32(0xAAAA, even, odd);
+#elif defined(STRATA_KERNEL_AVX2)
+    const __m256i even = _mm256_srli_epi64(_mm256_mul_epu32(a, b), 32);
+    const __m256i odd = _mm256_mul_epu32(_mm256_srli_epi64(a, 32), _mm256_srli_epi64(b, 32));
+    return _mm256_blend_epi32(even, odd, 0xAA);
+#else
+    // Four 16 x 16-bit partial products, exact in 32 bits.
     const vec lo16(0xffffu);
     const vec al = a & lo16, ah = a >> 16, bl = b & lo16, bh = b >> 16;
     const vec ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
     const vec middle = (ll >> 16) + (lh & lo16) + (hl & lo16);
     return hh + (lh >> 16) + (hl >> 16) + (middle >> 16);
+#endif
 }
 
-inline vec gather(const uint32_t* table, vec index) {
-    return vec::gather(table, xsimd::bitwise_cast<xsimd::batch<int32_t, arch>>(index));
+/// table[index] per lane.  Tables hold at least `lanes` entries (padded by the engine), so a
+/// table of at most `lanes` entries is one in-register permutation instead of a gather.
+inline vec lookup(const uint32_t* table, uint32_t size, vec index) {
+#if defined(STRATA_KERNEL_AVX512)
+    if (size <= 16) return _mm512_permutexvar_epi32(index, vec::load_unaligned(table));
+    return _mm512_i32gather_epi32(index, table, 4);
+#elif defined(STRATA_KERNEL_AVX2)
+    if (size <= 8) return _mm256_permutevar8x32_epi32(vec::load_unaligned(table), index);
+    return _mm256_i32gather_epi32(reinterpret_cast<const int*>(table), index, 4);
+#else
+    (void)size;
+    alignas(64) uint32_t idx[lanes], out[lanes];
+    index.store_aligned(idx);
+    for (int i = 0; i < lanes; ++i)
+        out[i] = table[idx[i]];
+    return vec::load_aligned(out);
+#endif
 }
 
 // --- per-sampler bodies (reference: src/reference/pixel_samplers.cpp) ------------------------
@@ -136,7 +168,8 @@ struct lane_state {
 };
 
 inline vec stratum_value(const kernel_column& col, vec stratum, vec jitter) {
-    return gather(col.low, stratum) + mulhi32(jitter, gather(col.span, stratum));
+    return lookup(col.low, col.strata, stratum) +
+           mulhi32(jitter, lookup(col.span, col.strata, stratum));
 }
 
 struct random_body {
@@ -185,8 +218,9 @@ struct strata_body {
         const vec jitter = (plan.randomized && plan.jitter)
                                ? absorb(absorb(set_key, purpose_jitter + col.component), slot)
                                : vec(0x80000000u);
-        const vec along =
-            (!latin && col.index_along != nullptr) ? gather(col.index_along, stratum) : stratum;
+        const vec along = (!latin && col.index_along != nullptr)
+                              ? lookup(col.index_along, col.set_size, stratum)
+                              : stratum;
         return stratum_value(col, along, jitter);
     }
 };
@@ -194,7 +228,7 @@ struct strata_body {
 struct radical_inverse_body {
     inline vec operator()(const kernel_plan& plan, const kernel_column& col,
                           const lane_state& l) const {
-        const vec raw = gather(col.raw, l.sample);
+        const vec raw = lookup(col.raw, plan.spp, l.sample);
         if (!plan.randomized) return raw;
         return raw + absorb(absorb(l.pixel_key, purpose_rotation), col.column_index);
     }
@@ -207,7 +241,7 @@ inline void store(uint32_t* dst, vec v, uint32_t count) {
         v.store_unaligned(dst);
         return;
     }
-#if defined(STRATA_KERNEL_MASKED_STORE)
+#if defined(STRATA_KERNEL_AVX512)
     _mm512_mask_storeu_epi32(dst, static_cast<__mmask16>((1u << count) - 1u), v);
 #else
     // Tail: the full vector was computed by the same code; only the first `count` lanes land.
@@ -261,7 +295,7 @@ void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
 /// include/strata/convert.hpp).
 inline xsimd::batch<float, arch> unit_float(vec u) {
     const xsimd::batch<float, arch> scale(0x1p-32f);
-#if defined(STRATA_KERNEL_MASKED_STORE)
+#if defined(STRATA_KERNEL_AVX512)
     // AVX-512 converts with an explicit rounding mode: toward zero is exactly the definition, and
     // the embedded mode ignores MXCSR, so FTZ/DAZ and the current rounding mode cannot interfere.
     return xsimd::batch<float, arch>(
