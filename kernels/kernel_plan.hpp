@@ -42,7 +42,7 @@ struct kernel_plan {
 /// Where to write: planes of plane_size values each, pixel-major, samples contiguous.
 struct kernel_tile {
     uint32_t x0, y0, width, height;
-    uint32_t* out;
+    void* out; ///< uint32_t fractions (fill_tile) or floats (fill_tile_float).
     uint64_t plane_size;
 };
 

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace strata::dispatch {
 
@@ -32,8 +33,18 @@ void scalar_convert(const uint32_t* in, float* out, uint64_t count) {
         out[i] = to_unit_float(in[i]);
 }
 
-template <void (*Kernel)(const kernels::kernel_plan&, const kernels::kernel_tile&)>
-void kernel_fill_fixed(const prepared_film& film, const tile_rect& rect, std::span<uint32_t> out) {
+void scalar_fill_float(const prepared_film& film, const tile_rect& rect, std::span<float> out) {
+    thread_local std::vector<uint32_t> fixed;
+    fixed.resize(out.size());
+    scalar_fill_fixed(film, rect, fixed);
+    scalar_convert(fixed.data(), out.data(), out.size());
+}
+
+using kernel_fn = void (*)(const kernels::kernel_plan&, const kernels::kernel_tile&);
+
+/// Adapt a kernel entry point (fractions or floats, by T) to the registry's signature.
+template <kernel_fn Kernel, class T>
+void kernel_fill(const prepared_film& film, const tile_rect& rect, std::span<T> out) {
     const kernels::kernel_tile tile{
         rect.x0,     rect.y0,    rect.width,
         rect.height, out.data(), uint64_t{rect.width} * rect.height * film.kernel().spp};
@@ -59,19 +70,22 @@ bool always() {
     return true;
 }
 
+#define STRATA_KERNEL_ENTRY(isa)                                                                   \
+    &kernel_fill<&kernels::isa::fill_tile, uint32_t>,                                              \
+        &kernel_fill<&kernels::isa::fill_tile_float, float>, &kernels::isa::convert_to_float
+
 const std::array<implementation, 5> implementations{{
     {"avx512icl", "AVX-512BW + GFNI + VBMI (Ice Lake / Zen 4 class): 16 lanes, GFNI bit reversal",
-     &has_avx512icl, &kernel_fill_fixed<&kernels::avx512icl::fill_tile>,
-     &kernels::avx512icl::convert_to_float},
+     &has_avx512icl, STRATA_KERNEL_ENTRY(avx512icl)},
     {"avx512", "AVX-512F/BW/DQ/VL/CD: 16 lanes, masked tail stores", &has_avx512,
-     &kernel_fill_fixed<&kernels::avx512::fill_tile>, &kernels::avx512::convert_to_float},
-    {"avx2", "AVX2: 8 lanes", &has_avx2, &kernel_fill_fixed<&kernels::avx2::fill_tile>,
-     &kernels::avx2::convert_to_float},
-    {"sse4.2", "SSE4.2: 4 lanes", &has_sse4_2, &kernel_fill_fixed<&kernels::sse4_2::fill_tile>,
-     &kernels::sse4_2::convert_to_float},
+     STRATA_KERNEL_ENTRY(avx512)},
+    {"avx2", "AVX2: 8 lanes", &has_avx2, STRATA_KERNEL_ENTRY(avx2)},
+    {"sse4.2", "SSE4.2: 4 lanes", &has_sse4_2, STRATA_KERNEL_ENTRY(sse4_2)},
     {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed,
-     &scalar_convert},
+     &scalar_fill_float, &scalar_convert},
 }};
+
+#undef STRATA_KERNEL_ENTRY
 
 } // namespace
 

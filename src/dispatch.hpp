@@ -16,6 +16,10 @@ namespace strata::dispatch {
 using fill_fixed_fn = void (*)(const prepared_film& film, const tile_rect& rect,
                                std::span<uint32_t> out);
 
+/// Fill a tile with floats: the fractions of fill_fixed_fn converted by to_unit_float.
+using fill_float_fn = void (*)(const prepared_film& film, const tile_rect& rect,
+                               std::span<float> out);
+
 /// Convert fractions to floats exactly as strata::to_unit_float does.
 using convert_fn = void (*)(const uint32_t* in, float* out, uint64_t count);
 
@@ -25,7 +29,8 @@ struct implementation {
     std::string_view description; ///< For `strata info`.
     bool (*supported)();          ///< Whether this CPU (and OS) can run it.
     fill_fixed_fn fill_fixed;     ///< Fill a tile's fractions.
-    convert_fn convert;           ///< The final uint -> float conversion.
+    fill_float_fn fill_float;     ///< Fill a tile's floats (conversion fused into the store).
+    convert_fn convert;           ///< The final uint -> float conversion on its own.
 };
 
 /// All implementations compiled in, best first; the last is always "scalar".

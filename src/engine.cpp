@@ -75,13 +75,9 @@ void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
     out.spp = impl_->layout.spp;
     out.columns = static_cast<uint32_t>(impl_->layout.columns.size());
     const uint64_t count = impl_->values_in(rect);
-    // Integers first, floats last: generate the fractions, then convert each exactly once.
-    // The scratch lives per thread, so steady-state tiles allocate nothing.
-    thread_local std::vector<uint32_t> fixed;
-    fixed.resize(count);
-    impl_->implementation->fill_fixed(impl_->prepared, rect, std::span(fixed.data(), count));
+    // Integers first, floats last: kernels convert each fraction once, right before its store.
     out.values.resize(count);
-    impl_->implementation->convert(fixed.data(), out.values.data(), count);
+    impl_->implementation->fill_float(impl_->prepared, rect, std::span(out.values.data(), count));
 }
 
 void engine::generate(const generate_options& options, const tile_consumer& consumer) const {

@@ -57,33 +57,47 @@ inline vec absorb(vec key, uint32_t word) {
     return mix32(key ^ vec(word * 0x9e3779b9u + 0x7f4a7c15u));
 }
 
+/// The round keys of one hash permutation, derived once from its key (reference: permute).
+struct permutation_keys {
+    vec k0, odd1, k2, k1s, odd0;
+};
+
+inline permutation_keys permutation_keys_of(vec key) {
+    const vec k0 = absorb(key, permute_round_0), k1 = absorb(key, permute_round_1),
+              k2 = absorb(key, permute_round_2);
+    return {k0, k1 | vec(1u), k2, k1 >> 7, (k0 >> 3) | vec(1u)};
+}
+
 /// Cycle-walking hash permutation of [0, n), lane by lane: lanes that land outside [0, n) walk
 /// again while the others keep their result (reference: permute).
-inline vec permute(vec index, uint32_t n, vec key) {
+inline vec permute(vec index, uint32_t n, const permutation_keys& k) {
     if (n <= 1) return vec(0u);
     const int width = 32 - __builtin_clz(n - 1);
     const vec m(width == 32 ? ~0u : (1u << width) - 1u);
     const int half = (width + 1) / 2;
-    const vec k0 = absorb(key, permute_round_0), k1 = absorb(key, permute_round_1),
-              k2 = absorb(key, permute_round_2);
-    const vec odd1 = k1 | vec(1u), odd0 = (k0 >> 3) | vec(1u), k1s = k1 >> 7;
     const vec limit(n);
     vec x = index;
     mask walking(true);
     do {
-        vec y = (x ^ k0) & m;
-        y = (y * odd1) & m;
+        vec y = (x ^ k.k0) & m;
+        y = (y * k.odd1) & m;
         y ^= y >> half;
-        y = (y + k2) & m;
+        y = (y + k.k2) & m;
         y = (y * vec(permute_multiplier)) & m;
         y ^= y >> half;
-        y = (y ^ k1s) & m;
-        y = (y * odd0) & m;
+        y = (y ^ k.k1s) & m;
+        y = (y * k.odd0) & m;
         y ^= y >> half;
         x = xsimd::select(walking, y, x);
+        if (n == (1u << width) || width == 32) break; // a power of two never walks
         walking = walking & (x >= limit);
     } while (xsimd::any(walking));
     return x;
+}
+
+inline vec permute(vec index, uint32_t n, vec key) {
+    if (n <= 1) return vec(0u);
+    return permute(index, n, permutation_keys_of(key));
 }
 
 // --- base-2 sequences (reference: src/reference/sequences.cpp) -------------------------------
@@ -161,11 +175,30 @@ inline vec lookup(const uint32_t* table, uint32_t size, vec index) {
 }
 
 // --- per-sampler bodies (reference: src/reference/pixel_samplers.cpp) ------------------------
+//
+// Each body splits its work in two: keys() derives everything that depends only on (pixel,
+// column) from the pixel's key, and value() finishes with what depends on the sample.  The walk
+// either evaluates keys() per lane (any spp) or once per pixel, 16 pixels per vector, and
+// broadcasts them to the pixel's sample vectors (spp a multiple of the lane count).
 
-struct lane_state {
-    vec sample;    ///< sample index s of each lane
-    vec pixel_key; ///< key of the lane's pixel
+/// Per-(pixel, column) keys; which slot means what is up to each body.
+struct column_keys {
+    static constexpr int count = 7;
+    vec v[count];
 };
+
+inline permutation_keys keys_at(const column_keys& k, int first) {
+    return {k.v[first], k.v[first + 1], k.v[first + 2], k.v[first + 3], k.v[first + 4]};
+}
+
+inline void set_permutation_keys(column_keys& k, int first, vec key) {
+    const permutation_keys p = permutation_keys_of(key);
+    k.v[first] = p.k0;
+    k.v[first + 1] = p.odd1;
+    k.v[first + 2] = p.k2;
+    k.v[first + 3] = p.k1s;
+    k.v[first + 4] = p.odd0;
+}
 
 inline vec stratum_value(const kernel_column& col, vec stratum, vec jitter) {
     return lookup(col.low, col.strata, stratum) +
@@ -173,51 +206,73 @@ inline vec stratum_value(const kernel_column& col, vec stratum, vec jitter) {
 }
 
 struct random_body {
-    inline vec operator()(const kernel_plan&, const kernel_column& col, const lane_state& l) const {
-        const vec dim_key = absorb(l.pixel_key, col.dimension_id);
-        return absorb(absorb(absorb(dim_key, purpose_random + col.component), l.sample),
-                      col.element);
+    void keys(const kernel_plan&, const kernel_column& col, vec pixel_key, column_keys& k) const {
+        k.v[0] = absorb(absorb(pixel_key, col.dimension_id), purpose_random + col.component);
+    }
+    vec value(const kernel_plan&, const kernel_column& col, const column_keys& k, vec s) const {
+        return absorb(absorb(k.v[0], s), col.element);
     }
 };
 
+/// zero-two.  Keys: 0-4 the sample shuffle, 5 the XOR scramble, 6 the array-block shuffle base.
 struct zero_two_body {
-    inline vec operator()(const kernel_plan& plan, const kernel_column& col,
-                          const lane_state& l) const {
-        const vec dim_key = absorb(l.pixel_key, col.dimension_id);
+    void keys(const kernel_plan& plan, const kernel_column& col, vec pixel_key,
+              column_keys& k) const {
+        if (!plan.randomized) return;
+        const vec dim_key = absorb(pixel_key, col.dimension_id);
+        set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
+        k.v[5] = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
+        k.v[6] = absorb(dim_key, purpose_shuffle_block);
+    }
+    vec value(const kernel_plan& plan, const kernel_column& col, const column_keys& k,
+              vec s) const {
         vec index, scramble(0u);
         if (plan.randomized) {
-            const vec block = permute(l.sample, plan.spp, absorb(dim_key, purpose_shuffle));
+            const vec block = permute(s, plan.spp, keys_at(k, 0));
             index = block * vec(col.array_size);
             if (col.array_size > 1)
-                index += permute(vec(col.element), col.array_size,
-                                 absorb(absorb(dim_key, purpose_shuffle_block), block));
-            scramble =
-                absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
+                index += permute(vec(col.element), col.array_size, absorb(k.v[6], block));
+            scramble = k.v[5];
         } else {
-            index = l.sample * vec(col.array_size) + vec(col.element);
+            index = s * vec(col.array_size) + vec(col.element);
         }
         const vec point = (col.two_d && col.component == 1) ? sobol2(index) : reverse_bits(index);
         return point ^ scramble;
     }
 };
 
-/// stratified and lhs differ only in which permutation picks the stratum.
+/// stratified and lhs differ only in which permutation picks the stratum.  Keys: 0-4 the stratum
+/// permutation and 5 the jitter base (camera dimensions), 6 the per-sample set base (arrays).
 template <bool latin>
 struct strata_body {
-    inline vec operator()(const kernel_plan& plan, const kernel_column& col,
-                          const lane_state& l) const {
-        const vec dim_key = absorb(l.pixel_key, col.dimension_id);
-        vec set_key = dim_key, slot = l.sample;
+    static uint32_t permutation_tag(const kernel_column& col) {
+        return latin ? purpose_strata + col.component : purpose_strata;
+    }
+    void keys(const kernel_plan&, const kernel_column& col, vec pixel_key, column_keys& k) const {
+        const vec dim_key = absorb(pixel_key, col.dimension_id);
         if (col.is_array) {
-            set_key = absorb(absorb(dim_key, purpose_array_set), l.sample);
-            slot = vec(col.element);
+            k.v[6] = absorb(dim_key, purpose_array_set);
+            return;
         }
-        const uint32_t permutation_tag = latin ? purpose_strata + col.component : purpose_strata;
-        const vec stratum =
-            plan.randomized ? permute(slot, col.set_size, absorb(set_key, permutation_tag)) : slot;
-        const vec jitter = (plan.randomized && plan.jitter)
-                               ? absorb(absorb(set_key, purpose_jitter + col.component), slot)
-                               : vec(0x80000000u);
+        set_permutation_keys(k, 0, absorb(dim_key, permutation_tag(col)));
+        k.v[5] = absorb(dim_key, purpose_jitter + col.component);
+    }
+    vec value(const kernel_plan& plan, const kernel_column& col, const column_keys& k,
+              vec s) const {
+        vec stratum, jitter(0x80000000u);
+        if (col.is_array) {
+            // Each sample's array is a set of its own: its keys depend on the sample.
+            const vec set_key = absorb(k.v[6], s);
+            const vec slot(col.element);
+            stratum = plan.randomized
+                          ? permute(slot, col.set_size, absorb(set_key, permutation_tag(col)))
+                          : slot;
+            if (plan.randomized && plan.jitter)
+                jitter = absorb(absorb(set_key, purpose_jitter + col.component), slot);
+        } else {
+            stratum = plan.randomized ? permute(s, col.set_size, keys_at(k, 0)) : s;
+            if (plan.randomized && plan.jitter) jitter = absorb(k.v[5], s);
+        }
         const vec along = (!latin && col.index_along != nullptr)
                               ? lookup(col.index_along, col.set_size, stratum)
                               : stratum;
@@ -225,71 +280,18 @@ struct strata_body {
     }
 };
 
+/// The radical-inverse family: the film's pattern plus one rotation per (pixel, column).
 struct radical_inverse_body {
-    inline vec operator()(const kernel_plan& plan, const kernel_column& col,
-                          const lane_state& l) const {
-        const vec raw = lookup(col.raw, plan.spp, l.sample);
-        if (!plan.randomized) return raw;
-        return raw + absorb(absorb(l.pixel_key, purpose_rotation), col.column_index);
+    void keys(const kernel_plan& plan, const kernel_column& col, vec pixel_key,
+              column_keys& k) const {
+        k.v[0] = plan.randomized ? absorb(absorb(pixel_key, purpose_rotation), col.column_index)
+                                 : vec(0u);
+    }
+    vec value(const kernel_plan& plan, const kernel_column& col, const column_keys& k,
+              vec s) const {
+        return lookup(col.raw, plan.spp, s) + k.v[0];
     }
 };
-
-// --- the tile walk ---------------------------------------------------------------------------
-
-inline void store(uint32_t* dst, vec v, uint32_t count) {
-    if (count == static_cast<uint32_t>(lanes)) {
-        v.store_unaligned(dst);
-        return;
-    }
-#if defined(STRATA_KERNEL_AVX512)
-    _mm512_mask_storeu_epi32(dst, static_cast<__mmask16>((1u << count) - 1u), v);
-#else
-    // Tail: the full vector was computed by the same code; only the first `count` lanes land.
-    alignas(64) uint32_t lanes_out[lanes];
-    v.store_aligned(lanes_out);
-    std::memcpy(dst, lanes_out, count * sizeof(uint32_t));
-#endif
-}
-
-/// Walk the tile's (pixel, sample) pairs `lanes` at a time, in output order, and evaluate `body`
-/// for every column.  Pixel coordinates and sample indices advance by constant steps with one
-/// conditional wrap each, so no lane needs a division.
-template <class Body>
-void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
-    const uint32_t spp = plan.spp;
-    const uint64_t total = tile.plane_size;
-    const uint32_t ds = lanes % spp, dp = lanes / spp;
-    const uint32_t dpx = dp % tile.width, dpy = dp / tile.width;
-    alignas(64) uint32_t s0[lanes], px0[lanes], py0[lanes];
-    for (int i = 0; i < lanes; ++i) {
-        const uint32_t p = static_cast<uint32_t>(i) / spp;
-        s0[i] = static_cast<uint32_t>(i) % spp;
-        px0[i] = p % tile.width;
-        py0[i] = p / tile.width;
-    }
-    vec s = vec::load_aligned(s0), px = vec::load_aligned(px0), py = vec::load_aligned(py0);
-    const vec spp_v(spp), width_v(tile.width), seed(plan.seed_key);
-    const vec x0(tile.x0), y0(tile.y0);
-    for (uint64_t first = 0; first < total; first += lanes) {
-        const auto count = static_cast<uint32_t>(
-            total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
-        lane_state state;
-        state.sample = s;
-        state.pixel_key = absorb(absorb(seed, x0 + px), y0 + py);
-        for (uint32_t c = 0; c < plan.column_count; ++c)
-            store(tile.out + c * tile.plane_size + first, body(plan, plan.columns[c], state),
-                  count);
-        // Advance every lane by `lanes` positions: s += lanes mod spp, with carry into the pixel.
-        s += vec(ds);
-        const mask carry = s >= spp_v;
-        s = xsimd::select(carry, s - spp_v, s);
-        px += vec(dpx) + xsimd::select(carry, vec(1u), vec(0u));
-        py += vec(dpy);
-        const mask wrap = px >= width_v;
-        px = xsimd::select(wrap, px - width_v, px);
-        py = xsimd::select(wrap, py + vec(1u), py);
-    }
-}
 
 /// to_unit_float lane by lane: the largest float <= u / 2^32 (reference:
 /// include/strata/convert.hpp).
@@ -314,6 +316,165 @@ inline xsimd::batch<float, arch> unit_float(vec u) {
 #endif
 }
 
+// --- the tile walks --------------------------------------------------------------------------
+
+/// Store the first `count` lanes of v at element `offset` of the tile's planes: as 32-bit
+/// fractions, or converted to float right here (integers first, floats last, converted once).
+template <bool to_float>
+inline void store(void* out, uint64_t offset, vec v, uint32_t count) {
+    if constexpr (to_float) {
+        const xsimd::batch<float, arch> f = unit_float(v);
+        float* dst = static_cast<float*>(out) + offset;
+        if (count == static_cast<uint32_t>(lanes)) {
+            f.store_unaligned(dst);
+            return;
+        }
+#if defined(STRATA_KERNEL_AVX512)
+        _mm512_mask_storeu_ps(dst, static_cast<__mmask16>((1u << count) - 1u), f);
+#else
+        // Tail: the full vector was computed by the same code; only `count` lanes land.
+        alignas(64) float lanes_out[lanes];
+        f.store_aligned(lanes_out);
+        std::memcpy(dst, lanes_out, count * sizeof(float));
+#endif
+    } else {
+        uint32_t* dst = static_cast<uint32_t*>(out) + offset;
+        if (count == static_cast<uint32_t>(lanes)) {
+            v.store_unaligned(dst);
+            return;
+        }
+#if defined(STRATA_KERNEL_AVX512)
+        _mm512_mask_storeu_epi32(dst, static_cast<__mmask16>((1u << count) - 1u), v);
+#else
+        alignas(64) uint32_t lanes_out[lanes];
+        v.store_aligned(lanes_out);
+        std::memcpy(dst, lanes_out, count * sizeof(uint32_t));
+#endif
+    }
+}
+
+inline vec lane_indices() {
+    alignas(64) uint32_t iota[lanes];
+    for (int i = 0; i < lanes; ++i)
+        iota[i] = static_cast<uint32_t>(i);
+    return vec::load_aligned(iota);
+}
+
+/// Any spp: walk the tile's (pixel, sample) pairs `lanes` at a time in output order, with keys
+/// per lane.  Pixel coordinates and sample indices advance by constant steps with one
+/// conditional wrap each, so no lane needs a division.
+template <bool to_float, class Body>
+void walk_lanes(const kernel_plan& plan, const kernel_tile& tile, Body body) {
+    const uint32_t spp = plan.spp;
+    const uint64_t total = tile.plane_size;
+    const uint32_t ds = lanes % spp, dp = lanes / spp;
+    const uint32_t dpx = dp % tile.width, dpy = dp / tile.width;
+    alignas(64) uint32_t s0[lanes], px0[lanes], py0[lanes];
+    for (int i = 0; i < lanes; ++i) {
+        const uint32_t p = static_cast<uint32_t>(i) / spp;
+        s0[i] = static_cast<uint32_t>(i) % spp;
+        px0[i] = p % tile.width;
+        py0[i] = p / tile.width;
+    }
+    vec s = vec::load_aligned(s0), px = vec::load_aligned(px0), py = vec::load_aligned(py0);
+    const vec spp_v(spp), width_v(tile.width), seed(plan.seed_key);
+    const vec x0(tile.x0), y0(tile.y0);
+    for (uint64_t first = 0; first < total; first += lanes) {
+        const auto count = static_cast<uint32_t>(
+            total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
+        const vec pixel_key = absorb(absorb(seed, x0 + px), y0 + py);
+        for (uint32_t c = 0; c < plan.column_count; ++c) {
+            const kernel_column& col = plan.columns[c];
+            column_keys k;
+            for (vec& v : k.v)
+                v = vec(0u);
+            body.keys(plan, col, pixel_key, k);
+            store<to_float>(tile.out, c * tile.plane_size + first, body.value(plan, col, k, s),
+                            count);
+        }
+        // Advance every lane by `lanes` positions: s += lanes mod spp, with carry into the pixel.
+        s += vec(ds);
+        const mask carry = s >= spp_v;
+        s = xsimd::select(carry, s - spp_v, s);
+        px += vec(dpx) + xsimd::select(carry, vec(1u), vec(0u));
+        py += vec(dpy);
+        const mask wrap = px >= width_v;
+        px = xsimd::select(wrap, px - width_v, px);
+        py = xsimd::select(wrap, py + vec(1u), py);
+    }
+}
+
+/// spp a multiple of the lane count: every sample vector lies inside one pixel.  Keys are
+/// derived for `lanes` pixels at once (one pixel per lane), then broadcast to each pixel's
+/// sample vectors, so their cost is shared by all of a pixel's samples.
+template <bool to_float, class Body>
+void walk_pixels(const kernel_plan& plan, const kernel_tile& tile, Body body) {
+    const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
+    const uint32_t pixels = tile.width * tile.height;
+    const vec iota = lane_indices(), seed(plan.seed_key);
+    alignas(64) uint32_t px_store[lanes], py_store[lanes];
+    alignas(64) uint32_t key_store[column_keys::count][lanes];
+    for (uint32_t first_pixel = 0; first_pixel < pixels; first_pixel += lanes) {
+        const uint32_t batch = pixels - first_pixel < static_cast<uint32_t>(lanes)
+                                   ? pixels - first_pixel
+                                   : static_cast<uint32_t>(lanes);
+        for (int i = 0; i < lanes; ++i) {
+            const uint32_t p = first_pixel + static_cast<uint32_t>(i);
+            px_store[i] = tile.x0 + p % tile.width;
+            py_store[i] = tile.y0 + p / tile.width;
+        }
+        const vec pixel_key =
+            absorb(absorb(seed, vec::load_aligned(px_store)), vec::load_aligned(py_store));
+        for (uint32_t c = 0; c < plan.column_count; ++c) {
+            const kernel_column& col = plan.columns[c];
+            column_keys k;
+            for (vec& v : k.v)
+                v = vec(0u);
+            body.keys(plan, col, pixel_key, k);
+            for (int i = 0; i < column_keys::count; ++i)
+                k.v[i].store_aligned(key_store[i]);
+            uint64_t offset = c * tile.plane_size + uint64_t{first_pixel} * spp;
+            for (uint32_t q = 0; q < batch; ++q) {
+                column_keys mine;
+                for (int i = 0; i < column_keys::count; ++i)
+                    mine.v[i] = vec(key_store[i][q]);
+                for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes)
+                    store<to_float>(tile.out, offset,
+                                    body.value(plan, col, mine, vec(j * lanes) + iota), lanes);
+            }
+        }
+    }
+}
+
+template <bool to_float, class Body>
+void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
+    if (plan.spp % lanes == 0)
+        walk_pixels<to_float>(plan, tile, body);
+    else
+        walk_lanes<to_float>(plan, tile, body);
+}
+
+template <bool to_float>
+void fill(const kernel_plan& plan, const kernel_tile& tile) {
+    switch (plan.sampler) {
+    case kernel_sampler::random:
+        walk<to_float>(plan, tile, random_body{});
+        break;
+    case kernel_sampler::stratified:
+        walk<to_float>(plan, tile, strata_body<false>{});
+        break;
+    case kernel_sampler::lhs:
+        walk<to_float>(plan, tile, strata_body<true>{});
+        break;
+    case kernel_sampler::zero_two:
+        walk<to_float>(plan, tile, zero_two_body{});
+        break;
+    case kernel_sampler::radical_inverse:
+        walk<to_float>(plan, tile, radical_inverse_body{});
+        break;
+    }
+}
+
 } // namespace
 
 /// Convert `count` fractions to floats (see convert.hpp); `in` and `out` may not overlap.
@@ -330,25 +491,14 @@ void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
     }
 }
 
-/// Fill every column of one tile (see kernel_plan.hpp).
+/// Fill every column of one tile with 32-bit fractions (see kernel_plan.hpp).
 void fill_tile(const kernel_plan& plan, const kernel_tile& tile) {
-    switch (plan.sampler) {
-    case kernel_sampler::random:
-        walk(plan, tile, random_body{});
-        break;
-    case kernel_sampler::stratified:
-        walk(plan, tile, strata_body<false>{});
-        break;
-    case kernel_sampler::lhs:
-        walk(plan, tile, strata_body<true>{});
-        break;
-    case kernel_sampler::zero_two:
-        walk(plan, tile, zero_two_body{});
-        break;
-    case kernel_sampler::radical_inverse:
-        walk(plan, tile, radical_inverse_body{});
-        break;
-    }
+    fill<false>(plan, tile);
+}
+
+/// Fill every column of one tile with floats: the fractions converted as to_unit_float does.
+void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile) {
+    fill<true>(plan, tile);
 }
 
 } // namespace strata::kernels::STRATA_KERNEL_NS
