@@ -70,7 +70,8 @@ inline permutation_keys permutation_keys_of(vec key) {
 
 /// Cycle-walking hash permutation of [0, n), lane by lane: lanes that land outside [0, n) walk
 /// again while the others keep their result (reference: permute).
-inline vec permute(vec index, uint32_t n, const permutation_keys& k) {
+__attribute__((always_inline)) inline vec permute(vec index, uint32_t n,
+                                                  const permutation_keys& k) {
     if (n <= 1) return vec(0u);
     const int width = 32 - __builtin_clz(n - 1);
     const vec m(width == 32 ? ~0u : (1u << width) - 1u);

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <string>
 #include <unistd.h>
@@ -96,6 +97,8 @@ int command_verify(const std::vector<std::string>& words) {
     uint64_t done = 0;
     for (const verify_case& c : cases) {
         const engine scalar(c.film, c.request, "scalar");
+        std::vector<engine> vectors;
+        for (const std::string& isa : isas) vectors.emplace_back(c.film, c.request, isa);
         const uint64_t columns = scalar.layout().columns.size(), spp = scalar.layout().spp;
         for (uint32_t y0 = 0; y0 < c.film.height; y0 += c.tile_h)
             for (uint32_t x0 = 0; x0 < c.film.width; x0 += c.tile_w) {
@@ -104,20 +107,34 @@ int command_verify(const std::vector<std::string>& words) {
                 const uint64_t n = uint64_t{rect.width} * rect.height * spp * columns;
                 std::vector<uint32_t> expected(n), got(n);
                 scalar.fill_tile_fixed(rect, expected);
-                for (const std::string& isa : isas) {
-                    const engine vector(c.film, c.request, isa);
+                tile_buffer expected_floats, got_floats;
+                scalar.fill_tile(rect, expected_floats);
+                for (size_t v = 0; v < isas.size(); ++v) {
+                    const std::string& isa = isas[v];
+                    const engine& vector = vectors[v];
+                    // Both entry points: the fractions, and the floats with the fused conversion.
                     vector.fill_tile_fixed(rect, got);
+                    vector.fill_tile(rect, got_floats);
                     if (corrupt) got[n / 2] ^= 1u;
                     tally& t = table[{std::string(sampler_name(c.film.sampler)), isa}];
-                    t.values += n;
-                    for (uint64_t i = 0; i < n; ++i) {
-                        if (got[i] == expected[i]) continue;
+                    t.values += 2 * n;
+                    for (uint64_t i = 0; i < 2 * n; ++i) {
+                        uint32_t a, b;
+                        if (i < n) {
+                            a = got[i];
+                            b = expected[i];
+                        } else {
+                            std::memcpy(&a, &got_floats.values[i - n], 4);
+                            std::memcpy(&b, &expected_floats.values[i - n], 4);
+                        }
+                        if (a == b) continue;
                         if (t.mismatches++ == 0) {
                             char where[256];
                             std::snprintf(where, sizeof where,
-                                          "%ux%u spp %u tile %u,%u value %llu: %08x != %08x",
+                                          "%ux%u spp %u tile %u,%u value %llu (fractions, then "
+                                          "floats): %08x != %08x",
                                           c.film.width, c.film.height, c.film.spp, x0, y0,
-                                          static_cast<unsigned long long>(i), got[i], expected[i]);
+                                          static_cast<unsigned long long>(i), a, b);
                             t.first = where;
                         }
                     }
