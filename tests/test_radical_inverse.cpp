@@ -121,17 +121,22 @@ TEST(RadicalInverse, FirstValuesBase3AreThirds) {
     expect_truncated(strata::radical_inverse_float(s, 5), mpq_class(7, 9), "7/9"); // 5 = 12_3
 }
 
-TEST(RadicalInverse, MatchesExactRationalAtHardIndices) {
-    for (uint32_t b : test_bases()) {
-        const strata::radical_inverse_spec spec{b};
-        for (uint64_t n : hard_indices(b)) {
-            const mpq_class x = exact_radical_inverse(b, n);
-            const std::string what = "base " + std::to_string(b) + " index " + std::to_string(n);
-            expect_truncated(strata::radical_inverse_float(spec, n), x, what);
-            expect_truncated(strata::radical_inverse_double(spec, n), x, what);
-            expect_fixed(spec, n, x, what);
-        }
+/// All four outputs of `spec` at every hard index of its base against the exact value.
+template <class Oracle>
+void expect_all_outputs_exact(const strata::radical_inverse_spec& spec, Oracle exact) {
+    for (uint64_t n : hard_indices(spec.base)) {
+        const mpq_class x = exact(spec.base, n);
+        const std::string what =
+            "base " + std::to_string(spec.base) + " index " + std::to_string(n);
+        expect_truncated(strata::radical_inverse_float(spec, n), x, what);
+        expect_truncated(strata::radical_inverse_double(spec, n), x, what);
+        expect_fixed(spec, n, x, what);
     }
+}
+
+TEST(RadicalInverse, MatchesExactRationalAtHardIndices) {
+    for (uint32_t b : test_bases())
+        expect_all_outputs_exact({b}, exact_radical_inverse);
 }
 
 TEST(RadicalInverse, AllFirst1024PrimesAtEdgeIndices) {
@@ -167,14 +172,7 @@ TEST(FoldedRadicalInverse, KnownValuesBase2) {
 TEST(FoldedRadicalInverse, MatchesExactRationalAtHardIndices) {
     for (uint32_t b : test_bases()) {
         if (b > 9000) continue; // the exact period b^b gets large; 8161 is the 1024th prime
-        const strata::radical_inverse_spec spec{b, strata::digit_fold::zaremba};
-        for (uint64_t n : hard_indices(b)) {
-            const mpq_class x = exact_folded(b, n);
-            const std::string what = "base " + std::to_string(b) + " index " + std::to_string(n);
-            expect_truncated(strata::radical_inverse_float(spec, n), x, what);
-            expect_truncated(strata::radical_inverse_double(spec, n), x, what);
-            expect_fixed(spec, n, x, what);
-        }
+        expect_all_outputs_exact({b, strata::digit_fold::zaremba}, exact_folded);
     }
 }
 
