@@ -20,10 +20,10 @@ using test::film_bits;
 using test::film_of;
 using test::full_request;
 
-std::vector<std::string> compiled_isas() {
+std::vector<std::string> compiled_isas(bool with_scalar) {
     std::vector<std::string> names;
     for (const isa_info& i : list_isas())
-        names.push_back(i.name);
+        if (with_scalar || i.name != "scalar") names.push_back(i.name);
     return names;
 }
 
@@ -36,7 +36,7 @@ bool cpu_has(const std::string& isa) {
 class IsaMatchesReference : public ::testing::TestWithParam<std::string> {
   protected:
     void SetUp() override {
-        if (GetParam() == "scalar") GTEST_SKIP() << "scalar is the reference itself";
+
         if (!cpu_has(GetParam()))
             GTEST_SKIP() << GetParam() << " is compiled in but this CPU lacks it";
     }
@@ -150,9 +150,10 @@ std::string isa_test_name(const ::testing::TestParamInfo<std::string>& info) {
     return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllIsas, IsaMatchesReference, ::testing::ValuesIn(compiled_isas()),
+// The reference is not compared with itself; it does take part in the determinism tests.
+INSTANTIATE_TEST_SUITE_P(AllIsas, IsaMatchesReference, ::testing::ValuesIn(compiled_isas(false)),
                          isa_test_name);
-INSTANTIATE_TEST_SUITE_P(AllIsas, IsaDeterministic, ::testing::ValuesIn(compiled_isas()),
+INSTANTIATE_TEST_SUITE_P(AllIsas, IsaDeterministic, ::testing::ValuesIn(compiled_isas(true)),
                          isa_test_name);
 
 } // namespace
