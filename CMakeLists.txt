@@ -22,6 +22,7 @@ add_subdirectory(kernels)
 add_library(strata
   ${STRATA_KERNEL_OBJECTS}
   src/prepared_film.cpp
+  src/sequence_batch.cpp
   src/reference/sequences.cpp
   src/reference/pixel_samplers.cpp
   src/layout.cpp

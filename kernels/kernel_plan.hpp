@@ -47,3 +47,25 @@ struct kernel_tile {
 };
 
 } // namespace strata::kernels
+
+namespace strata::kernels {
+
+/// Which 1D sequence a sequence kernel evaluates.
+enum class sequence_kind : uint32_t { van_der_corput, sobol2, radical_inverse, hammersley_first };
+
+/// Per-sequence constants (built by src/sequence_batch.cpp).
+struct sequence_plan {
+    sequence_kind kind;
+    uint32_t scramble;  ///< van der Corput / Sobol': XOR mask.
+    uint32_t base;      ///< radical inverse: prime base, 3 <= base < 65536.
+    uint32_t folded;    ///< radical inverse: 1 for the Zaremba fold.
+    uint32_t digits;    ///< radical inverse: base-b digits of the largest 32-bit index.
+    uint32_t tail;      ///< folded: floor(2^32 * the fold's tail after `digits` digits).
+    uint32_t magic;     ///< division by base: multiplier (Granlund and Montgomery 1994, fig. 4.1)
+    uint32_t shift;     ///< division by base: post-shift.
+    uint32_t quotient;  ///< floor(2^32 / base).
+    uint32_t remainder; ///< 2^32 mod base.
+    uint64_t total;     ///< hammersley_first: N (the first coordinate is i / N), <= 2^32.
+};
+
+} // namespace strata::kernels

@@ -6,25 +6,18 @@
 
 #include <cstdint>
 
-namespace strata::kernels {
-namespace sse4_2 {
-void fill_tile(const kernel_plan& plan, const kernel_tile& tile);
-void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile);
-void convert_to_float(const uint32_t* in, float* out, uint64_t count);
-} // namespace sse4_2
-namespace avx2 {
-void fill_tile(const kernel_plan& plan, const kernel_tile& tile);
-void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile);
-void convert_to_float(const uint32_t* in, float* out, uint64_t count);
-} // namespace avx2
-namespace avx512 {
-void fill_tile(const kernel_plan& plan, const kernel_tile& tile);
-void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile);
-void convert_to_float(const uint32_t* in, float* out, uint64_t count);
-} // namespace avx512
-namespace avx512icl {
-void fill_tile(const kernel_plan& plan, const kernel_tile& tile);
-void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile);
-void convert_to_float(const uint32_t* in, float* out, uint64_t count);
-} // namespace avx512icl
-} // namespace strata::kernels
+/// Declares what every kernel translation unit (kernels/common/pixel_kernels.inl) defines.
+#define STRATA_DECLARE_KERNELS(isa)                                                                \
+    namespace strata::kernels::isa {                                                               \
+    void fill_tile(const kernel_plan& plan, const kernel_tile& tile);                              \
+    void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile);                        \
+    void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uint64_t count);  \
+    void convert_to_float(const uint32_t* in, float* out, uint64_t count);                         \
+    }
+
+STRATA_DECLARE_KERNELS(sse4_2)
+STRATA_DECLARE_KERNELS(avx2)
+STRATA_DECLARE_KERNELS(avx512)
+STRATA_DECLARE_KERNELS(avx512icl)
+
+#undef STRATA_DECLARE_KERNELS

@@ -72,7 +72,8 @@ bool always() {
 
 #define STRATA_KERNEL_ENTRY(isa)                                                                   \
     &kernel_fill<&kernels::isa::fill_tile, uint32_t>,                                              \
-        &kernel_fill<&kernels::isa::fill_tile_float, float>, &kernels::isa::convert_to_float
+        &kernel_fill<&kernels::isa::fill_tile_float, float>, &kernels::isa::convert_to_float,      \
+        &kernels::isa::fill_sequence
 
 const std::array<implementation, 5> implementations{{
     {"avx512icl", "AVX-512BW + GFNI + VBMI (Ice Lake / Zen 4 class): 16 lanes, GFNI bit reversal",
@@ -82,7 +83,7 @@ const std::array<implementation, 5> implementations{{
     {"avx2", "AVX2: 8 lanes", &has_avx2, STRATA_KERNEL_ENTRY(avx2)},
     {"sse4.2", "SSE4.2: 4 lanes", &has_sse4_2, STRATA_KERNEL_ENTRY(sse4_2)},
     {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed,
-     &scalar_fill_float, &scalar_convert},
+     &scalar_fill_float, &scalar_convert, nullptr},
 }};
 
 #undef STRATA_KERNEL_ENTRY

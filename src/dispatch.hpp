@@ -23,6 +23,10 @@ using fill_float_fn = void (*)(const prepared_film& film, const tile_rect& rect,
 /// Convert fractions to floats exactly as strata::to_unit_float does.
 using convert_fn = void (*)(const uint32_t* in, float* out, uint64_t count);
 
+/// Evaluate a 1D sequence into out[0, count) (see kernels/kernel_plan.hpp: sequence_plan).
+using sequence_fn = void (*)(const kernels::sequence_plan& plan, uint64_t first, uint32_t* out,
+                             uint64_t count);
+
 /// One implementation: a name, what it needs, and its function table.
 struct implementation {
     std::string_view name;        ///< e.g. "avx512icl"; what STRATA_ISA and --isa accept.
@@ -30,7 +34,8 @@ struct implementation {
     bool (*supported)();          ///< Whether this CPU (and OS) can run it.
     fill_fixed_fn fill_fixed;     ///< Fill a tile's fractions.
     fill_float_fn fill_float;     ///< Fill a tile's floats (conversion fused into the store).
-    convert_fn convert;           ///< The final uint -> float conversion on its own.
+        convert_fn convert;           ///< The final uint -> float conversion on its own.
+    sequence_fn fill_sequence;    ///< Batch 1D sequences; nullptr: use the scalar reference.
 };
 
 /// All implementations compiled in, best first; the last is always "scalar".

@@ -7,6 +7,7 @@
 
 #include "dispatch.hpp"
 #include "strata/convert.hpp"
+#include "strata/sequences.hpp"
 
 #include <gtest/gtest.h>
 
@@ -113,6 +114,69 @@ TEST_P(IsaMatchesReference, NoJitterLargeSppAndFarPixels) {
         scalar.fill_tile_fixed(rect, b);
         EXPECT_EQ(a, b) << sampler_name(kind);
     }
+}
+
+TEST_P(IsaMatchesReference, SequenceBatchesEveryBaseStartAndTail) {
+    auto expect_same = [&](const sequence_spec& spec, uint64_t first, uint64_t count,
+                           const std::string& what) {
+        std::vector<uint32_t> got(count), want(count);
+        fill_sequence_fixed32(spec, first, got, GetParam());
+        fill_sequence_fixed32(spec, first, want, "scalar");
+        ASSERT_EQ(got, want) << GetParam() << " " << what << " first " << first << " count "
+                             << count;
+    };
+    const std::vector<uint64_t> starts = {0, 1, 12345, (uint64_t{1} << 31) - 5,
+                                          (uint64_t{1} << 32) - 40};
+    for (auto kind : {sequence_kind::van_der_corput, sequence_kind::sobol2})
+        for (uint32_t scramble : {0u, 0x9e3779b9u})
+            for (uint64_t first : starts)
+                for (uint64_t count : {1u, 2u, 3u, 5u, 15u, 16u, 17u, 33u, 40u}) {
+                    sequence_spec s;
+                    s.kind = kind;
+                    s.scramble = scramble;
+                    expect_same(s, first, count, "base 2");
+                }
+    std::vector<uint32_t> bases;
+    for (uint32_t i = 0; i < 64; ++i)
+        bases.push_back(prime(i));
+    for (uint32_t i : {1023u, 4095u, 6541u, 6542u, 12250u})
+        bases.push_back(prime(i)); // 65521, 65537
+    for (uint32_t b : bases)
+        for (auto fold : {digit_fold::none, digit_fold::zaremba})
+            for (uint64_t first : starts) {
+                sequence_spec s;
+                s.kind = sequence_kind::radical_inverse;
+                s.radical = {b, fold};
+                expect_same(s, first, 37, "base " + std::to_string(b));
+                if (HasFatalFailure()) return;
+            }
+    sequence_spec scrambled; // digit scrambles and 64-bit indices take the reference path
+    scrambled.kind = sequence_kind::radical_inverse;
+    scrambled.radical = {5, digit_fold::zaremba, digit_scramble::permutation, 7};
+    expect_same(scrambled, 0, 20, "scrambled");
+    scrambled.radical = {3};
+    expect_same(scrambled, (uint64_t{1} << 32) - 8, 16, "crossing 2^32");
+    for (uint64_t total : {uint64_t{1}, uint64_t{7}, uint64_t{1000}, (uint64_t{1} << 32) - 1,
+                           uint64_t{1} << 32, uint64_t{1} << 40}) {
+        sequence_spec h;
+        h.kind = sequence_kind::hammersley_first;
+        h.total = total;
+        const uint64_t count = std::min<uint64_t>(total, 77);
+        expect_same(h, 0, count, "hammersley");
+        expect_same(h, total - count, count, "hammersley tail");
+    }
+}
+
+TEST(SequenceBatch, RejectsIndicesOutsideTheDomain) {
+    std::vector<uint32_t> out(8);
+    sequence_spec s;
+    EXPECT_THROW(fill_sequence_fixed32(s, (uint64_t{1} << 32) - 4, out), std::invalid_argument);
+    s.kind = sequence_kind::hammersley_first;
+    s.total = 5;
+    EXPECT_THROW(fill_sequence_fixed32(s, 0, out), std::invalid_argument);
+    s.kind = sequence_kind::radical_inverse;
+    s.radical.base = 9;
+    EXPECT_THROW(fill_sequence_fixed32(s, 0, out), std::invalid_argument);
 }
 
 /// Runs for every ISA, scalar included: thread count, tiling and FP state never change the bits.

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
+#include <string_view>
 
 namespace strata {
 
@@ -95,5 +97,33 @@ uint32_t hammersley_first_fixed32(uint64_t i, uint64_t n) noexcept;
 
 /// i / n rounded toward zero to float precision.  @pre i < n.
 float hammersley_first_float(uint64_t i, uint64_t n) noexcept;
+
+/// A one-dimensional sequence for batch evaluation.
+enum class sequence_kind {
+    van_der_corput,   ///< van_der_corput32(index, scramble)
+    sobol2,           ///< sobol2_32(index, scramble)
+    radical_inverse,  ///< radical_inverse_fixed32(radical, index)
+    hammersley_first, ///< hammersley_first_fixed32(index, total)
+};
+
+/// What fill_sequence_fixed32 evaluates.  Small value type.
+struct sequence_spec {
+    sequence_kind kind = sequence_kind::van_der_corput; ///< Which sequence.
+    uint32_t scramble = 0;                              ///< XOR mask (van der Corput, Sobol').
+    radical_inverse_spec radical{};                     ///< Base, fold, scramble (radical inverse).
+    uint64_t total = 0;                                 ///< N of i / N (hammersley_first).
+};
+
+/// Batch evaluation: out[i] = the 32-bit fraction of `spec` at index first + i, bit-identical to
+/// the scalar functions above.  Runs on the dispatched ISA (see engine.hpp: list_isas) for van der
+/// Corput, Sobol', Hammersley's i / N and (folded) radical inverses in bases below 65536 of indices
+/// below 2^32; digit-scrambled radical inverses and larger bases or indices use the scalar
+/// reference.
+/// @param isa "auto" or an implementation name.
+/// @throws std::invalid_argument when an index leaves the sequence's domain (van der Corput and
+///         Sobol': first + count <= 2^32; hammersley_first: first + count <= total) or the base is
+///         not a prime below 131072.
+void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<uint32_t> out,
+                           std::string_view isa = "auto");
 
 } // namespace strata

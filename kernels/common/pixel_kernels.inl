@@ -492,6 +492,88 @@ void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
     }
 }
 
+/// out[i] = the sequence's 32-bit fraction at index first + i, for i < count.
+/// @pre first + count <= 2^32 (hammersley_first: <= total).
+void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uint64_t count) {
+    const vec iota = lane_indices();
+    vec index = vec(static_cast<uint32_t>(first)) + iota;
+    // Hammersley's i / N advances by lanes / N per vector: an exact fixed-point step with carry.
+    vec ham_value(0u), ham_rem(0u);
+    uint32_t step_q = 0, step_r = 0;
+    if (plan.kind == sequence_kind::hammersley_first) {
+        alignas(64) uint32_t v0[lanes], r0[lanes];
+        for (int i = 0; i < lanes; ++i) {
+            const unsigned __int128 num = static_cast<unsigned __int128>(first + i) << 32;
+            v0[i] = static_cast<uint32_t>(num / plan.total);
+            r0[i] = static_cast<uint32_t>(num % plan.total);
+        }
+        ham_value = vec::load_aligned(v0);
+        ham_rem = vec::load_aligned(r0);
+        const unsigned __int128 step = static_cast<unsigned __int128>(lanes) << 32;
+        step_q = static_cast<uint32_t>(step / plan.total);
+        step_r = static_cast<uint32_t>(step % plan.total);
+    }
+    const vec base(plan.base), magic(plan.magic), quotient(plan.quotient),
+        remainder(plan.remainder);
+    auto divide = [&](vec n) { // floor(n / base), exact for every 32-bit n
+        const vec t = mulhi32(magic, n);
+        return (t + ((n - t) >> 1)) >> static_cast<int>(plan.shift);
+    };
+    for (uint64_t done = 0; done < count;
+         done += lanes, index += vec(static_cast<uint32_t>(lanes))) {
+        vec v;
+        switch (plan.kind) {
+        case sequence_kind::van_der_corput:
+            v = reverse_bits(index) ^ vec(plan.scramble);
+            break;
+        case sequence_kind::sobol2:
+            v = sobol2(index) ^ vec(plan.scramble);
+            break;
+        case sequence_kind::hammersley_first:
+            v = ham_value;
+            break;
+        case sequence_kind::radical_inverse: {
+            // Digits of the index, least significant first, then the exact nested floor
+            // F_k = floor((e_k 2^32 + F_{k+1}) / b) from the deepest digit up (reference: the
+            // identity floor((a + floor(y)) / b) = floor((a + y) / b)).  The product e_k 2^32 is
+            // split as e_k (Q b + R) so every step stays in 32 bits: b < 2^16.
+            vec digit[32];
+            vec n = index;
+            for (uint32_t k = 0; k < plan.digits; ++k) {
+                const vec q = divide(n);
+                digit[k] = n - q * base;
+                n = q;
+            }
+            vec f(plan.folded ? plan.tail : 0u);
+            for (uint32_t k = plan.digits; k-- > 0;) {
+                vec e = digit[k];
+                if (plan.folded) {
+                    e += vec(k % plan.base);
+                    e = xsimd::select(e >= base, e - base, e);
+                }
+                const vec f_div = divide(f);
+                const vec f_mod = f - f_div * base;
+                f = e * quotient + f_div + divide(e * remainder + f_mod);
+            }
+            v = f;
+            break;
+        }
+        }
+        const uint64_t left = count - done;
+        store<false>(out, done, v,
+                     left < static_cast<uint64_t>(lanes) ? static_cast<uint32_t>(left) : lanes);
+        if (plan.kind == sequence_kind::hammersley_first) {
+            ham_value += vec(step_q);
+            ham_rem += vec(step_r);
+            const mask carry = (ham_rem >= vec(static_cast<uint32_t>(plan.total))) |
+                               (ham_rem < vec(step_r)); // wrapped past 2^32
+            ham_rem =
+                xsimd::select(carry, ham_rem - vec(static_cast<uint32_t>(plan.total)), ham_rem);
+            ham_value = xsimd::select(carry, ham_value + vec(1u), ham_value);
+        }
+    }
+}
+
 /// Fill every column of one tile with 32-bit fractions (see kernel_plan.hpp).
 void fill_tile(const kernel_plan& plan, const kernel_tile& tile) {
     fill<false>(plan, tile);

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+// Batch evaluation of the 1D sequences through the dispatch registry.
+#include "dispatch.hpp"
+#include "reference/exact_fraction.hpp"
+#include "strata/sequences.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace strata {
+
+namespace {
+
+bool is_prime_base(uint32_t b) {
+    if (b < 2 || b >= 131072) return false;
+    for (uint32_t d = 2; d * d <= b; ++d)
+        if (b % d == 0) return false;
+    return true;
+}
+
+/// The kernel plan, or false when the request needs the scalar reference.
+bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
+               kernels::sequence_plan& plan) {
+    plan = {};
+    plan.scramble = spec.scramble;
+    switch (spec.kind) {
+    case sequence_kind::van_der_corput:
+        plan.kind = kernels::sequence_kind::van_der_corput;
+        return true;
+    case sequence_kind::sobol2:
+        plan.kind = kernels::sequence_kind::sobol2;
+        return true;
+    case sequence_kind::hammersley_first:
+        plan.kind = kernels::sequence_kind::hammersley_first;
+        plan.total = spec.total;
+        return spec.total < (uint64_t{1} << 32);
+    case sequence_kind::radical_inverse:
+        break;
+    }
+    const radical_inverse_spec& r = spec.radical;
+    if (r.scramble != digit_scramble::none || first + count > (uint64_t{1} << 32)) return false;
+    if (r.base == 2 && r.fold == digit_fold::none) { // base 2 is van der Corput
+        plan.kind = kernels::sequence_kind::van_der_corput;
+        return true;
+    }
+    if (r.base >= 65536) return false; // the kernel's digit steps need b^2 < 2^32
+    plan.kind = kernels::sequence_kind::radical_inverse;
+    plan.base = r.base;
+    plan.folded = r.fold == digit_fold::zaremba ? 1 : 0;
+    for (uint64_t n = 0xFFFFFFFFull; n != 0; n /= r.base)
+        ++plan.digits;
+    // Division by the base: Granlund and Montgomery (1994), figure 4.1.
+    const uint32_t l = 32 - static_cast<uint32_t>(__builtin_clz(r.base - 1)); // ceil(log2 b)
+    plan.magic =
+        static_cast<uint32_t>(((uint64_t{1} << 32) * ((uint64_t{1} << l) - r.base)) / r.base + 1);
+    plan.shift = l - 1;
+    plan.quotient = static_cast<uint32_t>((uint64_t{1} << 32) / r.base);
+    plan.remainder = static_cast<uint32_t>((uint64_t{1} << 32) % r.base);
+    if (plan.folded) {
+        // The fold's digits past the index: (k mod b) for k >= digits, an infinite tail whose
+        // exact 32-bit floor the kernel starts from.
+        const uint32_t start = plan.digits, b = r.base;
+        auto tail_digit = [start, b](uint32_t j) {
+            return static_cast<uint32_t>((start + uint64_t{j}) % b);
+        };
+        plan.tail = reference::fraction_floor(b, tail_digit, 0, true, 1)[0];
+    }
+    return true;
+}
+
+} // namespace
+
+void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<uint32_t> out,
+                           std::string_view isa) {
+    const uint64_t count = out.size();
+    if (first + count < first) throw std::invalid_argument("first + count overflows 64 bits");
+    switch (spec.kind) {
+    case sequence_kind::van_der_corput:
+    case sequence_kind::sobol2:
+        if (first + count > (uint64_t{1} << 32))
+            throw std::invalid_argument("32-bit van der Corput and Sobol' indices must be below "
+                                        "2^32 (use the 64-bit scalar functions beyond)");
+        break;
+    case sequence_kind::hammersley_first:
+        if (spec.total == 0 || first + count > spec.total)
+            throw std::invalid_argument(
+                "hammersley_first needs first + count <= total, total >= 1");
+        break;
+    case sequence_kind::radical_inverse:
+        if (!is_prime_base(spec.radical.base))
+            throw std::invalid_argument("radical inverse base must be a prime below 131072, got " +
+                                        std::to_string(spec.radical.base));
+        break;
+    }
+    const dispatch::implementation& impl = dispatch::select(isa);
+    kernels::sequence_plan plan;
+    if (impl.fill_sequence != nullptr && make_plan(spec, first, count, plan)) {
+        impl.fill_sequence(plan, first, out.data(), count);
+        return;
+    }
+    for (uint64_t i = 0; i < count; ++i) {
+        const uint64_t n = first + i;
+        switch (spec.kind) {
+        case sequence_kind::van_der_corput:
+            out[i] = van_der_corput32(static_cast<uint32_t>(n), spec.scramble);
+            break;
+        case sequence_kind::sobol2:
+            out[i] = sobol2_32(static_cast<uint32_t>(n), spec.scramble);
+            break;
+        case sequence_kind::radical_inverse:
+            out[i] = radical_inverse_fixed32(spec.radical, n);
+            break;
+        case sequence_kind::hammersley_first:
+            out[i] = hammersley_first_fixed32(n, spec.total);
+            break;
+        }
+    }
+}
+
+} // namespace strata
