@@ -12,8 +12,8 @@
 #include <oneapi/tbb/info.h>
 
 #include <atomic>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace {
@@ -40,7 +40,8 @@ void run_generate(benchmark::State& state, strata::sampler_kind kind, std::strin
     film.seed = 1;
     // About 2^20 values per iteration, at least one 16x16 tile.
     const strata::engine probe(film, request, isa);
-    const double per_pixel = static_cast<double>(probe.layout().spp) * probe.layout().columns.size();
+    const double per_pixel =
+        static_cast<double>(probe.layout().spp) * probe.layout().columns.size();
     const auto side = static_cast<uint32_t>(std::max(16.0, std::sqrt((1 << 20) / per_pixel)));
     film.width = film.height = side;
     const strata::engine engine(film, request, isa);
@@ -72,12 +73,13 @@ void register_generate() {
             for (const layout_choice& layout : layouts())
                 for (uint32_t spp : {1u, 16u, 64u, 256u})
                     for (uint32_t threads : {1u, all_threads}) {
-                        const std::string name = "generate/" + std::string(strata::sampler_name(kind)) +
-                                                 "/" + isa.name + "/" + layout.name +
-                                                 "/spp:" + std::to_string(spp) +
-                                                 "/threads:" + std::to_string(threads);
-                        auto* b = benchmark::RegisterBenchmark(name.c_str(), run_generate, kind,
-                                                               isa.name, layout.request, spp, threads);
+                        const std::string name =
+                            "generate/" + std::string(strata::sampler_name(kind)) + "/" + isa.name +
+                            "/" + layout.name + "/spp:" + std::to_string(spp) +
+                            "/threads:" + std::to_string(threads);
+                        auto* b =
+                            benchmark::RegisterBenchmark(name.c_str(), run_generate, kind, isa.name,
+                                                         layout.request, spp, threads);
                         b->Unit(benchmark::kMillisecond)->UseRealTime();
                         if (all_threads == 1) break; // "all" is 1: register once
                     }
@@ -86,8 +88,11 @@ void register_generate() {
 
 } // namespace
 
+void register_sequence_benchmarks(); // bench_sequence.cpp
+
 int main(int argc, char** argv) {
     register_generate();
+    register_sequence_benchmarks();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::AddCustomContext("strata_version", strata::version_string);
