@@ -89,10 +89,14 @@ void register_generate() {
 } // namespace
 
 void register_sequence_benchmarks(); // bench_sequence.cpp
+void register_baseline_benchmarks(); // bench_baseline.cpp
+void register_ceiling_benchmarks();  // bench_baseline.cpp
 
 int main(int argc, char** argv) {
     register_generate();
     register_sequence_benchmarks();
+    register_baseline_benchmarks();
+    register_ceiling_benchmarks();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::AddCustomContext("strata_version", strata::version_string);

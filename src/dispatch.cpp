@@ -40,6 +40,11 @@ void scalar_fill_float(const prepared_film& film, const tile_rect& rect, std::sp
     scalar_convert(fixed.data(), out.data(), out.size());
 }
 
+void scalar_store_ceiling(float* dst, uint64_t count, float value) {
+    for (uint64_t i = 0; i < count; ++i)
+        dst[i] = value;
+}
+
 using kernel_fn = void (*)(const kernels::kernel_plan&, const kernels::kernel_tile&);
 
 /// Adapt a kernel entry point (fractions or floats, by T) to the registry's signature.
@@ -73,7 +78,7 @@ bool always() {
 #define STRATA_KERNEL_ENTRY(isa)                                                                   \
     &kernel_fill<&kernels::isa::fill_tile, uint32_t>,                                              \
         &kernel_fill<&kernels::isa::fill_tile_float, float>, &kernels::isa::convert_to_float,      \
-        &kernels::isa::fill_sequence
+        &kernels::isa::fill_sequence, &kernels::isa::store_ceiling
 
 const std::array<implementation, 5> implementations{{
     {"avx512icl", "AVX-512BW + GFNI + VBMI (Ice Lake / Zen 4 class): 16 lanes, GFNI bit reversal",
@@ -83,7 +88,7 @@ const std::array<implementation, 5> implementations{{
     {"avx2", "AVX2: 8 lanes", &has_avx2, STRATA_KERNEL_ENTRY(avx2)},
     {"sse4.2", "SSE4.2: 4 lanes", &has_sse4_2, STRATA_KERNEL_ENTRY(sse4_2)},
     {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed,
-     &scalar_fill_float, &scalar_convert, nullptr},
+     &scalar_fill_float, &scalar_convert, nullptr, &scalar_store_ceiling},
 }};
 
 #undef STRATA_KERNEL_ENTRY

@@ -27,6 +27,9 @@ using convert_fn = void (*)(const uint32_t* in, float* out, uint64_t count);
 using sequence_fn = void (*)(const kernels::sequence_plan& plan, uint64_t first, uint32_t* out,
                              uint64_t count);
 
+/// Fill a buffer with one value as fast as the ISA stores (the benchmarks' roof).
+using store_fn = void (*)(float* dst, uint64_t count, float value);
+
 /// One implementation: a name, what it needs, and its function table.
 struct implementation {
     std::string_view name;        ///< e.g. "avx512icl"; what STRATA_ISA and --isa accept.
@@ -35,7 +38,8 @@ struct implementation {
     fill_fixed_fn fill_fixed;     ///< Fill a tile's fractions.
     fill_float_fn fill_float;     ///< Fill a tile's floats (conversion fused into the store).
         convert_fn convert;           ///< The final uint -> float conversion on its own.
-    sequence_fn fill_sequence;    ///< Batch 1D sequences; nullptr: use the scalar reference.
+        sequence_fn fill_sequence;    ///< Batch 1D sequences; nullptr: use the scalar reference.
+    store_fn store_ceiling;       ///< Plain vector fill of the same bytes (benchmarks only).
 };
 
 /// All implementations compiled in, best first; the last is always "scalar".

@@ -574,6 +574,22 @@ void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uin
     }
 }
 
+/// The store ceiling: fill dst[0, count) with `value` as fast as this ISA stores (4 vectors per
+/// step), the roof that benchmarks divide generation speed by.
+void store_ceiling(float* dst, uint64_t count, float value) {
+    const xsimd::batch<float, arch> v(value);
+    uint64_t i = 0;
+    for (; i + 4 * lanes <= count; i += 4 * lanes) {
+        v.store_unaligned(dst + i);
+        v.store_unaligned(dst + i + lanes);
+        v.store_unaligned(dst + i + 2 * lanes);
+        v.store_unaligned(dst + i + 3 * lanes);
+    }
+    for (; i + lanes <= count; i += lanes)
+        v.store_unaligned(dst + i);
+    if (i < count) store<true>(dst, i, vec(0u), static_cast<uint32_t>(count - i));
+}
+
 /// Fill every column of one tile with 32-bit fractions (see kernel_plan.hpp).
 void fill_tile(const kernel_plan& plan, const kernel_tile& tile) {
     fill<false>(plan, tile);
