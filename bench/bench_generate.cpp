@@ -86,6 +86,39 @@ void register_generate() {
         }
 }
 
+/// film/zero-two/<isa>/camera/spp:16/<W>x<H>/threads:<T>: thread scaling on large films and the
+/// cost of threads on tiny ones.
+void register_film_sizes() {
+
+    strata::scene_request camera;
+    camera.lens = camera.time = true;
+    const std::string isa = strata::default_isa();
+    for (uint32_t side : {1u, 8u, 512u, 1024u})
+        for (uint32_t threads : {1u, 2u}) {
+            const std::string name = "film/zero-two/" + isa + "/camera/spp:16/" +
+                                     std::to_string(side) + "x" + std::to_string(side) +
+                                     "/threads:" + std::to_string(threads);
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+                strata::film_config film;
+                film.sampler = strata::sampler_kind::zero_two;
+                film.spp = 16;
+                film.width = film.height = side;
+                const strata::engine engine(film, camera, isa);
+                strata::generate_options options;
+                options.threads = threads;
+                std::atomic<uint32_t> sink{0};
+                for (auto _ : state)
+                    engine.generate(options, [&](const strata::tile_buffer& tile) {
+                        uint32_t bits;
+                        std::memcpy(&bits, tile.values.data(), 4);
+                        sink.fetch_xor(bits, std::memory_order_relaxed);
+                    });
+                const int64_t values = int64_t{side} * side * 16 * 5;
+                state.SetItemsProcessed(state.iterations() * values);
+            })->UseRealTime();
+        }
+}
+
 } // namespace
 
 void register_sequence_benchmarks(); // bench_sequence.cpp
@@ -94,6 +127,7 @@ void register_ceiling_benchmarks();  // bench_baseline.cpp
 
 int main(int argc, char** argv) {
     register_generate();
+    register_film_sizes();
     register_sequence_benchmarks();
     register_baseline_benchmarks();
     register_ceiling_benchmarks();

@@ -186,10 +186,20 @@ inline vec lookup(const uint32_t* table, uint32_t size, vec index) {
 struct column_keys {
     static constexpr int count = 7;
     vec v[count];
+    vec operator[](int i) const { return v[i]; }
 };
 
-inline permutation_keys keys_at(const column_keys& k, int first) {
-    return {k.v[first], k.v[first + 1], k.v[first + 2], k.v[first + 3], k.v[first + 4]};
+/// Keys of lane `lane` of a stored column_keys, broadcast on use (one load-broadcast each, which
+/// AVX-512 folds into the instruction that uses it).
+struct broadcast_keys {
+    const uint32_t* table; ///< column_keys::count rows of `lanes` values
+    uint32_t lane;
+    vec operator[](int i) const { return vec(table[i * lanes + lane]); }
+};
+
+template <class K>
+inline permutation_keys keys_at(const K& k, int first) {
+    return {k[first], k[first + 1], k[first + 2], k[first + 3], k[first + 4]};
 }
 
 inline void set_permutation_keys(column_keys& k, int first, vec key) {
@@ -210,10 +220,47 @@ struct random_body {
     void keys(const kernel_plan&, const kernel_column& col, vec pixel_key, column_keys& k) const {
         k.v[0] = absorb(absorb(pixel_key, col.dimension_id), purpose_random + col.component);
     }
-    vec value(const kernel_plan&, const kernel_column& col, const column_keys& k, vec s) const {
-        return absorb(absorb(k.v[0], s), col.element);
+    template <class K>
+    vec value(const kernel_plan&, const kernel_column& col, const K& k, vec s) const {
+        return absorb(absorb(k[0], s), col.element);
     }
 };
+
+/// Van der Corput and Sobol' of indices below 16, as tables (the first 16 points of each).
+struct small_tables {
+    alignas(64) uint32_t vdc[16];
+    alignas(64) uint32_t sobol[16];
+};
+
+constexpr small_tables make_small_tables() {
+    small_tables t{};
+    for (uint32_t i = 0; i < 16; ++i) {
+        uint32_t r = 0, y = 0, column = 0x80000000u;
+        for (uint32_t b = 0; b < 4; ++b, column ^= column >> 1)
+            if (i & (1u << b)) {
+                r |= 1u << (31 - b);
+                y ^= column;
+            }
+        t.vdc[i] = r;
+        t.sobol[i] = y;
+    }
+    return t;
+}
+
+constexpr small_tables first_points = make_small_tables();
+
+/// Whether every index a zero-two column uses (below spp * n) fits one in-register table.
+inline bool small_index_space(const kernel_plan& plan, const kernel_column& col) {
+#if defined(STRATA_KERNEL_AVX512)
+    return uint64_t{plan.spp} * col.array_size <= 16;
+#elif defined(STRATA_KERNEL_AVX2)
+    return uint64_t{plan.spp} * col.array_size <= 8;
+#else
+    (void)plan;
+    (void)col;
+    return false;
+#endif
+}
 
 /// zero-two.  Keys: 0-4 the sample shuffle, 5 the XOR scramble, 6 the array-block shuffle base.
 struct zero_two_body {
@@ -225,20 +272,43 @@ struct zero_two_body {
         k.v[5] = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
         k.v[6] = absorb(dim_key, purpose_shuffle_block);
     }
-    vec value(const kernel_plan& plan, const kernel_column& col, const column_keys& k,
-              vec s) const {
-        vec index, scramble(0u);
+    /// The sequence index a sample uses (the same for both components of a 2D dimension).
+    template <class K>
+    static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k, vec s) {
+        if (!plan.randomized) return s * vec(col.array_size) + vec(col.element);
+        const vec block = permute(s, plan.spp, keys_at(k, 0));
+        vec index = block * vec(col.array_size);
+        if (col.array_size > 1)
+            index += permute(vec(col.element), col.array_size, absorb(k[6], block));
+        return index;
+    }
+    static vec first(const kernel_plan& plan, const kernel_column& col, vec index) {
+        if (small_index_space(plan, col)) return lookup(first_points.vdc, 16, index);
+        return reverse_bits(index);
+    }
+    static vec second(const kernel_plan& plan, const kernel_column& col, vec index) {
+        if (small_index_space(plan, col)) return lookup(first_points.sobol, 16, index);
+        return sobol2(index);
+    }
+    template <class K>
+    vec value(const kernel_plan& plan, const kernel_column& col, const K& k, vec s) const {
+        const vec index = index_of(plan, col, k, s);
+        const vec point =
+            (col.two_d && col.component == 1) ? second(plan, col, index) : first(plan, col, index);
+        return plan.randomized ? point ^ k[5] : point;
+    }
+    /// Both components of a 2D dimension: one permuted index serves both (their keys differ only
+    /// in the scramble).
+    template <class K>
+    void pair(const kernel_plan& plan, const kernel_column& cx, const kernel_column& cy,
+              const K& kx, const K& ky, vec s, vec& x, vec& y) const {
+        const vec index = index_of(plan, cx, kx, s);
+        x = first(plan, cx, index);
+        y = second(plan, cy, index);
         if (plan.randomized) {
-            const vec block = permute(s, plan.spp, keys_at(k, 0));
-            index = block * vec(col.array_size);
-            if (col.array_size > 1)
-                index += permute(vec(col.element), col.array_size, absorb(k.v[6], block));
-            scramble = k.v[5];
-        } else {
-            index = s * vec(col.array_size) + vec(col.element);
+            x ^= kx[5];
+            y ^= ky[5];
         }
-        const vec point = (col.two_d && col.component == 1) ? sobol2(index) : reverse_bits(index);
-        return point ^ scramble;
     }
 };
 
@@ -258,12 +328,12 @@ struct strata_body {
         set_permutation_keys(k, 0, absorb(dim_key, permutation_tag(col)));
         k.v[5] = absorb(dim_key, purpose_jitter + col.component);
     }
-    vec value(const kernel_plan& plan, const kernel_column& col, const column_keys& k,
-              vec s) const {
+    template <class K>
+    vec value(const kernel_plan& plan, const kernel_column& col, const K& k, vec s) const {
         vec stratum, jitter(0x80000000u);
         if (col.is_array) {
             // Each sample's array is a set of its own: its keys depend on the sample.
-            const vec set_key = absorb(k.v[6], s);
+            const vec set_key = absorb(k[6], s);
             const vec slot(col.element);
             stratum = plan.randomized
                           ? permute(slot, col.set_size, absorb(set_key, permutation_tag(col)))
@@ -272,12 +342,37 @@ struct strata_body {
                 jitter = absorb(absorb(set_key, purpose_jitter + col.component), slot);
         } else {
             stratum = plan.randomized ? permute(s, col.set_size, keys_at(k, 0)) : s;
-            if (plan.randomized && plan.jitter) jitter = absorb(k.v[5], s);
+            if (plan.randomized && plan.jitter) jitter = absorb(k[5], s);
         }
         const vec along = (!latin && col.index_along != nullptr)
                               ? lookup(col.index_along, col.set_size, stratum)
                               : stratum;
         return stratum_value(col, along, jitter);
+    }
+    /// stratified 2D: both components share the stratum (lhs permutes them independently, so it
+    /// has no pair form).
+    template <class K>
+    void pair(const kernel_plan& plan, const kernel_column& cx, const kernel_column& cy,
+              const K& kx, const K& ky, vec s, vec& x, vec& y) const requires(!latin) {
+        vec stratum, jx(0x80000000u), jy(0x80000000u);
+        if (cx.is_array) {
+            const vec set_key = absorb(kx[6], s);
+            const vec slot(cx.element);
+            stratum = plan.randomized ? permute(slot, cx.set_size, absorb(set_key, purpose_strata))
+                                      : slot;
+            if (plan.randomized && plan.jitter) {
+                jx = absorb(absorb(set_key, purpose_jitter), slot);
+                jy = absorb(absorb(set_key, purpose_jitter + 1), slot);
+            }
+        } else {
+            stratum = plan.randomized ? permute(s, cx.set_size, keys_at(kx, 0)) : s;
+            if (plan.randomized && plan.jitter) {
+                jx = absorb(kx[5], s);
+                jy = absorb(ky[5], s);
+            }
+        }
+        x = stratum_value(cx, lookup(cx.index_along, cx.set_size, stratum), jx);
+        y = stratum_value(cy, lookup(cy.index_along, cy.set_size, stratum), jy);
     }
 };
 
@@ -288,9 +383,9 @@ struct radical_inverse_body {
         k.v[0] = plan.randomized ? absorb(absorb(pixel_key, purpose_rotation), col.column_index)
                                  : vec(0u);
     }
-    vec value(const kernel_plan& plan, const kernel_column& col, const column_keys& k,
-              vec s) const {
-        return lookup(col.raw, plan.spp, s) + k.v[0];
+    template <class K>
+    vec value(const kernel_plan& plan, const kernel_column& col, const K& k, vec s) const {
+        return lookup(col.raw, plan.spp, s) + k[0];
     }
 };
 
@@ -405,6 +500,48 @@ void walk_lanes(const kernel_plan& plan, const kernel_tile& tile, Body body) {
     }
 }
 
+template <class Body>
+constexpr bool has_pair = requires(const Body& b, const kernel_plan& p, const kernel_column& c,
+                                   const column_keys& k, vec s, vec& out) {
+    b.pair(p, c, c, k, k, s, out, out);
+};
+
+/// Whether columns c and c + 1 are the two components of one 2D dimension (or array element).
+inline bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
+    if (c + 1 >= plan.column_count) return false;
+    const kernel_column &x = plan.columns[c], &y = plan.columns[c + 1];
+    return x.two_d && x.component == 0 && y.component == 1 && x.dimension_id == y.dimension_id &&
+           x.element == y.element;
+}
+
+/// walk_pixels for a pair of columns: both components of each sample from one pair() call.
+template <bool to_float, class Body>
+void walk_pair(const kernel_plan& plan, const kernel_tile& tile, const Body& body, uint32_t c,
+               vec pixel_key, const column_keys& kx, uint32_t first_pixel, uint32_t batch) {
+    const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
+    const kernel_column &cx = plan.columns[c], &cy = plan.columns[c + 1];
+    column_keys ky;
+    for (vec& v : ky.v)
+        v = vec(0u);
+    body.keys(plan, cy, pixel_key, ky);
+    alignas(64) uint32_t store_x[column_keys::count * lanes], store_y[column_keys::count * lanes];
+    for (int i = 0; i < column_keys::count; ++i) {
+        kx.v[i].store_aligned(store_x + i * lanes);
+        ky.v[i].store_aligned(store_y + i * lanes);
+    }
+    const vec iota = lane_indices();
+    uint64_t offset = uint64_t{first_pixel} * spp;
+    for (uint32_t q = 0; q < batch; ++q) {
+        const broadcast_keys mx{store_x, q}, my{store_y, q};
+        for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
+            vec x, y;
+            body.pair(plan, cx, cy, mx, my, vec(j * lanes) + iota, x, y);
+            store<to_float>(tile.out, c * tile.plane_size + offset, x, lanes);
+            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset, y, lanes);
+        }
+    }
+}
+
 /// spp a multiple of the lane count: every sample vector lies inside one pixel.  Keys are
 /// derived for `lanes` pixels at once (one pixel per lane), then broadcast to each pixel's
 /// sample vectors, so their cost is shared by all of a pixel's samples.
@@ -414,7 +551,7 @@ void walk_pixels(const kernel_plan& plan, const kernel_tile& tile, Body body) {
     const uint32_t pixels = tile.width * tile.height;
     const vec iota = lane_indices(), seed(plan.seed_key);
     alignas(64) uint32_t px_store[lanes], py_store[lanes];
-    alignas(64) uint32_t key_store[column_keys::count][lanes];
+    alignas(64) uint32_t key_store[column_keys::count * lanes];
     for (uint32_t first_pixel = 0; first_pixel < pixels; first_pixel += lanes) {
         const uint32_t batch = pixels - first_pixel < static_cast<uint32_t>(lanes)
                                    ? pixels - first_pixel
@@ -432,13 +569,18 @@ void walk_pixels(const kernel_plan& plan, const kernel_tile& tile, Body body) {
             for (vec& v : k.v)
                 v = vec(0u);
             body.keys(plan, col, pixel_key, k);
+            if constexpr (has_pair<Body>) {
+                if (pairs_with_next(plan, c)) {
+                    walk_pair<to_float>(plan, tile, body, c, pixel_key, k, first_pixel, batch);
+                    ++c;
+                    continue;
+                }
+            }
             for (int i = 0; i < column_keys::count; ++i)
-                k.v[i].store_aligned(key_store[i]);
+                k.v[i].store_aligned(key_store + i * lanes);
             uint64_t offset = c * tile.plane_size + uint64_t{first_pixel} * spp;
             for (uint32_t q = 0; q < batch; ++q) {
-                column_keys mine;
-                for (int i = 0; i < column_keys::count; ++i)
-                    mine.v[i] = vec(key_store[i][q]);
+                const broadcast_keys mine{key_store, q};
                 for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes)
                     store<to_float>(tile.out, offset,
                                     body.value(plan, col, mine, vec(j * lanes) + iota), lanes);
