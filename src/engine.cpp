@@ -115,11 +115,18 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
         body(tbb::blocked_range<uint64_t>(0, tiles, 1));
         return;
     }
-    tbb::task_arena arena(threads);
-    arena.execute([&] {
+        auto run = [&] {
         tbb::parallel_for(tbb::blocked_range<uint64_t>(0, tiles, 1), body,
                           tbb::simple_partitioner{});
-    });
+    };
+    // The calling thread's arena already has every core; a new arena (and its start-up) is only
+    // paid for when the caller caps the thread count below that.
+    if (threads >= tbb::this_task_arena::max_concurrency()) {
+        run();
+        return;
+    }
+    tbb::task_arena arena(threads);
+    arena.execute(run);
 }
 
 std::vector<isa_info> list_isas() {
