@@ -27,6 +27,10 @@
 #include <immintrin.h>
 #endif
 
+/// Every helper of the hot loops is forced inline: an out-of-line call passes each 64-byte vector
+/// through the stack.
+#define STRATA_INLINE __attribute__((always_inline)) inline
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 
 namespace {
@@ -40,7 +44,7 @@ using namespace strata::reference; // purpose tags and permutation constants onl
 
 // --- hashing (reference: src/reference/hash.hpp) ---------------------------------------------
 
-inline vec mix32(vec x) {
+STRATA_INLINE vec mix32(vec x) {
     x ^= x >> 16;
     x *= vec(0x7feb352du);
     x ^= x >> 15;
@@ -49,11 +53,11 @@ inline vec mix32(vec x) {
     return x;
 }
 
-inline vec absorb(vec key, vec word) {
+STRATA_INLINE vec absorb(vec key, vec word) {
     return mix32(key ^ (word * vec(0x9e3779b9u) + vec(0x7f4a7c15u)));
 }
 
-inline vec absorb(vec key, uint32_t word) {
+STRATA_INLINE vec absorb(vec key, uint32_t word) {
     return mix32(key ^ vec(word * 0x9e3779b9u + 0x7f4a7c15u));
 }
 
@@ -62,7 +66,7 @@ struct permutation_keys {
     vec k0, odd1, k2, k1s, odd0;
 };
 
-inline permutation_keys permutation_keys_of(vec key) {
+STRATA_INLINE permutation_keys permutation_keys_of(vec key) {
     const vec k0 = absorb(key, permute_round_0), k1 = absorb(key, permute_round_1),
               k2 = absorb(key, permute_round_2);
     return {k0, k1 | vec(1u), k2, k1 >> 7, (k0 >> 3) | vec(1u)};
@@ -70,40 +74,39 @@ inline permutation_keys permutation_keys_of(vec key) {
 
 /// Cycle-walking hash permutation of [0, n), lane by lane: lanes that land outside [0, n) walk
 /// again while the others keep their result (reference: permute).
-__attribute__((always_inline)) inline vec permute(vec index, uint32_t n,
-                                                  const permutation_keys& k) {
+/// One pass of the keyed w-bit bijection.  The reference masks after every step; here only the
+/// xorshifts need a clean value, because the low w bits of a xor, add or multiply depend only on
+/// the low w bits of its operands, so the results are identical.
+STRATA_INLINE vec permutation_round(vec x, vec m, int half, const permutation_keys& k) {
+    vec y = ((x ^ k.k0) * k.odd1) & m;
+    y ^= y >> half;
+    y = ((y + k.k2) * vec(permute_multiplier)) & m;
+    y ^= y >> half;
+    y = ((y ^ k.k1s) * k.odd0) & m;
+    return y ^ (y >> half);
+}
+
+STRATA_INLINE vec permute(vec index, uint32_t n, const permutation_keys& k) {
     if (n <= 1) return vec(0u);
     const int width = 32 - __builtin_clz(n - 1);
     const vec m(width == 32 ? ~0u : (1u << width) - 1u);
     const int half = (width + 1) / 2;
+    vec x = permutation_round(index, m, half, k);
+    if ((n & (n - 1)) == 0) return x; // a power of two: already a bijection of [0, n)
     const vec limit(n);
-    vec x = index;
-    mask walking(true);
-    do {
-        vec y = (x ^ k.k0) & m;
-        y = (y * k.odd1) & m;
-        y ^= y >> half;
-        y = (y + k.k2) & m;
-        y = (y * vec(permute_multiplier)) & m;
-        y ^= y >> half;
-        y = (y ^ k.k1s) & m;
-        y = (y * k.odd0) & m;
-        y ^= y >> half;
-        x = xsimd::select(walking, y, x);
-        if (n == (1u << width) || width == 32) break; // a power of two never walks
-        walking = walking & (x >= limit);
-    } while (xsimd::any(walking));
+    for (mask walking = x >= limit; xsimd::any(walking); walking = walking & (x >= limit))
+        x = xsimd::select(walking, permutation_round(x, m, half, k), x);
     return x;
 }
 
-inline vec permute(vec index, uint32_t n, vec key) {
+STRATA_INLINE vec permute(vec index, uint32_t n, vec key) {
     if (n <= 1) return vec(0u);
     return permute(index, n, permutation_keys_of(key));
 }
 
 // --- base-2 sequences (reference: src/reference/sequences.cpp) -------------------------------
 
-inline vec reverse_bits(vec v) {
+STRATA_INLINE vec reverse_bits(vec v) {
 #if defined(STRATA_KERNEL_GFNI)
     // Reverse the bits of every byte with one affine transform over GF(2), then the bytes of each
     // 32-bit lane with one shuffle: 2 instructions for 16 lanes.
@@ -124,7 +127,7 @@ inline vec reverse_bits(vec v) {
 /// Sobol' second dimension.  Column k has bit 31 - j set iff binomial(k, j) is odd iff j is a
 /// submask of k (Lucas), so the bit-reversed result is the superset-XOR (zeta) transform of the
 /// index: five shift/mask/xor stages and one bit reversal replace the 32-step column loop.
-inline vec sobol2(vec index) {
+STRATA_INLINE vec sobol2(vec index) {
     vec z = index;
     z ^= (z >> 1) & vec(0x55555555u);
     z ^= (z >> 2) & vec(0x33333333u);
@@ -135,7 +138,7 @@ inline vec sobol2(vec index) {
 }
 
 /// High 32 bits of a * b per lane.
-inline vec mulhi32(vec a, vec b) {
+STRATA_INLINE vec mulhi32(vec a, vec b) {
 #if defined(STRATA_KERNEL_AVX512)
     // 32 x 32 -> 64-bit products of the even lanes, then of the odd lanes shifted down; keep the
     // high halves.
@@ -158,7 +161,7 @@ inline vec mulhi32(vec a, vec b) {
 
 /// table[index] per lane.  Tables hold at least `lanes` entries (padded by the engine), so a
 /// table of at most `lanes` entries is one in-register permutation instead of a gather.
-inline vec lookup(const uint32_t* table, uint32_t size, vec index) {
+STRATA_INLINE vec lookup(const uint32_t* table, uint32_t size, vec index) {
 #if defined(STRATA_KERNEL_AVX512)
     if (size <= 16) return _mm512_permutexvar_epi32(index, vec::load_unaligned(table));
     return _mm512_i32gather_epi32(index, table, 4);
@@ -186,7 +189,7 @@ inline vec lookup(const uint32_t* table, uint32_t size, vec index) {
 struct column_keys {
     static constexpr int count = 7;
     vec v[count];
-    vec operator[](int i) const { return v[i]; }
+    STRATA_INLINE vec operator[](int i) const { return v[i]; }
 };
 
 /// Keys of lane `lane` of a stored column_keys, broadcast on use (one load-broadcast each, which
@@ -194,15 +197,15 @@ struct column_keys {
 struct broadcast_keys {
     const uint32_t* table; ///< column_keys::count rows of `lanes` values
     uint32_t lane;
-    vec operator[](int i) const { return vec(table[i * lanes + lane]); }
+    STRATA_INLINE vec operator[](int i) const { return vec(table[i * lanes + lane]); }
 };
 
 template <class K>
-inline permutation_keys keys_at(const K& k, int first) {
+STRATA_INLINE permutation_keys keys_at(const K& k, int first) {
     return {k[first], k[first + 1], k[first + 2], k[first + 3], k[first + 4]};
 }
 
-inline void set_permutation_keys(column_keys& k, int first, vec key) {
+STRATA_INLINE void set_permutation_keys(column_keys& k, int first, vec key) {
     const permutation_keys p = permutation_keys_of(key);
     k.v[first] = p.k0;
     k.v[first + 1] = p.odd1;
@@ -211,17 +214,18 @@ inline void set_permutation_keys(column_keys& k, int first, vec key) {
     k.v[first + 4] = p.odd0;
 }
 
-inline vec stratum_value(const kernel_column& col, vec stratum, vec jitter) {
+STRATA_INLINE vec stratum_value(const kernel_column& col, vec stratum, vec jitter) {
     return lookup(col.low, col.strata, stratum) +
            mulhi32(jitter, lookup(col.span, col.strata, stratum));
 }
 
 struct random_body {
-    void keys(const kernel_plan&, const kernel_column& col, vec pixel_key, column_keys& k) const {
+    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, vec pixel_key,
+                            column_keys& k) const {
         k.v[0] = absorb(absorb(pixel_key, col.dimension_id), purpose_random + col.component);
     }
     template <class K>
-    vec value(const kernel_plan&, const kernel_column& col, const K& k, vec s) const {
+    STRATA_INLINE vec value(const kernel_plan&, const kernel_column& col, const K& k, vec s) const {
         return absorb(absorb(k[0], s), col.element);
     }
 };
@@ -250,7 +254,7 @@ constexpr small_tables make_small_tables() {
 constexpr small_tables first_points = make_small_tables();
 
 /// Whether every index a zero-two column uses (below spp * n) fits one in-register table.
-inline bool small_index_space(const kernel_plan& plan, const kernel_column& col) {
+STRATA_INLINE bool small_index_space(const kernel_plan& plan, const kernel_column& col) {
 #if defined(STRATA_KERNEL_AVX512)
     return uint64_t{plan.spp} * col.array_size <= 16;
 #elif defined(STRATA_KERNEL_AVX2)
@@ -264,8 +268,8 @@ inline bool small_index_space(const kernel_plan& plan, const kernel_column& col)
 
 /// zero-two.  Keys: 0-4 the sample shuffle, 5 the XOR scramble, 6 the array-block shuffle base.
 struct zero_two_body {
-    void keys(const kernel_plan& plan, const kernel_column& col, vec pixel_key,
-              column_keys& k) const {
+    STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col, vec pixel_key,
+                            column_keys& k) const {
         if (!plan.randomized) return;
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
@@ -274,7 +278,8 @@ struct zero_two_body {
     }
     /// The sequence index a sample uses (the same for both components of a 2D dimension).
     template <class K>
-    static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k, vec s) {
+    STRATA_INLINE static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k,
+                                      vec s) {
         if (!plan.randomized) return s * vec(col.array_size) + vec(col.element);
         const vec block = permute(s, plan.spp, keys_at(k, 0));
         vec index = block * vec(col.array_size);
@@ -282,16 +287,17 @@ struct zero_two_body {
             index += permute(vec(col.element), col.array_size, absorb(k[6], block));
         return index;
     }
-    static vec first(const kernel_plan& plan, const kernel_column& col, vec index) {
+    STRATA_INLINE static vec first(const kernel_plan& plan, const kernel_column& col, vec index) {
         if (small_index_space(plan, col)) return lookup(first_points.vdc, 16, index);
         return reverse_bits(index);
     }
-    static vec second(const kernel_plan& plan, const kernel_column& col, vec index) {
+    STRATA_INLINE static vec second(const kernel_plan& plan, const kernel_column& col, vec index) {
         if (small_index_space(plan, col)) return lookup(first_points.sobol, 16, index);
         return sobol2(index);
     }
     template <class K>
-    vec value(const kernel_plan& plan, const kernel_column& col, const K& k, vec s) const {
+    STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
+                            vec s) const {
         const vec index = index_of(plan, col, k, s);
         const vec point =
             (col.two_d && col.component == 1) ? second(plan, col, index) : first(plan, col, index);
@@ -300,8 +306,9 @@ struct zero_two_body {
     /// Both components of a 2D dimension: one permuted index serves both (their keys differ only
     /// in the scramble).
     template <class K>
-    void pair(const kernel_plan& plan, const kernel_column& cx, const kernel_column& cy,
-              const K& kx, const K& ky, vec s, vec& x, vec& y) const {
+    STRATA_INLINE void pair(const kernel_plan& plan, const kernel_column& cx,
+                            const kernel_column& cy, const K& kx, const K& ky, vec s, vec& x,
+                            vec& y) const {
         const vec index = index_of(plan, cx, kx, s);
         x = first(plan, cx, index);
         y = second(plan, cy, index);
@@ -319,7 +326,8 @@ struct strata_body {
     static uint32_t permutation_tag(const kernel_column& col) {
         return latin ? purpose_strata + col.component : purpose_strata;
     }
-    void keys(const kernel_plan&, const kernel_column& col, vec pixel_key, column_keys& k) const {
+    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, vec pixel_key,
+                            column_keys& k) const {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         if (col.is_array) {
             k.v[6] = absorb(dim_key, purpose_array_set);
@@ -329,7 +337,8 @@ struct strata_body {
         k.v[5] = absorb(dim_key, purpose_jitter + col.component);
     }
     template <class K>
-    vec value(const kernel_plan& plan, const kernel_column& col, const K& k, vec s) const {
+    STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
+                            vec s) const {
         vec stratum, jitter(0x80000000u);
         if (col.is_array) {
             // Each sample's array is a set of its own: its keys depend on the sample.
@@ -352,8 +361,9 @@ struct strata_body {
     /// stratified 2D: both components share the stratum (lhs permutes them independently, so it
     /// has no pair form).
     template <class K>
-    void pair(const kernel_plan& plan, const kernel_column& cx, const kernel_column& cy,
-              const K& kx, const K& ky, vec s, vec& x, vec& y) const requires(!latin) {
+    STRATA_INLINE void pair(const kernel_plan& plan, const kernel_column& cx,
+                            const kernel_column& cy, const K& kx, const K& ky, vec s, vec& x,
+                            vec& y) const requires(!latin) {
         vec stratum, jx(0x80000000u), jy(0x80000000u);
         if (cx.is_array) {
             const vec set_key = absorb(kx[6], s);
@@ -378,20 +388,21 @@ struct strata_body {
 
 /// The radical-inverse family: the film's pattern plus one rotation per (pixel, column).
 struct radical_inverse_body {
-    void keys(const kernel_plan& plan, const kernel_column& col, vec pixel_key,
-              column_keys& k) const {
+    STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col, vec pixel_key,
+                            column_keys& k) const {
         k.v[0] = plan.randomized ? absorb(absorb(pixel_key, purpose_rotation), col.column_index)
                                  : vec(0u);
     }
     template <class K>
-    vec value(const kernel_plan& plan, const kernel_column& col, const K& k, vec s) const {
+    STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
+                            vec s) const {
         return lookup(col.raw, plan.spp, s) + k[0];
     }
 };
 
 /// to_unit_float lane by lane: the largest float <= u / 2^32 (reference:
 /// include/strata/convert.hpp).
-inline xsimd::batch<float, arch> unit_float(vec u) {
+STRATA_INLINE xsimd::batch<float, arch> unit_float(vec u) {
     const xsimd::batch<float, arch> scale(0x1p-32f);
 #if defined(STRATA_KERNEL_AVX512)
     // AVX-512 converts with an explicit rounding mode: toward zero is exactly the definition, and
@@ -417,7 +428,7 @@ inline xsimd::batch<float, arch> unit_float(vec u) {
 /// Store the first `count` lanes of v at element `offset` of the tile's planes: as 32-bit
 /// fractions, or converted to float right here (integers first, floats last, converted once).
 template <bool to_float>
-inline void store(void* out, uint64_t offset, vec v, uint32_t count) {
+STRATA_INLINE void store(void* out, uint64_t offset, vec v, uint32_t count) {
     if constexpr (to_float) {
         const xsimd::batch<float, arch> f = unit_float(v);
         float* dst = static_cast<float*>(out) + offset;
@@ -449,7 +460,7 @@ inline void store(void* out, uint64_t offset, vec v, uint32_t count) {
     }
 }
 
-inline vec lane_indices() {
+STRATA_INLINE vec lane_indices() {
     alignas(64) uint32_t iota[lanes];
     for (int i = 0; i < lanes; ++i)
         iota[i] = static_cast<uint32_t>(i);
@@ -460,7 +471,9 @@ inline vec lane_indices() {
 /// per lane.  Pixel coordinates and sample indices advance by constant steps with one
 /// conditional wrap each, so no lane needs a division.
 template <bool to_float, class Body>
-void walk_lanes(const kernel_plan& plan, const kernel_tile& tile, Body body) {
+void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
+    const kernel_plan plan = shared_plan; // local copies, as in walk_pixels
+    const kernel_tile tile = shared_tile;
     const uint32_t spp = plan.spp;
     const uint64_t total = tile.plane_size;
     const uint32_t ds = lanes % spp, dp = lanes / spp;
@@ -480,7 +493,7 @@ void walk_lanes(const kernel_plan& plan, const kernel_tile& tile, Body body) {
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
         const vec pixel_key = absorb(absorb(seed, x0 + px), y0 + py);
         for (uint32_t c = 0; c < plan.column_count; ++c) {
-            const kernel_column& col = plan.columns[c];
+            const kernel_column col = plan.columns[c];
             column_keys k;
             for (vec& v : k.v)
                 v = vec(0u);
@@ -507,7 +520,7 @@ constexpr bool has_pair = requires(const Body& b, const kernel_plan& p, const ke
 };
 
 /// Whether columns c and c + 1 are the two components of one 2D dimension (or array element).
-inline bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
+STRATA_INLINE bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
     if (c + 1 >= plan.column_count) return false;
     const kernel_column &x = plan.columns[c], &y = plan.columns[c + 1];
     return x.two_d && x.component == 0 && y.component == 1 && x.dimension_id == y.dimension_id &&
@@ -516,10 +529,12 @@ inline bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
 
 /// walk_pixels for a pair of columns: both components of each sample from one pair() call.
 template <bool to_float, class Body>
-void walk_pair(const kernel_plan& plan, const kernel_tile& tile, const Body& body, uint32_t c,
-               vec pixel_key, const column_keys& kx, uint32_t first_pixel, uint32_t batch) {
+STRATA_INLINE void walk_pair(const kernel_plan& plan, const kernel_tile& tile, const Body& body,
+                             uint32_t c, vec pixel_key, const column_keys& kx, uint32_t first_pixel,
+                             uint32_t batch) {
     const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
-    const kernel_column &cx = plan.columns[c], &cy = plan.columns[c + 1];
+    // Local copies: the output stores cannot alias them, so per-column work leaves the loop.
+    const kernel_column cx = plan.columns[c], cy = plan.columns[c + 1];
     column_keys ky;
     for (vec& v : ky.v)
         v = vec(0u);
@@ -546,7 +561,11 @@ void walk_pair(const kernel_plan& plan, const kernel_tile& tile, const Body& bod
 /// derived for `lanes` pixels at once (one pixel per lane), then broadcast to each pixel's
 /// sample vectors, so their cost is shared by all of a pixel's samples.
 template <bool to_float, class Body>
-void walk_pixels(const kernel_plan& plan, const kernel_tile& tile, Body body) {
+void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
+    // Local copies: intrinsic stores may alias anything, so fields read through references would
+    // be reloaded after every store; locals whose address stays here cannot be hit by them.
+    const kernel_plan plan = shared_plan;
+    const kernel_tile tile = shared_tile;
     const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
     const uint32_t pixels = tile.width * tile.height;
     const vec iota = lane_indices(), seed(plan.seed_key);
@@ -564,7 +583,7 @@ void walk_pixels(const kernel_plan& plan, const kernel_tile& tile, Body body) {
         const vec pixel_key =
             absorb(absorb(seed, vec::load_aligned(px_store)), vec::load_aligned(py_store));
         for (uint32_t c = 0; c < plan.column_count; ++c) {
-            const kernel_column& col = plan.columns[c];
+            const kernel_column col = plan.columns[c];
             column_keys k;
             for (vec& v : k.v)
                 v = vec(0u);
@@ -743,3 +762,5 @@ void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile) {
 }
 
 } // namespace strata::kernels::STRATA_KERNEL_NS
+
+#undef STRATA_INLINE
