@@ -77,10 +77,11 @@ void register_baseline_benchmarks() {
         }
 }
 
-/// Registers ceiling/store/<isa>/<bytes>: L1 (16 KiB), the 16x16-tile buffer sizes of the
-/// pinhole, camera and full layouts at 16 spp (32, 80 and 464 KiB, L2), L2 (512 KiB) and DRAM.
+/// Registers ceiling/store/<isa>/<bytes>: L1 (16 KiB), the sequence buffers (32 and 64 KiB), the
+/// 16x16-tile buffer sizes of the pinhole, camera and full layouts at 16 spp (32, 80 and 464 KiB,
+/// L2), L2 (512 KiB) and DRAM (1 GiB).
 void register_ceiling_benchmarks() {
-    const uint64_t sizes[] = {16u << 10,  32u << 10,  80u << 10,
+    const uint64_t sizes[] = {16u << 10,  32u << 10,  64u << 10,        80u << 10,
                               464u << 10, 512u << 10, uint64_t{1} << 30};
     for (const strata::dispatch::implementation& impl : strata::dispatch::registry()) {
         if (!impl.supported()) continue;

@@ -130,7 +130,8 @@ TEST_P(IsaMatchesReference, SequenceBatchesEveryBaseStartAndTail) {
     for (auto kind : {sequence_kind::van_der_corput, sequence_kind::sobol2})
         for (uint32_t scramble : {0u, 0x9e3779b9u})
             for (uint64_t first : starts)
-                for (uint64_t count : {1u, 2u, 3u, 5u, 15u, 16u, 17u, 33u, 40u}) {
+                for (uint64_t count : {1u, 2u, 3u, 5u, 15u, 16u, 17u, 33u, 40u, 300u, 1000u}) {
+                    if (first + count > (uint64_t{1} << 32)) continue;
                     sequence_spec s;
                     s.kind = kind;
                     s.scramble = scramble;

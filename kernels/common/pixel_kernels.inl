@@ -20,6 +20,7 @@
 
 #include <xsimd/xsimd.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -655,7 +656,48 @@ void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
 
 /// out[i] = the sequence's 32-bit fraction at index first + i, for i < count.
 /// @pre first + count <= 2^32 (hammersley_first: <= total).
+/// Van der Corput or Sobol' (both linear over GF(2)) of consecutive indices.  Inside an aligned
+/// block of 256 indices, f(base + k) = f(base) ^ f(k): one scalar evaluation per block, then one
+/// XOR with a table of the first 256 points per vector (limits.md, kernel (f)).  Blocks the range
+/// only partly covers are evaluated lane by lane.
+template <bool sobol>
+void fill_linear_sequence(uint32_t scramble, uint64_t first, uint32_t* out, uint64_t count) {
+    constexpr uint32_t block = 256;
+    const vec iota = lane_indices();
+    auto point = [](vec index) { return sobol ? sobol2(index) : reverse_bits(index); };
+    alignas(64) uint32_t table[block];
+    for (uint32_t k = 0; k < block; k += lanes)
+        point(vec(k) + iota).store_aligned(table + k);
+    uint64_t done = 0;
+    while (done < count) {
+        const uint64_t index = first + done;
+        const uint64_t in_block = index % block;
+        const uint64_t take = std::min<uint64_t>(block - in_block, count - done);
+        if (in_block == 0 && take == block) {
+            // f(base) for the block: its lowest lane (the table's entry 0 is f(0) = 0).
+            alignas(64) uint32_t head[lanes];
+            point(vec(static_cast<uint32_t>(index))).store_aligned(head);
+            const vec base(head[0] ^ scramble);
+            for (uint32_t k = 0; k < block; k += lanes)
+                (base ^ vec::load_aligned(table + k)).store_unaligned(out + done + k);
+        } else {
+            for (uint64_t k = 0; k < take; k += lanes) {
+                const vec v = point(vec(static_cast<uint32_t>(index + k)) + iota) ^ vec(scramble);
+                const uint64_t left = take - k;
+                store<false>(out, done + k, v,
+                             left < static_cast<uint64_t>(lanes) ? static_cast<uint32_t>(left)
+                                                                 : lanes);
+            }
+        }
+        done += take;
+    }
+}
+
 void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uint64_t count) {
+    if (plan.kind == sequence_kind::van_der_corput)
+        return fill_linear_sequence<false>(plan.scramble, first, out, count);
+    if (plan.kind == sequence_kind::sobol2)
+        return fill_linear_sequence<true>(plan.scramble, first, out, count);
     const vec iota = lane_indices();
     vec index = vec(static_cast<uint32_t>(first)) + iota;
     // Hammersley's i / N advances by lanes / N per vector: an exact fixed-point step with carry.
