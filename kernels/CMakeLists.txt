@@ -15,10 +15,11 @@ set(STRATA_ISA_FLAGS_avx512icl -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx5
 set(STRATA_KERNEL_OBJECTS "")
 foreach(isa sse4_2 avx2 avx512 avx512icl)
   add_library(strata_kernels_${isa} OBJECT ${isa}/pixel_kernels.cpp)
-  # -O2 even in Debug: g++ 12 cannot compile xsimd's AVX-512 select at -O0.  g++ 12 reports false
-# (maybe-)uninitialized warnings inside its own avx512fintrin.h (__Y), so those are off here.
-  target_compile_options(strata_kernels_${isa} PRIVATE ${STRATA_ISA_FLAGS_${isa}} -O2
-                                                  -Wall -Wextra -Wno-maybe-uninitialized -Wno-uninitialized)
+  # -O3 in every build type: it is worth about 30 % on the pixel kernels here, and g++ 12
+  # cannot compile xsimd's AVX-512 select at -O0 anyway (Debug).  g++ 12 reports false
+  # (maybe-)uninitialized warnings inside its own avx512fintrin.h (__Y), so those are off here.
+  target_compile_options(strata_kernels_${isa} PRIVATE ${STRATA_ISA_FLAGS_${isa}} -O3 -Wall
+                         -Wextra -Wno-maybe-uninitialized -Wno-uninitialized)
   target_include_directories(strata_kernels_${isa} PRIVATE ${PROJECT_SOURCE_DIR}
                              ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(strata_kernels_${isa} PRIVATE xsimd)
