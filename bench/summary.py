@@ -123,7 +123,7 @@ def main():
     target("zero-two camera 16 spp ≥ 25 % of store ceiling", z.get("roof") and
            100 * z["v1"] / z["roof"], 25, "%")
     for name, nbytes, bar in (("sobol02", 8192 * 2 * 4, 50), ("vdc", 8192 * 4, 40)):
-                v, roof = m.get("sequence/%s/%s" % (name, best)), ceiling(nbytes)
+        v, roof = m.get("sequence/%s/%s" % (name, best)), ceiling(nbytes)
         target("sequence/%s ≥ %d %% of store ceiling" % (name, bar), v and roof and 100 * v / roof,
                bar, "%")
     target("zero-two ≥ 15× scalar", z.get("scalar") and z["v1"] / z["scalar"], 15)
