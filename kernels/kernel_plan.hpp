@@ -19,10 +19,10 @@ struct kernel_column {
     uint32_t is_array;     ///< 1 for array columns.
     uint32_t two_d;        ///< 1 for components of 2D dimensions.
     uint32_t set_size;     ///< stratified / lhs: values stratified together (spp or n).
-    uint32_t strata;      ///< strata along this component (set_size, or nx / ny for stratified 2D).
-    uint32_t strata_x;    ///< stratified 2D: nx of the set (stratum t -> t % nx, t / nx).
-    const uint32_t* low;  ///< stratified / lhs: stratum lower bounds, `strata` entries.
-    const uint32_t* span; ///< stratified / lhs: stratum spans, `strata` entries.
+    uint32_t strata; ///< strata along this component (set_size, or nx / ny for stratified 2D).
+
+    const uint32_t* low;         ///< stratified / lhs: stratum lower bounds, `strata` entries.
+    const uint32_t* span;        ///< stratified / lhs: stratum spans, `strata` entries.
     const uint32_t* index_along; ///< stratified 2D: t % nx (x) or t / nx (y), set_size entries.
     const uint32_t* raw;         ///< radical inverse family: the unrotated value of each sample.
     uint32_t column_index;       ///< Position of the column in the layout.

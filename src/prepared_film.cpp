@@ -87,7 +87,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
             if (film.sampler == sampler_kind::stratified && k.two_d) {
                 const auto [nx, ny] = strata_split(k.set_size);
                 k.strata = col.component == 0 ? nx : ny;
-                k.strata_x = nx;
+
                 k.index_along = along_table(k.set_size, col.component);
             }
             k.low = bounds_table(k.strata, false);
