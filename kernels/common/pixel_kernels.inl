@@ -20,7 +20,6 @@
 
 #include <xsimd/xsimd.hpp>
 
-#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -672,7 +671,8 @@ void fill_linear_sequence(uint32_t scramble, uint64_t first, uint32_t* out, uint
     while (done < count) {
         const uint64_t index = first + done;
         const uint64_t in_block = index % block;
-        const uint64_t take = std::min<uint64_t>(block - in_block, count - done);
+        // No std::min here: kernel TUs keep to their own namespace (no shared inline code).
+        const uint64_t take = block - in_block < count - done ? block - in_block : count - done;
         if (in_block == 0 && take == block) {
             // f(base) for the block: its lowest lane (the table's entry 0 is f(0) = 0).
             alignas(64) uint32_t head[lanes];
