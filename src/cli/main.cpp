@@ -347,6 +347,11 @@ int run(int argc, char** argv) {
     }
     const std::string command = argv[1];
     const std::vector<std::string> words(argv + 2, argv + argc);
+    for (const std::string& w : words)
+        if (w == "--help" || w == "-h") {
+            std::fputs(usage_text, stdout);
+            return 0;
+        }
     try {
         if (command == "generate") return command_generate(words);
         if (command == "points") return command_points(words);
