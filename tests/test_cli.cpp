@@ -332,6 +332,9 @@ TEST_F(Cli, InfoListsImplementations) {
     EXPECT_NE(r.out.find("scalar"), std::string::npos);
     EXPECT_NE(r.out.find("dispatch picks: " + strata::default_isa()), std::string::npos);
     EXPECT_EQ(run("info --x").status, 2);
+    const result help = run("generate --help");
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("usage:"), std::string::npos);
 }
 
 } // namespace
