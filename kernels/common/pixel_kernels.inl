@@ -546,7 +546,22 @@ STRATA_INLINE void walk_pair(const kernel_plan& plan, const kernel_tile& tile, c
     }
     const vec iota = lane_indices();
     uint64_t offset = uint64_t{first_pixel} * spp;
-    for (uint32_t q = 0; q < batch; ++q) {
+    uint32_t q = 0;
+    if (vectors_per_pixel == 1) {
+        // Two pixels per step: two independent permutation chains in flight.
+        for (; q + 2 <= batch; q += 2, offset += 2 * lanes) {
+            const broadcast_keys ax{store_x, q}, ay{store_y, q}, bx{store_x, q + 1},
+                by{store_y, q + 1};
+            vec x0, y0, x1, y1;
+            body.pair(plan, cx, cy, ax, ay, iota, x0, y0);
+            body.pair(plan, cx, cy, bx, by, iota, x1, y1);
+            store<to_float>(tile.out, c * tile.plane_size + offset, x0, lanes);
+            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset, y0, lanes);
+            store<to_float>(tile.out, c * tile.plane_size + offset + lanes, x1, lanes);
+            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset + lanes, y1, lanes);
+        }
+    }
+    for (; q < batch; ++q) {
         const broadcast_keys mx{store_x, q}, my{store_y, q};
         for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
             vec x, y;
@@ -598,7 +613,15 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
             for (int i = 0; i < column_keys::count; ++i)
                 k.v[i].store_aligned(key_store + i * lanes);
             uint64_t offset = c * tile.plane_size + uint64_t{first_pixel} * spp;
-            for (uint32_t q = 0; q < batch; ++q) {
+            uint32_t q = 0;
+            if (vectors_per_pixel == 1) // two pixels per step, as in walk_pair
+                for (; q + 2 <= batch; q += 2, offset += 2 * lanes) {
+                    const vec a = body.value(plan, col, broadcast_keys{key_store, q}, iota);
+                    const vec b = body.value(plan, col, broadcast_keys{key_store, q + 1}, iota);
+                    store<to_float>(tile.out, offset, a, lanes);
+                    store<to_float>(tile.out, offset + lanes, b, lanes);
+                }
+            for (; q < batch; ++q) {
                 const broadcast_keys mine{key_store, q};
                 for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes)
                     store<to_float>(tile.out, offset,
