@@ -267,10 +267,12 @@ STRATA_INLINE bool small_index_space(const kernel_plan& plan, const kernel_colum
 }
 
 /// zero-two.  Keys: 0-4 the sample shuffle, 5 the XOR scramble, 6 the array-block shuffle base.
+/// Randomization is a template parameter so that the hot loops carry no test for it.
+template <bool randomized>
 struct zero_two_body {
-    STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col, vec pixel_key,
+    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, vec pixel_key,
                             column_keys& k) const {
-        if (!plan.randomized) return;
+        if (!randomized) return;
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
         k.v[5] = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
@@ -280,7 +282,7 @@ struct zero_two_body {
     template <class K>
     STRATA_INLINE static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k,
                                       vec s) {
-        if (!plan.randomized) return s * vec(col.array_size) + vec(col.element);
+        if (!randomized) return s * vec(col.array_size) + vec(col.element);
         const vec block = permute(s, plan.spp, keys_at(k, 0));
         vec index = block * vec(col.array_size);
         if (col.array_size > 1)
@@ -301,7 +303,7 @@ struct zero_two_body {
         const vec index = index_of(plan, col, k, s);
         const vec point =
             (col.two_d && col.component == 1) ? second(plan, col, index) : first(plan, col, index);
-        return plan.randomized ? point ^ k[5] : point;
+        return randomized ? point ^ k[5] : point;
     }
     /// Both components of a 2D dimension: one permuted index serves both (their keys differ only
     /// in the scramble).
@@ -312,7 +314,7 @@ struct zero_two_body {
         const vec index = index_of(plan, cx, kx, s);
         x = first(plan, cx, index);
         y = second(plan, cy, index);
-        if (plan.randomized) {
+        if (randomized) {
             x ^= kx[5];
             y ^= ky[5];
         }
@@ -652,7 +654,10 @@ void fill(const kernel_plan& plan, const kernel_tile& tile) {
         walk<to_float>(plan, tile, strata_body<true>{});
         break;
     case kernel_sampler::zero_two:
-        walk<to_float>(plan, tile, zero_two_body{});
+        if (plan.randomized)
+            walk<to_float>(plan, tile, zero_two_body<true>{});
+        else
+            walk<to_float>(plan, tile, zero_two_body<false>{});
         break;
     case kernel_sampler::radical_inverse:
         walk<to_float>(plan, tile, radical_inverse_body{});
