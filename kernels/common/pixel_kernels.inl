@@ -588,14 +588,19 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
     const vec iota = lane_indices(), seed(plan.seed_key);
     alignas(64) uint32_t px_store[lanes], py_store[lanes];
     alignas(64) uint32_t key_store[column_keys::count * lanes];
+    uint32_t cursor_x = 0, cursor_y = 0; // tile-local coordinates of the batch's next pixel
     for (uint32_t first_pixel = 0; first_pixel < pixels; first_pixel += lanes) {
         const uint32_t batch = pixels - first_pixel < static_cast<uint32_t>(lanes)
                                    ? pixels - first_pixel
                                    : static_cast<uint32_t>(lanes);
+        // Walk the pixels' coordinates with a cursor: no division per pixel.
         for (int i = 0; i < lanes; ++i) {
-            const uint32_t p = first_pixel + static_cast<uint32_t>(i);
-            px_store[i] = tile.x0 + p % tile.width;
-            py_store[i] = tile.y0 + p / tile.width;
+            px_store[i] = tile.x0 + cursor_x;
+            py_store[i] = tile.y0 + cursor_y;
+            if (++cursor_x == tile.width) {
+                cursor_x = 0;
+                ++cursor_y;
+            }
         }
         const vec pixel_key =
             absorb(absorb(seed, vec::load_aligned(px_store)), vec::load_aligned(py_store));
