@@ -109,13 +109,12 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
     // Small work must not pay for waking workers: one thread, one tile, or less than about
     // 50 microseconds of generation runs on the calling thread.
     constexpr uint64_t inline_values = uint64_t{1} << 16;
-    const uint64_t values =
-        uint64_t{f.width} * f.height * impl_->layout.spp * impl_->layout.columns.size();
+    const uint64_t values = impl_->values_in({0, 0, f.width, f.height});
     if (threads == 1 || tiles == 1 || values < inline_values) {
         body(tbb::blocked_range<uint64_t>(0, tiles, 1));
         return;
     }
-        auto run = [&] {
+    auto run = [&] {
         tbb::parallel_for(tbb::blocked_range<uint64_t>(0, tiles, 1), body,
                           tbb::simple_partitioner{});
     };

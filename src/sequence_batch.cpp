@@ -11,11 +11,17 @@ namespace strata {
 
 namespace {
 
+/// Whether b is in strata's prime table (binary search; the table is sorted).
 bool is_prime_base(uint32_t b) {
-    if (b < 2 || b >= 131072) return false;
-    for (uint32_t d = 2; d * d <= b; ++d)
-        if (b % d == 0) return false;
-    return true;
+    uint32_t lo = 0, hi = prime_count();
+    while (lo < hi) {
+        const uint32_t mid = lo + (hi - lo) / 2;
+        if (prime(mid) < b)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo < prime_count() && prime(lo) == b;
 }
 
 /// The kernel plan, or false when the request needs the scalar reference.

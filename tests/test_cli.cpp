@@ -97,6 +97,14 @@ class Cli : public ::testing::Test {
         EXPECT_TRUE(outputs().empty()) << args;
     }
 
+    /// Run a command that must succeed writing `name` (appended as --out); return its data.
+    std::vector<float> produce(const std::string& args, const std::string& name,
+                               std::vector<uint64_t>& shape) {
+        const result r = run(args + " --out " + path(name));
+        EXPECT_EQ(r.status, 0) << args << "\n" << r.err;
+        return read_npy(path(name), shape);
+    }
+
     fs::path dir_;
 };
 
@@ -152,12 +160,10 @@ TEST_F(Cli, GenerateDefaultsAndZeroTwoRounding) {
 }
 
 TEST_F(Cli, RawPatternOption) {
-    const result r = run("generate --sampler lhs --spp 4 --width 1 --height 1 --randomize none "
-                         "--out " +
-                         path("l.npy"));
-    ASSERT_EQ(r.status, 0) << r.err;
     std::vector<uint64_t> shape;
-    const auto d = read_npy(path("l.npy"), shape);
+    const auto d = produce("generate --sampler lhs --spp 4 --width 1 --height 1 --randomize none",
+                           "l.npy", shape);
+    ASSERT_EQ(shape, (std::vector<uint64_t>{1, 1, 4, 2}));
     for (int s = 0; s < 4; ++s)
         EXPECT_NEAR(d[s * 2], (s + 0.5) / 4, 1e-7);
 }
@@ -253,38 +259,30 @@ TEST_F(Cli, InterruptedRunLeavesNoFiles) {
 }
 
 TEST_F(Cli, PointsMatchTheSequences) {
-    result r =
-        run("points --sequence halton --count 50 --start 1000 --dims 4 --out " + path("h.npy"));
-    ASSERT_EQ(r.status, 0) << r.err;
     std::vector<uint64_t> shape;
-    auto d = read_npy(path("h.npy"), shape);
+    auto d = produce("points --sequence halton --count 50 --start 1000 --dims 4", "h.npy", shape);
     ASSERT_EQ(shape, (std::vector<uint64_t>{50, 4}));
     for (uint64_t row = 0; row < 50; ++row)
         for (uint32_t j = 0; j < 4; ++j)
             ASSERT_EQ(d[row * 4 + j],
                       strata::radical_inverse_float({strata::prime(j)}, 1000 + row));
 
-    r = run("points --sequence hammersley-zaremba --count 7 --dims 3 --out " + path("z.npy"));
-    ASSERT_EQ(r.status, 0) << r.err;
-    d = read_npy(path("z.npy"), shape);
+    d = produce("points --sequence hammersley-zaremba --count 7 --dims 3", "z.npy", shape);
     for (uint64_t row = 0; row < 7; ++row) {
         EXPECT_EQ(d[row * 3], strata::hammersley_first_float(row, 7));
         EXPECT_EQ(d[row * 3 + 2],
                   strata::radical_inverse_float({3, strata::digit_fold::zaremba}, row));
     }
 
-    r = run("points --sequence sobol02 --count 16 --start 4294967288 --out " + path("s.npy"));
-    ASSERT_EQ(r.status, 0) << r.err; // crosses 2^32: handled at 64-bit precision
-    d = read_npy(path("s.npy"), shape);
+    // Crosses 2^32: handled at 64-bit precision.
+    d = produce("points --sequence sobol02 --count 16 --start 4294967288", "s.npy", shape);
     ASSERT_EQ(shape, (std::vector<uint64_t>{16, 2}));
     for (uint64_t row = 0; row < 16; ++row) {
         EXPECT_EQ(d[row * 2], strata::to_unit_float(strata::van_der_corput64(4294967288 + row)));
         EXPECT_EQ(d[row * 2 + 1], strata::to_unit_float(strata::sobol2_64(4294967288 + row)));
     }
 
-    r = run("points --sequence vdc --count 16 --scramble xor --seed 5 --out " + path("v.npy"));
-    ASSERT_EQ(r.status, 0) << r.err;
-    d = read_npy(path("v.npy"), shape);
+    d = produce("points --sequence vdc --count 16 --scramble xor --seed 5", "v.npy", shape);
     std::set<int> cells;
     for (float v : d)
         cells.insert(static_cast<int>(v * 16));

@@ -276,7 +276,7 @@ struct zero_two_body {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
         k.v[5] = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
-        k.v[6] = absorb(dim_key, purpose_shuffle_block);
+        if (col.array_size > 1) k.v[6] = absorb(dim_key, purpose_shuffle_block); // arrays only
     }
     /// The sequence index a sample uses (the same for both components of a 2D dimension).
     template <class K>
@@ -338,27 +338,42 @@ struct strata_body {
         set_permutation_keys(k, 0, absorb(dim_key, permutation_tag(col)));
         k.v[5] = absorb(dim_key, purpose_jitter + col.component);
     }
+    /// The stratum a sample's value falls in, and what its jitter is keyed by.  Camera
+    /// dimensions stratify the pixel's samples; an array stratifies the n values of one sample,
+    /// so its keys depend on the sample.
+    struct slot_state {
+        vec stratum, set_key, slot;
+    };
+    template <class K>
+    STRATA_INLINE static slot_state stratum_of(const kernel_plan& plan, const kernel_column& col,
+                                               const K& k, vec s) {
+        slot_state st{s, vec(0u), s};
+        if (col.is_array) {
+            st.set_key = absorb(k[6], s);
+            st.slot = vec(col.element);
+            st.stratum = plan.randomized ? permute(st.slot, col.set_size,
+                                                   absorb(st.set_key, permutation_tag(col)))
+                                         : st.slot;
+        } else if (plan.randomized) {
+            st.stratum = permute(s, col.set_size, keys_at(k, 0));
+        }
+        return st;
+    }
+    template <class K>
+    STRATA_INLINE static vec jitter_of(const kernel_plan& plan, const kernel_column& col,
+                                       const K& k, const slot_state& st) {
+        if (!(plan.randomized && plan.jitter)) return vec(0x80000000u); // the stratum's centre
+        return col.is_array ? absorb(absorb(st.set_key, purpose_jitter + col.component), st.slot)
+                            : absorb(k[5], st.slot);
+    }
     template <class K>
     STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
                             vec s) const {
-        vec stratum, jitter(0x80000000u);
-        if (col.is_array) {
-            // Each sample's array is a set of its own: its keys depend on the sample.
-            const vec set_key = absorb(k[6], s);
-            const vec slot(col.element);
-            stratum = plan.randomized
-                          ? permute(slot, col.set_size, absorb(set_key, permutation_tag(col)))
-                          : slot;
-            if (plan.randomized && plan.jitter)
-                jitter = absorb(absorb(set_key, purpose_jitter + col.component), slot);
-        } else {
-            stratum = plan.randomized ? permute(s, col.set_size, keys_at(k, 0)) : s;
-            if (plan.randomized && plan.jitter) jitter = absorb(k[5], s);
-        }
+        const slot_state st = stratum_of(plan, col, k, s);
         const vec along = (!latin && col.index_along != nullptr)
-                              ? lookup(col.index_along, col.set_size, stratum)
-                              : stratum;
-        return stratum_value(col, along, jitter);
+                              ? lookup(col.index_along, col.set_size, st.stratum)
+                              : st.stratum;
+        return stratum_value(col, along, jitter_of(plan, col, k, st));
     }
     /// stratified 2D: both components share the stratum (lhs permutes them independently, so it
     /// has no pair form).
@@ -366,25 +381,11 @@ struct strata_body {
     STRATA_INLINE void pair(const kernel_plan& plan, const kernel_column& cx,
                             const kernel_column& cy, const K& kx, const K& ky, vec s, vec& x,
                             vec& y) const requires(!latin) {
-        vec stratum, jx(0x80000000u), jy(0x80000000u);
-        if (cx.is_array) {
-            const vec set_key = absorb(kx[6], s);
-            const vec slot(cx.element);
-            stratum = plan.randomized ? permute(slot, cx.set_size, absorb(set_key, purpose_strata))
-                                      : slot;
-            if (plan.randomized && plan.jitter) {
-                jx = absorb(absorb(set_key, purpose_jitter), slot);
-                jy = absorb(absorb(set_key, purpose_jitter + 1), slot);
-            }
-        } else {
-            stratum = plan.randomized ? permute(s, cx.set_size, keys_at(kx, 0)) : s;
-            if (plan.randomized && plan.jitter) {
-                jx = absorb(kx[5], s);
-                jy = absorb(ky[5], s);
-            }
-        }
-        x = stratum_value(cx, lookup(cx.index_along, cx.set_size, stratum), jx);
-        y = stratum_value(cy, lookup(cy.index_along, cy.set_size, stratum), jy);
+        const slot_state st = stratum_of(plan, cx, kx, s);
+        x = stratum_value(cx, lookup(cx.index_along, cx.set_size, st.stratum),
+                          jitter_of(plan, cx, kx, st));
+        y = stratum_value(cy, lookup(cy.index_along, cy.set_size, st.stratum),
+                          jitter_of(plan, cy, ky, st));
     }
 };
 
@@ -823,7 +824,8 @@ void store_ceiling(float* dst, uint64_t count, float value) {
     }
     for (; i + lanes <= count; i += lanes)
         v.store_unaligned(dst + i);
-    if (i < count) store<true>(dst, i, vec(0u), static_cast<uint32_t>(count - i));
+    for (; i < count; ++i) // the benchmarks' sizes are whole vectors; this only keeps it correct
+        dst[i] = value;
 }
 
 /// Fill every column of one tile with 32-bit fractions (see kernel_plan.hpp).

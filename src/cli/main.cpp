@@ -208,7 +208,8 @@ int command_generate(const std::vector<std::string>& words) {
     eng.generate(options, [&](const tile_buffer& tile) {
         // Interleave one tile row at a time: pixels of a row are contiguous in the (H, W, N, D)
         // array, so each row is a single write.
-        std::vector<float> row(uint64_t{tile.rect.width} * spp * columns);
+        thread_local std::vector<float> row; // per worker, reused: no allocation per tile
+        row.resize(uint64_t{tile.rect.width} * spp * columns);
         for (uint32_t y = 0; y < tile.rect.height; ++y) {
             for (uint32_t x = 0; x < tile.rect.width; ++x)
                 for (uint64_t s = 0; s < spp; ++s)

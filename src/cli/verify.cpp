@@ -98,7 +98,8 @@ int command_verify(const std::vector<std::string>& words) {
     for (const verify_case& c : cases) {
         const engine scalar(c.film, c.request, "scalar");
         std::vector<engine> vectors;
-        for (const std::string& isa : isas) vectors.emplace_back(c.film, c.request, isa);
+        for (const std::string& isa : isas)
+            vectors.emplace_back(c.film, c.request, isa);
         const uint64_t columns = scalar.layout().columns.size(), spp = scalar.layout().spp;
         for (uint32_t y0 = 0; y0 < c.film.height; y0 += c.tile_h)
             for (uint32_t x0 = 0; x0 < c.film.width; x0 += c.tile_w) {

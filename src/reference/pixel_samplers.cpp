@@ -60,33 +60,25 @@ stratification_set set_of(const column& col, uint32_t dim_key, uint32_t spp, uin
     return {dim_key, spp, sample};
 }
 
-uint32_t stratified(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
-                    bool randomized, bool jitter) {
+/// stratified and lhs: the same body; they differ in which permutation picks the stratum.
+/// Latin hypercube permutes each component with its own key (that is what makes it Latin rather
+/// than diagonal) over 1D strata; stratified shares one stratum between the components of a 2D
+/// dimension and splits it into nx x ny.
+uint32_t strata_sample(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
+                       bool randomized, bool jitter, bool latin) {
     const stratification_set set = set_of(col, dim_key, spp, sample);
+    const uint32_t tag = latin ? purpose_strata + col.component : purpose_strata;
     const uint32_t stratum =
-        randomized ? permute(set.slot, set.size, absorb(set.key, purpose_strata)) : set.slot;
-    const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
-                       col.kind == dimension_kind::array_2d;
+        randomized ? permute(set.slot, set.size, absorb(set.key, tag)) : set.slot;
     const uint32_t u = (randomized && jitter)
                            ? absorb(absorb(set.key, purpose_jitter + col.component), set.slot)
                            : 0x80000000u;
-    if (!two_d) return stratum_point(stratum, set.size, u);
+    const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
+                       col.kind == dimension_kind::array_2d;
+    if (latin || !two_d) return stratum_point(stratum, set.size, u);
     const auto [nx, ny] = strata_split(set.size);
     return col.component == 0 ? stratum_point(stratum % nx, nx, u)
                               : stratum_point(stratum / nx, ny, u);
-}
-
-uint32_t latin_hypercube(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
-                         bool randomized, bool jitter) {
-    const stratification_set set = set_of(col, dim_key, spp, sample);
-    // An independent permutation per component is what makes it Latin rather than diagonal.
-    const uint32_t row =
-        randomized ? permute(set.slot, set.size, absorb(set.key, purpose_strata + col.component))
-                   : set.slot;
-    const uint32_t u = (randomized && jitter)
-                           ? absorb(absorb(set.key, purpose_jitter + col.component), set.slot)
-                           : 0x80000000u;
-    return stratum_point(row, set.size, u);
 }
 
 } // namespace
@@ -117,9 +109,9 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
     case sampler_kind::random:
         return absorb(absorb(absorb(dim_key, purpose_random + col.component), sample), col.element);
     case sampler_kind::stratified:
-        return stratified(col, dim_key, spp, sample, randomized, film.jitter);
+        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, false);
     case sampler_kind::lhs:
-        return latin_hypercube(col, dim_key, spp, sample, randomized, film.jitter);
+        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, true);
     case sampler_kind::zero_two:
         return zero_two(col, dim_key, spp, sample, randomized);
     case sampler_kind::halton:
