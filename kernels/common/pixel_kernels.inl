@@ -270,13 +270,27 @@ STRATA_INLINE bool small_index_space(const kernel_plan& plan, const kernel_colum
 /// Randomization is a template parameter so that the hot loops carry no test for it.
 template <bool randomized>
 struct zero_two_body {
+    STRATA_INLINE static vec shared_keys(const kernel_column& col, vec pixel_key, column_keys& k) {
+        const vec dim_key = absorb(pixel_key, col.dimension_id);
+        set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
+        if (col.array_size > 1) k.v[6] = absorb(dim_key, purpose_shuffle_block); // arrays only
+        return dim_key;
+    }
     STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, vec pixel_key,
                             column_keys& k) const {
         if (!randomized) return;
-        const vec dim_key = absorb(pixel_key, col.dimension_id);
-        set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
+        const vec dim_key = shared_keys(col, pixel_key, k);
         k.v[5] = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
-        if (col.array_size > 1) k.v[6] = absorb(dim_key, purpose_shuffle_block); // arrays only
+    }
+    /// Keys of both components of a 2D dimension for pair(): the components share the dimension
+    /// key and the shuffle, so only the scrambles are derived twice (pair() reads only slot 5 of
+    /// ky; the reference derives the same values per component).
+    STRATA_INLINE void pair_keys(const kernel_plan&, const kernel_column& cx, vec pixel_key,
+                                 column_keys& kx, column_keys& ky) const {
+        if (!randomized) return;
+        const vec dim_key = shared_keys(cx, pixel_key, kx);
+        kx.v[5] = absorb(dim_key, purpose_scramble_x);
+        ky.v[5] = absorb(dim_key, purpose_scramble_y);
     }
     /// The sequence index a sample uses (the same for both components of a 2D dimension).
     template <class K>
@@ -284,6 +298,7 @@ struct zero_two_body {
                                       vec s) {
         if (!randomized) return s * vec(col.array_size) + vec(col.element);
         const vec block = permute(s, plan.spp, keys_at(k, 0));
+        if (col.array_size == 1) return block; // camera dimensions: no array block
         vec index = block * vec(col.array_size);
         if (col.array_size > 1)
             index += permute(vec(col.element), col.array_size, absorb(k[6], block));
@@ -337,6 +352,13 @@ struct strata_body {
         }
         set_permutation_keys(k, 0, absorb(dim_key, permutation_tag(col)));
         k.v[5] = absorb(dim_key, purpose_jitter + col.component);
+    }
+    /// Keys for pair(): the components share the stratum permutation (and an array's set key),
+    /// so only the camera jitter is derived for y.
+    STRATA_INLINE void pair_keys(const kernel_plan& plan, const kernel_column& cx, vec pixel_key,
+                                 column_keys& kx, column_keys& ky) const requires(!latin) {
+        keys(plan, cx, pixel_key, kx);
+        if (!cx.is_array) ky.v[5] = absorb(absorb(pixel_key, cx.dimension_id), purpose_jitter + 1);
     }
     /// The stratum a sample's value falls in, and what its jitter is keyed by.  Camera
     /// dimensions stratify the pixel's samples; an array stratifies the n values of one sample,
@@ -533,15 +555,14 @@ STRATA_INLINE bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
 /// walk_pixels for a pair of columns: both components of each sample from one pair() call.
 template <bool to_float, class Body>
 STRATA_INLINE void walk_pair(const kernel_plan& plan, const kernel_tile& tile, const Body& body,
-                             uint32_t c, vec pixel_key, const column_keys& kx, uint32_t first_pixel,
-                             uint32_t batch) {
+                             uint32_t c, vec pixel_key, uint32_t first_pixel, uint32_t batch) {
     const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
     // Local copies: the output stores cannot alias them, so per-column work leaves the loop.
     const kernel_column cx = plan.columns[c], cy = plan.columns[c + 1];
-    column_keys ky;
-    for (vec& v : ky.v)
-        v = vec(0u);
-    body.keys(plan, cy, pixel_key, ky);
+    column_keys kx, ky;
+    for (int i = 0; i < column_keys::count; ++i)
+        kx.v[i] = ky.v[i] = vec(0u);
+    body.pair_keys(plan, cx, pixel_key, kx, ky);
     alignas(64) uint32_t store_x[column_keys::count * lanes], store_y[column_keys::count * lanes];
     for (int i = 0; i < column_keys::count; ++i) {
         kx.v[i].store_aligned(store_x + i * lanes);
@@ -606,18 +627,18 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
         const vec pixel_key =
             absorb(absorb(seed, vec::load_aligned(px_store)), vec::load_aligned(py_store));
         for (uint32_t c = 0; c < plan.column_count; ++c) {
+            if constexpr (has_pair<Body>) {
+                if (pairs_with_next(plan, c)) {
+                    walk_pair<to_float>(plan, tile, body, c, pixel_key, first_pixel, batch);
+                    ++c;
+                    continue;
+                }
+            }
             const kernel_column col = plan.columns[c];
             column_keys k;
             for (vec& v : k.v)
                 v = vec(0u);
             body.keys(plan, col, pixel_key, k);
-            if constexpr (has_pair<Body>) {
-                if (pairs_with_next(plan, c)) {
-                    walk_pair<to_float>(plan, tile, body, c, pixel_key, k, first_pixel, batch);
-                    ++c;
-                    continue;
-                }
-            }
             for (int i = 0; i < column_keys::count; ++i)
                 k.v[i].store_aligned(key_store + i * lanes);
             uint64_t offset = c * tile.plane_size + uint64_t{first_pixel} * spp;
