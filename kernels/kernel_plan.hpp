@@ -34,6 +34,7 @@ struct kernel_plan {
     uint32_t seed_key;
     uint32_t spp;
     uint32_t randomized; ///< 0 for the raw pattern.
+    uint32_t shuffled;   ///< zero-two: 1 for the sample shuffle (randomized only).
     uint32_t jitter;     ///< stratified / lhs jitter on.
     uint32_t column_count;
     const kernel_column* columns;

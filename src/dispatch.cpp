@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace strata::dispatch {
@@ -50,6 +51,13 @@ using kernel_fn = void (*)(const kernels::kernel_plan&, const kernels::kernel_ti
 /// Adapt a kernel entry point (fractions or floats, by T) to the registry's signature.
 template <kernel_fn Kernel, class T>
 void kernel_fill(const prepared_film& film, const tile_rect& rect, std::span<T> out) {
+    if (!film.vectorized()) {
+        if constexpr (std::is_same_v<T, float>)
+            scalar_fill_float(film, rect, out);
+        else
+            scalar_fill_fixed(film, rect, out);
+        return;
+    }
     const kernels::kernel_tile tile{
         rect.x0,     rect.y0,    rect.width,
         rect.height, out.data(), uint64_t{rect.width} * rect.height * film.kernel().spp};

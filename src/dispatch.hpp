@@ -37,8 +37,8 @@ struct implementation {
     bool (*supported)();          ///< Whether this CPU (and OS) can run it.
     fill_fixed_fn fill_fixed;     ///< Fill a tile's fractions.
     fill_float_fn fill_float;     ///< Fill a tile's floats (conversion fused into the store).
-        convert_fn convert;           ///< The final uint -> float conversion on its own.
-        sequence_fn fill_sequence;    ///< Batch 1D sequences; nullptr: use the scalar reference.
+    convert_fn convert;           ///< The final uint -> float conversion on its own.
+    sequence_fn fill_sequence;    ///< Batch 1D sequences; nullptr: use the scalar reference.
     store_fn store_ceiling;       ///< Plain vector fill of the same bytes (benchmarks only).
 };
 

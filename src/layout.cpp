@@ -3,6 +3,7 @@
 #include "strata/sampler.hpp"
 #include "strata/sequences.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <stdexcept>
@@ -22,6 +23,12 @@ constexpr std::array<std::pair<sampler_kind, std::string_view>, 8> sampler_names
     {sampler_kind::hammersley, "hammersley"},
     {sampler_kind::halton_zaremba, "halton-zaremba"},
     {sampler_kind::hammersley_zaremba, "hammersley-zaremba"},
+}};
+
+constexpr std::array<std::pair<randomize_mode, std::string_view>, 3> randomize_names{{
+    {randomize_mode::standard, "default"},
+    {randomize_mode::none, "none"},
+    {randomize_mode::scramble, "scramble"},
 }};
 
 void require(bool ok, const std::string& message) {
@@ -45,6 +52,25 @@ std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept {
     for (const auto& [k, n] : sampler_names)
         if (n == name) return k;
     return std::nullopt;
+}
+
+std::string_view randomize_name(randomize_mode mode) noexcept {
+    for (const auto& [m, name] : randomize_names)
+        if (m == mode) return name;
+    return "unknown";
+}
+
+std::optional<randomize_mode> parse_randomize(std::string_view name) noexcept {
+    for (const auto& [m, n] : randomize_names)
+        if (n == name) return m;
+    return std::nullopt;
+}
+
+std::vector<randomize_mode> randomize_modes(sampler_kind kind) {
+    if (kind == sampler_kind::random) return {randomize_mode::standard};
+    if (kind == sampler_kind::zero_two || is_halton_family(kind))
+        return {randomize_mode::standard, randomize_mode::none, randomize_mode::scramble};
+    return {randomize_mode::standard, randomize_mode::none};
 }
 
 const std::vector<sampler_kind>& all_samplers() {
@@ -72,8 +98,15 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
             "height must be in " + range_side + ", got " + std::to_string(film.height));
     require(film.spp >= 1 && film.spp <= max_spp,
             "spp must be in [1, " + std::to_string(max_spp) + "], got " + std::to_string(film.spp));
-    require(!(film.sampler == sampler_kind::random && film.randomize == randomize_mode::none),
-            "randomize must be 'default' for the random sampler (it has no raw pattern)");
+    if (const auto modes = randomize_modes(film.sampler);
+        std::find(modes.begin(), modes.end(), film.randomize) == modes.end()) {
+        std::string allowed;
+        for (randomize_mode m : modes)
+            allowed += (allowed.empty() ? "" : "|") + std::string(randomize_name(m));
+        require(false, "randomize '" + std::string(randomize_name(film.randomize)) +
+                           "' is not available for the " + std::string(sampler_name(film.sampler)) +
+                           " sampler; it takes " + allowed);
+    }
     require(request.arrays_1d.size() <= max_arrays && request.arrays_2d.size() <= max_arrays,
             "at most " + std::to_string(max_arrays) + " arrays of each kind (array1d, array2d)");
 

@@ -104,7 +104,11 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     kernel_.sampler = kernel_sampler_of(film.sampler);
     kernel_.seed_key = reference_.seed_key;
     kernel_.spp = spp;
-    kernel_.randomized = film.randomize == randomize_mode::standard ? 1 : 0;
+    kernel_.randomized = film.randomize != randomize_mode::none ? 1 : 0;
+    kernel_.shuffled = film.randomize == randomize_mode::standard ? 1 : 0;
+    // The halton family's digit permutations differ per pixel at every digit: no per-film table
+    // serves them, so the scalar reference computes them on every ISA.
+    vectorized_ = !(radical && film.randomize == randomize_mode::scramble);
     kernel_.jitter = film.jitter ? 1 : 0;
     kernel_.column_count = static_cast<uint32_t>(columns_.size());
     kernel_.columns = columns_.data();

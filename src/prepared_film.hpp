@@ -21,6 +21,8 @@ class prepared_film {
 
     const reference::film_plan& reference() const noexcept { return reference_; }
     const kernels::kernel_plan& kernel() const noexcept { return kernel_; }
+    /// Whether the vectorized kernels implement this film (else every ISA runs the reference).
+    bool vectorized() const noexcept { return vectorized_; }
 
   private:
     const uint32_t* bounds_table(uint32_t strata, bool spans);
@@ -32,6 +34,7 @@ class prepared_film {
     std::map<uint64_t, const uint32_t*> shared_;
     std::vector<kernels::kernel_column> columns_;
     kernels::kernel_plan kernel_{};
+    bool vectorized_ = true;
 };
 
 } // namespace strata

@@ -177,8 +177,10 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("generate --seed -1",
                        "--seed must be an integer in [0, 18446744073709551615]");
     expect_usage_error("generate --seed 18446744073709551616", "--seed must be an integer");
-    expect_usage_error("generate --sampler random --randomize none", "--randomize none");
-    expect_usage_error("generate --randomize some", "--randomize must be one of default|none");
+    expect_usage_error("generate --sampler random --randomize none",
+                       "randomize 'none' is not available for the random sampler");
+    expect_usage_error("generate --sampler lhs --randomize scramble", "it takes default|none");
+    expect_usage_error("generate --randomize some", "--randomize must be one of default|none|scramble");
     expect_usage_error("generate --tile 0x4", "--tile must be WxH with W and H in [1, 4096]");
     expect_usage_error("generate --tile 16", "--tile must be WxH");
     expect_usage_error("generate --threads 5000", "--threads must be in [0, 1024]");

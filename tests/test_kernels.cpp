@@ -72,8 +72,7 @@ TEST_P(IsaMatchesReference, EverySamplerLayoutAndSize) {
     odd_arrays.arrays_1d = {1, 7};
     odd_arrays.arrays_2d = {3};
     for (sampler_kind kind : all_samplers())
-        for (auto mode : {randomize_mode::standard, randomize_mode::none}) {
-            if (kind == sampler_kind::random && mode == randomize_mode::none) continue;
+        for (randomize_mode mode : randomize_modes(kind)) {
             for (const scene_request& r : {scene_request{}, camera, full_request(), odd_arrays})
                 for (uint32_t spp : {1u, 3u, 16u, 17u})
                     for (auto [w, h] : {std::pair{1u, 1u}, {7u, 3u}, {17u, 5u}}) {

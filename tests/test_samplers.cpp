@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <set>
+#include <tuple>
 
 namespace {
 
@@ -106,19 +107,23 @@ TEST(AllSamplers, DimensionsKeepTheirValuesWhenEffectsChange) {
 
 // ---------------------------------------------------------------------------------------------
 TEST(ZeroTwo, ElementaryIntervals) {
-    for (uint32_t spp : {1u, 2u, 16u, 64u, 256u}) {
-        const engine e(film_of(sampler_kind::zero_two, spp, 3, 3, 9), full_request());
-        for (uint32_t px = 0; px < 3; ++px) {
-            const auto p = fetch_pixel(e, px, 2);
-            for (const char* dim : {"image", "lens"}) {
-                const std::string x = std::string(dim) + (dim[0] == 'i' ? ".x" : ".u");
-                const std::string y = std::string(dim) + (dim[0] == 'i' ? ".y" : ".v");
-                EXPECT_TRUE(is_net(p.values[column_index(e, x)], p.values[column_index(e, y)]))
-                    << dim << " spp " << spp;
+    // XOR scrambles and the shuffle both keep every pixel's points a net; so does the raw pattern.
+    for (randomize_mode mode : randomize_modes(sampler_kind::zero_two))
+        for (uint32_t spp : {1u, 2u, 16u, 64u, 256u}) {
+            film_config f = film_of(sampler_kind::zero_two, spp, 3, 3, 9);
+            f.randomize = mode;
+            const engine e(f, full_request());
+            for (uint32_t px = 0; px < 3; ++px) {
+                const auto p = fetch_pixel(e, px, 2);
+                for (const char* dim : {"image", "lens"}) {
+                    const std::string x = std::string(dim) + (dim[0] == 'i' ? ".x" : ".u");
+                    const std::string y = std::string(dim) + (dim[0] == 'i' ? ".y" : ".v");
+                    EXPECT_TRUE(is_net(p.values[column_index(e, x)], p.values[column_index(e, y)]))
+                        << dim << " spp " << spp;
+                }
+                EXPECT_TRUE(one_per_cell(p.values[column_index(e, "time")], spp));
             }
-            EXPECT_TRUE(one_per_cell(p.values[column_index(e, "time")], spp));
         }
-    }
 }
 
 TEST(ZeroTwo, ArraysAreNetsWithinAndAcrossSamples) {
@@ -204,7 +209,7 @@ TEST(ZeroTwo, ShuffleDecorrelatesDimensions) {
     const uint32_t spp = 16;
     scene_request r;
     r.lens = true;
-    for (auto mode : {randomize_mode::standard, randomize_mode::none}) {
+    for (randomize_mode mode : randomize_modes(sampler_kind::zero_two)) {
         film_config f = film_of(sampler_kind::zero_two, spp, 16, 16, 3);
         f.randomize = mode;
         const engine e(f, r);
@@ -225,8 +230,10 @@ TEST(ZeroTwo, ShuffleDecorrelatesDimensions) {
             }
         if (mode == randomize_mode::standard)
             EXPECT_LT(mean_abs_r, 0.35);
-        else
+        else if (mode == randomize_mode::none)
             EXPECT_GT(mean_abs_r, 0.9); // the raw pattern pairs identical values
+        else
+            EXPECT_GT(mean_abs_r, 0.5) << "XOR scrambles alone keep the sequence order";
     }
 }
 
@@ -461,6 +468,41 @@ TEST(HaltonFamily, RotationIsOneShiftPerPixelAndColumn) {
             }
         }
         EXPECT_GT(shifts.size(), 4 * rotated.layout().columns.size() - 2);
+    }
+}
+
+TEST(HaltonFamily, DigitPermutationsKeepPrefixesStratified) {
+    // With random digit permutations the first b^k samples of the column of base b still fall
+    // one per 1/b^k interval (a rotation would shift the intervals), yet every pixel differs.
+    for (sampler_kind kind : {sampler_kind::halton, sampler_kind::halton_zaremba}) {
+        for (auto [spp, column, base] : {std::tuple{16u, 0u, 2u}, {27u, 1u, 3u}, {25u, 2u, 5u}}) {
+            film_config f = film_of(kind, spp, 3, 2, 41);
+            f.randomize = randomize_mode::scramble;
+            scene_request r;
+            r.lens = true;
+            const engine e(f, r);
+            film_config raw_f = f;
+            raw_f.randomize = randomize_mode::none;
+            const auto raw = fetch_pixel(engine(raw_f, r), 0, 0).values[column];
+            std::set<std::vector<uint32_t>> patterns;
+            for (uint32_t px = 0; px < 3; ++px) {
+                const auto v = fetch_pixel(e, px, 1).values[column];
+                for (uint32_t k = base; k <= spp; k *= base)
+                    EXPECT_TRUE(one_per_cell({v.begin(), v.begin() + k}, k))
+                        << sampler_name(kind) << " base " << base << " prefix " << k;
+                EXPECT_NE(v, raw);
+                patterns.insert(v);
+            }
+            EXPECT_EQ(patterns.size(), 3u) << "pixels must get their own permutations";
+        }
+    }
+}
+
+TEST(HaltonFamily, ScrambleIsRefusedWhereItHasNoMeaning) {
+    for (sampler_kind kind : {sampler_kind::random, sampler_kind::stratified, sampler_kind::lhs}) {
+        film_config f = film_of(kind, 4);
+        f.randomize = randomize_mode::scramble;
+        EXPECT_THROW(engine(f, {}), std::invalid_argument) << sampler_name(kind);
     }
 }
 

@@ -33,11 +33,25 @@ std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept;
 /// All samplers in declaration order.
 const std::vector<sampler_kind>& all_samplers();
 
-/// Whether per-pixel randomization is applied.
+/// How each pixel's pattern is randomized.
 enum class randomize_mode {
     standard, ///< The sampler's documented randomization ("default" on the CLI).
     none,     ///< The raw pattern, the same in every pixel (not allowed for `random`).
+    /// The digit-level alternative ("scramble" on the CLI), for zero-two and the halton family
+    /// only.  zero-two: the per-pixel XOR scrambles without the sample shuffle, so samples keep
+    /// their sequence order and dimensions stay correlated (pbrt-v2 before its shuffle).  Halton
+    /// family: an independent random permutation of the digits at every digit position, per pixel
+    /// and column (Faure and Tezuka 2002), instead of the rotation; Hammersley's s/N column keeps
+    /// its rotation.  The halton-family form is computed by the scalar reference on every ISA.
+    scramble,
 };
+/// The CLI name of a randomize_mode ("default", "none", "scramble").
+std::string_view randomize_name(randomize_mode mode) noexcept;
+/// Parse a CLI randomize name; std::nullopt when unknown.
+std::optional<randomize_mode> parse_randomize(std::string_view name) noexcept;
+/// The randomize modes `kind` accepts, standard first (random: standard only; stratified and
+/// lhs: standard and none; zero-two and the halton family: standard, none and scramble).
+std::vector<randomize_mode> randomize_modes(sampler_kind kind);
 
 /// What a scene needs from the sampler per camera sample.  Image samples are always present.
 struct scene_request {

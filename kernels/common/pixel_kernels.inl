@@ -268,17 +268,19 @@ STRATA_INLINE bool small_index_space(const kernel_plan& plan, const kernel_colum
 
 /// zero-two.  Keys: 0-4 the sample shuffle, 5 the XOR scramble, 6 the array-block shuffle base.
 /// Randomization is a template parameter so that the hot loops carry no test for it.
-template <bool randomized>
+template <bool scrambled, bool shuffled>
 struct zero_two_body {
+    static_assert(scrambled || !shuffled, "the shuffle comes with the scrambles");
     STRATA_INLINE static vec shared_keys(const kernel_column& col, vec pixel_key, column_keys& k) {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
+        if (!shuffled) return dim_key;
         set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
         if (col.array_size > 1) k.v[6] = absorb(dim_key, purpose_shuffle_block); // arrays only
         return dim_key;
     }
     STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, vec pixel_key,
                             column_keys& k) const {
-        if (!randomized) return;
+        if (!scrambled) return;
         const vec dim_key = shared_keys(col, pixel_key, k);
         k.v[5] = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
     }
@@ -287,7 +289,7 @@ struct zero_two_body {
     /// ky; the reference derives the same values per component).
     STRATA_INLINE void pair_keys(const kernel_plan&, const kernel_column& cx, vec pixel_key,
                                  column_keys& kx, column_keys& ky) const {
-        if (!randomized) return;
+        if (!scrambled) return;
         const vec dim_key = shared_keys(cx, pixel_key, kx);
         kx.v[5] = absorb(dim_key, purpose_scramble_x);
         ky.v[5] = absorb(dim_key, purpose_scramble_y);
@@ -296,7 +298,7 @@ struct zero_two_body {
     template <class K>
     STRATA_INLINE static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k,
                                       vec s) {
-        if (!randomized) return s * vec(col.array_size) + vec(col.element);
+        if (!shuffled) return s * vec(col.array_size) + vec(col.element);
         const vec block = permute(s, plan.spp, keys_at(k, 0));
         if (col.array_size == 1) return block; // camera dimensions: no array block
         vec index = block * vec(col.array_size);
@@ -318,7 +320,7 @@ struct zero_two_body {
         const vec index = index_of(plan, col, k, s);
         const vec point =
             (col.two_d && col.component == 1) ? second(plan, col, index) : first(plan, col, index);
-        return randomized ? point ^ k[5] : point;
+        return scrambled ? point ^ k[5] : point;
     }
     /// Both components of a 2D dimension: one permuted index serves both (their keys differ only
     /// in the scramble).
@@ -329,7 +331,7 @@ struct zero_two_body {
         const vec index = index_of(plan, cx, kx, s);
         x = first(plan, cx, index);
         y = second(plan, cy, index);
-        if (randomized) {
+        if (scrambled) {
             x ^= kx[5];
             y ^= ky[5];
         }
@@ -681,10 +683,12 @@ void fill(const kernel_plan& plan, const kernel_tile& tile) {
         walk<to_float>(plan, tile, strata_body<true>{});
         break;
     case kernel_sampler::zero_two:
-        if (plan.randomized)
-            walk<to_float>(plan, tile, zero_two_body<true>{});
+        if (plan.shuffled)
+            walk<to_float>(plan, tile, zero_two_body<true, true>{});
+        else if (plan.randomized)
+            walk<to_float>(plan, tile, zero_two_body<true, false>{});
         else
-            walk<to_float>(plan, tile, zero_two_body<false>{});
+            walk<to_float>(plan, tile, zero_two_body<false, false>{});
         break;
     case kernel_sampler::radical_inverse:
         walk<to_float>(plan, tile, radical_inverse_body{});

@@ -27,7 +27,7 @@ constexpr const char* usage_text = R"(usage:
                   [--seed S] --out FILE.npy
   strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
                    hammersley-zaremba] [--width W] [--height H] [--spp N] [--seed S]
-                  [--lens] [--time] [--array1d n]... [--array2d n]... [--randomize default|none]
+                  [--lens] [--time] [--array1d n]... [--array2d n]... [--randomize default|none|scramble]
                   [--no-jitter] [--threads T] [--tile WxH] [--isa auto|scalar|...] --out FILE.npy
   strata verify   [--quick]   # every vectorized ISA against the scalar reference, bit for bit
   strata info
@@ -138,13 +138,11 @@ int command_generate(const std::vector<std::string>& words) {
     film.spp = static_cast<uint32_t>(
         parse_unsigned("--spp", args.value("--spp").value_or("16"), 1, max_spp));
     film.seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
-    const std::string randomize = parse_choice(
-        "--randomize", args.value("--randomize").value_or("default"), {"default", "none"});
-    film.randomize = randomize == "none" ? randomize_mode::none : randomize_mode::standard;
-    film.jitter = !args.flag("--no-jitter");
-    if (film.sampler == sampler_kind::random && film.randomize == randomize_mode::none)
-        throw usage_error("--randomize none is not available for --sampler random (it has no raw "
-                          "pattern); use --randomize default");
+    const std::string randomize =
+        parse_choice("--randomize", args.value("--randomize").value_or("default"),
+                     {"default", "none", "scramble"});
+    film.randomize = *parse_randomize(randomize);
+    film.jitter = !args.flag("--no-jitter"); // sampler/randomize pairs: checked by the engine
     scene_request request;
     request.lens = args.flag("--lens");
     request.time = args.flag("--time");

@@ -54,8 +54,7 @@ std::vector<verify_case> build_cases(bool quick) {
     }
     std::vector<verify_case> cases;
     for (sampler_kind kind : all_samplers())
-        for (auto mode : {randomize_mode::standard, randomize_mode::none}) {
-            if (kind == sampler_kind::random && mode == randomize_mode::none) continue;
+        for (randomize_mode mode : randomize_modes(kind)) {
             for (const size& sz : sizes)
                 for (size_t l = 0; l < layouts.size(); ++l) {
                     if (quick && l != 0 && l != 3) continue;

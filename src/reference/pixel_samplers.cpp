@@ -33,15 +33,17 @@ uint32_t zero_two_index(uint32_t dim_key, uint32_t spp, uint32_t n, uint32_t sam
     return block * n + within;
 }
 
+/// scrambled: the XOR scrambles (Kollig and Keller 2002) keep every (0,m,2)-net a net; shuffled:
+/// the sample shuffle that decorrelates dimensions (it needs the scrambles too).
 uint32_t zero_two(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
-                  bool randomized) {
+                  bool scrambled, bool shuffled) {
     const uint32_t index =
-        zero_two_index(dim_key, spp, col.array_size, sample, col.element, randomized);
+        zero_two_index(dim_key, spp, col.array_size, sample, col.element, shuffled);
     const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
                        col.kind == dimension_kind::array_2d;
     const uint32_t scramble =
-        randomized ? absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y)
-                   : 0u;
+        scrambled ? absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y)
+                  : 0u;
     // 1D dimensions and the x of 2D ones use van der Corput, y the Sobol' second dimension.
     if (!two_d || col.component == 0) return van_der_corput32(index, scramble);
     return sobol2_32(index, scramble);
@@ -101,7 +103,7 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
     const film_config& film = plan.film;
     const column& col = plan.layout.columns[column_index];
     const uint32_t spp = plan.layout.spp;
-    const bool randomized = film.randomize == randomize_mode::standard;
+    const bool randomized = film.randomize != randomize_mode::none;
     const uint32_t pixel_key = absorb(absorb(plan.seed_key, px), py);
     const uint32_t dim_key = absorb(pixel_key, col.dimension_id);
 
@@ -113,19 +115,23 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
     case sampler_kind::lhs:
         return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, true);
     case sampler_kind::zero_two:
-        return zero_two(col, dim_key, spp, sample, randomized);
+        return zero_two(col, dim_key, spp, sample, randomized,
+                        film.randomize == randomize_mode::standard);
     case sampler_kind::halton:
     case sampler_kind::hammersley:
     case sampler_kind::halton_zaremba:
     case sampler_kind::hammersley_zaremba: {
         const uint32_t base = plan.column_base[column_index];
+        const digit_fold fold = is_zaremba(film.sampler) ? digit_fold::zaremba : digit_fold::none;
+        if (base != 0 && film.randomize == randomize_mode::scramble) {
+            // Random digit permutations (Faure and Tezuka 2002): they keep the radical inverse's
+            // stratification of every b^k prefix, unlike the rotation, which only shifts it.
+            const uint64_t seed = absorb(absorb(pixel_key, purpose_digits), column_index);
+            return radical_inverse_fixed32({base, fold, digit_scramble::permutation, seed}, sample);
+        }
         const uint32_t raw =
-            base == 0
-                ? hammersley_first_fixed32(sample, spp)
-                : radical_inverse_fixed32(
-                      {base, is_zaremba(film.sampler) ? digit_fold::zaremba : digit_fold::none,
-                       digit_scramble::none, 0},
-                      sample);
+            base == 0 ? hammersley_first_fixed32(sample, spp)
+                      : radical_inverse_fixed32({base, fold, digit_scramble::none, 0}, sample);
         if (!randomized) return raw;
         // Cranley-Patterson rotation (Cranley and Patterson 1976) modulo 1 in fixed point: each
         // pixel gets a shifted copy of the same point set, which keeps its discrepancy within a

@@ -17,6 +17,7 @@ enum purpose : uint32_t {
     purpose_array_set = 0x1009,     ///< stratified / lhs: per-sample set of an array
     purpose_random = 0x100a,        ///< random: the value (+ component)
     purpose_rotation = 0x100c,      ///< halton family: Cranley-Patterson shift of a column
+    purpose_digits = 0x100d,        ///< halton family: digit permutations of a column (scramble)
 };
 
 /// Constants of the hash permutation's round keys and multiplier (see hash.hpp: permute).
