@@ -39,14 +39,26 @@ target_link_libraries(strata PRIVATE TBB::tbb)
 set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
 
+# Sample-quality measurements (discrepancy, test integrands, the `strata quality` report):
+# internal, used by the CLI and the tests.
+add_library(strata_quality STATIC src/quality/discrepancy.cpp src/quality/integrands.cpp
+            src/quality/report.cpp)
+target_compile_options(strata_quality PRIVATE -Wall -Wextra)
+target_include_directories(strata_quality PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(strata_quality PUBLIC strata TBB::tbb)
+
 if(STRATA_BUILD_CLI)
   add_executable(strata_cli src/cli/main.cpp src/cli/npy.cpp src/cli/arguments.cpp
-                 src/cli/verify.cpp)
+                 src/cli/verify.cpp src/cli/quality.cpp)
   set_target_properties(strata_cli PROPERTIES OUTPUT_NAME strata)
   target_compile_options(strata_cli PRIVATE -Wall -Wextra)
   target_include_directories(strata_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(strata_cli PRIVATE strata TBB::tbb)
+  target_link_libraries(strata_cli PRIVATE strata strata_quality TBB::tbb)
+  # The figures of `strata quality` are drawn by this script (python3-matplotlib), found beside
+  # the binary in the build tree and in share/strata once installed.
+  configure_file(tools/plot_quality.py ${PROJECT_BINARY_DIR}/plot_quality.py COPYONLY)
   install(TARGETS strata_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES tools/plot_quality.py DESTINATION ${CMAKE_INSTALL_DATADIR}/strata)
 endif()
 
 # Package: exported targets, config and version files (find_package(strata)).

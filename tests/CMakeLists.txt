@@ -15,11 +15,12 @@ add_executable(strata_tests
   test_samplers.cpp
   test_engine.cpp
   test_kernels.cpp
-  test_cli.cpp)
+  test_cli.cpp
+  test_quality.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)
 target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${GMPXX_INCLUDE_DIR})
-target_link_libraries(strata_tests PRIVATE strata TBB::tbb GTest::gtest_main
+target_link_libraries(strata_tests PRIVATE strata strata_quality TBB::tbb GTest::gtest_main
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(strata_tests PRIVATE
   STRATA_CLI_PATH="$<TARGET_FILE:strata_cli>")

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -53,6 +54,28 @@ TEST(Convert, RoundsTowardZero) {
     std::mt19937 rng(12345);
     for (int i = 0; i < 200000; ++i)
         expect_truncation(static_cast<uint32_t>(rng()));
+}
+
+TEST(Convert, DoubleRoundsTowardZero) {
+    // 64-bit: d * 2^64 <= v < next double * 2^64, compared exactly in long double (its 64-bit
+    // significand holds every uint64_t and every double).  Both halves of the top bit are
+    // covered, and the widths around 53 significant bits where the truncation starts.
+    auto exact = [](double d) { return std::ldexp(static_cast<long double>(d), 64); };
+    std::mt19937_64 rng(777);
+    std::vector<uint64_t> inputs{0, 1, ~uint64_t{0}, uint64_t{1} << 63, (uint64_t{1} << 63) - 1};
+    for (int width = 50; width <= 64; ++width)
+        inputs.push_back(~uint64_t{0} >> (64 - width));
+    for (int i = 0; i < 200000; ++i)
+        inputs.push_back(rng() >> (i % 64));
+    for (uint64_t v : inputs) {
+        const double d = strata::to_unit_double(v);
+        ASSERT_LT(d, 1.0);
+        ASSERT_LE(exact(d), static_cast<long double>(v)) << v;
+        ASSERT_GT(exact(std::nextafter(d, 2.0)), static_cast<long double>(v)) << v;
+    }
+    // 32-bit: exact.
+    for (uint32_t u : {0u, 1u, 0x80000000u, 0xFFFFFFFFu, 0x12345678u})
+        EXPECT_EQ(std::ldexp(strata::to_unit_double(u), 32), static_cast<double>(u));
 }
 
 TEST(Convert, Monotone) {

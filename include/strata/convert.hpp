@@ -55,7 +55,19 @@ constexpr double to_unit_double(uint64_t fraction) noexcept {
     const int width = std::bit_width(fraction);
     const int drop = width > 53 ? width - 53 : 0;
     const uint64_t kept = fraction & ~((uint64_t{1} << drop) - 1u);
-    return static_cast<double>(kept) * 0x1p-64;
+    // A signed conversion: without AVX-512 an unsigned 64-bit one branches on the top bit, which
+    // is set for half of all fractions (a mispredicted branch every other value).  With the top
+    // bit set, the bits kept start at bit 11 and shift down exactly.
+    const int shift = static_cast<int>(fraction >> 63) * 11;
+    const double scale = std::bit_cast<double>(static_cast<uint64_t>(1023 - 64 + shift) << 52);
+    return static_cast<double>(static_cast<int64_t>(kept >> shift)) * scale;
+}
+
+/// Convert a 32-bit fixed-point fraction to double: exact (32 bits fit a double's 53).
+/// @param [in] fraction The value fraction / 2^32, any uint32_t.
+/// @return fraction / 2^32 exactly; always in [0, 1).
+constexpr double to_unit_double(uint32_t fraction) noexcept {
+    return static_cast<double>(fraction) * 0x1p-32;
 }
 
 /// The largest float below 1: 1 - 2^-24 (bits 0x3f7fffff), the top of every strata output.

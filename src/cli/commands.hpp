@@ -10,4 +10,9 @@ namespace strata::cli {
 /// `strata verify [--quick]`; returns the exit status (1 on any mismatch).
 int command_verify(const std::vector<std::string>& words);
 
+/// `strata quality --out DIR [--pixels P] [--max-spp N] [--seed S] [--no-plots]`: integration
+/// error, discrepancy and cost of every sampler, as DIR/quality.md, quality.csv, patterns.csv and
+/// PNG figures; returns the exit status.
+int command_quality(const std::vector<std::string>& words);
+
 } // namespace strata::cli

@@ -6,6 +6,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "npy.hpp"
+#include "progress.hpp"
 
 #include "reference/hash.hpp"
 #include "strata/strata.hpp"
@@ -30,6 +31,8 @@ constexpr const char* usage_text = R"(usage:
                   [--lens] [--time] [--array1d n]... [--array2d n]... [--randomize default|none|scramble]
                   [--no-jitter] [--threads T] [--tile WxH] [--isa auto|scalar|...] --out FILE.npy
   strata verify   [--quick]   # every vectorized ISA against the scalar reference, bit for bit
+  strata quality  --out DIR [--pixels P] [--max-spp N] [--seed S] [--no-plots]
+                  # error, discrepancy and cost of every sampler: DIR/quality.md, .csv, PNGs
   strata info
   strata help
 
@@ -73,39 +76,6 @@ std::string json_strings(const std::vector<std::string>& items) {
         out += (i ? ", " : "") + json_string(items[i]);
     return out + "]";
 }
-
-/// Progress on stderr for runs longer than a second: a live line on a terminal, else a line
-/// every few seconds.
-class progress_meter {
-  public:
-    progress_meter(std::string label, std::string unit)
-        : label_(std::move(label)), unit_(std::move(unit)), tty_(isatty(2)) {}
-
-    void update(uint64_t done, uint64_t total) {
-        std::lock_guard lock(mutex_);
-        const auto now = clock::now();
-        const double elapsed = std::chrono::duration<double>(now - start_).count();
-        const double since = std::chrono::duration<double>(now - last_).count();
-        if (elapsed < 1.0 || (since < (tty_ ? 0.2 : 5.0) && done != total)) return;
-        last_ = now;
-        shown_ = true;
-        std::fprintf(stderr, "%sstrata: %s %5.1f%% (%llu/%llu %s, %.1f s)%s", tty_ ? "\r" : "",
-                     label_.c_str(), 100.0 * static_cast<double>(done) / static_cast<double>(total),
-                     static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-                     unit_.c_str(), elapsed, tty_ ? "" : "\n");
-    }
-    ~progress_meter() {
-        if (shown_ && tty_) std::fputc('\n', stderr);
-    }
-
-  private:
-    using clock = std::chrono::steady_clock;
-    std::string label_, unit_;
-    bool tty_;
-    bool shown_ = false;
-    std::mutex mutex_;
-    clock::time_point start_ = clock::now(), last_ = clock::now();
-};
 
 std::pair<uint32_t, uint32_t> parse_tile(const std::string& text) {
     const auto x = text.find('x');
@@ -355,6 +325,7 @@ int run(int argc, char** argv) {
         if (command == "generate") return command_generate(words);
         if (command == "points") return command_points(words);
         if (command == "verify") return command_verify(words);
+        if (command == "quality") return command_quality(words);
         if (command == "info") {
             if (!words.empty()) throw usage_error("info takes no options");
             return command_info();

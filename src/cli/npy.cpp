@@ -125,6 +125,30 @@ void atomic_output::commit(const std::string& sidecar_json) {
     pending = 0;
 }
 
+void write_text_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp-" + std::to_string(getpid());
+    const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw std::runtime_error(os_error("cannot create", tmp));
+    size_t written = 0;
+    while (written < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+        if (n <= 0) {
+            const std::string message = os_error("cannot write", tmp);
+            close(fd);
+            unlink(tmp.c_str());
+            throw std::runtime_error(message);
+        }
+        written += static_cast<size_t>(n);
+    }
+    const bool synced = fsync(fd) == 0;
+    const bool closed = close(fd) == 0;
+    if (!synced || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string message = os_error("cannot write", path);
+        unlink(tmp.c_str());
+        throw std::runtime_error(message);
+    }
+}
+
 void install_interrupt_cleanup() {
     struct sigaction action {};
     action.sa_handler = on_interrupt;

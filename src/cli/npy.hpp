@@ -36,6 +36,11 @@ class atomic_output {
     bool committed_ = false;
 };
 
+/// Write `text` to `path` through a temporary name beside it, flushed to disk and renamed, so the
+/// final name never holds a partial file.
+/// @throws std::runtime_error with the OS reason.
+void write_text_atomically(const std::string& path, const std::string& text);
+
 /// Remove the temporaries of any live atomic_output on SIGINT/SIGTERM, then exit 128 + signal.
 void install_interrupt_cleanup();
 

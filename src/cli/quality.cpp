@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+// `strata quality`: measure, write the tables, then draw the figures with the plotting script that
+// ships beside the binary (python3-matplotlib).
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "npy.hpp"
+#include "progress.hpp"
+#include "quality/report.hpp"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <limits.h>
+#include <spawn.h>
+#include <stdexcept>
+
+extern char** environ;
+
+namespace strata::cli {
+
+namespace {
+
+/// The directory of the running executable.
+std::string executable_directory() {
+    char path[PATH_MAX];
+    const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+    if (n <= 0) return ".";
+    path[n] = '\0';
+    std::string p(path);
+    const auto slash = p.find_last_of('/');
+    return slash == std::string::npos ? "." : p.substr(0, slash);
+}
+
+/// plot_quality.py: beside the binary (build tree) or in ../share/strata (installed).
+std::string find_plot_script() {
+    const std::string dir = executable_directory();
+    for (const std::string& candidate :
+         {dir + "/plot_quality.py", dir + "/../share/strata/plot_quality.py"})
+        if (access(candidate.c_str(), R_OK) == 0) return candidate;
+    return "";
+}
+
+/// Run python3 on the script; the exit status, or -1 when python3 could not start.  Debian's
+/// /usr/bin/python3 comes first: python3-matplotlib installs for it, whatever else is on PATH.
+int run_plot_script(const std::string& script, const std::string& out_dir) {
+    const std::string python =
+        access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+    std::vector<std::string> words{python, script, out_dir};
+    std::vector<char*> argv;
+    for (std::string& w : words)
+        argv.push_back(w.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+} // namespace
+
+int command_quality(const std::vector<std::string>& words) {
+    const arguments args(words, {"--out", "--pixels", "--max-spp", "--seed", "--no-plots"},
+                         {"--no-plots"});
+    const std::string out = args.required("--out");
+    quality::quality_options options;
+    options.film_side = static_cast<uint32_t>(
+        parse_unsigned("--pixels", args.value("--pixels").value_or("16"), 1, 256));
+    const auto max_spp =
+        parse_unsigned("--max-spp", args.value("--max-spp").value_or("4096"), 1, 65536);
+    if ((max_spp & (max_spp - 1)) != 0)
+        throw usage_error("--max-spp must be a power of two in [1, 65536], got " +
+                          std::to_string(max_spp));
+    options.seed = parse_unsigned("--seed", args.value("--seed").value_or("1"), 0, UINT64_MAX);
+    options.spps.clear();
+    for (uint64_t spp = 1; spp <= max_spp; spp *= 4)
+        options.spps.push_back(static_cast<uint32_t>(spp));
+    if (options.spps.back() != max_spp) options.spps.push_back(static_cast<uint32_t>(max_spp));
+    const bool plots = !args.flag("--no-plots");
+
+    // Refuse an unusable destination before the measurements, not after.
+    if (mkdir(out.c_str(), 0755) != 0 && errno != EEXIST)
+        throw std::runtime_error("cannot create the --out directory '" + out +
+                                 "': " + std::strerror(errno));
+    struct stat st {};
+    if (stat(out.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || access(out.c_str(), W_OK) != 0)
+        throw usage_error("--out must name a writable directory, got '" + out + "'");
+    const std::string script = plots ? find_plot_script() : "";
+    if (plots && script.empty())
+        throw std::runtime_error("plot_quality.py was not found beside the strata binary; "
+                                 "reinstall, or pass --no-plots for the tables only");
+
+    progress_meter meter("quality", "steps");
+    options.progress = [&](double fraction) {
+        meter.update(static_cast<uint64_t>(fraction * 1000), 1000);
+    };
+    const quality::quality_report report = quality::run_quality(options);
+
+    write_text_atomically(out + "/quality.csv", quality::render_csv(report));
+    write_text_atomically(out + "/patterns.csv", quality::render_patterns_csv(report));
+    write_text_atomically(out + "/quality.md", quality::render_markdown(report));
+    std::cerr << "strata: wrote " << out << "/quality.md, quality.csv and patterns.csv ("
+              << report.seconds << " s)\n";
+    if (!plots) return 0;
+    const int status = run_plot_script(script, out);
+    if (status != 0) {
+        std::cerr << "strata: error: the figures were not drawn (" << script << " exited with "
+                  << status << "); it needs python3 and python3-matplotlib "
+                  << "(apt-get install python3-matplotlib). The tables are written.\n";
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace strata::cli

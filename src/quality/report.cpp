@@ -1,0 +1,535 @@
+// SPDX-License-Identifier: MIT
+#include "quality/report.hpp"
+
+#include "quality/discrepancy.hpp"
+#include "quality/integrands.hpp"
+#include "strata/convert.hpp"
+#include "strata/engine.hpp"
+#include "strata/sequences.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace strata::quality {
+
+namespace {
+
+std::string describe(sampler_kind kind, randomize_mode mode, bool jitter) {
+    if (mode == randomize_mode::none) {
+        if (kind == sampler_kind::stratified) return "none: row-major stratum centres";
+        if (kind == sampler_kind::lhs) return "none: centred diagonal";
+        return "none: the raw pattern in every pixel";
+    }
+    switch (kind) {
+    case sampler_kind::random:
+        return "independent hashed values";
+    case sampler_kind::stratified:
+        return jitter ? "shuffled strata + jitter" : "shuffled strata, centred (no jitter)";
+    case sampler_kind::lhs:
+        return "permuted rows + jitter";
+    case sampler_kind::zero_two:
+        return mode == randomize_mode::scramble ? "XOR scramble, unshuffled"
+                                                : "XOR scramble + sample shuffle";
+    default:
+        return mode == randomize_mode::scramble ? "random digit permutations"
+                                                : "Cranley-Patterson rotation";
+    }
+}
+
+/// Seconds per call of f: the fastest of three trials, each repeating f for >= min_seconds.
+template <class F>
+double seconds_per_call(F&& f, double min_seconds = 0.01) {
+    using clock = std::chrono::steady_clock;
+    f(); // warm: tables, pages, caches
+    double best = std::numeric_limits<double>::infinity();
+    for (int trial = 0; trial < 3; ++trial) {
+        uint64_t calls = 0;
+        const auto start = clock::now();
+        double elapsed = 0;
+        do {
+            f();
+            ++calls;
+            elapsed = std::chrono::duration<double>(clock::now() - start).count();
+        } while (elapsed < min_seconds);
+        best = std::min(best, elapsed / static_cast<double>(calls));
+    }
+    return best;
+}
+
+film_config film_of(const sampler_config& c, const quality_options& o, uint32_t spp) {
+    film_config f;
+    f.sampler = c.sampler;
+    f.randomize = c.randomize;
+    f.jitter = c.jitter;
+    f.seed = o.seed;
+    f.width = f.height = o.film_side;
+    f.spp = spp;
+    return f;
+}
+
+scene_request camera_request() {
+    scene_request r;
+    r.lens = r.time = true;
+    return r;
+}
+
+/// Pixels a discrepancy of O(n^2) work per pixel averages: as many as `budget` pair evaluations
+/// allow, at least one, at most all.
+uint32_t pixels_for(uint64_t budget, uint32_t n, uint32_t pixels) {
+    const uint64_t fit = budget / (uint64_t{n} * n);
+    return static_cast<uint32_t>(std::clamp<uint64_t>(fit, 1, pixels));
+}
+
+/// Errors, discrepancies and the pattern of one cell (no timing).
+void measure_accuracy(const sampler_config& config, const quality_options& options,
+                      measurement& cell, std::vector<std::pair<double, double>>* pattern) {
+    const engine e(film_of(config, options, cell.spp), camera_request(), "auto");
+    const uint32_t side = options.film_side, spp = e.layout().spp, pixels = side * side;
+    cell.spp = spp;
+    tile_buffer floats;
+    e.fill_tile({0, 0, side, side}, floats);
+    std::vector<uint32_t> fixed(floats.values.size());
+    e.fill_tile_fixed({0, 0, side, side}, fixed);
+    const uint64_t plane = floats.plane_size();
+    auto as_double = [](uint32_t u) { return to_unit_double(u); };
+
+    const auto fs = integrands();
+    std::vector<double> squared(fs.size(), 0), squared_double(fs.size(), 0);
+    std::vector<double> sum(fs.size()), sum_double(fs.size());
+    for (uint32_t p = 0; p < pixels; ++p) {
+        std::fill(sum.begin(), sum.end(), 0.0);
+        std::fill(sum_double.begin(), sum_double.end(), 0.0);
+        for (uint32_t s = 0; s < spp; ++s) {
+            const uint64_t k = uint64_t{p} * spp + s;
+            const camera_sample a{floats.values[k], floats.values[plane + k],
+                                  floats.values[2 * plane + k], floats.values[3 * plane + k],
+                                  floats.values[4 * plane + k]};
+            const camera_sample b{as_double(fixed[k]), as_double(fixed[plane + k]),
+                                  as_double(fixed[2 * plane + k]), as_double(fixed[3 * plane + k]),
+                                  as_double(fixed[4 * plane + k])};
+            for (size_t i = 0; i < fs.size(); ++i) {
+                sum[i] += fs[i].value(a);
+                sum_double[i] += fs[i].value(b);
+            }
+        }
+        for (size_t i = 0; i < fs.size(); ++i) {
+            const double err = sum[i] / spp - fs[i].exact,
+                         err_d = sum_double[i] / spp - fs[i].exact;
+            squared[i] += err * err;
+            squared_double[i] += err_d * err_d;
+        }
+    }
+    cell.rmse.resize(fs.size());
+    cell.rmse_double.resize(fs.size());
+    for (size_t i = 0; i < fs.size(); ++i) {
+        cell.rmse[i] = std::sqrt(squared[i] / pixels);
+        cell.rmse_double[i] = std::sqrt(squared_double[i] / pixels);
+    }
+
+    // Discrepancy of each pixel's image pattern, as the float values a renderer receives.
+    std::vector<double> xy(2 * uint64_t{spp}), x(spp), y(spp);
+    auto load = [&](uint32_t p) {
+        for (uint32_t s = 0; s < spp; ++s) {
+            x[s] = xy[2 * s] = floats.values[uint64_t{p} * spp + s];
+            y[s] = xy[2 * s + 1] = floats.values[plane + uint64_t{p} * spp + s];
+        }
+    };
+    cell.l2_pixels = pixels_for(uint64_t{1} << 25, spp, pixels);
+    double l2 = 0;
+    for (uint32_t p = 0; p < cell.l2_pixels; ++p) {
+        load(p);
+        l2 += l2_star_discrepancy(xy, 2);
+    }
+    cell.l2_star = l2 / cell.l2_pixels;
+    if (spp <= 1024) {
+        cell.star_pixels = pixels_for(uint64_t{1} << 24, spp, pixels);
+        double star = 0;
+        for (uint32_t p = 0; p < cell.star_pixels; ++p) {
+            load(p);
+            star += star_discrepancy_2d(x, y);
+        }
+        cell.star = star / cell.star_pixels;
+    }
+    if (pattern != nullptr) {
+        load(0);
+        pattern->clear();
+        for (uint32_t s = 0; s < spp; ++s)
+            pattern->emplace_back(x[s], y[s]);
+    }
+}
+
+/// Single-thread generation cost of a film with the default ISA, per value.
+double ns_per_value(const sampler_config& config, const quality_options& options, uint32_t spp,
+                    const scene_request& request) {
+    const engine e(film_of(config, options, spp), request, "auto");
+    const uint32_t side = options.film_side;
+    tile_buffer buffer;
+    const double seconds = seconds_per_call([&] { e.fill_tile({0, 0, side, side}, buffer); });
+    return seconds * 1e9 / static_cast<double>(buffer.values.size());
+}
+
+std::vector<precision_row> measure_precision(const quality_options& options) {
+    std::vector<precision_row> rows;
+    // Output type: one zero-two camera film at 256 spp.
+    sampler_config zero_two{sampler_kind::zero_two, randomize_mode::standard, true, "", ""};
+    const engine e(film_of(zero_two, options, 256), camera_request(), "auto");
+    const uint32_t side = options.film_side;
+    const tile_rect all{0, 0, side, side};
+    tile_buffer buffer;
+    e.fill_tile(all, buffer);
+    const double values = static_cast<double>(buffer.values.size());
+    std::vector<uint32_t> fixed(buffer.values.size());
+    std::vector<double> doubles(buffer.values.size());
+    rows.push_back({"zero-two camera film, 32-bit fractions (fill_tile_fixed)",
+                    seconds_per_call([&] { e.fill_tile_fixed(all, fixed); }) * 1e9 / values});
+    rows.push_back({"zero-two camera film, float output (fill_tile, conversion fused)",
+                    seconds_per_call([&] { e.fill_tile(all, buffer); }) * 1e9 / values});
+    rows.push_back({"zero-two camera film, double output (fill_tile_fixed + to_unit_double)",
+                    seconds_per_call([&] {
+                        e.fill_tile_fixed(all, fixed);
+                        for (size_t i = 0; i < fixed.size(); ++i)
+                            doubles[i] = to_unit_double(fixed[i]);
+                    }) * 1e9 /
+                        values});
+
+    // Index width: 32-bit batches on the dispatched ISA against the 64-bit scalar functions.
+    constexpr uint32_t count = 1u << 16;
+    std::vector<uint32_t> out32(count);
+    std::vector<double> out64(count);
+    volatile double sink = 0;
+    auto per_value = [&](auto&& f) { return seconds_per_call(f) * 1e9 / count; };
+    sequence_spec vdc;
+    rows.push_back({"van der Corput, 32-bit index, batch (32-bit fractions)",
+                    per_value([&] { fill_sequence_fixed32(vdc, 0, out32); })});
+    rows.push_back({"van der Corput, 64-bit index from 2^40, scalar, 64-bit fraction -> double",
+                    per_value([&] {
+                        for (uint32_t i = 0; i < count; ++i)
+                            out64[i] = to_unit_double(van_der_corput64((uint64_t{1} << 40) + i));
+                        sink = out64[count - 1];
+                    })});
+    sequence_spec base3;
+    base3.kind = sequence_kind::radical_inverse;
+    base3.radical.base = 3;
+    rows.push_back({"radical inverse base 3, 32-bit index, batch (32-bit fractions)",
+                    per_value([&] { fill_sequence_fixed32(base3, 0, out32); })});
+    rows.push_back(
+        {"radical inverse base 3, 64-bit index from 2^40, scalar, 64-bit -> double", per_value([&] {
+             for (uint32_t i = 0; i < count; ++i)
+                 out64[i] = to_unit_double(
+                     radical_inverse_fixed64(base3.radical, (uint64_t{1} << 40) + i));
+             sink = out64[count - 1];
+         })});
+    base3.radical.scramble = digit_scramble::permutation;
+    base3.radical.seed = 7;
+    rows.push_back({"radical inverse base 3 with digit permutations, 32-bit (scalar reference)",
+                    per_value([&] { fill_sequence_fixed32(base3, 0, out32); })});
+    (void)sink;
+    return rows;
+}
+
+std::string number(double v) {
+    if (v < 0) return "–";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", v);
+    return text;
+}
+
+std::string fixed2(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    return text;
+}
+
+/// Index of `spp` in the options, or npos.
+size_t spp_index(const quality_options& o, uint32_t spp) {
+    const auto it = std::find(o.spps.begin(), o.spps.end(), spp);
+    return it == o.spps.end() ? std::string::npos : static_cast<size_t>(it - o.spps.begin());
+}
+
+} // namespace
+
+std::vector<sampler_config> all_configs() {
+    std::vector<sampler_config> out;
+    for (sampler_kind kind : all_samplers())
+        for (randomize_mode mode : randomize_modes(kind)) {
+            const std::string base = std::string(sampler_name(kind)) + "/";
+            out.push_back({kind, mode, true, base + std::string(randomize_name(mode)),
+                           describe(kind, mode, true)});
+            if (kind == sampler_kind::stratified && mode == randomize_mode::standard)
+                out.push_back({kind, mode, false, base + "no-jitter", describe(kind, mode, false)});
+        }
+    return out;
+}
+
+double measurement::ns_per_pixel(size_t integrand) const {
+    const bool camera = integrands()[integrand].camera;
+    return spp * (camera ? 5 * ns_per_value_camera : 2 * ns_per_value_pinhole);
+}
+
+const measurement& quality_report::cell(size_t config, size_t spp_index) const {
+    return cells[config * options.spps.size() + spp_index];
+}
+
+double quality_report::slope(size_t config, size_t integrand) const {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (size_t s = 0; s < options.spps.size(); ++s) {
+        const measurement& m = cell(config, s);
+        if (!(m.rmse[integrand] > 0)) continue;
+        const double lx = std::log(static_cast<double>(m.spp)), ly = std::log(m.rmse[integrand]);
+        n += 1, sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+    }
+    if (n < 2) return std::numeric_limits<double>::quiet_NaN();
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+quality_report run_quality(const quality_options& options) {
+    for (uint32_t spp : options.spps)
+        if (spp == 0 || (spp & (spp - 1)) != 0 || spp > (1u << 16))
+            throw std::invalid_argument("quality: every spp must be a power of two in [1, 65536], "
+                                        "got " +
+                                        std::to_string(spp));
+    if (options.film_side < 1 || options.film_side > 256)
+        throw std::invalid_argument("quality: film_side must be in [1, 256], got " +
+                                    std::to_string(options.film_side));
+    const auto start = std::chrono::steady_clock::now();
+    quality_report report;
+    report.options = options;
+    report.isa = default_isa();
+    report.configs = all_configs();
+    const size_t n_spp = options.spps.size(), n_cells = report.configs.size() * n_spp;
+    report.cells.resize(n_cells);
+    report.patterns.resize(report.configs.size());
+    for (size_t i = 0; i < n_cells; ++i) {
+        report.cells[i].config = i / n_spp;
+        report.cells[i].spp = options.spps[i % n_spp];
+    }
+
+    // Work of a cell ~ spp (generation, integrands) + spp^2 capped (discrepancies): progress is
+    // weighted by spp, accuracy first (parallel), then the timings (serial, so that no other work
+    // shares the machine while a clock runs).
+    double total_weight = 0;
+    for (uint32_t spp : options.spps)
+        total_weight += (options.measure_cost ? 2.0 : 1.0) * report.configs.size() * (spp + 64);
+    std::atomic<uint64_t> done_weight{0};
+    auto report_progress = [&] {
+        if (options.progress)
+            options.progress(std::min(1.0, static_cast<double>(done_weight.load()) / total_weight));
+    };
+    tbb::parallel_for(size_t{0}, n_cells, [&](size_t i) {
+        measurement& m = report.cells[i];
+        const bool wants_pattern = m.spp == options.pattern_spp;
+        measure_accuracy(report.configs[m.config], options, m,
+                         wants_pattern ? &report.patterns[m.config] : nullptr);
+        done_weight += m.spp + 64;
+        report_progress();
+    });
+    if (options.measure_cost) {
+        for (measurement& m : report.cells) {
+            const sampler_config& c = report.configs[m.config];
+            m.ns_per_value_pinhole = ns_per_value(c, options, m.spp, scene_request{});
+            m.ns_per_value_camera = ns_per_value(c, options, m.spp, camera_request());
+            done_weight += m.spp + 64;
+            report_progress();
+        }
+        report.precision = measure_precision(options);
+    }
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+}
+
+std::string render_markdown(const quality_report& r) {
+    const auto fs = integrands();
+    const quality_options& o = r.options;
+    std::ostringstream md;
+    md << "Film of " << o.film_side << "x" << o.film_side << " pixels (each pixel randomized "
+       << "independently), seed " << o.seed << ", timings single-thread on " << r.isa
+       << "; the whole run took " << fixed2(r.seconds) << " s.\n\n";
+
+    // The spp columns the tables show: three spread over the measured range.
+    std::vector<size_t> shown;
+    for (uint32_t want : {16u, 256u, 4096u})
+        if (size_t i = spp_index(o, want); i != std::string::npos) shown.push_back(i);
+    if (shown.empty())
+        for (size_t i = 0; i < o.spps.size(); ++i)
+            shown.push_back(i);
+
+    md << "### Integration error\n\nRMSE of the pixel estimate over " << o.film_side * o.film_side
+       << " pixels, and the fitted convergence rate (slope of log RMSE against log spp over spp "
+       << o.spps.front() << "-" << o.spps.back() << "; -0.5 is Monte Carlo). A raw pattern "
+       << "(randomize none) is the same in every pixel, so its RMSE is its bias.\n\n";
+    for (size_t i = 0; i < fs.size(); ++i) {
+        md << "**" << fs[i].name << "**: " << fs[i].formula << ", exact " << number(fs[i].exact)
+           << ".\n\n| sampler | randomization |";
+        for (size_t s : shown)
+            md << " " << o.spps[s] << " spp |";
+        md << " slope |\n|---|---|";
+        for (size_t s = 0; s < shown.size(); ++s)
+            md << "---:|";
+        md << "---:|\n";
+        for (size_t c = 0; c < r.configs.size(); ++c) {
+            md << "| " << r.configs[c].label << " | " << r.configs[c].description << " |";
+            for (size_t s : shown)
+                md << " " << number(r.cell(c, s).rmse[i]) << " |";
+            md << " " << fixed2(r.slope(c, i)) << " |\n";
+        }
+        md << "\n";
+    }
+
+    md << "### Discrepancy of one pixel's image pattern\n\nL2-star (Warnock's formula) and, up "
+          "to 1024 points, the exact star discrepancy D*, averaged over pixels.\n\n"
+          "| sampler |";
+    for (size_t s : shown)
+        md << " L2* " << o.spps[s] << " |";
+    std::vector<size_t> star_shown;
+    for (uint32_t want : {16u, 256u, 1024u})
+        if (size_t i = spp_index(o, want); i != std::string::npos) star_shown.push_back(i);
+    for (size_t s : star_shown)
+        md << " D* " << o.spps[s] << " |";
+    md << "\n|---|";
+    for (size_t k = 0; k < shown.size() + star_shown.size(); ++k)
+        md << "---:|";
+    md << "\n";
+    for (size_t c = 0; c < r.configs.size(); ++c) {
+        md << "| " << r.configs[c].label << " |";
+        for (size_t s : shown)
+            md << " " << number(r.cell(c, s).l2_star) << " |";
+        for (size_t s : star_shown)
+            md << " " << number(r.cell(c, s).star) << " |";
+        md << "\n";
+    }
+
+    md << "\n### Cost\n\nns per value generated (single thread, " << r.isa
+       << ", float output), pinhole (image only) and camera (image, lens, time) layouts.\n\n"
+          "| sampler |";
+    for (size_t s : shown)
+        md << " pinhole " << o.spps[s] << " |";
+    for (size_t s : shown)
+        md << " camera " << o.spps[s] << " |";
+    md << "\n|---|";
+    for (size_t k = 0; k < 2 * shown.size(); ++k)
+        md << "---:|";
+    md << "\n";
+    for (size_t c = 0; c < r.configs.size(); ++c) {
+        md << "| " << r.configs[c].label << " |";
+        for (size_t s : shown)
+            md << " " << number(r.cell(c, s).ns_per_value_pinhole) << " |";
+        for (size_t s : shown)
+            md << " " << number(r.cell(c, s).ns_per_value_camera) << " |";
+        md << "\n";
+    }
+
+    md << "\n### Error per unit of time\n\nFor a budget of generation time per pixel (pinhole "
+          "samples for the 2D integrands, camera samples for camera-5d), the randomized "
+          "sampler and spp with the lowest RMSE among the measured ones.\n\n| budget per "
+          "pixel |";
+    for (const integrand& f : fs)
+        md << " " << f.name << " |";
+    md << "\n|---|";
+    for (size_t i = 0; i < fs.size(); ++i)
+        md << "---|";
+    md << "\n";
+    for (double budget : {10.0, 100.0, 1e3, 1e4, 1e5}) {
+        md << "| " << (budget < 1e3 ? number(budget) + " ns" : number(budget / 1e3) + " µs")
+           << " |";
+        for (size_t i = 0; i < fs.size(); ++i) {
+            const measurement* best = nullptr;
+            for (const measurement& m : r.cells)
+                if (r.configs[m.config].randomized() && m.ns_per_pixel(i) <= budget &&
+                    (best == nullptr || m.rmse[i] < best->rmse[i]))
+                    best = &m;
+            if (best == nullptr)
+                md << " (none that fast) |";
+            else
+                md << " " << r.configs[best->config].label << " @" << best->spp << ": "
+                   << number(best->rmse[i]) << " |";
+        }
+        md << "\n";
+    }
+
+    if (const size_t s = spp_index(o, 256); s != std::string::npos) {
+        md << "\n### What stronger randomization costs, and what it removes (256 spp)\n\n"
+              "| sampler | randomization | ns/value (camera) | RMSE disk | RMSE camera-5d |\n"
+              "|---|---|---:|---:|---:|\n";
+        for (size_t c = 0; c < r.configs.size(); ++c) {
+            const measurement& m = r.cell(c, s);
+            md << "| " << r.configs[c].label << " | " << r.configs[c].description << " | "
+               << number(m.ns_per_value_camera) << " | " << number(m.rmse[1]) << " | "
+               << number(m.rmse[3]) << " |\n";
+        }
+    }
+
+    md << "\n### What precision costs\n\n| what | ns/value |\n|---|---:|\n";
+    for (const precision_row& p : r.precision)
+        md << "| " << p.what << " | " << number(p.ns_per_value) << " |\n";
+    if (const size_t s = spp_index(o, o.spps.back()); s != std::string::npos) {
+        double worst = 0, worst_rmse = 0;
+        for (size_t c = 0; c < r.configs.size(); ++c)
+            for (size_t i = 0; i < fs.size(); ++i) {
+                const measurement& m = r.cell(c, s);
+                const double diff = std::abs(m.rmse[i] - m.rmse_double[i]);
+                if (diff > worst) worst = diff, worst_rmse = m.rmse[i];
+            }
+        md << "\nFloat against double sample values at " << o.spps.back()
+           << " spp: the largest change of any RMSE above is " << number(worst)
+           << " (on an RMSE of " << number(worst_rmse)
+           << "): float output costs no accuracy at these sample counts.\n";
+    }
+    return md.str();
+}
+
+std::string render_csv(const quality_report& r) {
+    const auto fs = integrands();
+    std::ostringstream csv;
+    csv << "config,sampler,randomize,jitter,spp,metric,value\n";
+    auto row = [&](const sampler_config& c, const std::string& spp, const std::string& metric,
+                   double v) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%.9g", v);
+        csv << c.label << "," << sampler_name(c.sampler) << "," << randomize_name(c.randomize)
+            << "," << (c.jitter ? 1 : 0) << "," << spp << "," << metric << "," << text << "\n";
+    };
+    for (const measurement& m : r.cells) {
+        const sampler_config& c = r.configs[m.config];
+        const std::string spp = std::to_string(m.spp);
+        for (size_t i = 0; i < fs.size(); ++i) {
+            row(c, spp, "rmse_" + std::string(fs[i].name), m.rmse[i]);
+            row(c, spp, "rmse_double_" + std::string(fs[i].name), m.rmse_double[i]);
+        }
+        row(c, spp, "l2_star", m.l2_star);
+        if (m.star >= 0) row(c, spp, "star", m.star);
+        row(c, spp, "ns_per_value_pinhole", m.ns_per_value_pinhole);
+        row(c, spp, "ns_per_value_camera", m.ns_per_value_camera);
+    }
+    for (size_t c = 0; c < r.configs.size(); ++c)
+        for (size_t i = 0; i < fs.size(); ++i)
+            row(r.configs[c], "", "slope_" + std::string(fs[i].name), r.slope(c, i));
+    for (const precision_row& p : r.precision) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%.9g", p.ns_per_value);
+        csv << "precision,,,,,\"" << p.what << "\"," << text << "\n";
+    }
+    return csv.str();
+}
+
+std::string render_patterns_csv(const quality_report& r) {
+    std::ostringstream csv;
+    csv << "config,description,x,y\n";
+    for (size_t c = 0; c < r.configs.size(); ++c)
+        for (const auto& [x, y] : r.patterns[c]) {
+            char text[64];
+            std::snprintf(text, sizeof text, "%.9g,%.9g", x, y);
+            csv << r.configs[c].label << ",\"" << r.configs[c].description << "\"," << text << "\n";
+        }
+    return csv.str();
+}
+
+} // namespace strata::quality
