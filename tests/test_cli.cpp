@@ -3,6 +3,7 @@
 // files left behind).
 #include "sampler_test_util.hpp"
 
+#include "quality/report.hpp"
 #include "strata/convert.hpp"
 #include "strata/sequences.hpp"
 
@@ -180,7 +181,8 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("generate --sampler random --randomize none",
                        "randomize 'none' is not available for the random sampler");
     expect_usage_error("generate --sampler lhs --randomize scramble", "it takes default|none");
-    expect_usage_error("generate --randomize some", "--randomize must be one of default|none|scramble");
+    expect_usage_error("generate --randomize some",
+                       "--randomize must be one of default|none|scramble");
     expect_usage_error("generate --tile 0x4", "--tile must be WxH with W and H in [1, 4096]");
     expect_usage_error("generate --tile 16", "--tile must be WxH");
     expect_usage_error("generate --threads 5000", "--threads must be in [0, 1024]");
@@ -313,6 +315,46 @@ TEST_F(Cli, VerifyComparesEveryIsaAndCanFail) {
         EXPECT_NE(r.out.find("first mismatch"), std::string::npos);
     }
     EXPECT_EQ(run("verify --slow").status, 2);
+}
+
+TEST_F(Cli, QualityWritesEveryNumberAndTheFigures) {
+    const std::string out = path("q");
+    const result r = run("quality --pixels 2 --max-spp 4 --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string md = slurp(out + "/quality.md"), csv = slurp(out + "/quality.csv");
+    for (const char* heading : {"### Integration error", "### Discrepancy", "### Cost",
+                                "### Error per unit of time", "### What precision costs"})
+        EXPECT_NE(md.find(heading), std::string::npos) << heading;
+    // One RMSE row per (sampler and randomization level, spp): 1 and 4.
+    const size_t configs = strata::quality::all_configs().size();
+    size_t rows = 0;
+    for (size_t at = csv.find(",rmse_disk,"); at != std::string::npos;
+         at = csv.find(",rmse_disk,", at + 1))
+        ++rows;
+    EXPECT_EQ(rows, 2 * configs);
+    EXPECT_NE(csv.find("zero-two/scramble,zero-two,scramble,1,4,ns_per_value_camera,"),
+              std::string::npos);
+    for (const char* png : {"convergence.png", "error_vs_time.png", "discrepancy.png",
+                            "patterns.png", "patterns_lecture.png"})
+        EXPECT_EQ(slurp(out + "/" + png).substr(0, 8), "\x89PNG\r\n\x1a\n") << png;
+    for (const auto& entry : fs::directory_iterator(out))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos);
+}
+
+TEST_F(Cli, QualityRefusesBadOptionsBeforeMeasuring) {
+    const std::string file = path("plain-file");
+    std::ofstream(file) << "x";
+    for (auto [args, needle] :
+         {std::pair<std::string, std::string>{"quality --max-spp 12 --out " + path("a"),
+                                              "--max-spp must be a power of two in [1, 65536]"},
+          {"quality --pixels 0 --out " + path("a"), "--pixels must be in [1, 256]"},
+          {"quality --out " + file, "--out must name a writable directory"},
+          {"quality --pixels 4", "missing required option --out"}}) {
+        const result r = run(args);
+        EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
+    }
+    EXPECT_FALSE(fs::exists(path("a/quality.md")));
 }
 
 TEST_F(Cli, IsaOverrideFromEnvironment) {

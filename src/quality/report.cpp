@@ -302,6 +302,12 @@ quality_report run_quality(const quality_options& options) {
     const auto start = std::chrono::steady_clock::now();
     quality_report report;
     report.options = options;
+    // The scatter patterns use the largest measured spp up to the one asked for.
+    uint32_t pattern_spp =
+        options.spps.empty() ? 0 : *std::min_element(options.spps.begin(), options.spps.end());
+    for (uint32_t spp : options.spps)
+        if (spp <= options.pattern_spp) pattern_spp = std::max(pattern_spp, spp);
+    report.options.pattern_spp = pattern_spp;
     report.isa = default_isa();
     report.configs = all_configs();
     const size_t n_spp = options.spps.size(), n_cells = report.configs.size() * n_spp;
@@ -325,7 +331,7 @@ quality_report run_quality(const quality_options& options) {
     };
     tbb::parallel_for(size_t{0}, n_cells, [&](size_t i) {
         measurement& m = report.cells[i];
-        const bool wants_pattern = m.spp == options.pattern_spp;
+        const bool wants_pattern = m.spp == pattern_spp;
         measure_accuracy(report.configs[m.config], options, m,
                          wants_pattern ? &report.patterns[m.config] : nullptr);
         done_weight += m.spp + 64;
