@@ -224,9 +224,9 @@ INSTANTIATE_TEST_SUITE_P(AllIsas, IsaDeterministic, ::testing::ValuesIn(compiled
 
 TEST(Conversion, EveryIsaMatchesReferenceOnAll32BitInputs) {
     // All 2^32 inputs, in chunks, through every supported ISA's vector conversion, against the
-    // scalar reference computed once per chunk.  Equality with to_unit_float makes each ISA's
-    // conversion exhaustively [0, 1) and monotone, as tests/test_convert.cpp shows the reference
-    // is.
+    // scalar reference computed once per chunk, which is itself checked on every input to lie in
+    // [0, 1) and be monotone.  Guard: the truncation to 24 significant bits before converting
+    // (float(u) * 2^-32 rounds to nearest and gives 1.0f from u = 0xFFFFFF80 on).
     std::vector<const dispatch::implementation*> isas;
     for (const dispatch::implementation& impl : dispatch::registry())
         if (impl.supported() && impl.name != "scalar") isas.push_back(&impl);
@@ -234,10 +234,19 @@ TEST(Conversion, EveryIsaMatchesReferenceOnAll32BitInputs) {
     constexpr uint64_t chunk = uint64_t{1} << 22;
     std::vector<uint32_t> in(chunk);
     std::vector<float> expected(chunk), got(chunk);
+    float previous_chunk_last = 0.0f;
     for (uint64_t first = 0; first < (uint64_t{1} << 32); first += chunk) {
         for (uint64_t i = 0; i < chunk; ++i)
             in[i] = static_cast<uint32_t>(first + i);
         scalar.convert(in.data(), expected.data(), chunk);
+        float previous = first == 0 ? 0.0f : previous_chunk_last;
+        for (uint64_t i = 0; i < chunk; ++i) {
+            if (!(expected[i] >= previous && expected[i] < 1.0f))
+                FAIL() << "to_unit_float(" << in[i] << ") = " << expected[i]
+                       << ": not monotone or not below 1";
+            previous = expected[i];
+        }
+        previous_chunk_last = previous;
         for (const dispatch::implementation* impl : isas) {
             // Odd split once, so the vector tail path is covered too.
             const uint64_t head = first == 0 ? chunk - 3 : chunk;

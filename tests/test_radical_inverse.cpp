@@ -38,8 +38,29 @@ mpq_class exact_radical_inverse(uint32_t b, uint64_t n) {
     return q;
 }
 
+/// The b-digit number whose digits, most significant first, are 0, 1, ..., b - 1, by summing
+/// its digits (the slow definition, to check the closed form below).
+mpz_class ascending_digits_by_sum(uint32_t b) {
+    mpz_class s = 0;
+    for (uint32_t j = 0; j < b; ++j)
+        s = s * b + j;
+    return s;
+}
+
+/// The same in closed form: sum_j j b^(b-1-j) = (b^b - 1) - b (1 + (b - 2) b^b) / (b - 1)^2 (the
+/// arithmetico-geometric sum), fast enough for every base of the 1024 first primes.
+mpz_class ascending_digits(uint32_t b) {
+    mpz_class bb;
+    mpz_ui_pow_ui(bb.get_mpz_t(), b, b);
+    const mpz_class t = mpz_class(b) * (1 + mpz_class(b - 2) * bb);
+    const mpz_class d = mpz_class(b - 1) * (b - 1);
+    return bb - 1 - t / d;
+}
+
 /// Exact folded radical inverse: digits (d_k + k) mod b for k < K (K digits of n), then the pure
-/// fold k mod b forever, which repeats with period b: a tail of value P / (b^b - 1) * b^-K.
+/// fold k mod b forever, which repeats with period b: a tail of value P / (b^b - 1) * b^-K, where
+/// the period P has digits K mod b, K + 1 mod b, ...: the ascending digits rotated left by
+/// K mod b places, which is multiplication by b^(K mod b) modulo b^b - 1.
 mpq_class exact_folded(uint32_t b, uint64_t n) {
     const std::vector<uint32_t> d = digits_of(n, b);
     const auto K = static_cast<uint32_t>(d.size());
@@ -48,11 +69,10 @@ mpq_class exact_folded(uint32_t b, uint64_t n) {
         head = head * b + (d[k] + k) % b;
         scale *= b;
     }
-    mpz_class period = 0, bb = 1;
-    for (uint32_t j = 0; j < b; ++j) {
-        period = period * b + (K + j) % b;
-        bb *= b;
-    }
+    mpz_class bb, rotation;
+    mpz_ui_pow_ui(bb.get_mpz_t(), b, b);
+    mpz_ui_pow_ui(rotation.get_mpz_t(), b, K % b);
+    const mpz_class period = ascending_digits(b) * rotation % (bb - 1);
     mpq_class tail(period, (bb - 1) * scale);
     tail.canonicalize();
     mpq_class result = mpq_class(head, scale) + tail;
@@ -140,16 +160,26 @@ TEST(RadicalInverse, MatchesExactRationalAtHardIndices) {
 }
 
 TEST(RadicalInverse, AllFirst1024PrimesAtEdgeIndices) {
-    for (uint32_t i = 0; i < 1024; ++i) {
-        const uint32_t b = strata::prime(i);
-        const strata::radical_inverse_spec spec{b};
-        for (uint64_t n : {uint64_t{0}, uint64_t{1}, uint64_t{b} - 1, uint64_t{b},
-                           uint64_t{b} * b - 1, (uint64_t{1} << 32) - 1, ~uint64_t{0}}) {
-            const mpq_class x = exact_radical_inverse(b, n);
-            expect_truncated(strata::radical_inverse_float(spec, n), x, std::to_string(b));
-            expect_truncated(strata::radical_inverse_double(spec, n), x, std::to_string(b));
-        }
-    }
+    // Indices 0, 1, 2^31 - 1, 2^32 - 1, 2^32, 2^53, 2^64 - 1 and b^k - 1, b^k for every k, in
+    // float, double and both fixed widths, below 1 and within one ulp (truncated) of the exact
+    // rational.  Guards: the digit loop runs on a 64-bit index (a 32-bit one fails at 2^32), and
+    // the result is truncated from exact digits (rounding a double sum sends b^k - 1 to 1.0).
+    for (uint32_t i = 0; i < 1024; ++i)
+        expect_all_outputs_exact({strata::prime(i)}, exact_radical_inverse);
+}
+
+TEST(FoldedRadicalInverse, ClosedFormOfThePeriodMatchesTheDigitSum) {
+    for (uint32_t b : {2u, 3u, 5u, 7u, 11u, 13u, 97u, 101u})
+        EXPECT_EQ(ascending_digits(b), ascending_digits_by_sum(b)) << b;
+}
+
+TEST(FoldedRadicalInverse, AllFirst1024PrimesAtEdgeIndices) {
+    // The same oracle for the folded form, whose infinite tail never terminates: guard, the tail
+    // bound of exact_fraction.hpp (dropping the tail truncates below the exact value by more than
+    // an ulp for small indices).  That the whole sweep completes is the bounded-time check: the
+    // evaluation does a fixed number of steps per digit, whatever the base and index.
+    for (uint32_t i = 0; i < 1024; ++i)
+        expect_all_outputs_exact({strata::prime(i), strata::digit_fold::zaremba}, exact_folded);
 }
 
 TEST(RadicalInverse, Base2IsVanDerCorput) {
@@ -171,7 +201,7 @@ TEST(FoldedRadicalInverse, KnownValuesBase2) {
 
 TEST(FoldedRadicalInverse, MatchesExactRationalAtHardIndices) {
     for (uint32_t b : test_bases()) {
-        if (b > 9000) continue; // the exact period b^b gets large; 8161 is the 1024th prime
+
         expect_all_outputs_exact({b, strata::digit_fold::zaremba}, exact_folded);
     }
 }

@@ -48,7 +48,66 @@ bool is_net(const std::vector<uint32_t>& x, const std::vector<uint32_t>& y) {
     return true;
 }
 
+/// Whether the 2^m points (x, y) form a (0, m, 2)-net, with a bitmap per box shape instead of a
+/// set (2^20 points stay fast).
+bool is_net_bitmap(const std::vector<uint32_t>& x, const std::vector<uint32_t>& y, int m) {
+    std::vector<bool> seen(size_t{1} << m);
+    for (int a = 0; a <= m; ++a) {
+        std::fill(seen.begin(), seen.end(), false);
+        for (size_t i = 0; i < x.size(); ++i) {
+            const uint64_t bx = a == 0 ? 0 : x[i] >> (32 - a);
+            const uint64_t by = m - a == 0 ? 0 : y[i] >> (32 - (m - a));
+            const uint64_t box = (bx << (m - a)) | by;
+            if (seen[box]) return false;
+            seen[box] = true;
+        }
+    }
+    return true;
+}
+
+/// Whether the float values of v fall one per 1/n cell.
+bool one_per_cell_bitmap(const std::vector<uint32_t>& v, uint64_t n) {
+    std::vector<bool> seen(n);
+    for (uint32_t u : v) {
+        const uint64_t c = cell(u, n);
+        if (c >= n || seen[c]) return false;
+        seen[c] = true;
+    }
+    return v.size() == n;
+}
+
 // ---------------------------------------------------------------------------------------------
+TEST(AllSamplers, MillionSamplesInOnePixelKeepTheirStructure) {
+    // spp = 2^20.  Guards: zero-two's 32-bit sequence index s * n + k and the shuffle's
+    // permutation width (a 16-bit width breaks the net); stratified's and lhs's stratum bounds
+    // computed in 64 bits (i * 2^24 overflows 32 bits from i = 256 on, and the strata collide).
+    constexpr uint32_t spp = 1u << 20;
+    scene_request r;
+    r.lens = r.time = true;
+    {
+        const auto p = fetch_pixel(engine(film_of(sampler_kind::zero_two, spp, 2, 2, 5), r), 1, 1);
+        EXPECT_TRUE(is_net_bitmap(p.values[0], p.values[1], 20)) << "image";
+        EXPECT_TRUE(is_net_bitmap(p.values[2], p.values[3], 20)) << "lens";
+        EXPECT_TRUE(one_per_cell_bitmap(p.values[4], spp)) << "time";
+    }
+    {
+        const auto p =
+            fetch_pixel(engine(film_of(sampler_kind::stratified, spp, 2, 2, 5), r), 1, 0);
+        std::vector<uint32_t> strata(spp);
+        for (uint32_t s = 0; s < spp; ++s) // 1024 x 1024 strata, as one index
+            strata[s] = static_cast<uint32_t>(cell(p.values[1][s], 1024) * 1024 +
+                                              cell(p.values[0][s], 1024))
+                        << 12;
+        EXPECT_TRUE(one_per_cell_bitmap(strata, spp));
+        EXPECT_TRUE(one_per_cell_bitmap(p.values[4], spp)) << "time";
+    }
+    {
+        const auto p = fetch_pixel(engine(film_of(sampler_kind::lhs, spp, 2, 2, 5), r), 0, 1);
+        for (int c = 0; c < 5; ++c)
+            EXPECT_TRUE(one_per_cell_bitmap(p.values[c], spp)) << "column " << c;
+    }
+}
+
 TEST(AllSamplers, InUnitInterval) {
     for (sampler_kind kind : all_samplers())
         for (uint32_t spp : {1u, 3u, 16u})
