@@ -111,8 +111,8 @@ def error_vs_time(cells, meta, directory):
         layout = "camera" if VALUES_PER_SAMPLE[name] == 5 else "pinhole"
         per_value = f"ns_per_value_{layout}"
         for config in cells:
-            if meta[config][1] == "none":
-                continue  # a raw pattern has no per-pixel error spread to average down
+            if meta[config][1] in ("none", "no-jitter"):
+                continue  # the same image pattern in every pixel: its RMSE is a bias
             xs, ys = series(cells, config, f"rmse_{name}",
                             lambda spp, m: spp * VALUES_PER_SAMPLE[name] * m[per_value])
             ax.loglog(xs, ys, marker=".", label=config, linewidth=1.2, **style(meta, config))

@@ -13,6 +13,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <limits.h>
 #include <spawn.h>
@@ -84,9 +85,13 @@ int command_quality(const std::vector<std::string>& words) {
     const bool plots = !args.flag("--no-plots");
 
     // Refuse an unusable destination before the measurements, not after.
-    if (mkdir(out.c_str(), 0755) != 0 && errno != EEXIST)
+    std::error_code error;
+    if (std::filesystem::exists(out, error) && !std::filesystem::is_directory(out, error))
+        throw usage_error("--out must name a writable directory, got '" + out + "'");
+    std::filesystem::create_directories(out, error); // like mkdir -p
+    if (error)
         throw std::runtime_error("cannot create the --out directory '" + out +
-                                 "': " + std::strerror(errno));
+                                 "': " + error.message());
     struct stat st {};
     if (stat(out.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || access(out.c_str(), W_OK) != 0)
         throw usage_error("--out must name a writable directory, got '" + out + "'");
