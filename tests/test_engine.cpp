@@ -58,6 +58,8 @@ TEST(Engine, ConsistentValuesForAPixelAlone) {
 TEST(Engine, FarCornerOfAHugeFilmUses64BitAddressing) {
     // 16384 x 16384 pixels at 65536 spp is 2^44 samples: generate only the far corner pixel and
     // check it against the per-value specification and against its own (0,2)-net property.
+    // Guard: 64-bit plane offsets and pixel indices in the engine and kernels (a 32-bit
+    // (y * width + x) * spp wraps at this corner and writes another pixel's samples).
     for (sampler_kind kind :
          {sampler_kind::zero_two, sampler_kind::stratified, sampler_kind::halton}) {
         const film_config f = film_of(kind, 65536, 16384, 16384, 1);
@@ -81,6 +83,9 @@ TEST(Engine, FarCornerOfAHugeFilmUses64BitAddressing) {
 }
 
 TEST(Engine, SameBitsUnderFlushToZeroAndEveryRoundingMode) {
+    // Guard: integer-only generation with one conversion that truncates before converting, or
+    // converts with an embedded rounding mode (AVX-512); a conversion that follows MXCSR
+    // (cvtdq2ps after a float multiply) changes the last bit under FE_UPWARD.
     const engine e(film_of(sampler_kind::zero_two, 16, 9, 9, 3), full_request());
     const engine h(film_of(sampler_kind::halton_zaremba, 16, 9, 9, 3), full_request());
     const engine s(film_of(sampler_kind::stratified, 10, 9, 9, 3), full_request());

@@ -168,6 +168,8 @@ TEST_P(IsaMatchesReference, SequenceBatchesEveryBaseStartAndTail) {
 }
 
 TEST(SequenceBatch, RejectsIndicesOutsideTheDomain) {
+    // Guard: the batch's domain check.  The 32-bit kernels would silently wrap van der Corput and
+    // Sobol' indices past 2^32 (the 64-bit scalar functions handle them; the batch refuses).
     std::vector<uint32_t> out(8);
     sequence_spec s;
     EXPECT_THROW(fill_sequence_fixed32(s, (uint64_t{1} << 32) - 4, out), std::invalid_argument);

@@ -109,6 +109,8 @@ TEST(AllSamplers, MillionSamplesInOnePixelKeepTheirStructure) {
 }
 
 TEST(AllSamplers, InUnitInterval) {
+    // Guard: every value is an integer fraction converted by to_unit_float (round toward zero),
+    // so no seed, including 0 (mix32's fixed point) and 2^64 - 1, can give NaN or 1.0.
     for (sampler_kind kind : all_samplers())
         for (uint32_t spp : {1u, 3u, 16u})
             for (uint64_t seed : {uint64_t{0}, uint64_t{1}, uint64_t{1} << 63, ~uint64_t{0}}) {
@@ -323,6 +325,9 @@ TEST(StratumPoint, StaysInsideItsStratumAfterConversion) {
 }
 
 TEST(Stratified, OneSamplePerStratum) {
+    // Prime (2, 3, 17) and non-square (12, 100, 1000) spp.  Guard: strata_split's divisor search
+    // and the inward-rounded stratum bounds (plain i / n ends let a float land in the next
+    // stratum when n is not a power of two).
     for (uint32_t spp : {1u, 2u, 3u, 12u, 16u, 17u, 100u, 1000u}) {
         for (bool jitter : {true, false}) {
             film_config f = film_of(sampler_kind::stratified, spp, 3, 2, 11);
@@ -572,6 +577,8 @@ TEST(HaltonFamily, HammersleyFirstColumnIsStratified) {
 }
 
 TEST(HaltonFamily, TooManyColumnsAreRefused) {
+    // Past 1000 dimensions.  Guard: the prime-count check in resolve_layout (without it column
+    // 12252 would read past the prime table).
     scene_request r;
     r.arrays_1d = std::vector<uint32_t>(200, 64); // 12800 + 2 columns > 12251 primes
     EXPECT_THROW(engine(film_of(sampler_kind::halton, 1), r), std::invalid_argument);
