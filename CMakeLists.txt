@@ -17,6 +17,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(TBB 2021 REQUIRED)
+# Scene files: nlohmann-json (Debian nlohmann-json3-dev), header-only and used only inside
+# src/scene.cpp, so the installed package does not depend on it.
+find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(kernels)
 
 add_library(strata
@@ -27,7 +30,8 @@ add_library(strata
   src/reference/pixel_samplers.cpp
   src/layout.cpp
   src/dispatch.cpp
-  src/engine.cpp)
+  src/engine.cpp
+  src/scene.cpp)
 add_library(strata::strata ALIAS strata)
 target_compile_features(strata PUBLIC cxx_std_20)
 target_compile_options(strata PRIVATE -Wall -Wextra)
@@ -35,7 +39,7 @@ target_include_directories(strata
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(strata PRIVATE TBB::tbb)
+target_link_libraries(strata PRIVATE TBB::tbb $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
 
@@ -47,13 +51,21 @@ target_compile_options(strata_quality PRIVATE -Wall -Wextra)
 target_include_directories(strata_quality PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(strata_quality PUBLIC strata TBB::tbb)
 
+# The example renderer (strata render): PNG output through libpng (Debian libpng-dev), the
+# standard PNG encoder, instead of a hand-written one.
+find_package(PNG REQUIRED)
+add_library(strata_render STATIC src/render/renderer.cpp)
+target_compile_options(strata_render PRIVATE -Wall -Wextra)
+target_include_directories(strata_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(strata_render PUBLIC strata TBB::tbb PRIVATE PNG::PNG)
+
 if(STRATA_BUILD_CLI)
   add_executable(strata_cli src/cli/main.cpp src/cli/npy.cpp src/cli/arguments.cpp
-                 src/cli/verify.cpp src/cli/quality.cpp)
+                 src/cli/verify.cpp src/cli/quality.cpp src/cli/render.cpp)
   set_target_properties(strata_cli PROPERTIES OUTPUT_NAME strata)
   target_compile_options(strata_cli PRIVATE -Wall -Wextra)
   target_include_directories(strata_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(strata_cli PRIVATE strata strata_quality TBB::tbb)
+  target_link_libraries(strata_cli PRIVATE strata strata_quality strata_render TBB::tbb)
   # The figures of `strata quality` are drawn by this script (python3-matplotlib), found beside
   # the binary in the build tree and in share/strata once installed.
   configure_file(tools/plot_quality.py ${PROJECT_BINARY_DIR}/plot_quality.py COPYONLY)

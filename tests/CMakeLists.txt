@@ -16,14 +16,15 @@ add_executable(strata_tests
   test_engine.cpp
   test_kernels.cpp
   test_cli.cpp
-  test_quality.cpp)
+  test_quality.cpp
+  test_scene.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)
 target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${GMPXX_INCLUDE_DIR})
-target_link_libraries(strata_tests PRIVATE strata strata_quality TBB::tbb GTest::gtest_main
+target_link_libraries(strata_tests PRIVATE strata strata_quality strata_render TBB::tbb GTest::gtest_main
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(strata_tests PRIVATE
-  STRATA_CLI_PATH="$<TARGET_FILE:strata_cli>")
+  STRATA_CLI_PATH="$<TARGET_FILE:strata_cli>" STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(strata_tests strata_cli)
 gtest_discover_tests(strata_tests DISCOVERY_MODE PRE_TEST)
 

@@ -357,6 +357,48 @@ TEST_F(Cli, QualityRefusesBadOptionsBeforeMeasuring) {
     EXPECT_FALSE(fs::exists(path("a/quality.md")));
 }
 
+TEST_F(Cli, RenderWritesTheImageAndItsErrorAgainstACachedReference) {
+    const std::string scene = std::string(STRATA_SOURCE_DIR) + "/examples/scenes/soft-shadows.json";
+    const std::string args = "render --scene " + scene +
+                             " --width 24 --height 16 --spp 4 --reference-spp 16 "
+                             "--reference-cache " +
+                             path("cache") + " --out ";
+    result r = run(args + path("a.png"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(slurp(path("a.png")).substr(0, 8), "\x89PNG\r\n\x1a\n");
+    EXPECT_NE(r.out.find("\"spp\": 4"), std::string::npos) << r.out;
+    const auto at = r.out.find("\"rmse\": ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const double error = std::stod(r.out.substr(at + 8));
+    EXPECT_GT(error, 0.0);
+    EXPECT_LT(error, 0.5);
+    std::vector<std::string> cached;
+    for (const auto& entry : fs::directory_iterator(path("cache")))
+        cached.push_back(entry.path().string());
+    ASSERT_EQ(cached.size(), 1u);
+    const auto stamp = fs::last_write_time(cached[0]);
+    r = run(args + path("b.png"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(fs::last_write_time(cached[0]), stamp) << "the reference is computed once";
+    EXPECT_EQ(slurp(path("a.png")), slurp(path("b.png"))) << "same scene, same image";
+}
+
+TEST_F(Cli, RenderRefusesInvalidScenesAndWritesNothing) {
+    std::ofstream(path("bad.json")) << R"({"lights": [{"type": "point", "position": [0, 1, 0]}],
+               "surfaces": [{"type": "sphere", "center": [0, 0, 0], "radius": 0}]})";
+    result r = run("render --scene " + path("bad.json") + " --out " + path("x.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("surfaces[0].radius: expected a number in"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("x.png")));
+    r = run("render --scene " + path("missing.json") + " --out " + path("x.png"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("cannot read scene file"), std::string::npos) << r.err;
+    r = run("render --scene " + path("bad.json") + " --out " + path("x.jpg"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--out must name a file ending in .png"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
 TEST_F(Cli, IsaOverrideFromEnvironment) {
     result r = run("generate --width 2 --height 2 --out " + path("e.npy"), "STRATA_ISA=scalar");
     ASSERT_EQ(r.status, 0) << r.err;

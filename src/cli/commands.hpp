@@ -15,4 +15,8 @@ int command_verify(const std::vector<std::string>& words);
 /// PNG figures; returns the exit status.
 int command_quality(const std::vector<std::string>& words);
 
+/// `strata render --scene FILE --out IMAGE.png [...]`: render a scene with the example renderer
+/// and report its time and RMSE against a cached converged reference; returns the exit status.
+int command_render(const std::vector<std::string>& words);
+
 } // namespace strata::cli

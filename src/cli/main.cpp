@@ -33,6 +33,10 @@ constexpr const char* usage_text = R"(usage:
   strata verify   [--quick]   # every vectorized ISA against the scalar reference, bit for bit
   strata quality  --out DIR [--pixels P] [--max-spp N] [--seed S] [--no-plots]
                   # error, discrepancy and cost of every sampler: DIR/quality.md, .csv, PNGs
+  strata render   --scene FILE.json --out IMAGE.png [--sampler S] [--spp N] [--seed S]
+                  [--randomize R] [--no-jitter] [--width W] [--height H] [--threads T]
+                  [--isa I] [--reference-spp N] [--reference-cache DIR]
+                  # the example renderer; prints time and RMSE against a converged reference
   strata info
   strata help
 
@@ -326,6 +330,7 @@ int run(int argc, char** argv) {
         if (command == "points") return command_points(words);
         if (command == "verify") return command_verify(words);
         if (command == "quality") return command_quality(words);
+        if (command == "render") return command_render(words);
         if (command == "info") {
             if (!words.empty()) throw usage_error("info takes no options");
             return command_info();
