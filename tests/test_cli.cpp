@@ -383,6 +383,23 @@ TEST_F(Cli, RenderWritesTheImageAndItsErrorAgainstACachedReference) {
     EXPECT_EQ(slurp(path("a.png")), slurp(path("b.png"))) << "same scene, same image";
 }
 
+TEST_F(Cli, GenerateFromASceneHasOnlyItsDimensions) {
+    const std::string dir = std::string(STRATA_SOURCE_DIR) + "/examples/scenes/";
+    expect_usage_error("generate --scene " + dir + "defocus.json --lens",
+                       "--lens cannot be combined with --scene");
+    expect_usage_error("generate --scene " + path("none.json"), "cannot read scene file");
+    std::vector<uint64_t> shape;
+    produce("generate --scene " + dir + "soft-shadows.json --width 3 --height 2", "s.npy", shape);
+    // Image (2) and one 2D array of 4 light samples (8); no lens, no time; spp from the file.
+    EXPECT_EQ(shape, (std::vector<uint64_t>{2, 3, 16, 10}));
+    const std::string json = slurp(path("s.json"));
+    EXPECT_NE(json.find("\"scene\": "), std::string::npos);
+    EXPECT_EQ(json.find("lens.u"), std::string::npos);
+    produce("generate --scene " + dir + "checkerboard.json --width 2 --height 2 --spp 4", "c.npy",
+            shape);
+    EXPECT_EQ(shape, (std::vector<uint64_t>{2, 2, 4, 2})) << "a pinhole scene: image only";
+}
+
 TEST_F(Cli, RenderRefusesInvalidScenesAndWritesNothing) {
     std::ofstream(path("bad.json")) << R"({"lights": [{"type": "point", "position": [0, 1, 0]}],
                "surfaces": [{"type": "sphere", "center": [0, 0, 0], "radius": 0}]})";

@@ -28,8 +28,10 @@ constexpr const char* usage_text = R"(usage:
                   [--seed S] --out FILE.npy
   strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
                    hammersley-zaremba] [--width W] [--height H] [--spp N] [--seed S]
-                  [--lens] [--time] [--array1d n]... [--array2d n]... [--randomize default|none|scramble]
-                  [--no-jitter] [--threads T] [--tile WxH] [--isa auto|scalar|...] --out FILE.npy
+                  [--lens] [--time] [--array1d n]... [--array2d n]...
+                  [--randomize default|none|scramble] [--no-jitter] [--threads T] [--tile WxH]
+                  [--isa auto|scalar|...] [--scene FILE.json] --out FILE.npy
+                  # --scene: the scene's film and only the dimensions its effects need
   strata verify   [--quick]   # every vectorized ISA against the scalar reference, bit for bit
   strata quality  --out DIR [--pixels P] [--max-spp N] [--seed S] [--no-plots]
                   # error, discrepancy and cost of every sampler: DIR/quality.md, .csv, PNGs
@@ -97,29 +99,53 @@ int command_generate(const std::vector<std::string>& words) {
     const arguments args(words,
                          {"--sampler", "--width", "--height", "--spp", "--seed", "--lens", "--time",
                           "--array1d", "--array2d", "--randomize", "--no-jitter", "--threads",
-                          "--tile", "--isa", "--out"},
+                          "--tile", "--isa", "--out", "--scene"},
                          {"--lens", "--time", "--no-jitter"});
+    // A scene file decides the film and the dimensions; options may still override the film.
+    std::optional<scene> from_scene;
+    if (const auto file = args.value("--scene")) {
+        for (const char* effect : {"--lens", "--time", "--array1d", "--array2d"})
+            if (args.flag(effect) || !args.values(effect).empty())
+                throw usage_error(std::string(effect) +
+                                  " cannot be combined with --scene: the scene decides which "
+                                  "dimensions exist");
+        try {
+            from_scene = load_scene(*file);
+        } catch (const scene_error& e) {
+            throw usage_error(std::string("invalid scene: ") + e.what());
+        }
+    }
+    const film_config scene_film = from_scene ? from_scene->film : film_config{};
+    auto film_default = [&](uint64_t plain, uint64_t from_file) {
+        return std::to_string(from_scene ? from_file : plain);
+    };
     film_config film;
     std::vector<std::string> sampler_choices;
     for (sampler_kind k : all_samplers())
         sampler_choices.emplace_back(sampler_name(k));
-    film.sampler = *parse_sampler(
-        parse_choice("--sampler", args.value("--sampler").value_or("zero-two"), sampler_choices));
-    film.width = static_cast<uint32_t>(
-        parse_unsigned("--width", args.value("--width").value_or("64"), 1, max_film_side));
-    film.height = static_cast<uint32_t>(
-        parse_unsigned("--height", args.value("--height").value_or("64"), 1, max_film_side));
-    film.spp = static_cast<uint32_t>(
-        parse_unsigned("--spp", args.value("--spp").value_or("16"), 1, max_spp));
-    film.seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
+    film.sampler = *parse_sampler(parse_choice(
+        "--sampler",
+        args.value("--sampler")
+            .value_or(from_scene ? std::string(sampler_name(scene_film.sampler)) : "zero-two"),
+        sampler_choices));
+    film.width = static_cast<uint32_t>(parse_unsigned(
+        "--width", args.value("--width").value_or(film_default(64, scene_film.width)), 1,
+        max_film_side));
+    film.height = static_cast<uint32_t>(parse_unsigned(
+        "--height", args.value("--height").value_or(film_default(64, scene_film.height)), 1,
+        max_film_side));
+    film.spp = static_cast<uint32_t>(parse_unsigned(
+        "--spp", args.value("--spp").value_or(film_default(16, scene_film.spp)), 1, max_spp));
+    film.seed = parse_unsigned(
+        "--seed", args.value("--seed").value_or(film_default(0, scene_film.seed)), 0, UINT64_MAX);
     const std::string randomize =
         parse_choice("--randomize", args.value("--randomize").value_or("default"),
                      {"default", "none", "scramble"});
     film.randomize = *parse_randomize(randomize);
     film.jitter = !args.flag("--no-jitter"); // sampler/randomize pairs: checked by the engine
-    scene_request request;
-    request.lens = args.flag("--lens");
-    request.time = args.flag("--time");
+    scene_request request = from_scene ? sampling_for(*from_scene).request : scene_request{};
+    request.lens = request.lens || args.flag("--lens");
+    request.time = request.time || args.flag("--time");
     for (const std::string& v : args.values("--array1d"))
         request.arrays_1d.push_back(
             static_cast<uint32_t>(parse_unsigned("--array1d", v, 1, max_array_size)));
@@ -208,6 +234,8 @@ int command_generate(const std::vector<std::string>& words) {
     json << "  \"requested_spp\": " << film.spp << ",\n";
     json << "  \"randomize\": " << json_string(randomize) << ",\n";
     json << "  \"jitter\": " << (film.jitter ? "true" : "false") << ",\n";
+    if (const auto file = args.value("--scene"))
+        json << "  \"scene\": " << json_string(*file) << ",\n";
     if (film.sampler == sampler_kind::stratified)
         json << "  \"strata\": [" << layout.strata_x << ", " << layout.strata_y << "],\n";
     json << "  \"isa\": " << json_string(eng.isa()) << ",\n";
