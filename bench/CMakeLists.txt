@@ -1,5 +1,7 @@
 find_package(benchmark 1.7 REQUIRED)
-add_executable(strata_bench bench_generate.cpp bench_sequence.cpp bench_baseline.cpp textbook.cpp)
+add_executable(strata_bench bench_generate.cpp bench_sequence.cpp bench_baseline.cpp bench_scenes.cpp
+               textbook.cpp)
+target_compile_definitions(strata_bench PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(strata_bench PRIVATE -Wall -Wextra)
 # The ceiling benchmarks call each ISA's store kernel through the internal dispatch registry.
 target_include_directories(strata_bench PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})

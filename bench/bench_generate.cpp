@@ -124,6 +124,7 @@ void register_film_sizes() {
 void register_sequence_benchmarks(); // bench_sequence.cpp
 void register_baseline_benchmarks(); // bench_baseline.cpp
 void register_ceiling_benchmarks();  // bench_baseline.cpp
+void register_scene_benchmarks();    // bench_scenes.cpp
 
 int main(int argc, char** argv) {
     register_generate();
@@ -131,6 +132,7 @@ int main(int argc, char** argv) {
     register_sequence_benchmarks();
     register_baseline_benchmarks();
     register_ceiling_benchmarks();
+    register_scene_benchmarks();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::AddCustomContext("strata_version", strata::version_string);
