@@ -60,7 +60,14 @@ std::string_view engine::isa() const noexcept {
     return impl_->implementation->name;
 }
 
+namespace {
+[[noreturn]] void used_after_move() {
+    throw std::logic_error("strata::engine used after it was moved from");
+}
+} // namespace
+
 void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) const {
+    if (!impl_) used_after_move();
     impl_->check(rect);
     if (out.size() < impl_->values_in(rect))
         throw std::invalid_argument("output span holds " + std::to_string(out.size()) +
@@ -70,6 +77,7 @@ void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) con
 }
 
 void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
+    if (!impl_) used_after_move();
     impl_->check(rect);
     out.rect = rect;
     out.spp = impl_->layout.spp;
@@ -81,6 +89,8 @@ void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
 }
 
 void engine::generate(const generate_options& options, const tile_consumer& consumer) const {
+    if (!impl_) used_after_move();
+    if (!consumer) throw std::invalid_argument("generate needs a tile consumer");
     if (options.tile_width == 0 || options.tile_height == 0)
         throw std::invalid_argument("tile size must be at least 1x1");
     const film_config& f = impl_->film;

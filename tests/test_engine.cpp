@@ -11,6 +11,8 @@
 #include <cfenv>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
+#include <thread>
 #include <xmmintrin.h>
 
 namespace {
@@ -125,6 +127,65 @@ TEST(Engine, RejectsBadConfigurationsNamingTheParameter) {
     EXPECT_NE(message(film_of(sampler_kind::zero_two, 1u << 20), r).find("2^32"),
               std::string::npos);
     EXPECT_NE(message(film_of(sampler_kind::lhs, 4), {}).find("no error"), std::string::npos);
+}
+
+TEST(Engine, MisuseGetsAClearErrorNotUndefinedBehaviour) {
+    const engine e(film_of(sampler_kind::zero_two, 16, 10, 10), full_request());
+    tile_buffer t;
+    // A tile whose end wraps 32 bits must not pass the bounds check.
+    EXPECT_THROW(e.fill_tile({0xFFFFFFF0u, 0, 0x20, 1}, t), std::invalid_argument);
+    EXPECT_THROW(e.fill_tile({0, 0xFFFFFFFFu, 1, 2}, t), std::invalid_argument);
+    // A buffer that holds a different spp is resized, never overrun: fill a 64-spp tile into it.
+    const engine big(film_of(sampler_kind::zero_two, 64, 10, 10), full_request());
+    big.fill_tile({0, 0, 1, 1}, t);
+    e.fill_tile({0, 0, 2, 2}, t);
+    EXPECT_EQ(t.spp, 16u);
+    EXPECT_EQ(t.values.size(), 2u * 2u * 16u * e.layout().columns.size());
+    // No consumer, and a consumer that throws: the exception reaches the caller, and the engine
+    // stays usable.
+    EXPECT_THROW(e.generate({}, tile_consumer{}), std::invalid_argument);
+    generate_options o;
+    o.tile_width = o.tile_height = 2;
+    o.threads = 2;
+    EXPECT_THROW(e.generate(o,
+                            [](const tile_buffer& tile) {
+                                if (tile.rect.x0 == 4) throw std::runtime_error("consumer failed");
+                            }),
+                 std::runtime_error);
+    EXPECT_NO_THROW(e.fill_tile({9, 9, 1, 1}, t));
+    // A moved-from engine refuses work instead of dereferencing nothing.
+    engine moved(film_of(sampler_kind::random, 1), {});
+    const engine taken(std::move(moved));
+    EXPECT_THROW(moved.fill_tile({0, 0, 1, 1}, t),
+                 std::logic_error); // NOLINT(bugprone-use-after-move)
+    std::vector<uint32_t> fixed(8);
+    EXPECT_THROW(moved.fill_tile_fixed({0, 0, 1, 1}, fixed), std::logic_error);
+    EXPECT_THROW(moved.generate({}, [](const tile_buffer&) {}), std::logic_error);
+}
+
+TEST(Engine, ConcurrentCallsFromEightThreads) {
+    // One engine, eight application threads at once, each mixing the three entry points (and
+    // generate() nesting oneTBB work inside them): every result equals the sequential one.
+    const engine e(film_of(sampler_kind::zero_two, 16, 24, 20, 5), full_request());
+    const auto expected = film_bits(e, 4, 4, 1);
+    std::vector<std::vector<uint32_t>> got(8);
+    std::vector<std::thread> threads;
+    for (int i = 0; i < 8; ++i)
+        threads.emplace_back([&, i] {
+            for (int round = 0; round < 3; ++round) {
+                got[i] = film_bits(e, 3 + i % 4, 2 + i % 3, i % 2 ? 2 : 1);
+                tile_buffer t;
+                e.fill_tile({static_cast<uint32_t>(i), 1, 3, 2}, t);
+                std::vector<uint32_t> fixed(t.values.size());
+                e.fill_tile_fixed({static_cast<uint32_t>(i), 1, 3, 2}, fixed);
+                for (size_t k = 0; k < fixed.size(); ++k)
+                    if (to_unit_float(fixed[k]) != t.values[k]) got[i].clear();
+            }
+        });
+    for (std::thread& t : threads)
+        t.join();
+    for (int i = 0; i < 8; ++i)
+        EXPECT_EQ(got[i], expected) << "thread " << i;
 }
 
 TEST(Engine, RejectsTilesOutsideTheFilm) {

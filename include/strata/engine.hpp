@@ -57,7 +57,14 @@ struct generate_options {
     std::function<void(uint64_t, uint64_t)> progress;
 };
 
-/// A configured sampler for one film and scene request.  Immutable and thread-safe.
+/// A configured sampler for one film and scene request.  Immutable and thread-safe: any number of
+/// threads may call fill_tile, fill_tile_fixed and generate on one engine at once, each with its
+/// own output buffer.
+///
+/// Errors: std::invalid_argument for bad arguments (the message names the parameter and its
+/// range), std::logic_error for calls on a moved-from engine (only assignment and destruction are
+/// valid on one; the accessors must not be called), and whatever a generate() consumer throws,
+/// rethrown on the calling thread after the other tiles in flight finish.
 class engine {
   public:
     /// Validate and prepare.  @param isa "auto" or an implementation name from list_isas().
@@ -84,6 +91,7 @@ class engine {
 
     /// Stream the whole film tile by tile to `consumer`.  Memory is bounded by one tile buffer
     /// per worker thread.  Results never depend on tile size or thread count.
+    /// @throws std::invalid_argument for a zero tile size or an empty consumer.
     void generate(const generate_options& options, const tile_consumer& consumer) const;
 
   private:
