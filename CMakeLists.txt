@@ -65,7 +65,9 @@ if(STRATA_BUILD_CLI)
   set_target_properties(strata_cli PROPERTIES OUTPUT_NAME strata)
   target_compile_options(strata_cli PRIVATE -Wall -Wextra)
   target_include_directories(strata_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(strata_cli PRIVATE strata strata_quality strata_render TBB::tbb)
+  # zlib (Debian zlib1g-dev, pulled in by libpng-dev): the CRC-32 of the data in each sidecar.
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(strata_cli PRIVATE strata strata_quality strata_render TBB::tbb ZLIB::ZLIB)
   # The figures of `strata quality` are drawn by this script (python3-matplotlib), found beside
   # the binary in the build tree and in share/strata once installed.
   configure_file(tools/plot_quality.py ${PROJECT_BINARY_DIR}/plot_quality.py COPYONLY)

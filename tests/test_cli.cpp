@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
+#include <zlib.h>
 
 namespace {
 
@@ -231,6 +232,75 @@ TEST_F(Cli, RuntimeFailureLeavesNoFiles) {
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("cannot create"), std::string::npos) << r.err;
     EXPECT_TRUE(outputs().empty());
+}
+
+TEST_F(Cli, SidecarChecksumIdentifiesTheCompleteData) {
+    for (const std::string& args :
+         {std::string("generate --width 5 --height 3 --spp 4 --lens --out "),
+          std::string("points --sequence halton --dims 3 --count 100 --out ")}) {
+        const std::string out = path("c.npy");
+        ASSERT_EQ(run(args + out).status, 0) << args;
+        const std::string bytes = slurp(out), json = slurp(path("c.json"));
+        const size_t header = 10 + (static_cast<unsigned char>(bytes[8]) |
+                                    (static_cast<unsigned char>(bytes[9]) << 8));
+        const std::string data = bytes.substr(header);
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "%08lx",
+                      crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(data.data()),
+                            static_cast<uInt>(data.size())));
+        EXPECT_NE(json.find("\"data_crc32\": \"" + std::string(hex) + "\""), std::string::npos)
+            << json;
+        EXPECT_NE(json.find("\"data_bytes\": " + std::to_string(data.size())), std::string::npos);
+        fs::remove(out);
+        fs::remove(path("c.json"));
+    }
+}
+
+TEST_F(Cli, FullFilesystemFailsCleanly) {
+    // A real full disk: a 256 KiB tmpfs (needs root; skipped where mounting is not allowed).
+    const std::string mnt = path("small-fs");
+    fs::create_directories(mnt);
+    if (std::system(("mount -t tmpfs -o size=256k tmpfs " + mnt + " 2>/dev/null").c_str()) != 0)
+        GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+    const std::string args = "generate --width 64 --height 64 --spp 16 --out " + mnt + "/f.npy";
+    // Refused up front: 1.3 MB do not fit.
+    result r = run(args);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("bytes but only"), std::string::npos) << r.err;
+    // With the up-front check disabled the write itself hits ENOSPC mid-film.
+    r = run(args, "STRATA_TEST_IGNORE_FREE_SPACE=1");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::is_empty(mnt)) << "no partial file, no temporary";
+    std::system(("umount " + mnt).c_str());
+}
+
+TEST_F(Cli, KilledRunLeavesNoFileUnderTheFinalName) {
+    // SIGKILL cannot be caught: the temporary stays behind, but the final names never appear.
+    const std::string out = path("killed.npy");
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        const int null_fd = open("/dev/null", O_WRONLY);
+        dup2(null_fd, 2);
+        execl(STRATA_CLI_PATH, "strata", "generate", "--sampler", "halton-zaremba", "--width",
+              "2048", "--height", "2048", "--spp", "64", "--threads", "1", "--out", out.c_str(),
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    bool started = false;
+    for (int i = 0; i < 200 && !started; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(25));
+        for (const auto& name : outputs())
+            started = started || name.find(".tmp-") != std::string::npos;
+    }
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(started);
+    EXPECT_TRUE(WIFSIGNALED(status));
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(path("killed.json")));
 }
 
 TEST_F(Cli, InterruptedRunLeavesNoFiles) {

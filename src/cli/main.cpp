@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -55,6 +56,9 @@ uint64_t checked_bytes(unsigned __int128 elements, const std::string& what) {
 }
 
 void check_disk(const std::string& path, uint64_t bytes) {
+    // Test hook: skip the up-front check so that a full filesystem fails mid-write for real.
+    if (const char* skip = std::getenv("STRATA_TEST_IGNORE_FREE_SPACE"); skip && *skip == '1')
+        return;
     uint64_t free_bytes = 0;
     if (free_bytes_near(path, free_bytes) && bytes > free_bytes)
         throw std::runtime_error("output needs " + std::to_string(bytes) + " bytes but only " +
@@ -243,7 +247,8 @@ int command_generate(const std::vector<std::string>& words) {
     json << "  \"shape\": [" << film.height << ", " << film.width << ", " << layout.spp << ", "
          << columns << "],\n";
     json << "  \"columns\": " << json_strings(names) << ",\n";
-    json << "  \"warnings\": " << json_strings(layout.warnings) << "\n}\n";
+    json << "  \"warnings\": " << json_strings(layout.warnings) << ",\n";
+    json << file.checksum_fields() << "\n}\n";
     file.commit(json.str());
     return 0;
 }
@@ -324,7 +329,8 @@ int command_points(const std::vector<std::string>& words) {
     json << "  \"count\": " << count << ",\n  \"start\": " << start << ",\n";
     json << "  \"dims\": " << dims << ",\n  \"scramble\": " << json_string(scramble) << ",\n";
     json << "  \"seed\": " << seed << ",\n  \"dtype\": \"float32\",\n";
-    json << "  \"shape\": [" << count << ", " << dims << "]\n}\n";
+    json << "  \"shape\": [" << count << ", " << dims << "],\n";
+    json << file.checksum_fields() << "\n}\n";
     file.commit(json.str());
     return 0;
 }

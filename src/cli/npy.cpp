@@ -9,6 +9,10 @@
 #include <stdexcept>
 #include <sys/statvfs.h>
 #include <unistd.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <vector>
 
 namespace strata::cli {
 
@@ -66,7 +70,7 @@ atomic_output::atomic_output(std::string npy_path, std::string json_path,
         throw std::runtime_error("output path is too long");
     std::memcpy(pending_npy, npy_tmp_.c_str(), npy_tmp_.size() + 1);
     std::memcpy(pending_json, json_tmp_.c_str(), json_tmp_.size() + 1);
-    fd_ = open(npy_tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    fd_ = open(npy_tmp_.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd_ < 0) throw std::runtime_error(os_error("cannot create", npy_tmp_));
     pending = 1;
     const std::string header = npy_header(shape);
@@ -74,6 +78,7 @@ atomic_output::atomic_output(std::string npy_path, std::string json_path,
     uint64_t elements = 1;
     for (uint64_t d : shape)
         elements *= d;
+    data_bytes_ = elements * sizeof(float);
     if (pwrite(fd_, header.data(), header.size(), 0) != static_cast<ssize_t>(header.size()) ||
         ftruncate(fd_, static_cast<off_t>(data_offset_ + elements * sizeof(float))) != 0)
         throw std::runtime_error(os_error("cannot write", npy_tmp_));
@@ -100,6 +105,23 @@ void atomic_output::write(uint64_t element, const float* values, uint64_t count)
         left -= static_cast<uint64_t>(n);
         offset += n;
     }
+}
+
+std::string atomic_output::checksum_fields() const {
+    uLong crc = crc32(0L, Z_NULL, 0);
+    std::vector<unsigned char> chunk(std::size_t{1} << 20);
+    for (uint64_t done = 0; done < data_bytes_;) {
+        const auto want = static_cast<size_t>(std::min<uint64_t>(chunk.size(), data_bytes_ - done));
+        const ssize_t n = pread(fd_, chunk.data(), want, static_cast<off_t>(data_offset_ + done));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw std::runtime_error(os_error("cannot read back", npy_tmp_));
+        crc = crc32(crc, chunk.data(), static_cast<uInt>(n));
+        done += static_cast<uint64_t>(n);
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "%08lx", static_cast<unsigned long>(crc));
+    return "  \"data_bytes\": " + std::to_string(data_bytes_) + ",\n  \"data_crc32\": \"" + hex +
+           "\"";
 }
 
 void atomic_output::commit(const std::string& sidecar_json) {

@@ -26,6 +26,11 @@ class atomic_output {
     /// Write `count` floats at element offset `element` of the array (thread-safe: pwrite).
     void write(uint64_t element, const float* values, uint64_t count);
 
+    /// The sidecar fields that let a reader tell a complete file: "data_bytes" and "data_crc32",
+    /// the CRC-32 (zlib's, the one of PNG and gzip) of every byte after the .npy header, computed
+    /// by reading the written file back.  Call after the last write().
+    std::string checksum_fields() const;
+
     /// Flush, write the sidecar text, and rename both into place.
     void commit(const std::string& sidecar_json);
 
@@ -33,6 +38,7 @@ class atomic_output {
     std::string npy_path_, json_path_, npy_tmp_, json_tmp_;
     int fd_ = -1;
     uint64_t data_offset_ = 0;
+    uint64_t data_bytes_ = 0;
     bool committed_ = false;
 };
 

@@ -120,7 +120,8 @@ int command_render(const std::vector<std::string>& words) {
         const std::string cache =
             args.value("--reference-cache").value_or(default_cache_directory());
         std::filesystem::create_directories(cache);
-        const uint64_t key =             fnv1a(text.str() + "|" + std::to_string(s.film.width) + "x" +
+        const uint64_t key =
+            fnv1a(text.str() + "|" + std::to_string(s.film.width) + "x" +
                   std::to_string(s.film.height) + "|" + std::to_string(reference_spp) + "|" +
                   version_string + "|renderer " + std::to_string(render::renderer_revision));
         char name[40];
