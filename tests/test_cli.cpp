@@ -17,6 +17,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -273,6 +274,57 @@ TEST_F(Cli, FullFilesystemFailsCleanly) {
     EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::is_empty(mnt)) << "no partial file, no temporary";
     std::system(("umount " + mnt).c_str());
+}
+
+/// Run strata with stdout to /dev/null; its peak resident set in KiB (wait4), or -1.
+long peak_rss_kib(const std::vector<std::string>& args) {
+    const pid_t child = fork();
+    if (child < 0) return -1;
+    if (child == 0) {
+        const int null_fd = open("/dev/null", O_WRONLY);
+        dup2(null_fd, 1);
+        dup2(null_fd, 2);
+        std::vector<char*> argv{const_cast<char*>("strata")};
+        for (const std::string& a : args)
+            argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(STRATA_CLI_PATH, argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage usage {};
+    if (wait4(child, &status, 0, &usage) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return -1;
+    return usage.ru_maxrss;
+}
+
+TEST_F(Cli, StreamedOutputHasBoundedMemoryAndTheSameBytes) {
+    // --out - streams the .npy in pixel order: the bytes equal the file output's, and peak memory
+    // does not grow with the film (16x more pixels here, 1.3 GB of output).
+    const std::string film = "--spp 16 --lens --time --seed 3";
+    ASSERT_EQ(run("generate --width 40 --height 30 " + film + " --out " + path("f.npy")).status, 0);
+    const std::string streamed = path("s.npy");
+    ASSERT_EQ(std::system((std::string(STRATA_CLI_PATH) + " generate --width 40 --height 30 " +
+                           film + " --out - --sidecar " + path("s.json") + " > " + streamed)
+                              .c_str()),
+              0);
+    EXPECT_EQ(slurp(streamed), slurp(path("f.npy")));
+    const std::string a = slurp(path("s.json")), b = slurp(path("f.json"));
+    EXPECT_EQ(a.substr(a.find("\"data_bytes\"")), b.substr(b.find("\"data_bytes\"")));
+
+    auto rss = [&](const char* side_x, const char* side_y) {
+        return peak_rss_kib({"generate", "--width", side_x, "--height", side_y, "--spp", "16",
+                             "--lens", "--time", "--out", "-"});
+    };
+    const long small = rss("512", "256"), large = rss("2048", "2048");
+    ASSERT_GT(small, 0);
+    ASSERT_GT(large, 0);
+    EXPECT_LT(large, small + 16 * 1024) << "peak RSS " << small << " KiB vs " << large << " KiB";
+    EXPECT_LT(large, 64 * 1024);
+    const result bad = run("generate --out - --sidecar " + path("x.npy"));
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--sidecar must name a file ending in .json"), std::string::npos);
+    EXPECT_FALSE(fs::exists(path("x.npy")));
 }
 
 TEST_F(Cli, KilledRunLeavesNoFileUnderTheFinalName) {

@@ -11,9 +11,19 @@
 #include "reference/hash.hpp"
 #include "strata/strata.hpp"
 
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -99,11 +109,80 @@ std::pair<uint32_t, uint32_t> parse_tile(const std::string& text) {
     }
 }
 
+/// --out -: the .npy stream on stdout, in pixel order, with memory bounded independently of the
+/// film: chunks of at most 4 MiB of one pixel row are generated a window at a time (in parallel),
+/// then written in order.  Returns the data bytes and their CRC-32.
+std::pair<uint64_t, uint32_t> stream_film(const engine& eng, uint32_t threads) {
+    const film_config& film = eng.film();
+    const sample_layout& layout = eng.layout();
+    const uint64_t spp = layout.spp, columns = layout.columns.size();
+    const uint64_t pixel_values = spp * columns;
+    const auto chunk_width = static_cast<uint32_t>(
+        std::clamp<uint64_t>((uint64_t{4} << 20) / (pixel_values * sizeof(float)), 1, film.width));
+    const uint64_t chunks_per_row = (film.width + chunk_width - 1) / chunk_width;
+    const uint64_t chunks = chunks_per_row * film.height;
+    const int workers = threads == 0 ? tbb::info::default_concurrency() : static_cast<int>(threads);
+    const uint64_t window = 2 * static_cast<uint64_t>(workers);
+    std::vector<std::vector<float>> interleaved(window);
+    tbb::enumerable_thread_specific<tile_buffer> tiles;
+    std::signal(SIGPIPE, SIG_IGN); // a closed reader becomes EPIPE, reported below
+
+    auto write_all = [](const void* data, size_t size) {
+        const char* p = static_cast<const char*>(data);
+        while (size > 0) {
+            const ssize_t n = ::write(1, p, size);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0)
+                throw std::runtime_error(std::string("cannot write to stdout: ") +
+                                         std::strerror(errno));
+            p += n;
+            size -= static_cast<size_t>(n);
+        }
+    };
+    const std::string header = npy_header({film.height, film.width, spp, columns});
+    write_all(header.data(), header.size());
+    uLong crc = crc32(0L, Z_NULL, 0);
+    uint64_t data_bytes = 0;
+    progress_meter meter("generate", "chunks");
+    tbb::task_arena arena(workers);
+    for (uint64_t first = 0; first < chunks; first += window) {
+        const uint64_t count = std::min(window, chunks - first);
+        arena.execute([&] {
+            tbb::parallel_for(uint64_t{0}, count, [&](uint64_t i) {
+                const uint64_t chunk = first + i;
+                tile_rect rect;
+                rect.y0 = static_cast<uint32_t>(chunk / chunks_per_row);
+                rect.x0 = static_cast<uint32_t>(chunk % chunks_per_row) * chunk_width;
+                rect.width = std::min(chunk_width, film.width - rect.x0);
+                rect.height = 1;
+                tile_buffer& tile = tiles.local();
+                eng.fill_tile(rect, tile);
+                std::vector<float>& row = interleaved[i];
+                row.resize(uint64_t{rect.width} * pixel_values);
+                for (uint32_t x = 0; x < rect.width; ++x)
+                    for (uint64_t s = 0; s < spp; ++s)
+                        for (uint64_t c = 0; c < columns; ++c)
+                            row[(x * spp + s) * columns + c] =
+                                tile.at(x, 0, static_cast<uint32_t>(s), static_cast<uint32_t>(c));
+            });
+        });
+        for (uint64_t i = 0; i < count; ++i) {
+            const std::vector<float>& row = interleaved[i];
+            const size_t size = row.size() * sizeof(float);
+            crc = crc32(crc, reinterpret_cast<const Bytef*>(row.data()), static_cast<uInt>(size));
+            write_all(row.data(), size);
+            data_bytes += size;
+        }
+        meter.update(first + count, chunks);
+    }
+    return {data_bytes, static_cast<uint32_t>(crc)};
+}
+
 int command_generate(const std::vector<std::string>& words) {
     const arguments args(words,
                          {"--sampler", "--width", "--height", "--spp", "--seed", "--lens", "--time",
                           "--array1d", "--array2d", "--randomize", "--no-jitter", "--threads",
-                          "--tile", "--isa", "--out", "--scene"},
+                          "--tile", "--isa", "--out", "--scene", "--sidecar"},
                          {"--lens", "--time", "--no-jitter"});
     // A scene file decides the film and the dimensions; options may still override the film.
     std::optional<scene> from_scene;
@@ -160,7 +239,17 @@ int command_generate(const std::vector<std::string>& words) {
         parse_unsigned("--threads", args.value("--threads").value_or("0"), 0, 1024));
     const std::string isa = args.value("--isa").value_or("auto");
     const std::string out = args.required("--out");
-    const std::string sidecar = sidecar_path(out);
+    const bool to_stdout = out == "-";
+    const std::string sidecar =
+        to_stdout ? args.value("--sidecar").value_or("") : sidecar_path(out);
+    if (!to_stdout && args.value("--sidecar"))
+        throw usage_error("--sidecar is for --out - (a file output has FILE.json beside it)");
+    if (!sidecar.empty() &&
+        (sidecar.size() < 6 || sidecar.compare(sidecar.size() - 5, 5, ".json") != 0))
+        throw usage_error("--sidecar must name a file ending in .json, got '" + sidecar + "'");
+    if (to_stdout && isatty(1))
+        throw usage_error("--out - writes binary .npy data to stdout; redirect it to a file or a "
+                          "pipe");
 
     std::optional<engine> maybe_engine;
     try {
@@ -200,6 +289,40 @@ int command_generate(const std::vector<std::string>& words) {
                 options.tile_height /= 2;
         }
     }
+    std::vector<std::string> names;
+    for (const column& c : layout.columns)
+        names.push_back(c.name);
+    auto sidecar_json = [&](const std::string& checksum) {
+        std::ostringstream json;
+        json << "{\n";
+        json << "  \"version\": " << json_string(version_string) << ",\n";
+        json << "  \"sampler\": " << json_string(sampler_name(film.sampler)) << ",\n";
+        json << "  \"seed\": " << film.seed << ",\n";
+        json << "  \"width\": " << film.width << ",\n";
+        json << "  \"height\": " << film.height << ",\n";
+        json << "  \"spp\": " << layout.spp << ",\n";
+        json << "  \"requested_spp\": " << film.spp << ",\n";
+        json << "  \"randomize\": " << json_string(randomize) << ",\n";
+        json << "  \"jitter\": " << (film.jitter ? "true" : "false") << ",\n";
+        if (const auto file = args.value("--scene"))
+            json << "  \"scene\": " << json_string(*file) << ",\n";
+        if (film.sampler == sampler_kind::stratified)
+            json << "  \"strata\": [" << layout.strata_x << ", " << layout.strata_y << "],\n";
+        json << "  \"isa\": " << json_string(eng.isa()) << ",\n";
+        json << "  \"dtype\": \"float32\",\n";
+        json << "  \"shape\": [" << film.height << ", " << film.width << ", " << layout.spp << ", "
+             << columns << "],\n";
+        json << "  \"columns\": " << json_strings(names) << ",\n";
+        json << "  \"warnings\": " << json_strings(layout.warnings) << ",\n";
+        json << checksum << "\n}\n";
+        return json.str();
+    };
+    if (to_stdout) {
+        const auto [data_bytes, crc] = stream_film(eng, threads);
+        if (!sidecar.empty())
+            write_text_atomically(sidecar, sidecar_json(checksum_json(data_bytes, crc)));
+        return 0;
+    }
     check_disk(out, bytes);
 
     install_interrupt_cleanup();
@@ -224,32 +347,7 @@ int command_generate(const std::vector<std::string>& words) {
         }
     });
 
-    std::vector<std::string> names;
-    for (const column& c : layout.columns)
-        names.push_back(c.name);
-    std::ostringstream json;
-    json << "{\n";
-    json << "  \"version\": " << json_string(version_string) << ",\n";
-    json << "  \"sampler\": " << json_string(sampler_name(film.sampler)) << ",\n";
-    json << "  \"seed\": " << film.seed << ",\n";
-    json << "  \"width\": " << film.width << ",\n";
-    json << "  \"height\": " << film.height << ",\n";
-    json << "  \"spp\": " << layout.spp << ",\n";
-    json << "  \"requested_spp\": " << film.spp << ",\n";
-    json << "  \"randomize\": " << json_string(randomize) << ",\n";
-    json << "  \"jitter\": " << (film.jitter ? "true" : "false") << ",\n";
-    if (const auto file = args.value("--scene"))
-        json << "  \"scene\": " << json_string(*file) << ",\n";
-    if (film.sampler == sampler_kind::stratified)
-        json << "  \"strata\": [" << layout.strata_x << ", " << layout.strata_y << "],\n";
-    json << "  \"isa\": " << json_string(eng.isa()) << ",\n";
-    json << "  \"dtype\": \"float32\",\n";
-    json << "  \"shape\": [" << film.height << ", " << film.width << ", " << layout.spp << ", "
-         << columns << "],\n";
-    json << "  \"columns\": " << json_strings(names) << ",\n";
-    json << "  \"warnings\": " << json_strings(layout.warnings) << ",\n";
-    json << file.checksum_fields() << "\n}\n";
-    file.commit(json.str());
+    file.commit(sidecar_json(file.checksum_fields()));
     return 0;
 }
 

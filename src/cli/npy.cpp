@@ -118,10 +118,13 @@ std::string atomic_output::checksum_fields() const {
         crc = crc32(crc, chunk.data(), static_cast<uInt>(n));
         done += static_cast<uint64_t>(n);
     }
+    return checksum_json(data_bytes_, static_cast<uint32_t>(crc));
+}
+
+std::string checksum_json(uint64_t bytes, uint32_t crc) {
     char hex[16];
     std::snprintf(hex, sizeof hex, "%08lx", static_cast<unsigned long>(crc));
-    return "  \"data_bytes\": " + std::to_string(data_bytes_) + ",\n  \"data_crc32\": \"" + hex +
-           "\"";
+    return "  \"data_bytes\": " + std::to_string(bytes) + ",\n  \"data_crc32\": \"" + hex + "\"";
 }
 
 void atomic_output::commit(const std::string& sidecar_json) {

@@ -42,6 +42,10 @@ class atomic_output {
     bool committed_ = false;
 };
 
+/// The sidecar's checksum fields for `bytes` data bytes with zlib CRC-32 `crc` (two JSON members,
+/// indented, no trailing comma).
+std::string checksum_json(uint64_t bytes, uint32_t crc);
+
 /// Write `text` to `path` through a temporary name beside it, flushed to disk and renamed, so the
 /// final name never holds a partial file.
 /// @throws std::runtime_error with the OS reason.
