@@ -12,6 +12,7 @@ endif()
 option(STRATA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STRATA_BUILD_CLI "Build the strata command-line tool" ON)
 option(STRATA_BUILD_BENCH "Build the Google Benchmark suite (strata_bench)" ON)
+option(STRATA_BUILD_FUZZERS "Build the fuzz targets with libFuzzer (clang; see tools/fuzz)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -12,13 +12,16 @@ set(STRATA_ISA_FLAGS_avx512 -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512v
 set(STRATA_ISA_FLAGS_avx512icl -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl -mgfni
     -mavx512vbmi)
 
+# Sanitizer builds lower this: instrumented -O3 xsimd bodies take minutes per translation unit.
+set(STRATA_KERNEL_OPT -O3 CACHE STRING "Optimization flag of the kernel translation units")
+
 set(STRATA_KERNEL_OBJECTS "")
 foreach(isa sse4_2 avx2 avx512 avx512icl)
   add_library(strata_kernels_${isa} OBJECT ${isa}/pixel_kernels.cpp)
   # -O3 in every build type: it is worth about 30 % on the pixel kernels here, and g++ 12
   # cannot compile xsimd's AVX-512 select at -O0 anyway (Debug).  g++ 12 reports false
   # (maybe-)uninitialized warnings inside its own avx512fintrin.h (__Y), so those are off here.
-  target_compile_options(strata_kernels_${isa} PRIVATE ${STRATA_ISA_FLAGS_${isa}} -O3 -Wall
+  target_compile_options(strata_kernels_${isa} PRIVATE ${STRATA_ISA_FLAGS_${isa}} ${STRATA_KERNEL_OPT} -Wall
                          -Wextra -Wno-maybe-uninitialized -Wno-uninitialized)
   target_include_directories(strata_kernels_${isa} PRIVATE ${PROJECT_SOURCE_DIR}
                              ${PROJECT_SOURCE_DIR}/src)

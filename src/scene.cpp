@@ -230,7 +230,9 @@ scene parse_scene(std::string_view json_text) {
     json root;
     try {
         root = json::parse(json_text.begin(), json_text.end());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+        // parse_error, and out_of_range for numbers beyond double (found by fuzz_scene:
+        // tests/fuzz/regressions/scene/number_overflow.json).
         throw scene_error("", std::string("not valid JSON: ") + e.what());
     }
     const reader r(root, "");

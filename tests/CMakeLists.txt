@@ -41,3 +41,4 @@ add_test(NAME package_consumer
                                  -DCMAKE_BUILD_TYPE=Release
                  --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
 set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED strata_installed)
+add_subdirectory(fuzz)

@@ -77,6 +77,7 @@ TEST(Scenes, InvalidScenesNameTheJsonPathAndTheRange) {
     const std::string plane = R"("surfaces": [{"type": "plane", "point": [0, 0, 0]}])";
     const std::pair<std::string, std::string> cases[] = {
         {"{", "not valid JSON"},
+        {R"({"film": {"spp": 1e400}})", "not valid JSON"}, // once an uncaught out_of_range
         {"{" + plane + "}", "lights: missing"},
         {R"({"lights": [], )" + plane + "}", "lights: expected at least one light"},
         {"{" + light + ", " + plane + R"(, "film": {"spp": 0}})",

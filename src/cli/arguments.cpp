@@ -103,4 +103,16 @@ std::string join(const std::vector<std::string>& words, std::string_view separat
     return out;
 }
 
+std::pair<uint32_t, uint32_t> parse_tile(const std::string& text) {
+    const auto x = text.find('x');
+    const std::string message = "--tile must be WxH with W and H in [1, 4096], got '" + text + "'";
+    if (x == std::string::npos) throw usage_error(message);
+    try {
+        return {static_cast<uint32_t>(parse_unsigned("--tile", text.substr(0, x), 1, 4096)),
+                static_cast<uint32_t>(parse_unsigned("--tile", text.substr(x + 1), 1, 4096))};
+    } catch (const usage_error&) {
+        throw usage_error(message);
+    }
+}
+
 } // namespace strata::cli

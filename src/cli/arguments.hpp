@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace strata::cli {
@@ -49,5 +50,8 @@ std::string parse_choice(std::string_view option, const std::string& text,
 
 /// "a|b|c".
 std::string join(const std::vector<std::string>& words, std::string_view separator = "|");
+
+/// Parse a tile size "WxH" with W and H in [1, 4096]; the error names --tile.
+std::pair<uint32_t, uint32_t> parse_tile(const std::string& text);
 
 } // namespace strata::cli

@@ -97,18 +97,6 @@ std::string json_strings(const std::vector<std::string>& items) {
     return out + "]";
 }
 
-std::pair<uint32_t, uint32_t> parse_tile(const std::string& text) {
-    const auto x = text.find('x');
-    const std::string message = "--tile must be WxH with W and H in [1, 4096], got '" + text + "'";
-    if (x == std::string::npos) throw usage_error(message);
-    try {
-        return {static_cast<uint32_t>(parse_unsigned("--tile", text.substr(0, x), 1, 4096)),
-                static_cast<uint32_t>(parse_unsigned("--tile", text.substr(x + 1), 1, 4096))};
-    } catch (const usage_error&) {
-        throw usage_error(message);
-    }
-}
-
 /// --out -: the .npy stream on stdout, in pixel order, with memory bounded independently of the
 /// film: chunks of at most 4 MiB of one pixel row are generated a window at a time (in parallel),
 /// then written in order.  Returns the data bytes and their CRC-32.

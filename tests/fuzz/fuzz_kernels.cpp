@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// Differential fuzz target: a random film, layout, tile, seed and ISA; every vectorized ISA the
+// CPU has must produce the scalar reference's bits.  A mismatch aborts with the configuration.
+#include "strata/engine.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace {
+
+/// Reads the input as little numbers; past the end it returns zeros.
+struct byte_reader {
+    const uint8_t* data;
+    size_t size, at = 0;
+    uint32_t next(uint32_t bound) { // in [0, bound)
+        uint32_t v = 0;
+        for (int i = 0; i < 2; ++i)
+            v = (v << 8) | (at < size ? data[at++] : 0u);
+        return bound == 0 ? 0 : v % bound;
+    }
+    uint64_t next64() {
+        uint64_t v = 0;
+        for (int i = 0; i < 8; ++i)
+            v = (v << 8) | (at < size ? data[at++] : 0u);
+        return v;
+    }
+};
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    using namespace strata;
+    byte_reader in{data, size};
+    film_config film;
+    const auto& samplers = all_samplers();
+    film.sampler = samplers[in.next(static_cast<uint32_t>(samplers.size()))];
+    const auto modes = randomize_modes(film.sampler);
+    film.randomize = modes[in.next(static_cast<uint32_t>(modes.size()))];
+    film.jitter = in.next(4) != 0;
+    film.spp = 1 + in.next(300);
+    film.width = 1 + in.next(40);
+    film.height = 1 + in.next(24);
+    film.seed = in.next64();
+    scene_request request;
+    request.lens = in.next(2) != 0;
+    request.time = in.next(2) != 0;
+    for (uint32_t n = in.next(3); n > 0; --n)
+        request.arrays_1d.push_back(1 + in.next(20));
+    for (uint32_t n = in.next(3); n > 0; --n)
+        request.arrays_2d.push_back(1 + in.next(20));
+    tile_rect rect;
+    rect.x0 = in.next(film.width);
+    rect.y0 = in.next(film.height);
+    rect.width = 1 + in.next(film.width - rect.x0);
+    rect.height = 1 + in.next(film.height - rect.y0);
+
+    std::vector<const char*> vector_isas;
+    static std::vector<isa_info> isas = list_isas();
+    for (const isa_info& isa : isas)
+        if (isa.supported && isa.name != "scalar") vector_isas.push_back(isa.name.c_str());
+    if (vector_isas.empty()) return 0;
+    const char* isa = vector_isas[in.next(static_cast<uint32_t>(vector_isas.size()))];
+
+    const engine reference(film, request, "scalar"), vectorized(film, request, isa);
+    const uint64_t values = uint64_t{rect.width} * rect.height * reference.layout().spp *
+                            reference.layout().columns.size();
+    std::vector<uint32_t> expected(values), got(values);
+    reference.fill_tile_fixed(rect, expected);
+    vectorized.fill_tile_fixed(rect, got);
+    if (expected != got) {
+        std::fprintf(stderr,
+                     "mismatch: isa %s sampler %s randomize %s jitter %d spp %u film %ux%u "
+                     "tile %u,%u %ux%u lens %d time %d arrays %zu/%zu\n",
+                     isa, std::string(sampler_name(film.sampler)).c_str(),
+                     std::string(randomize_name(film.randomize)).c_str(), film.jitter, film.spp,
+                     film.width, film.height, rect.x0, rect.y0, rect.width, rect.height,
+                     request.lens, request.time, request.arrays_1d.size(),
+                     request.arrays_2d.size());
+        std::abort();
+    }
+    return 0;
+}
