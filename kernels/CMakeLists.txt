@@ -14,6 +14,9 @@ set(STRATA_ISA_FLAGS_avx512icl -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx5
 
 # Sanitizer builds lower this: instrumented -O3 xsimd bodies take minutes per translation unit.
 set(STRATA_KERNEL_OPT -O3 CACHE STRING "Optimization flag of the kernel translation units")
+# Extra flags for the kernel translation units only (tools/sanitize: which sanitizers apply).
+set(STRATA_KERNEL_EXTRA_FLAGS "" CACHE STRING "Extra compile flags of the kernel translation units")
+separate_arguments(strata_kernel_extra UNIX_COMMAND "${STRATA_KERNEL_EXTRA_FLAGS}")
 
 set(STRATA_KERNEL_OBJECTS "")
 foreach(isa sse4_2 avx2 avx512 avx512icl)
@@ -22,7 +25,7 @@ foreach(isa sse4_2 avx2 avx512 avx512icl)
   # cannot compile xsimd's AVX-512 select at -O0 anyway (Debug).  g++ 12 reports false
   # (maybe-)uninitialized warnings inside its own avx512fintrin.h (__Y), so those are off here.
   target_compile_options(strata_kernels_${isa} PRIVATE ${STRATA_ISA_FLAGS_${isa}} ${STRATA_KERNEL_OPT} -Wall
-                         -Wextra -Wno-maybe-uninitialized -Wno-uninitialized)
+                         -Wextra -Wno-maybe-uninitialized -Wno-uninitialized ${strata_kernel_extra})
   target_include_directories(strata_kernels_${isa} PRIVATE ${PROJECT_SOURCE_DIR}
                              ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(strata_kernels_${isa} PRIVATE xsimd)
