@@ -108,6 +108,32 @@ class Cli : public ::testing::Test {
         return read_npy(path(name), shape);
     }
 
+    /// Start a generate run large enough to take a while, wait until its temporary exists, send
+    /// `signal_number` and return the wait status.
+    int signal_long_run(const std::string& out, int signal_number) {
+        const pid_t child = fork();
+        EXPECT_GE(child, 0);
+        if (child == 0) {
+            const int null_fd = open("/dev/null", O_WRONLY);
+            dup2(null_fd, 2);
+            execl(STRATA_CLI_PATH, "strata", "generate", "--sampler", "halton-zaremba", "--width",
+                  "2048", "--height", "2048", "--spp", "64", "--threads", "1", "--out", out.c_str(),
+                  static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        bool started = false;
+        for (int i = 0; i < 200 && !started; ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(25));
+            for (const auto& name : outputs())
+                started = started || name.find(".tmp-") != std::string::npos;
+        }
+        EXPECT_TRUE(started) << "the run never created its temporary";
+        kill(child, signal_number);
+        int status = 0;
+        waitpid(child, &status, 0);
+        return status;
+    }
+
     fs::path dir_;
 };
 
@@ -330,55 +356,15 @@ TEST_F(Cli, StreamedOutputHasBoundedMemoryAndTheSameBytes) {
 TEST_F(Cli, KilledRunLeavesNoFileUnderTheFinalName) {
     // SIGKILL cannot be caught: the temporary stays behind, but the final names never appear.
     const std::string out = path("killed.npy");
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-        const int null_fd = open("/dev/null", O_WRONLY);
-        dup2(null_fd, 2);
-        execl(STRATA_CLI_PATH, "strata", "generate", "--sampler", "halton-zaremba", "--width",
-              "2048", "--height", "2048", "--spp", "64", "--threads", "1", "--out", out.c_str(),
-              static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    bool started = false;
-    for (int i = 0; i < 200 && !started; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(25));
-        for (const auto& name : outputs())
-            started = started || name.find(".tmp-") != std::string::npos;
-    }
-    kill(child, SIGKILL);
-    int status = 0;
-    waitpid(child, &status, 0);
-    EXPECT_TRUE(started);
+    const int status = signal_long_run(out, SIGKILL);
     EXPECT_TRUE(WIFSIGNALED(status));
     EXPECT_FALSE(fs::exists(out));
     EXPECT_FALSE(fs::exists(path("killed.json")));
 }
 
 TEST_F(Cli, InterruptedRunLeavesNoFiles) {
-    // A film large enough to take a while; SIGINT must remove the temporaries.
-    const std::string out = path("big.npy");
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-        const int null_fd = open("/dev/null", O_WRONLY);
-        dup2(null_fd, 2);
-        execl(STRATA_CLI_PATH, "strata", "generate", "--sampler", "halton-zaremba", "--width",
-              "2048", "--height", "2048", "--spp", "64", "--threads", "1", "--out", out.c_str(),
-              static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    // Wait until the temporary exists, then interrupt.
-    bool started = false;
-    for (int i = 0; i < 200 && !started; ++i) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(25));
-        for (const auto& name : outputs())
-            started = started || name.find(".tmp-") != std::string::npos;
-    }
-    kill(child, SIGINT);
-    int status = 0;
-    waitpid(child, &status, 0);
-    EXPECT_TRUE(started);
+    // SIGINT must remove the temporaries.
+    const int status = signal_long_run(path("big.npy"), SIGINT);
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
     EXPECT_TRUE(outputs().empty());

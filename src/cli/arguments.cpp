@@ -115,4 +115,11 @@ std::pair<uint32_t, uint32_t> parse_tile(const std::string& text) {
     }
 }
 
+std::vector<uint32_t> parse_sizes(const arguments& args, std::string_view option, uint32_t max) {
+    std::vector<uint32_t> sizes;
+    for (const std::string& v : args.values(option))
+        sizes.push_back(static_cast<uint32_t>(parse_unsigned(option, v, 1, max)));
+    return sizes;
+}
+
 } // namespace strata::cli

@@ -54,4 +54,7 @@ std::string join(const std::vector<std::string>& words, std::string_view separat
 /// Parse a tile size "WxH" with W and H in [1, 4096]; the error names --tile.
 std::pair<uint32_t, uint32_t> parse_tile(const std::string& text);
 
+/// Every value of a repeatable array-size option ("--array1d", "--array2d"), each in [1, max].
+std::vector<uint32_t> parse_sizes(const arguments& args, std::string_view option, uint32_t max);
+
 } // namespace strata::cli

@@ -217,12 +217,10 @@ int command_generate(const std::vector<std::string>& words) {
     scene_request request = from_scene ? sampling_for(*from_scene).request : scene_request{};
     request.lens = request.lens || args.flag("--lens");
     request.time = request.time || args.flag("--time");
-    for (const std::string& v : args.values("--array1d"))
-        request.arrays_1d.push_back(
-            static_cast<uint32_t>(parse_unsigned("--array1d", v, 1, max_array_size)));
-    for (const std::string& v : args.values("--array2d"))
-        request.arrays_2d.push_back(
-            static_cast<uint32_t>(parse_unsigned("--array2d", v, 1, max_array_size)));
+    for (uint32_t n : parse_sizes(args, "--array1d", max_array_size))
+        request.arrays_1d.push_back(n); // after the scene's arrays, if any (refused above)
+    for (uint32_t n : parse_sizes(args, "--array2d", max_array_size))
+        request.arrays_2d.push_back(n);
     const uint32_t threads = static_cast<uint32_t>(
         parse_unsigned("--threads", args.value("--threads").value_or("0"), 0, 1024));
     const std::string isa = args.value("--isa").value_or("auto");

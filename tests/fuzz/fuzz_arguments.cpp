@@ -46,12 +46,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         scene_request request;
         request.lens = args.flag("--lens");
         request.time = args.flag("--time");
-        for (const std::string& v : args.values("--array1d"))
-            request.arrays_1d.push_back(
-                static_cast<uint32_t>(parse_unsigned("--array1d", v, 1, max_array_size)));
-        for (const std::string& v : args.values("--array2d"))
-            request.arrays_2d.push_back(
-                static_cast<uint32_t>(parse_unsigned("--array2d", v, 1, max_array_size)));
+        request.arrays_1d = parse_sizes(args, "--array1d", max_array_size);
+        request.arrays_2d = parse_sizes(args, "--array2d", max_array_size);
         (void)args.value("--out");
         resolve_layout(film, request);
     } catch (const usage_error&) {
