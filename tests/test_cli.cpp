@@ -289,6 +289,10 @@ TEST_F(Cli, FullFilesystemFailsCleanly) {
     fs::create_directories(mnt);
     if (std::system(("mount -t tmpfs -o size=256k tmpfs " + mnt + " 2>/dev/null").c_str()) != 0)
         GTEST_SKIP() << "cannot mount a tmpfs here (not root?)";
+    struct unmount_at_exit {
+        std::string dir;
+        ~unmount_at_exit() { std::system(("umount " + dir).c_str()); }
+    } unmount{mnt}; // also when an assertion below fails
     const std::string args = "generate --width 64 --height 64 --spp 16 --out " + mnt + "/f.npy";
     // Refused up front: 1.3 MB do not fit.
     result r = run(args);
@@ -299,7 +303,6 @@ TEST_F(Cli, FullFilesystemFailsCleanly) {
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::is_empty(mnt)) << "no partial file, no temporary";
-    std::system(("umount " + mnt).c_str());
 }
 
 /// Run strata with stdout to /dev/null; its peak resident set in KiB (wait4), or -1.
