@@ -32,7 +32,8 @@ void run_scene(benchmark::State& state, std::string file, strata::sampler_kind k
         });
     benchmark::DoNotOptimize(sink.load());
     const auto columns = static_cast<double>(engine.layout().columns.size());
-    const double pixels = double{s.film.width} * s.film.height, spp = engine.layout().spp;
+    const double pixels = static_cast<double>(s.film.width) * s.film.height,
+                 spp = engine.layout().spp;
     const auto values = static_cast<int64_t>(pixels * spp * columns);
     state.SetItemsProcessed(state.iterations() * values);
     state.counters["columns"] = columns;

@@ -31,6 +31,23 @@ constexpr std::array<std::pair<randomize_mode, std::string_view>, 3> randomize_n
     {randomize_mode::scramble, "scramble"},
 }};
 
+/// The CLI name of `value` in a (value, name) table.
+template <class Table, class T>
+constexpr std::string_view name_in(const Table& table, T value) noexcept {
+    for (const auto& [v, name] : table)
+        if (v == value) return name;
+    return "unknown";
+}
+
+/// The value named `name` in a (value, name) table.
+template <class Table>
+constexpr auto value_in(const Table& table, std::string_view name) noexcept
+    -> std::optional<typename Table::value_type::first_type> {
+    for (const auto& [v, n] : table)
+        if (n == name) return v;
+    return std::nullopt;
+}
+
 void require(bool ok, const std::string& message) {
     if (!ok) throw std::invalid_argument(message);
 }
@@ -43,27 +60,26 @@ bool is_halton_family(sampler_kind k) {
 } // namespace
 
 std::string_view sampler_name(sampler_kind kind) noexcept {
-    for (const auto& [k, name] : sampler_names)
-        if (k == kind) return name;
-    return "unknown";
+    return name_in(sampler_names, kind);
 }
 
 std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept {
-    for (const auto& [k, n] : sampler_names)
-        if (n == name) return k;
-    return std::nullopt;
+    return value_in(sampler_names, name);
 }
 
 std::string_view randomize_name(randomize_mode mode) noexcept {
-    for (const auto& [m, name] : randomize_names)
-        if (m == mode) return name;
-    return "unknown";
+    return name_in(randomize_names, mode);
 }
 
 std::optional<randomize_mode> parse_randomize(std::string_view name) noexcept {
-    for (const auto& [m, n] : randomize_names)
-        if (n == name) return m;
-    return std::nullopt;
+    return value_in(randomize_names, name);
+}
+
+std::vector<std::string> sampler_names_list() {
+    std::vector<std::string> names;
+    for (const auto& entry : sampler_names)
+        names.emplace_back(entry.second);
+    return names;
 }
 
 std::vector<randomize_mode> randomize_modes(sampler_kind kind) {

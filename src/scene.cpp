@@ -68,7 +68,8 @@ class reader {
     uint64_t integer(const char* key, uint64_t fallback, uint64_t low, uint64_t high) const {
         if (!has(key)) return fallback;
         const json& v = value_.at(key);
-        const std::string range = std::string("[") + std::to_string(low) + ", " + std::to_string(high) + "]";
+        const std::string range =
+            std::string("[") + std::to_string(low) + ", " + std::to_string(high) + "]";
         if (!v.is_number_integer() ||
             (v.is_number_integer() && !v.is_number_unsigned() && v.get<int64_t>() < 0))
             fail(at(key), "expected an integer in " + range + ", got " + v.dump());
@@ -138,10 +139,7 @@ void read_film(const reader& r, film_config& film) {
     film.height = static_cast<uint32_t>(r.integer("height", 128, 1, 16384));
     film.spp = static_cast<uint32_t>(r.integer("spp", 16, 1, 1u << 16));
     film.seed = r.integer("seed", 0, 0, std::numeric_limits<uint64_t>::max());
-    std::vector<std::string> names;
-    for (sampler_kind k : all_samplers())
-        names.emplace_back(sampler_name(k));
-    film.sampler = *parse_sampler(r.choice("sampler", "zero-two", names));
+    film.sampler = *parse_sampler(r.choice("sampler", "zero-two", sampler_names_list()));
 }
 
 void read_camera(const reader& r, camera_desc& c) {

@@ -77,6 +77,14 @@ def save(fig, directory, name):
     plt.close(fig)
 
 
+def label(ax, title, xlabel, ylabel=None):
+    ax.set_title(title)
+    ax.set_xlabel(xlabel)
+    if ylabel:
+        ax.set_ylabel(ylabel)
+    ax.grid(True, which="both", alpha=0.2)
+
+
 def series(cells, config, metric, x_of=lambda spp, m: spp):
     xs, ys = [], []
     for spp in sorted(cells[config]):
@@ -97,10 +105,7 @@ def convergence(cells, meta, directory):
         ref = [0.3 * s ** -0.5 for s in spp]
         ax.loglog(spp, ref, color="black", linewidth=0.6, alpha=0.5)
         ax.annotate("N^-1/2", (spp[-1], ref[-1]), fontsize=8, alpha=0.6)
-        ax.set_title(f"{name}: RMSE against samples per pixel")
-        ax.set_xlabel("samples per pixel")
-        ax.set_ylabel("RMSE")
-        ax.grid(True, which="both", alpha=0.2)
+        label(ax, f"{name}: RMSE against samples per pixel", "samples per pixel", "RMSE")
     axes[0, 0].legend(fontsize=6, ncol=2)
     save(fig, directory, "convergence.png")
 
@@ -116,10 +121,8 @@ def error_vs_time(cells, meta, directory):
             xs, ys = series(cells, config, f"rmse_{name}",
                             lambda spp, m: spp * VALUES_PER_SAMPLE[name] * m[per_value])
             ax.loglog(xs, ys, marker=".", label=config, linewidth=1.2, **style(meta, config))
-        ax.set_title(f"{name}: error against generation time per pixel")
-        ax.set_xlabel(f"ns per pixel ({layout} samples, one thread)")
-        ax.set_ylabel("RMSE")
-        ax.grid(True, which="both", alpha=0.2)
+        label(ax, f"{name}: error against generation time per pixel",
+              f"ns per pixel ({layout} samples, one thread)", "RMSE")
     axes[0, 0].legend(fontsize=6, ncol=2)
     save(fig, directory, "error_vs_time.png")
 
@@ -131,9 +134,7 @@ def discrepancy(cells, meta, directory):
         for config in cells:
             xs, ys = series(cells, config, metric)
             ax.loglog(xs, ys, label=config, linewidth=1.2, **style(meta, config))
-        ax.set_title(title)
-        ax.set_xlabel("points (samples per pixel)")
-        ax.grid(True, which="both", alpha=0.2)
+        label(ax, title, "points (samples per pixel)")
     axes[0].legend(fontsize=6, ncol=2)
     save(fig, directory, "discrepancy.png")
 

@@ -30,6 +30,8 @@ std::string_view sampler_name(sampler_kind kind) noexcept;
 /// Parse a CLI sampler name; std::nullopt when unknown.
 std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept;
 
+/// The CLI names of all samplers, in declaration order (for option lists and error messages).
+std::vector<std::string> sampler_names_list();
 /// All samplers in declaration order.
 const std::vector<sampler_kind>& all_samplers();
 

@@ -97,6 +97,19 @@ std::string json_strings(const std::vector<std::string>& items) {
     return out + "]";
 }
 
+/// Row y of a tile in the .npy order (pixel, sample, column): the tile holds one plane per
+/// column, the file interleaves the columns of each sample.  Pixels of a tile row are contiguous
+/// in the (H, W, N, D) array, so each row is a single write.
+void interleave_row(const tile_buffer& tile, uint32_t y, std::vector<float>& row) {
+    const uint64_t columns = tile.columns, per_row = uint64_t{tile.rect.width} * tile.spp;
+    row.resize(per_row * columns);
+    for (uint32_t c = 0; c < columns; ++c) {
+        const float* plane = tile.plane(c) + y * per_row;
+        for (uint64_t k = 0; k < per_row; ++k)
+            row[k * columns + c] = plane[k];
+    }
+}
+
 /// --out -: the .npy stream on stdout, in pixel order, with memory bounded independently of the
 /// film: chunks of at most 4 MiB of one pixel row are generated a window at a time (in parallel),
 /// then written in order.  Returns the data bytes and their CRC-32.
@@ -145,13 +158,7 @@ std::pair<uint64_t, uint32_t> stream_film(const engine& eng, uint32_t threads) {
                 rect.height = 1;
                 tile_buffer& tile = tiles.local();
                 eng.fill_tile(rect, tile);
-                std::vector<float>& row = interleaved[i];
-                row.resize(uint64_t{rect.width} * pixel_values);
-                for (uint32_t x = 0; x < rect.width; ++x)
-                    for (uint64_t s = 0; s < spp; ++s)
-                        for (uint64_t c = 0; c < columns; ++c)
-                            row[(x * spp + s) * columns + c] =
-                                tile.at(x, 0, static_cast<uint32_t>(s), static_cast<uint32_t>(c));
+                interleave_row(tile, 0, interleaved[i]);
             });
         });
         for (uint64_t i = 0; i < count; ++i) {
@@ -191,14 +198,11 @@ int command_generate(const std::vector<std::string>& words) {
         return std::to_string(from_scene ? from_file : plain);
     };
     film_config film;
-    std::vector<std::string> sampler_choices;
-    for (sampler_kind k : all_samplers())
-        sampler_choices.emplace_back(sampler_name(k));
     film.sampler = *parse_sampler(parse_choice(
         "--sampler",
         args.value("--sampler")
             .value_or(from_scene ? std::string(sampler_name(scene_film.sampler)) : "zero-two"),
-        sampler_choices));
+        sampler_names_list()));
     film.width = static_cast<uint32_t>(parse_unsigned(
         "--width", args.value("--width").value_or(film_default(64, scene_film.width)), 1,
         max_film_side));
@@ -317,16 +321,9 @@ int command_generate(const std::vector<std::string>& words) {
     options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
     const uint64_t spp = layout.spp;
     eng.generate(options, [&](const tile_buffer& tile) {
-        // Interleave one tile row at a time: pixels of a row are contiguous in the (H, W, N, D)
-        // array, so each row is a single write.
         thread_local std::vector<float> row; // per worker, reused: no allocation per tile
-        row.resize(uint64_t{tile.rect.width} * spp * columns);
         for (uint32_t y = 0; y < tile.rect.height; ++y) {
-            for (uint32_t x = 0; x < tile.rect.width; ++x)
-                for (uint64_t s = 0; s < spp; ++s)
-                    for (uint32_t c = 0; c < columns; ++c)
-                        row[(x * spp + s) * columns + c] =
-                            tile.at(x, y, static_cast<uint32_t>(s), c);
+            interleave_row(tile, y, row);
             const uint64_t first =
                 ((uint64_t{tile.rect.y0} + y) * film.width + tile.rect.x0) * spp * columns;
             file.write(first, row.data(), row.size());

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 namespace strata::cli {
@@ -58,18 +59,20 @@ int command_render(const std::vector<std::string>& words) {
     const std::string out = args.required("--out");
     if (out.size() < 5 || out.compare(out.size() - 4, 4, ".png") != 0)
         throw usage_error("--out must name a file ending in .png, got '" + out + "'");
+    // Read once: the same text is parsed and keys the reference cache.
+    std::ifstream in(scene_file, std::ios::binary);
+    if (!in) throw usage_error("cannot read scene file '" + scene_file + "'");
+    const std::string scene_text((std::istreambuf_iterator<char>(in)),
+                                 std::istreambuf_iterator<char>());
     scene s;
     try {
-        s = load_scene(scene_file);
+        s = parse_scene(scene_text);
     } catch (const scene_error& e) {
-        throw usage_error(std::string("invalid scene: ") + e.what());
+        throw usage_error(std::string("invalid scene: ") + e.what() + " (in '" + scene_file + "')");
     }
     // Command-line overrides of the scene's film.
     if (auto v = args.value("--sampler")) {
-        std::vector<std::string> names;
-        for (sampler_kind k : all_samplers())
-            names.emplace_back(sampler_name(k));
-        s.film.sampler = *parse_sampler(parse_choice("--sampler", *v, names));
+        s.film.sampler = *parse_sampler(parse_choice("--sampler", *v, sampler_names_list()));
     }
     if (auto v = args.value("--spp"))
         s.film.spp = static_cast<uint32_t>(parse_unsigned("--spp", *v, 1, 1u << 16));
@@ -114,14 +117,11 @@ int command_render(const std::vector<std::string>& words) {
     std::string reference_path;
     double error = -1;
     if (reference_spp > 0) {
-        std::ifstream in(scene_file, std::ios::binary);
-        std::stringstream text;
-        text << in.rdbuf();
         const std::string cache =
             args.value("--reference-cache").value_or(default_cache_directory());
         std::filesystem::create_directories(cache);
         const uint64_t key =
-            fnv1a(text.str() + "|" + std::to_string(s.film.width) + "x" +
+            fnv1a(scene_text + "|" + std::to_string(s.film.width) + "x" +
                   std::to_string(s.film.height) + "|" + std::to_string(reference_spp) + "|" +
                   version_string + "|renderer " + std::to_string(render::renderer_revision));
         char name[40];

@@ -94,12 +94,18 @@ void measure_accuracy(const sampler_config& config, const quality_options& optio
     const engine e(film_of(config, options, cell.spp), camera_request(), "auto");
     const uint32_t side = options.film_side, spp = e.layout().spp, pixels = side * side;
     cell.spp = spp;
-    tile_buffer floats;
-    e.fill_tile({0, 0, side, side}, floats);
-    std::vector<uint32_t> fixed(floats.values.size());
+    // One generation: the engine's floats are to_unit_float of its fractions (the conversion
+    // contract, tested bit for bit), so both precisions come from the same fractions.
+    const uint64_t plane = uint64_t{pixels} * spp;
+    std::vector<uint32_t> fixed(plane * e.layout().columns.size());
     e.fill_tile_fixed({0, 0, side, side}, fixed);
-    const uint64_t plane = floats.plane_size();
-    auto as_double = [](uint32_t u) { return to_unit_double(u); };
+    auto as_float = [&](uint64_t k) { return double{to_unit_float(fixed[k])}; };
+    auto as_double = [&](uint64_t k) { return to_unit_double(fixed[k]); };
+    // Columns 0-4 of the camera layout: image x, y, lens u, v, time.
+    auto sample_at = [&](uint64_t k, const auto& value) {
+        return camera_sample{value(k), value(plane + k), value(2 * plane + k), value(3 * plane + k),
+                             value(4 * plane + k)};
+    };
 
     const auto fs = integrands();
     std::vector<double> squared(fs.size(), 0), squared_double(fs.size(), 0);
@@ -109,12 +115,7 @@ void measure_accuracy(const sampler_config& config, const quality_options& optio
         std::fill(sum_double.begin(), sum_double.end(), 0.0);
         for (uint32_t s = 0; s < spp; ++s) {
             const uint64_t k = uint64_t{p} * spp + s;
-            const camera_sample a{floats.values[k], floats.values[plane + k],
-                                  floats.values[2 * plane + k], floats.values[3 * plane + k],
-                                  floats.values[4 * plane + k]};
-            const camera_sample b{as_double(fixed[k]), as_double(fixed[plane + k]),
-                                  as_double(fixed[2 * plane + k]), as_double(fixed[3 * plane + k]),
-                                  as_double(fixed[4 * plane + k])};
+            const camera_sample a = sample_at(k, as_float), b = sample_at(k, as_double);
             for (size_t i = 0; i < fs.size(); ++i) {
                 sum[i] += fs[i].value(a);
                 sum_double[i] += fs[i].value(b);
@@ -138,8 +139,8 @@ void measure_accuracy(const sampler_config& config, const quality_options& optio
     std::vector<double> xy(2 * uint64_t{spp}), x(spp), y(spp);
     auto load = [&](uint32_t p) {
         for (uint32_t s = 0; s < spp; ++s) {
-            x[s] = xy[2 * s] = floats.values[uint64_t{p} * spp + s];
-            y[s] = xy[2 * s + 1] = floats.values[plane + uint64_t{p} * spp + s];
+            x[s] = xy[2 * s] = as_float(uint64_t{p} * spp + s);
+            y[s] = xy[2 * s + 1] = as_float(plane + uint64_t{p} * spp + s);
         }
     };
     cell.l2_pixels = pixels_for(uint64_t{1} << 25, spp, pixels);
@@ -252,6 +253,36 @@ std::string fixed2(double v) {
 size_t spp_index(const quality_options& o, uint32_t spp) {
     const auto it = std::find(o.spps.begin(), o.spps.end(), spp);
     return it == o.spps.end() ? std::string::npos : static_cast<size_t>(it - o.spps.begin());
+}
+
+/// One group of columns of a per-config table: a metric at some of the measured spp.
+struct metric_columns {
+    std::string label; ///< Prefix of each column heading ("L2* ", "pinhole ").
+    std::vector<size_t> spp_indices;
+    std::function<double(const measurement&)> value;
+};
+
+/// A Markdown table with one row per config and the groups of columns side by side.
+void metric_table(std::ostream& md, const quality_report& r,
+                  const std::vector<metric_columns>& groups) {
+    md << "| sampler |";
+    size_t count = 0;
+    for (const metric_columns& g : groups)
+        for (size_t s : g.spp_indices) {
+            md << " " << g.label << r.options.spps[s] << " |";
+            ++count;
+        }
+    md << "\n|---|";
+    for (size_t k = 0; k < count; ++k)
+        md << "---:|";
+    md << "\n";
+    for (size_t c = 0; c < r.configs.size(); ++c) {
+        md << "| " << r.configs[c].label << " |";
+        for (const metric_columns& g : groups)
+            for (size_t s : g.spp_indices)
+                md << " " << number(g.value(r.cell(c, s))) << " |";
+        md << "\n";
+    }
 }
 
 } // namespace
@@ -391,47 +422,18 @@ std::string render_markdown(const quality_report& r) {
     }
 
     md << "### Discrepancy of one pixel's image pattern\n\nL2-star (Warnock's formula) and, up "
-          "to 1024 points, the exact star discrepancy D*, averaged over pixels.\n\n"
-          "| sampler |";
-    for (size_t s : shown)
-        md << " L2* " << o.spps[s] << " |";
+          "to 1024 points, the exact star discrepancy D*, averaged over pixels.\n\n";
     std::vector<size_t> star_shown;
     for (uint32_t want : {16u, 256u, 1024u})
         if (size_t i = spp_index(o, want); i != std::string::npos) star_shown.push_back(i);
-    for (size_t s : star_shown)
-        md << " D* " << o.spps[s] << " |";
-    md << "\n|---|";
-    for (size_t k = 0; k < shown.size() + star_shown.size(); ++k)
-        md << "---:|";
-    md << "\n";
-    for (size_t c = 0; c < r.configs.size(); ++c) {
-        md << "| " << r.configs[c].label << " |";
-        for (size_t s : shown)
-            md << " " << number(r.cell(c, s).l2_star) << " |";
-        for (size_t s : star_shown)
-            md << " " << number(r.cell(c, s).star) << " |";
-        md << "\n";
-    }
-
+    metric_table(md, r,
+                 {{"L2* ", shown, [](const measurement& m) { return m.l2_star; }},
+                  {"D* ", star_shown, [](const measurement& m) { return m.star; }}});
     md << "\n### Cost\n\nns per value generated (single thread, " << r.isa
-       << ", float output), pinhole (image only) and camera (image, lens, time) layouts.\n\n"
-          "| sampler |";
-    for (size_t s : shown)
-        md << " pinhole " << o.spps[s] << " |";
-    for (size_t s : shown)
-        md << " camera " << o.spps[s] << " |";
-    md << "\n|---|";
-    for (size_t k = 0; k < 2 * shown.size(); ++k)
-        md << "---:|";
-    md << "\n";
-    for (size_t c = 0; c < r.configs.size(); ++c) {
-        md << "| " << r.configs[c].label << " |";
-        for (size_t s : shown)
-            md << " " << number(r.cell(c, s).ns_per_value_pinhole) << " |";
-        for (size_t s : shown)
-            md << " " << number(r.cell(c, s).ns_per_value_camera) << " |";
-        md << "\n";
-    }
+       << ", float output), pinhole (image only) and camera (image, lens, time) layouts.\n\n";
+    metric_table(md, r,
+                 {{"pinhole ", shown, [](const measurement& m) { return m.ns_per_value_pinhole; }},
+                  {"camera ", shown, [](const measurement& m) { return m.ns_per_value_camera; }}});
 
     md << "\n### Error per unit of time\n\nFor a budget of generation time per pixel (pinhole "
           "samples for the 2D integrands, camera samples for camera-5d), the randomized "

@@ -469,7 +469,8 @@ void write_png(const std::string& path, const image& img) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
     std::vector<png_byte> row(img.width);
-    bool ok = png != nullptr && info != nullptr;
+    // volatile: assigned after setjmp and read after a possible longjmp from libpng.
+    volatile bool ok = png != nullptr && info != nullptr;
     if (ok && setjmp(png_jmpbuf(png)) == 0) {
         png_init_io(png, f);
         png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,

@@ -27,11 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                               "--tile", "--out"},
                              {"--lens", "--time", "--no-jitter"});
         film_config film;
-        std::vector<std::string> names;
-        for (sampler_kind k : all_samplers())
-            names.emplace_back(sampler_name(k));
         if (auto v = args.value("--sampler"))
-            film.sampler = *parse_sampler(parse_choice("--sampler", *v, names));
+            film.sampler = *parse_sampler(parse_choice("--sampler", *v, sampler_names_list()));
         if (auto v = args.value("--width"))
             film.width = static_cast<uint32_t>(parse_unsigned("--width", *v, 1, max_film_side));
         if (auto v = args.value("--height"))
