@@ -60,15 +60,27 @@ target_compile_options(strata_render PRIVATE -Wall -Wextra)
 target_include_directories(strata_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(strata_render PUBLIC strata TBB::tbb PRIVATE PNG::PNG)
 
+# What the applications share: the one helper that creates files (exclusively, under random
+# names, renamed into place under a lock) and JSON output through nlohmann-json.
+add_library(strata_app_common STATIC apps/common/staged_file.cpp)
+target_compile_options(strata_app_common PRIVATE -Wall -Wextra)
+target_include_directories(strata_app_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(strata_app_common PUBLIC nlohmann_json::nlohmann_json)
+
 if(STRATA_BUILD_CLI)
-  add_executable(strata_cli src/cli/main.cpp src/cli/npy.cpp src/cli/arguments.cpp
-                 src/cli/verify.cpp src/cli/quality.cpp src/cli/render.cpp)
-  set_target_properties(strata_cli PROPERTIES OUTPUT_NAME strata)
-  target_compile_options(strata_cli PRIVATE -Wall -Wextra)
-  target_include_directories(strata_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  # The commands as a library (parsers and runners): the executable and the argument fuzzer.
+  add_library(strata_cli_commands STATIC src/cli/main.cpp src/cli/generate.cpp
+              src/cli/points.cpp src/cli/npy.cpp src/cli/arguments.cpp src/cli/verify.cpp
+              src/cli/quality.cpp src/cli/render.cpp)
+  target_compile_options(strata_cli_commands PRIVATE -Wall -Wextra)
+  target_include_directories(strata_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
   # zlib (Debian zlib1g-dev, pulled in by libpng-dev): the CRC-32 of the data in each sidecar.
   find_package(ZLIB REQUIRED)
-  target_link_libraries(strata_cli PRIVATE strata strata_quality strata_render TBB::tbb ZLIB::ZLIB)
+  target_link_libraries(strata_cli_commands PUBLIC strata strata_quality strata_render
+                        strata_app_common TBB::tbb ZLIB::ZLIB)
+  add_executable(strata_cli src/cli/entry.cpp)
+  set_target_properties(strata_cli PROPERTIES OUTPUT_NAME strata)
+  target_link_libraries(strata_cli PRIVATE strata_cli_commands)
   # The figures of `strata quality` are drawn by this script (python3-matplotlib), found beside
   # the binary in the build tree and in share/strata once installed.
   configure_file(tools/plot_quality.py ${PROJECT_BINARY_DIR}/plot_quality.py COPYONLY)

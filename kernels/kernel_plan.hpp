@@ -40,9 +40,11 @@ struct kernel_plan {
     const kernel_column* columns;
 };
 
-/// Where to write: planes of plane_size values each, pixel-major, samples contiguous.
+/// Where to write: planes of plane_size values each, pixel-major, samples contiguous.  Each
+/// pixel holds samples [sample_first, sample_first + sample_count) of its plan.spp.
 struct kernel_tile {
     uint32_t x0, y0, width, height;
+    uint32_t sample_first, sample_count;
     void* out; ///< uint32_t fractions (fill_tile) or floats (fill_tile_float).
     uint64_t plane_size;
 };

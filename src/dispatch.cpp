@@ -5,6 +5,7 @@
 #include "strata/convert.hpp"
 
 #include <array>
+#include <cstring>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -15,17 +16,19 @@ namespace strata::dispatch {
 
 namespace {
 
-void scalar_fill_fixed(const prepared_film& film, const tile_rect& rect, std::span<uint32_t> out) {
+void scalar_fill_fixed(const prepared_film& film, const tile_rect& rect, sample_range samples,
+                       std::span<uint32_t> out) {
     const reference::film_plan& plan = film.reference();
-    const uint32_t spp = plan.layout.spp;
-    const uint64_t plane = uint64_t{rect.width} * rect.height * spp;
+    const uint32_t held = samples.count;
+    const uint64_t plane = uint64_t{rect.width} * rect.height * held;
     const auto columns = static_cast<uint32_t>(plan.layout.columns.size());
     for (uint32_t c = 0; c < columns; ++c)
         for (uint32_t y = 0; y < rect.height; ++y)
             for (uint32_t x = 0; x < rect.width; ++x) {
-                uint32_t* dst = out.data() + c * plane + (uint64_t{y} * rect.width + x) * spp;
-                for (uint32_t s = 0; s < spp; ++s)
-                    dst[s] = reference::sample_fixed(plan, rect.x0 + x, rect.y0 + y, s, c);
+                uint32_t* dst = out.data() + c * plane + (uint64_t{y} * rect.width + x) * held;
+                for (uint32_t s = 0; s < held; ++s)
+                    dst[s] = reference::sample_fixed(plan, rect.x0 + x, rect.y0 + y,
+                                                     samples.first + s, c);
             }
 }
 
@@ -34,11 +37,18 @@ void scalar_convert(const uint32_t* in, float* out, uint64_t count) {
         out[i] = to_unit_float(in[i]);
 }
 
-void scalar_fill_float(const prepared_film& film, const tile_rect& rect, std::span<float> out) {
-    thread_local std::vector<uint32_t> fixed;
-    fixed.resize(out.size());
-    scalar_fill_fixed(film, rect, fixed);
-    scalar_convert(fixed.data(), out.data(), out.size());
+void scalar_fill_float(const prepared_film& film, const tile_rect& rect, sample_range samples,
+                       std::span<float> out) {
+    // The fractions go into the float buffer itself (same size), then are converted in place:
+    // no second buffer of the tile's size.
+    static_assert(sizeof(float) == sizeof(uint32_t));
+    std::span<uint32_t> fixed(reinterpret_cast<uint32_t*>(out.data()), out.size());
+    scalar_fill_fixed(film, rect, samples, fixed);
+    for (size_t i = 0; i < out.size(); ++i) {
+        uint32_t u;
+        std::memcpy(&u, &out[i], sizeof u);
+        out[i] = to_unit_float(u);
+    }
 }
 
 void scalar_store_ceiling(float* dst, uint64_t count, float value) {
@@ -50,17 +60,23 @@ using kernel_fn = void (*)(const kernels::kernel_plan&, const kernels::kernel_ti
 
 /// Adapt a kernel entry point (fractions or floats, by T) to the registry's signature.
 template <kernel_fn Kernel, class T>
-void kernel_fill(const prepared_film& film, const tile_rect& rect, std::span<T> out) {
+void kernel_fill(const prepared_film& film, const tile_rect& rect, sample_range samples,
+                 std::span<T> out) {
     if (!film.vectorized()) {
         if constexpr (std::is_same_v<T, float>)
-            scalar_fill_float(film, rect, out);
+            scalar_fill_float(film, rect, samples, out);
         else
-            scalar_fill_fixed(film, rect, out);
+            scalar_fill_fixed(film, rect, samples, out);
         return;
     }
-    const kernels::kernel_tile tile{
-        rect.x0,     rect.y0,    rect.width,
-        rect.height, out.data(), uint64_t{rect.width} * rect.height * film.kernel().spp};
+    const kernels::kernel_tile tile{rect.x0,
+                                    rect.y0,
+                                    rect.width,
+                                    rect.height,
+                                    samples.first,
+                                    samples.count,
+                                    out.data(),
+                                    uint64_t{rect.width} * rect.height * samples.count};
     Kernel(film.kernel(), tile);
 }
 

@@ -12,13 +12,20 @@
 
 namespace strata::dispatch {
 
-/// Fill the 32-bit fractions of one tile (plane layout as in tile_buffer).
+/// Samples [first, first + count) of every pixel of a tile (count >= 1, first + count <= spp).
+struct sample_range {
+    uint32_t first; ///< First sample index.
+    uint32_t count; ///< Samples per pixel held.
+};
+
+/// Fill the 32-bit fractions of one tile (plane layout as in tile_buffer, `samples.count`
+/// values per pixel).
 using fill_fixed_fn = void (*)(const prepared_film& film, const tile_rect& rect,
-                               std::span<uint32_t> out);
+                               sample_range samples, std::span<uint32_t> out);
 
 /// Fill a tile with floats: the fractions of fill_fixed_fn converted by to_unit_float.
 using fill_float_fn = void (*)(const prepared_film& film, const tile_rect& rect,
-                               std::span<float> out);
+                               sample_range samples, std::span<float> out);
 
 /// Convert fractions to floats exactly as strata::to_unit_float does.
 using convert_fn = void (*)(const uint32_t* in, float* out, uint64_t count);

@@ -12,6 +12,7 @@
 #include <oneapi/tbb/partitioner.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 #include <string>
@@ -39,8 +40,20 @@ struct engine::impl {
                 std::to_string(film.width) + "x" + std::to_string(film.height) + " film");
     }
 
-    uint64_t values_in(const tile_rect& rect) const {
-        return uint64_t{rect.width} * rect.height * layout.spp * layout.columns.size();
+    uint64_t values_in(const tile_rect& rect, uint64_t samples) const {
+        return uint64_t{rect.width} * rect.height * samples * layout.columns.size();
+    }
+    uint64_t values_in(const tile_rect& rect) const { return values_in(rect, layout.spp); }
+
+    void fill(const tile_rect& rect, dispatch::sample_range samples, tile_buffer& out) const {
+        out.rect = rect;
+        out.spp = samples.count;
+        out.first_sample = samples.first;
+        out.columns = static_cast<uint32_t>(layout.columns.size());
+        const uint64_t count = values_in(rect, samples.count);
+        // Integers first, floats last: kernels convert each fraction once, right before its store.
+        out.values.resize(count);
+        implementation->fill_float(prepared, rect, samples, std::span(out.values.data(), count));
     }
 };
 
@@ -50,21 +63,24 @@ engine::~engine() = default;
 engine::engine(engine&&) noexcept = default;
 engine& engine::operator=(engine&&) noexcept = default;
 
-const film_config& engine::film() const noexcept {
-    return impl_->film;
-}
-const sample_layout& engine::layout() const noexcept {
-    return impl_->layout;
-}
-std::string_view engine::isa() const noexcept {
-    return impl_->implementation->name;
-}
-
 namespace {
 [[noreturn]] void used_after_move() {
     throw std::logic_error("strata::engine used after it was moved from");
 }
 } // namespace
+
+const film_config& engine::film() const {
+    if (!impl_) used_after_move();
+    return impl_->film;
+}
+const sample_layout& engine::layout() const {
+    if (!impl_) used_after_move();
+    return impl_->layout;
+}
+std::string_view engine::isa() const {
+    if (!impl_) used_after_move();
+    return impl_->implementation->name;
+}
 
 void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) const {
     if (!impl_) used_after_move();
@@ -73,19 +89,26 @@ void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) con
         throw std::invalid_argument("output span holds " + std::to_string(out.size()) +
                                     " values, the tile needs " +
                                     std::to_string(impl_->values_in(rect)));
-    impl_->implementation->fill_fixed(impl_->prepared, rect, out);
+    impl_->implementation->fill_fixed(impl_->prepared, rect, {0, impl_->layout.spp}, out);
 }
 
 void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
     if (!impl_) used_after_move();
     impl_->check(rect);
-    out.rect = rect;
-    out.spp = impl_->layout.spp;
-    out.columns = static_cast<uint32_t>(impl_->layout.columns.size());
-    const uint64_t count = impl_->values_in(rect);
-    // Integers first, floats last: kernels convert each fraction once, right before its store.
-    out.values.resize(count);
-    impl_->implementation->fill_float(impl_->prepared, rect, std::span(out.values.data(), count));
+    impl_->fill(rect, {0, impl_->layout.spp}, out);
+}
+
+void engine::fill_samples(const tile_rect& rect, uint32_t first_sample, uint32_t sample_count,
+                          tile_buffer& out) const {
+    if (!impl_) used_after_move();
+    impl_->check(rect);
+    const uint32_t spp = impl_->layout.spp;
+    if (sample_count == 0 || first_sample >= spp || sample_count > spp - first_sample)
+        throw std::invalid_argument("sample range [" + std::to_string(first_sample) + ", " +
+                                    std::to_string(uint64_t{first_sample} + sample_count) +
+                                    ") must be non-empty and inside [0, " + std::to_string(spp) +
+                                    ")");
+    impl_->fill(rect, {first_sample, sample_count}, out);
 }
 
 void engine::generate(const generate_options& options, const tile_consumer& consumer) const {
@@ -93,39 +116,63 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
     if (!consumer) throw std::invalid_argument("generate needs a tile consumer");
     if (options.tile_width == 0 || options.tile_height == 0)
         throw std::invalid_argument("tile size must be at least 1x1");
+    if (options.max_tile_values == 0)
+        throw std::invalid_argument("max_tile_values must be at least 1");
     const film_config& f = impl_->film;
-    const uint32_t tiles_x = (f.width + options.tile_width - 1) / options.tile_width;
-    const uint32_t tiles_y = (f.height + options.tile_height - 1) / options.tile_height;
-    const uint64_t tiles = uint64_t{tiles_x} * tiles_y;
+    const uint64_t spp = impl_->layout.spp, columns = impl_->layout.columns.size();
+    // Tiles clipped to the film (no overflow for huge tile sizes), then halved along the longer
+    // side until one fits the buffer bound; a single pixel above it goes in sample chunks.
+    uint64_t tile_w = std::min<uint64_t>(options.tile_width, f.width);
+    uint64_t tile_h = std::min<uint64_t>(options.tile_height, f.height);
+    while (tile_w * tile_h > 1 && tile_w * tile_h * spp * columns > options.max_tile_values) {
+        if (tile_w >= tile_h)
+            tile_w = (tile_w + 1) / 2;
+        else
+            tile_h = (tile_h + 1) / 2;
+    }
+    uint64_t chunk_samples = spp;
+    if (tile_w * tile_h * spp * columns > options.max_tile_values) {
+        chunk_samples = std::max<uint64_t>(1, options.max_tile_values / columns);
+        if (chunk_samples >= 64) chunk_samples &= ~uint64_t{63}; // whole vectors per chunk
+    }
+    const uint64_t chunks = (spp + chunk_samples - 1) / chunk_samples;
+    const uint64_t tiles_x = (f.width + tile_w - 1) / tile_w;
+    const uint64_t tiles_y = (f.height + tile_h - 1) / tile_h;
+    const uint64_t items = tiles_x * tiles_y * chunks;
     std::atomic<uint64_t> done{0};
     tbb::enumerable_thread_specific<tile_buffer> buffers;
 
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
         tile_buffer& buffer = buffers.local();
-        for (uint64_t t = range.begin(); t != range.end(); ++t) {
+        for (uint64_t item = range.begin(); item != range.end(); ++item) {
+            const uint64_t t = item / chunks, chunk = item % chunks;
             tile_rect rect;
-            rect.x0 = static_cast<uint32_t>(t % tiles_x) * options.tile_width;
-            rect.y0 = static_cast<uint32_t>(t / tiles_x) * options.tile_height;
-            rect.width = std::min(options.tile_width, f.width - rect.x0);
-            rect.height = std::min(options.tile_height, f.height - rect.y0);
-            fill_tile(rect, buffer);
+            rect.x0 = static_cast<uint32_t>((t % tiles_x) * tile_w);
+            rect.y0 = static_cast<uint32_t>((t / tiles_x) * tile_h);
+            rect.width = static_cast<uint32_t>(std::min<uint64_t>(tile_w, f.width - rect.x0));
+            rect.height = static_cast<uint32_t>(std::min<uint64_t>(tile_h, f.height - rect.y0));
+            const uint64_t first = chunk * chunk_samples;
+            impl_->fill(rect,
+                        {static_cast<uint32_t>(first),
+                         static_cast<uint32_t>(std::min(chunk_samples, spp - first))},
+                        buffer);
             consumer(buffer);
             const uint64_t finished = done.fetch_add(1) + 1;
-            if (options.progress) options.progress(finished, tiles);
+            if (options.progress) options.progress(finished, items);
         }
     };
     const int threads =
         options.threads == 0 ? tbb::info::default_concurrency() : static_cast<int>(options.threads);
-    // Small work must not pay for waking workers: one thread, one tile, or less than about
+    // Small work must not pay for waking workers: one thread, one item, or less than about
     // 50 microseconds of generation runs on the calling thread.
     constexpr uint64_t inline_values = uint64_t{1} << 16;
     const uint64_t values = impl_->values_in({0, 0, f.width, f.height});
-    if (threads == 1 || tiles == 1 || values < inline_values) {
-        body(tbb::blocked_range<uint64_t>(0, tiles, 1));
+    if (threads == 1 || items == 1 || values < inline_values) {
+        body(tbb::blocked_range<uint64_t>(0, items, 1));
         return;
     }
     auto run = [&] {
-        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, tiles, 1), body,
+        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, items, 1), body,
                           tbb::simple_partitioner{});
     };
     // The calling thread's arena already has every core; a new arena (and its start-up) is only

@@ -75,11 +75,21 @@ std::optional<randomize_mode> parse_randomize(std::string_view name) noexcept {
     return value_in(randomize_names, name);
 }
 
-std::vector<std::string> sampler_names_list() {
+/// The names column of a (value, name) table.
+template <class Table>
+std::vector<std::string> names_of(const Table& table) {
     std::vector<std::string> names;
-    for (const auto& entry : sampler_names)
+    for (const auto& entry : table)
         names.emplace_back(entry.second);
     return names;
+}
+
+std::vector<std::string> sampler_names_list() {
+    return names_of(sampler_names);
+}
+
+std::vector<std::string> randomize_names_list() {
+    return names_of(randomize_names);
 }
 
 std::vector<randomize_mode> randomize_modes(sampler_kind kind) {
@@ -107,6 +117,12 @@ std::pair<uint32_t, uint32_t> strata_split(uint32_t n) noexcept {
 }
 
 sample_layout resolve_layout(const film_config& film, const scene_request& request) {
+    require(sampler_name(film.sampler) != "unknown",
+            "sampler must be a sampler_kind, got " +
+                std::to_string(static_cast<long long>(film.sampler)));
+    require(randomize_name(film.randomize) != "unknown",
+            "randomize must be a randomize_mode, got " +
+                std::to_string(static_cast<long long>(film.randomize)));
     const std::string range_side = "[1, " + std::to_string(max_film_side) + "]";
     require(film.width >= 1 && film.width <= max_film_side,
             "width must be in " + range_side + ", got " + std::to_string(film.width));
@@ -126,6 +142,17 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
     require(request.arrays_1d.size() <= max_arrays && request.arrays_2d.size() <= max_arrays,
             "at most " + std::to_string(max_arrays) + " arrays of each kind (array1d, array2d)");
 
+    // The column count first, before any column is built (1D array: n columns, 2D: 2n).
+    uint64_t columns = 2 + (request.lens ? 2 : 0) + (request.time ? 1 : 0);
+    for (uint32_t n : request.arrays_1d)
+        columns += film.sampler == sampler_kind::zero_two ? std::bit_ceil(uint64_t{n}) : n;
+    for (uint32_t n : request.arrays_2d)
+        columns += 2 * (film.sampler == sampler_kind::zero_two ? std::bit_ceil(uint64_t{n}) : n);
+    require(columns <= max_columns, "a film has at most " + std::to_string(max_columns) +
+                                        " columns (image, lens, time and each array element's "
+                                        "components), the request needs " +
+                                        std::to_string(columns));
+
     sample_layout layout;
     layout.spp = film.spp;
     const bool zero_two = film.sampler == sampler_kind::zero_two;
@@ -142,6 +169,7 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
         layout.columns.push_back(
             {kind, id, component, array_index, element, size, std::move(name)});
     };
+    layout.columns.reserve(columns);
     add(dimension_kind::image, dimension_id_image, 0, 0, 0, 1, "image.x");
     add(dimension_kind::image, dimension_id_image, 1, 0, 0, 1, "image.y");
     if (request.lens) {

@@ -28,6 +28,15 @@ bool is_two_d(dimension_kind k) {
 
 } // namespace
 
+bool prepared_film::room_for(uint64_t entries) {
+    if (!vectorized_ || table_entries_ + entries > max_table_entries) {
+        vectorized_ = false;
+        return false;
+    }
+    table_entries_ += entries;
+    return true;
+}
+
 const uint32_t* prepared_film::store(std::vector<uint32_t> table) {
     // Kernels may load a whole vector of a short table (see lookup in pixel_kernels.inl).
     if (table.size() < min_table_entries) table.resize(min_table_entries, 0);
@@ -38,6 +47,7 @@ const uint32_t* prepared_film::store(std::vector<uint32_t> table) {
 const uint32_t* prepared_film::bounds_table(uint32_t strata, bool spans) {
     const uint64_t key = (uint64_t{spans ? 1u : 0u} << 40) | strata;
     if (auto it = shared_.find(key); it != shared_.end()) return it->second;
+    if (!room_for(strata)) return nullptr;
     std::vector<uint32_t> table(strata);
     for (uint32_t i = 0; i < strata; ++i) {
         const reference::stratum_bounds b = reference::bounds_of(i, strata);
@@ -49,6 +59,7 @@ const uint32_t* prepared_film::bounds_table(uint32_t strata, bool spans) {
 const uint32_t* prepared_film::along_table(uint32_t set_size, uint32_t component) {
     const uint64_t key = (uint64_t{2u + component} << 40) | set_size;
     if (auto it = shared_.find(key); it != shared_.end()) return it->second;
+    if (!room_for(set_size)) return nullptr;
     const uint32_t nx = strata_split(set_size).first;
     std::vector<uint32_t> table(set_size);
     for (uint32_t t = 0; t < set_size; ++t)
@@ -69,6 +80,9 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     raw_film.randomize = randomize_mode::none;
     const reference::film_plan raw_plan(raw_film, layout);
 
+    // The halton family's digit permutations differ per pixel at every digit: no per-film table
+    // serves them, so the scalar reference computes them on every ISA.
+    if (radical && film.randomize == randomize_mode::scramble) vectorized_ = false;
     columns_.reserve(layout.columns.size());
     for (uint32_t c = 0; c < layout.columns.size(); ++c) {
         const column& col = layout.columns[c];
@@ -93,7 +107,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
             k.low = bounds_table(k.strata, false);
             k.span = bounds_table(k.strata, true);
         }
-        if (radical) {
+        if (radical && room_for(spp)) {
             std::vector<uint32_t> raw(spp);
             for (uint32_t s = 0; s < spp; ++s)
                 raw[s] = reference::sample_fixed(raw_plan, 0, 0, s, c);
@@ -106,9 +120,10 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     kernel_.spp = spp;
     kernel_.randomized = film.randomize != randomize_mode::none ? 1 : 0;
     kernel_.shuffled = film.randomize == randomize_mode::standard ? 1 : 0;
-    // The halton family's digit permutations differ per pixel at every digit: no per-film table
-    // serves them, so the scalar reference computes them on every ISA.
-    vectorized_ = !(radical && film.randomize == randomize_mode::scramble);
+    if (!vectorized_) { // the reference needs none of the tables
+        tables_.clear();
+        shared_.clear();
+    }
     kernel_.jitter = film.jitter ? 1 : 0;
     kernel_.column_count = static_cast<uint32_t>(columns_.size());
     kernel_.columns = columns_.data();

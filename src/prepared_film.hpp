@@ -24,10 +24,17 @@ class prepared_film {
     /// Whether the vectorized kernels implement this film (else every ISA runs the reference).
     bool vectorized() const noexcept { return vectorized_; }
 
+    /// Most table entries one film may hold (64 MiB).  A film whose kernel tables would exceed it
+    /// (spp in the millions: one entry per sample and column for the halton family, per stratum
+    /// for stratified and lhs) builds none and runs the reference, whose memory does not grow
+    /// with spp.
+    static constexpr uint64_t max_table_entries = uint64_t{1} << 24;
+
   private:
     const uint32_t* bounds_table(uint32_t strata, bool spans);
     const uint32_t* along_table(uint32_t set_size, uint32_t component);
     const uint32_t* store(std::vector<uint32_t> table);
+    bool room_for(uint64_t entries);
 
     reference::film_plan reference_;
     std::vector<std::vector<uint32_t>> tables_; // stable storage (inner buffers never move)
@@ -35,6 +42,7 @@ class prepared_film {
     std::vector<kernels::kernel_column> columns_;
     kernels::kernel_plan kernel_{};
     bool vectorized_ = true;
+    uint64_t table_entries_ = 0;
 };
 
 } // namespace strata

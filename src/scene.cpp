@@ -4,9 +4,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <set>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -14,11 +20,91 @@ namespace strata {
 
 scene_error::scene_error(std::string json_path, const std::string& message)
     : std::invalid_argument(json_path.empty() ? message : json_path + ": " + message),
-      path(std::move(json_path)) {}
+      path(std::move(json_path)), detail(message) {}
 
 namespace {
 
 using json = nlohmann::json;
+
+/// At most about 100 characters of `text` (cut at a UTF-8 boundary), so that a hostile value
+/// cannot turn an error message into megabytes.
+std::string clip(const std::string& text, size_t keep = 100) {
+    if (text.size() <= keep) return text;
+    size_t cut = keep;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+        --cut;
+    return text.substr(0, cut) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+/// A value as JSON text for an error message, clipped.
+std::string excerpt(const json& value) {
+    return clip(value.dump(-1, ' ', false, json::error_handler_t::replace));
+}
+
+/// The pass over the text before any document is built: nesting depth and duplicate keys, which
+/// nlohmann's DOM parser accepts silently (the last duplicate wins).  Errors name the JSON path.
+class structure_check : public nlohmann::json_sax<json> {
+  public:
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override { return open(true); }
+    bool start_array(std::size_t) override { return open(false); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& name) override {
+        frame& f = frames_.back();
+        f.key = name;
+        if (!f.keys.insert(name).second)
+            throw scene_error(path(), "duplicate key; each key may appear once in an object");
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string&,
+                     const nlohmann::detail::exception& e) override {
+        throw scene_error("", "not valid JSON: " + clip(e.what(), 240));
+    }
+
+  private:
+    struct frame {
+        bool object;
+        std::string key;     // the current member (objects)
+        uint64_t values = 0; // values seen so far (arrays)
+        std::set<std::string> keys;
+    };
+
+    bool value() {
+        if (!frames_.empty() && !frames_.back().object) ++frames_.back().values;
+        return true;
+    }
+    bool open(bool object) {
+        value();
+        if (frames_.size() >= max_scene_depth)
+            throw scene_error(path(), "nested deeper than " + std::to_string(max_scene_depth) +
+                                          " levels of arrays and objects");
+        frames_.push_back({object, {}, 0, {}});
+        return true;
+    }
+    bool close() {
+        frames_.pop_back();
+        return true;
+    }
+    std::string path() const {
+        std::string out;
+        for (const frame& f : frames_) {
+            if (f.object)
+                out += (out.empty() ? "" : ".") + clip(f.key);
+            else
+                out += "[" + std::to_string(f.values == 0 ? 0 : f.values - 1) + "]";
+        }
+        return out;
+    }
+
+    std::vector<frame> frames_;
+};
 
 std::string quoted(const std::vector<std::string>& words) {
     std::string out;
@@ -58,10 +144,10 @@ class reader {
         if (!has(key)) return fallback;
         const json& v = value_.at(key);
         const std::string range = std::string("[") + format(low) + ", " + format(high) + "]";
-        if (!v.is_number()) fail(at(key), "expected a number in " + range + ", got " + v.dump());
+        if (!v.is_number()) fail(at(key), "expected a number in " + range + ", got " + excerpt(v));
         const double d = v.get<double>();
         if (!(d >= low && d <= high))
-            fail(at(key), "expected a number in " + range + ", got " + v.dump());
+            fail(at(key), "expected a number in " + range + ", got " + excerpt(v));
         return d;
     }
 
@@ -72,10 +158,10 @@ class reader {
             std::string("[") + std::to_string(low) + ", " + std::to_string(high) + "]";
         if (!v.is_number_integer() ||
             (v.is_number_integer() && !v.is_number_unsigned() && v.get<int64_t>() < 0))
-            fail(at(key), "expected an integer in " + range + ", got " + v.dump());
+            fail(at(key), "expected an integer in " + range + ", got " + excerpt(v));
         const uint64_t n = v.get<uint64_t>();
         if (n < low || n > high)
-            fail(at(key), "expected an integer in " + range + ", got " + v.dump());
+            fail(at(key), "expected an integer in " + range + ", got " + excerpt(v));
         return n;
     }
 
@@ -88,7 +174,7 @@ class reader {
         const json& v = value_.at(key);
         if (!v.is_string() ||
             std::find(choices.begin(), choices.end(), v.get<std::string>()) == choices.end())
-            fail(at(key), "expected one of " + quoted(choices) + ", got " + v.dump());
+            fail(at(key), "expected one of " + quoted(choices) + ", got " + excerpt(v));
         return v.get<std::string>();
     }
 
@@ -100,7 +186,7 @@ class reader {
         const json& v = value_.at(key);
         if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
             !v[2].is_number())
-            fail(at(key), "expected [x, y, z] of three numbers, got " + v.dump());
+            fail(at(key), "expected [x, y, z] of three numbers, got " + excerpt(v));
         const vec3 out{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
         if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.z))
             fail(at(key), "expected finite numbers");
@@ -112,7 +198,9 @@ class reader {
     }
 
   private:
-    std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+    std::string at(const std::string& key) const {
+        return path_.empty() ? clip(key) : path_ + "." + clip(key);
+    }
     static std::string format(double d) {
         std::ostringstream s;
         s << d;
@@ -225,13 +313,18 @@ void read_surface(const reader& r, surface_desc& s) {
 } // namespace
 
 scene parse_scene(std::string_view json_text) {
+    if (json_text.size() > max_scene_bytes)
+        throw scene_error("", "a scene has at most " + std::to_string(max_scene_bytes) +
+                                  " bytes, this one " + std::to_string(json_text.size()));
     json root;
     try {
+        structure_check check;
+        json::sax_parse(json_text.begin(), json_text.end(), &check);
         root = json::parse(json_text.begin(), json_text.end());
     } catch (const json::exception& e) {
         // parse_error, and out_of_range for numbers beyond double (found by fuzz_scene:
         // tests/fuzz/regressions/scene/number_overflow.json).
-        throw scene_error("", std::string("not valid JSON: ") + e.what());
+        throw scene_error("", "not valid JSON: " + clip(e.what(), 240));
     }
     const reader r(root, "");
     r.expect_object(
@@ -272,15 +365,50 @@ scene parse_scene(std::string_view json_text) {
     return s;
 }
 
+std::string read_scene_file(const std::string& file) {
+    auto refuse = [&](const std::string& why) -> scene_error {
+        return scene_error("", "cannot read scene file '" + clip(file) + "': " + why);
+    };
+    // O_NONBLOCK: opening a FIFO must not wait for a writer; the type is checked before reading.
+    const int fd = open(file.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) throw refuse(std::strerror(errno));
+    struct stat st {};
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        throw refuse(S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file");
+    }
+    if (static_cast<uint64_t>(st.st_size) > max_scene_bytes) {
+        close(fd);
+        throw refuse("a scene file has at most " + std::to_string(max_scene_bytes) +
+                     " bytes, this one " + std::to_string(st.st_size));
+    }
+    std::string text;
+    char chunk[65536];
+    for (;;) { // bounded even if the file grows while it is read
+        const ssize_t n = read(fd, chunk, sizeof chunk);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const int error = errno;
+            close(fd);
+            throw refuse(std::strerror(error));
+        }
+        if (n == 0) break;
+        text.append(chunk, static_cast<size_t>(n));
+        if (text.size() > max_scene_bytes) {
+            close(fd);
+            throw refuse("a scene file has at most " + std::to_string(max_scene_bytes) + " bytes");
+        }
+    }
+    close(fd);
+    return text;
+}
+
 scene load_scene(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw scene_error("", "cannot read scene file '" + file + "'");
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::string text = read_scene_file(file);
     try {
-        return parse_scene(text.str());
+        return parse_scene(text);
     } catch (const scene_error& e) {
-        throw scene_error(e.path, std::string(e.what()) + " (in '" + file + "')");
+        throw scene_error(e.path, e.detail + " (in '" + clip(file) + "')");
     }
 }
 

@@ -2,6 +2,7 @@
 // Batch evaluation of the 1D sequences through the dispatch registry.
 #include "dispatch.hpp"
 #include "reference/exact_fraction.hpp"
+#include "reference/radical_inverse.hpp"
 #include "strata/sequences.hpp"
 
 #include <stdexcept>
@@ -10,19 +11,6 @@
 namespace strata {
 
 namespace {
-
-/// Whether b is in strata's prime table (binary search; the table is sorted).
-bool is_prime_base(uint32_t b) {
-    uint32_t lo = 0, hi = prime_count();
-    while (lo < hi) {
-        const uint32_t mid = lo + (hi - lo) / 2;
-        if (prime(mid) < b)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    return lo < prime_count() && prime(lo) == b;
-}
 
 /// The kernel plan, or false when the request needs the scalar reference.
 bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
@@ -93,10 +81,10 @@ void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<
                 "hammersley_first needs first + count <= total, total >= 1");
         break;
     case sequence_kind::radical_inverse:
-        if (!is_prime_base(spec.radical.base))
-            throw std::invalid_argument("radical inverse base must be a prime below 131072, got " +
-                                        std::to_string(spec.radical.base));
+        reference::check_spec(spec.radical);
         break;
+    default:
+        throw std::invalid_argument("sequence_spec.kind is not a sequence_kind");
     }
     const dispatch::implementation& impl = dispatch::select(isa);
     kernels::sequence_plan plan;
@@ -114,10 +102,10 @@ void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<
             out[i] = sobol2_32(static_cast<uint32_t>(n), spec.scramble);
             break;
         case sequence_kind::radical_inverse:
-            out[i] = radical_inverse_fixed32(spec.radical, n);
+            out[i] = reference::radical_inverse_fixed32(spec.radical, n);
             break;
         case sequence_kind::hammersley_first:
-            out[i] = hammersley_first_fixed32(n, spec.total);
+            out[i] = reference::hammersley_first_fixed32(n, spec.total);
             break;
         }
     }

@@ -22,7 +22,8 @@ target_compile_options(strata_tests PRIVATE -Wall -Wextra)
 target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${GMPXX_INCLUDE_DIR})
 find_package(ZLIB REQUIRED)
-target_link_libraries(strata_tests PRIVATE strata strata_quality strata_render TBB::tbb ZLIB::ZLIB GTest::gtest_main
+target_link_libraries(strata_tests PRIVATE strata strata_quality strata_render strata_app_common
+                      TBB::tbb ZLIB::ZLIB GTest::gtest_main
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(strata_tests PRIVATE
   STRATA_CLI_PATH="$<TARGET_FILE:strata_cli>" STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

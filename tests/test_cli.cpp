@@ -8,6 +8,7 @@
 #include "strata/sequences.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <csignal>
 #include <cstdlib>
@@ -125,7 +126,7 @@ class Cli : public ::testing::Test {
         for (int i = 0; i < 200 && !started; ++i) {
             std::this_thread::sleep_for(std::chrono::milliseconds(25));
             for (const auto& name : outputs())
-                started = started || name.find(".tmp-") != std::string::npos;
+                started = started || name.rfind(".tmp") == name.size() - 4;
         }
         EXPECT_TRUE(started) << "the run never created its temporary";
         kill(child, signal_number);
@@ -161,14 +162,22 @@ TEST_F(Cli, GenerateWritesTheEngineOutputAndSidecar) {
                     ASSERT_EQ(data[((y * 5 + x) * 6 + s) * 13 + c],
                               strata::to_unit_float(p.values[c][s]));
         }
-    const std::string json = slurp(path("film.json"));
-    for (const char* needle : {"\"sampler\": \"stratified\"", "\"seed\": 9", "\"width\": 5",
-                               "\"height\": 3", "\"spp\": 6", "\"strata\": [3, 2]",
-                               "\"randomize\": \"default\"", "\"version\": \"0.1.0\"",
-                               "\"image.x\", \"image.y\", \"lens.u\", \"lens.v\", \"time\", "
-                               "\"array1d[0][0]\", \"array1d[0][1]\", \"array2d[0][0].x\""})
-        EXPECT_NE(json.find(needle), std::string::npos) << needle << "\n" << json;
-    EXPECT_NE(json.find("\"isa\": \"" + strata::default_isa() + "\""), std::string::npos) << json;
+    const auto json = nlohmann::json::parse(slurp(path("film.json")));
+    EXPECT_EQ(json["sampler"], "stratified");
+    EXPECT_EQ(json["seed"], 9);
+    EXPECT_EQ(json["width"], 5);
+    EXPECT_EQ(json["height"], 3);
+    EXPECT_EQ(json["spp"], 6);
+    EXPECT_EQ(json["strata"], nlohmann::json::array({3, 2}));
+    EXPECT_EQ(json["randomize"], "default");
+    EXPECT_EQ(json["version"], "0.1.0");
+    EXPECT_EQ(json["isa"], strata::default_isa());
+    const std::vector<std::string> first{"image.x",       "image.y",       "lens.u",
+                                         "lens.v",        "time",          "array1d[0][0]",
+                                         "array1d[0][1]", "array2d[0][0].x"};
+    ASSERT_GE(json["columns"].size(), first.size());
+    for (size_t i = 0; i < first.size(); ++i)
+        EXPECT_EQ(json["columns"][i], first[i]);
     EXPECT_EQ(outputs().size(), 2u); // no temporaries left
 }
 
@@ -215,7 +224,7 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("generate --tile 16", "--tile must be WxH");
     expect_usage_error("generate --threads 5000", "--threads must be in [0, 1024]");
     expect_usage_error("generate --array1d 0", "--array1d must be in [1, 65536]");
-    expect_usage_error("generate --isa avx9000", "isa must be auto|");
+    expect_usage_error("generate --isa avx9000", "--isa must be one of auto|");
     expect_usage_error("generate --bogus 1", "unknown option '--bogus'");
     expect_usage_error("generate --lens=1", "--lens takes no value");
     expect_usage_error("generate extra", "unexpected argument 'extra'");
@@ -229,7 +238,8 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
                        "--start must be in [0, 18446744073709551614]");
     expect_usage_error("points --count 2 --sequence sobol",
                        "--sequence must be one of vdc|sobol02");
-    expect_usage_error("frobnicate", "unknown command 'frobnicate'");
+    expect_usage_error("frobnicate", "unknown command 'frobnicate' (commands: points generate "
+                                     "verify quality render info help)");
 
     result r = run("generate");
     EXPECT_EQ(r.status, 2);
@@ -449,7 +459,7 @@ TEST_F(Cli, QualityWritesEveryNumberAndTheFigures) {
                             "patterns.png", "patterns_lecture.png"})
         EXPECT_EQ(slurp(out + "/" + png).substr(0, 8), "\x89PNG\r\n\x1a\n") << png;
     for (const auto& entry : fs::directory_iterator(out))
-        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos);
+        EXPECT_NE(entry.path().filename().string().front(), '.') << "a temporary was left";
 }
 
 TEST_F(Cli, QualityRefusesBadOptionsBeforeMeasuring) {
@@ -477,10 +487,9 @@ TEST_F(Cli, RenderWritesTheImageAndItsErrorAgainstACachedReference) {
     result r = run(args + path("a.png"));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(slurp(path("a.png")).substr(0, 8), "\x89PNG\r\n\x1a\n");
-    EXPECT_NE(r.out.find("\"spp\": 4"), std::string::npos) << r.out;
-    const auto at = r.out.find("\"rmse\": ");
-    ASSERT_NE(at, std::string::npos) << r.out;
-    const double error = std::stod(r.out.substr(at + 8));
+    const auto line = nlohmann::json::parse(r.out);
+    EXPECT_EQ(line["spp"], 4) << r.out;
+    const double error = line["rmse"].get<double>();
     EXPECT_GT(error, 0.0);
     EXPECT_LT(error, 0.5);
     std::vector<std::string> cached;

@@ -172,22 +172,23 @@ TEST(Renderer, DeterministicAcrossThreadsAndIsas) {
         << "the image is not black";
 }
 
-TEST(Renderer, ImagesRoundTripAndPngsAreWritten) {
-    const auto dir =
-        std::filesystem::temp_directory_path() / ("strata-render-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir);
+TEST(Renderer, ImagesRoundTripAndPngsAreEncoded) {
     render::image img{3, 2, {0, 0.25f, 0.5f, 0.75f, 1, 2}};
-    render::save_image((dir / "a.bin").string(), img);
+    const std::string bytes = render::encode_image(img);
     render::image back;
-    ASSERT_TRUE(render::load_image((dir / "a.bin").string(), back));
+    ASSERT_TRUE(render::decode_image(bytes, back));
     EXPECT_EQ(back.pixels, img.pixels);
-    EXPECT_FALSE(render::load_image((dir / "missing.bin").string(), back));
-    render::write_png((dir / "a.png").string(), img);
-    EXPECT_TRUE(std::filesystem::file_size(dir / "a.png") > 8);
-    EXPECT_THROW(render::write_png((dir / "no" / "such" / "dir.png").string(), img),
-                 std::runtime_error);
+    // Truncated, padded or mislabelled bytes are refused, never read past.
+    EXPECT_FALSE(render::decode_image(bytes.substr(0, bytes.size() - 1), back));
+    EXPECT_FALSE(render::decode_image(bytes + "x", back));
+    EXPECT_FALSE(render::decode_image("STRAIMG1", back));
+    std::string huge = bytes;
+    huge[8] = '\xff'; // width 255 + ...: the size no longer matches
+    EXPECT_FALSE(render::decode_image(huge, back));
+    const std::string png = render::encode_png(img);
+    ASSERT_GT(png.size(), 8u);
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     EXPECT_THROW(render::rmse(img, render::image{1, 1, {0}}), std::invalid_argument);
-    std::filesystem::remove_all(dir);
 }
 
 } // namespace

@@ -15,6 +15,7 @@ import collections
 import csv
 import math
 import os
+import tempfile
 import sys
 
 try:
@@ -66,15 +67,27 @@ def style(meta, config):
 
 
 def save(fig, directory, name):
+    """Write a figure as strata writes every file: created exclusively under an unpredictable
+    name in the destination directory (mkstemp: O_EXCL, no symlink followed), then renamed."""
     path = os.path.join(directory, name)
-    tmp = f"{path}.tmp-{os.getpid()}.png"
+    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
     try:
-        fig.savefig(tmp, dpi=110, bbox_inches="tight")
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format="png", dpi=110, bbox_inches="tight")
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, 0o644 & ~current_umask())
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
     plt.close(fig)
+
+
+def current_umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def label(ax, title, xlabel, ylabel=None):

@@ -25,20 +25,24 @@ struct tile_rect {
 };
 
 /// Samples of one tile, structure of arrays: one plane per output column; inside a plane the
-/// pixels are in row-major order and the samples of a pixel are contiguous.
+/// pixels are in row-major order and the samples of a pixel are contiguous.  A buffer holds
+/// either every sample of its pixels (first_sample 0, spp the effective spp) or, for pixels too
+/// large for one buffer, the range [first_sample, first_sample + spp) of them.
 struct tile_buffer {
     tile_rect rect;            ///< The pixels held.
-    uint32_t spp = 0;          ///< Effective samples per pixel.
+    uint32_t spp = 0;          ///< Samples held per pixel (the effective spp for whole pixels).
+    uint32_t first_sample = 0; ///< Sample index of each pixel's first held sample.
     uint32_t columns = 0;      ///< Number of planes (sample_layout::columns.size()).
     std::vector<float> values; ///< columns * (width * height * spp) floats.
 
     /// Values per plane: width * height * spp.
     uint64_t plane_size() const noexcept { return uint64_t{rect.width} * rect.height * spp; }
-    /// Plane `c` (all samples of column c).
+    /// Plane `c` (all held samples of column c).  Unchecked: @pre c < columns.
     float* plane(uint32_t c) noexcept { return values.data() + c * plane_size(); }
     /// Plane `c`, read-only.
     const float* plane(uint32_t c) const noexcept { return values.data() + c * plane_size(); }
-    /// The value of column c, sample s, pixel (x, y) in tile-local coordinates.
+    /// The value of column c, held sample s, pixel (x, y) in tile-local coordinates.
+    /// Unchecked, like std::vector::operator[]: @pre x < width, y < height, s < spp, c < columns.
     float at(uint32_t x, uint32_t y, uint32_t s, uint32_t c) const noexcept {
         return plane(c)[(uint64_t{y} * rect.width + x) * spp + s];
     }
@@ -50,9 +54,15 @@ using tile_consumer = std::function<void(const tile_buffer&)>;
 
 /// How generate() walks the film.
 struct generate_options {
-    uint32_t tile_width = 16;  ///< Tile width in pixels, >= 1.
-    uint32_t tile_height = 16; ///< Tile height in pixels, >= 1.
-    uint32_t threads = 0;      ///< Worker threads; 0 = all cores.
+    uint32_t tile_width = 16;  ///< Tile width in pixels, >= 1 (clipped to the film).
+    uint32_t tile_height = 16; ///< Tile height in pixels, >= 1 (clipped to the film).
+    uint32_t threads = 0;      ///< Worker threads; 0 = all cores.  More than the cores is allowed
+                               ///< and runs on the cores there are.
+    /// Most values one tile buffer may hold (>= 1; 2^24 values = 64 MiB of floats by default).
+    /// A tile above it is halved along its longer side until it fits; a single pixel above it is
+    /// delivered as sample ranges (tile_buffer::first_sample), each of at least one sample.  So
+    /// generate() holds at most one buffer of this size per worker thread whatever the spp.
+    uint64_t max_tile_values = uint64_t{1} << 24;
     /// Optional progress report (tiles done, tiles total), called from worker threads.
     std::function<void(uint64_t, uint64_t)> progress;
 };
@@ -62,8 +72,8 @@ struct generate_options {
 /// own output buffer.
 ///
 /// Errors: std::invalid_argument for bad arguments (the message names the parameter and its
-/// range), std::logic_error for calls on a moved-from engine (only assignment and destruction are
-/// valid on one; the accessors must not be called), and whatever a generate() consumer throws,
+/// range), std::logic_error for any call but assignment and destruction on a moved-from engine,
+/// and whatever a generate() consumer throws,
 /// rethrown on the calling thread after the other tiles in flight finish.
 class engine {
   public:
@@ -74,16 +84,26 @@ class engine {
     engine(engine&&) noexcept;
     engine& operator=(engine&&) noexcept;
 
-    /// The film configuration as given.
-    const film_config& film() const noexcept;
+    /// The film configuration as given.  @throws std::logic_error on a moved-from engine.
+    const film_config& film() const;
     /// The resolved layout: effective spp, columns, warnings.
-    const sample_layout& layout() const noexcept;
+    /// @throws std::logic_error on a moved-from engine.
+    const sample_layout& layout() const;
     /// Name of the implementation in use ("scalar", ...).
-    std::string_view isa() const noexcept;
+    /// @throws std::logic_error on a moved-from engine.
+    std::string_view isa() const;
 
     /// Fill `out` with the samples of `rect` (resized as needed).
     /// @throws std::invalid_argument if the rectangle is empty or leaves the film.
     void fill_tile(const tile_rect& rect, tile_buffer& out) const;
+
+    /// Fill `out` with samples [first_sample, first_sample + sample_count) of every pixel of
+    /// `rect`: the same values fill_tile gives for those samples, in a buffer whose spp is
+    /// sample_count.  For pixels whose samples do not fit one buffer.
+    /// @throws std::invalid_argument if the rectangle is empty or leaves the film, or the range is
+    ///         empty or passes the effective spp.
+    void fill_samples(const tile_rect& rect, uint32_t first_sample, uint32_t sample_count,
+                      tile_buffer& out) const;
 
     /// Integer form of fill_tile: the 32-bit fractions before conversion (see convert.hpp),
     /// same plane layout.  `out` must hold columns * width * height * spp values.
@@ -91,7 +111,8 @@ class engine {
 
     /// Stream the whole film tile by tile to `consumer`.  Memory is bounded by one tile buffer
     /// per worker thread.  Results never depend on tile size or thread count.
-    /// @throws std::invalid_argument for a zero tile size or an empty consumer.
+    /// @throws std::invalid_argument for a zero tile size, a zero max_tile_values or an empty
+    ///         consumer.
     void generate(const generate_options& options, const tile_consumer& consumer) const;
 
   private:

@@ -51,6 +51,8 @@ enum class randomize_mode {
 std::string_view randomize_name(randomize_mode mode) noexcept;
 /// Parse a CLI randomize name; std::nullopt when unknown.
 std::optional<randomize_mode> parse_randomize(std::string_view name) noexcept;
+/// The CLI names of all randomize modes, in declaration order.
+std::vector<std::string> randomize_names_list();
 /// The randomize modes `kind` accepts, standard first (random: standard only; stratified and
 /// lhs: standard and none; zero-two and the halton family: standard, none and scramble).
 std::vector<randomize_mode> randomize_modes(sampler_kind kind);
@@ -112,8 +114,12 @@ inline constexpr uint32_t max_spp = 1u << 24;        ///< Samples per pixel (str
 inline constexpr uint32_t max_film_side = 1u << 20;  ///< Width and height.
 inline constexpr uint32_t max_array_size = 1u << 16; ///< n of one integrator array.
 inline constexpr uint32_t max_arrays = 1024;         ///< Arrays of each kind.
+/// Output columns of a film (image, lens, time and every array element's components): bounds the
+/// layout's memory (about 200 bytes a column) whatever the arrays ask for.
+inline constexpr uint32_t max_columns = 1u << 18;
 
-/// Validate a film and request and compute the layout.
+/// Validate a film and request and compute the layout.  Every field is checked, enums included
+/// (a value outside sampler_kind or randomize_mode is refused).
 /// @throws std::invalid_argument naming the parameter and its allowed range.
 sample_layout resolve_layout(const film_config& film, const scene_request& request);
 

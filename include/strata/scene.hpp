@@ -110,18 +110,31 @@ struct scene {
 };
 
 /// A scene file that is not valid.  what() names the JSON path ("lights[1].edge_u") and what is
-/// expected there.
+/// expected there; values and keys are quoted up to 100 characters.
 struct scene_error : std::invalid_argument {
     /// @param json_path where the problem is; @param message what is expected.
     scene_error(std::string json_path, const std::string& message);
-    std::string path; ///< The JSON path of the offending value.
+    std::string path;   ///< The JSON path of the offending value.
+    std::string detail; ///< The message without the path.
 };
 
-/// Parse a JSON scene description (the format is in README.md, "Scenes").
-/// @throws scene_error on any invalid or unknown field.
+/// Largest scene file or text accepted: 1 MiB.
+inline constexpr uint64_t max_scene_bytes = uint64_t{1} << 20;
+/// Deepest nesting of arrays and objects accepted in a scene (the format itself needs 3).
+inline constexpr uint32_t max_scene_depth = 32;
+
+/// Parse a JSON scene description (the format is in README.md, "Scenes").  Texts over
+/// max_scene_bytes, nesting deeper than max_scene_depth and duplicate keys are refused before any
+/// document is built.
+/// @throws scene_error on any invalid, unknown or duplicate field.
 scene parse_scene(std::string_view json_text);
 
-/// Read and parse a scene file.
+/// Read a scene file's text: a regular file (or a symlink to one) of at most max_scene_bytes.
+/// Devices, FIFOs and directories are refused without reading (or blocking on) them.
+/// @throws scene_error (path "") naming the file and the reason.
+std::string read_scene_file(const std::string& file);
+
+/// read_scene_file, then parse_scene.
 /// @throws scene_error (path "") when the file cannot be read, or on invalid content.
 scene load_scene(const std::string& file);
 

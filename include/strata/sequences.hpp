@@ -47,8 +47,11 @@ uint64_t sobol2_64(uint64_t index, uint32_t scramble = 0) noexcept;
 uint32_t prime_count() noexcept;
 
 /// The i-th prime, counting from zero: prime(0) = 2, prime(1) = 3, prime(1023) = 8161.
-/// @pre i < prime_count().
-uint32_t prime(uint32_t i) noexcept;
+/// @throws std::out_of_range unless i < prime_count().
+uint32_t prime(uint32_t i);
+
+/// Whether `b` is one of the primes in strata's table (the bases the radical inverses take).
+bool is_table_prime(uint32_t b) noexcept;
 
 /// How the base-b digits of an index are turned into the digits of the fraction.
 enum class digit_fold {
@@ -79,24 +82,28 @@ struct radical_inverse_spec {
 /// Folded and scrambled fractions have infinitely many non-zero digits (the permuted-zero tail of
 /// pbrt-v2 #52, the fold's k mod b tail); they are included: the result is the exact floor of the
 /// infinite sum, found by bounding the unevaluated tail (see src/reference/exact_fraction.hpp).
-uint32_t radical_inverse_fixed32(const radical_inverse_spec& spec, uint64_t index) noexcept;
+/// @throws std::invalid_argument unless spec.base is a table prime and the enums are valid.
+uint32_t radical_inverse_fixed32(const radical_inverse_spec& spec, uint64_t index);
 
 /// The radical inverse as a 64-bit fraction: floor(Phi(index) * 2^64), exact.
-uint64_t radical_inverse_fixed64(const radical_inverse_spec& spec, uint64_t index) noexcept;
+/// @throws std::invalid_argument unless spec.base is a table prime and the enums are valid.
+uint64_t radical_inverse_fixed64(const radical_inverse_spec& spec, uint64_t index);
 
 /// The radical inverse rounded toward zero to float precision (24 significant bits at every
 /// magnitude, so within one ulp of the exact value and always < 1).
-float radical_inverse_float(const radical_inverse_spec& spec, uint64_t index) noexcept;
+/// @throws std::invalid_argument unless spec.base is a table prime and the enums are valid.
+float radical_inverse_float(const radical_inverse_spec& spec, uint64_t index);
 
 /// The radical inverse rounded toward zero to double precision (53 significant bits).
-double radical_inverse_double(const radical_inverse_spec& spec, uint64_t index) noexcept;
+/// @throws std::invalid_argument unless spec.base is a table prime and the enums are valid.
+double radical_inverse_double(const radical_inverse_spec& spec, uint64_t index);
 
 /// Hammersley's first coordinate, i / n as a 32-bit fraction: floor(i * 2^32 / n).
-/// @pre i < n.
-uint32_t hammersley_first_fixed32(uint64_t i, uint64_t n) noexcept;
+/// @throws std::invalid_argument unless i < n.
+uint32_t hammersley_first_fixed32(uint64_t i, uint64_t n);
 
-/// i / n rounded toward zero to float precision.  @pre i < n.
-float hammersley_first_float(uint64_t i, uint64_t n) noexcept;
+/// i / n rounded toward zero to float precision.  @throws std::invalid_argument unless i < n.
+float hammersley_first_float(uint64_t i, uint64_t n);
 
 /// A one-dimensional sequence for batch evaluation.
 enum class sequence_kind {

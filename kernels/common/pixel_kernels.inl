@@ -494,14 +494,15 @@ STRATA_INLINE vec lane_indices() {
     return vec::load_aligned(iota);
 }
 
-/// Any spp: walk the tile's (pixel, sample) pairs `lanes` at a time in output order, with keys
-/// per lane.  Pixel coordinates and sample indices advance by constant steps with one
-/// conditional wrap each, so no lane needs a division.
+/// Any spp or sample range: walk the tile's (pixel, sample) pairs `lanes` at a time in output
+/// order, with keys per lane.  Pixel coordinates and sample positions advance by constant steps
+/// with one conditional wrap each, so no lane needs a division.  A lane's sample index is its
+/// position in the pixel's range plus the range's first sample.
 template <bool to_float, class Body>
 void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
     const kernel_plan plan = shared_plan; // local copies, as in walk_pixels
     const kernel_tile tile = shared_tile;
-    const uint32_t spp = plan.spp;
+    const uint32_t spp = tile.sample_count; // positions per pixel; plan.spp stays the film's
     const uint64_t total = tile.plane_size;
     const uint32_t ds = lanes % spp, dp = lanes / spp;
     const uint32_t dpx = dp % tile.width, dpy = dp / tile.width;
@@ -514,7 +515,7 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     }
     vec s = vec::load_aligned(s0), px = vec::load_aligned(px0), py = vec::load_aligned(py0);
     const vec spp_v(spp), width_v(tile.width), seed(plan.seed_key);
-    const vec x0(tile.x0), y0(tile.y0);
+    const vec x0(tile.x0), y0(tile.y0), first_sample(tile.sample_first);
     for (uint64_t first = 0; first < total; first += lanes) {
         const auto count = static_cast<uint32_t>(
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
@@ -525,7 +526,7 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
             for (vec& v : k.v)
                 v = vec(0u);
             body.keys(plan, col, pixel_key, k);
-            store<to_float>(tile.out, c * tile.plane_size + first, body.value(plan, col, k, s),
+            store<to_float>(tile.out, c * tile.plane_size + first, body.value(plan, col, k, s + first_sample),
                             count);
         }
         // Advance every lane by `lanes` positions: s += lanes mod spp, with carry into the pixel.
@@ -664,7 +665,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
 
 template <bool to_float, class Body>
 void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
-    if (plan.spp % lanes == 0)
+    if (tile.sample_count == plan.spp && plan.spp % lanes == 0)
         walk_pixels<to_float>(plan, tile, body);
     else
         walk_lanes<to_float>(plan, tile, body);

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "arguments.hpp"
 
+#include "strata/engine.hpp"
+
+#include <oneapi/tbb/info.h>
+
 #include <algorithm>
 #include <charconv>
 
@@ -120,6 +124,51 @@ std::vector<uint32_t> parse_sizes(const arguments& args, std::string_view option
     for (const std::string& v : args.values(option))
         sizes.push_back(static_cast<uint32_t>(parse_unsigned(option, v, 1, max)));
     return sizes;
+}
+
+film_config parse_film_options(const arguments& args, film_config film) {
+    if (const auto v = args.value("--sampler"))
+        film.sampler = *parse_sampler(parse_choice("--sampler", *v, sampler_names_list()));
+    if (const auto v = args.value("--width"))
+        film.width = static_cast<uint32_t>(parse_unsigned("--width", *v, 1, max_film_side));
+    if (const auto v = args.value("--height"))
+        film.height = static_cast<uint32_t>(parse_unsigned("--height", *v, 1, max_film_side));
+    if (const auto v = args.value("--spp"))
+        film.spp = static_cast<uint32_t>(parse_unsigned("--spp", *v, 1, max_spp));
+    if (const auto v = args.value("--seed")) film.seed = parse_unsigned("--seed", *v, 0, UINT64_MAX);
+    if (const auto v = args.value("--randomize"))
+        film.randomize = *parse_randomize(parse_choice("--randomize", *v, randomize_names_list()));
+    if (args.flag("--no-jitter")) film.jitter = false;
+    return film;
+}
+
+scene_request parse_effects(const arguments& args) {
+    scene_request request;
+    request.lens = args.flag("--lens");
+    request.time = args.flag("--time");
+    request.arrays_1d = parse_sizes(args, "--array1d", max_array_size);
+    request.arrays_2d = parse_sizes(args, "--array2d", max_array_size);
+    if (request.arrays_1d.size() > max_arrays || request.arrays_2d.size() > max_arrays)
+        throw usage_error("--array1d and --array2d may each be given at most " +
+                          std::to_string(max_arrays) + " times");
+    return request;
+}
+
+uint32_t parse_threads(const arguments& args) {
+    return static_cast<uint32_t>(
+        parse_unsigned("--threads", args.value("--threads").value_or("0"), 0, 1024));
+}
+
+std::string parse_isa(const arguments& args) {
+    std::vector<std::string> names{"auto"};
+    for (const isa_info& isa : list_isas())
+        names.push_back(isa.name);
+    return parse_choice("--isa", args.value("--isa").value_or("auto"), names);
+}
+
+uint32_t effective_workers(uint32_t threads) {
+    const auto cores = static_cast<uint32_t>(std::max(1, tbb::info::default_concurrency()));
+    return threads == 0 ? cores : std::min(threads, cores);
 }
 
 } // namespace strata::cli

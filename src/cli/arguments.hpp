@@ -3,6 +3,8 @@
 // validation, and usage errors that name the option and its allowed range.
 #pragma once
 
+#include "strata/sampler.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -56,5 +58,28 @@ std::pair<uint32_t, uint32_t> parse_tile(const std::string& text);
 
 /// Every value of a repeatable array-size option ("--array1d", "--array2d"), each in [1, max].
 std::vector<uint32_t> parse_sizes(const arguments& args, std::string_view option, uint32_t max);
+
+/// The film options generate and render share, over `base` (a scene's film or the defaults):
+/// --sampler, --width, --height (each in [1, max_film_side]), --spp ([1, max_spp]), --seed,
+/// --randomize and --no-jitter.  One parser, one set of limits (strata/sampler.hpp).
+film_config parse_film_options(const arguments& args, film_config base);
+
+/// The effects options of generate: --lens, --time, --array1d n..., --array2d n...
+scene_request parse_effects(const arguments& args);
+
+/// --threads T in [0, 1024] (0: all cores).
+uint32_t parse_threads(const arguments& args);
+
+/// --isa: "auto" or a compiled-in implementation name (list_isas()); whether this CPU runs it is
+/// checked when the engine is made.
+std::string parse_isa(const arguments& args);
+
+/// The worker threads a run really has: `threads` (0: all) capped at the cores.  Buffers are
+/// sized by this, not by the request.
+uint32_t effective_workers(uint32_t threads);
+
+/// The options every film command takes (for the argument lists).
+inline const std::vector<std::string> film_option_names = {
+    "--sampler", "--width", "--height", "--spp", "--seed", "--randomize", "--no-jitter"};
 
 } // namespace strata::cli

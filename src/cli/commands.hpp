@@ -1,22 +1,99 @@
 // SPDX-License-Identifier: MIT
-// Subcommands of `strata` that live in their own files.
+// The subcommands of `strata`.  Each is a parser (the whole command line to a job, every check
+// made, nothing written: what the argument fuzzer drives) and a runner.
 #pragma once
 
+#include "quality/report.hpp"
+#include "strata/sampler.hpp"
+#include "strata/scene.hpp"
+
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace strata::cli {
 
+/// Memory the generate and points commands give their buffers in all (tiles, rows, the streaming
+/// window), split between the workers, so that it does not grow with --threads, spp or the film.
+inline constexpr uint64_t buffer_budget_bytes = uint64_t{48} << 20;
+
+/// `strata generate`, parsed.
+struct generate_job {
+    film_config film;                      ///< The film (scene, then options).
+    scene_request request;                 ///< The dimensions.
+    std::optional<std::string> scene_file; ///< --scene.
+    std::string isa = "auto";              ///< --isa.
+    uint32_t threads = 0;                  ///< --threads (0: all cores).
+    uint32_t tile_width = 16;              ///< --tile W (an upper bound: see engine.hpp).
+    uint32_t tile_height = 16;             ///< --tile H.
+    std::string out;                       ///< --out: FILE.npy or "-".
+    std::string sidecar;                   ///< FILE.json beside it, --sidecar, or "" (none).
+};
+/// @throws usage_error naming the option and its allowed range.
+generate_job parse_generate(const std::vector<std::string>& words);
+/// Exit status.  @throws std::runtime_error (exit 1) on I/O failure.
+int run_generate(const generate_job& job);
+
+/// `strata points`, parsed.
+struct points_job {
+    std::string sequence; ///< vdc, sobol02, halton, ...
+    uint64_t count = 0;   ///< Points, [1, 2^40].
+    uint64_t start = 0;   ///< First index.
+    uint64_t dims = 1;    ///< Coordinates per point.
+    std::string scramble; ///< none, xor, digit-permutation.
+    uint64_t seed = 0;    ///< --seed.
+    std::string out;      ///< FILE.npy.
+};
+/// @throws usage_error naming the option and its allowed range.
+points_job parse_points(const std::vector<std::string>& words);
+/// Exit status.
+int run_points(const points_job& job);
+
+/// `strata render`, parsed (the scene read and validated).
+struct render_job {
+    scene scene_description;          ///< With the command line's film overrides.
+    std::string scene_file;           ///< --scene.
+    std::string scene_text;           ///< Its text (the reference cache key).
+    std::string out;                  ///< IMAGE.png.
+    std::string isa = "auto";         ///< --isa.
+    uint32_t threads = 0;             ///< --threads.
+    uint32_t reference_spp = 1024;    ///< --reference-spp (0: no reference).
+    std::string reference_cache;      ///< --reference-cache or the default directory.
+};
+/// @throws usage_error naming the option and its allowed range.
+render_job parse_render(const std::vector<std::string>& words);
+/// Exit status.
+int run_render(const render_job& job);
+
+/// `strata quality`, parsed: integration error, discrepancy and cost of every sampler, as
+/// DIR/quality.md, quality.csv, patterns.csv and PNG figures.
+struct quality_job {
+    quality::quality_options options; ///< Film side, spp ladder, seed.
+    std::string out;                  ///< --out DIR.
+    bool plots = true;                ///< Not --no-plots.
+};
+/// @throws usage_error naming the option and its allowed range.
+quality_job parse_quality(const std::vector<std::string>& words);
+/// Exit status.
+int run_quality(const quality_job& job);
+
 /// `strata verify [--quick]`; returns the exit status (1 on any mismatch).
 int command_verify(const std::vector<std::string>& words);
 
-/// `strata quality --out DIR [--pixels P] [--max-spp N] [--seed S] [--no-plots]`: integration
-/// error, discrepancy and cost of every sampler, as DIR/quality.md, quality.csv, patterns.csv and
-/// PNG figures; returns the exit status.
-int command_quality(const std::vector<std::string>& words);
+/// Parse any command line (the words after `strata`) without running it: what the argument
+/// fuzzer drives.  @throws usage_error for anything a real run would refuse with exit status 2.
+void parse_command_line(const std::vector<std::string>& words);
 
-/// `strata render --scene FILE --out IMAGE.png [...]`: render a scene with the example renderer
-/// and report its time and RMSE against a cached converged reference; returns the exit status.
-int command_render(const std::vector<std::string>& words);
+/// The usage of one command ("generate", ...), or of all for "".
+std::string usage(std::string_view command);
+
+/// The whole command line (argv[1..]) run: the exit status.
+int run(int argc, char** argv);
+
+/// The commands, in the order the usage lists them.
+const std::vector<std::string>& command_names();
 
 } // namespace strata::cli

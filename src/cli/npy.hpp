@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
-// Writing float32 .npy files atomically: everything goes to temporary names that are renamed into
-// place only when complete, so a failed or interrupted run leaves no output and no sidecar.
+// float32 .npy output: the header, and a .npy file under construction through the applications'
+// one file-creation helper (apps/common/staged_file.hpp), so that it appears only complete.
 #pragma once
+
+#include "apps/common/staged_file.hpp"
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace strata::cli {
@@ -13,48 +16,32 @@ namespace strata::cli {
 /// data starts on a 64-byte boundary.
 std::string npy_header(const std::vector<uint64_t>& shape);
 
-/// A .npy file and its JSON sidecar under construction.
-class atomic_output {
+/// A float32 .npy file being written: header first, then values at any element offset, from any
+/// thread.  Published by apps::publish (with its sidecar) through file().
+class npy_output {
   public:
-    /// Create `<npy_path>.tmp-<pid>` sized for `shape` and write its header.
-    /// @throws std::runtime_error with the OS reason when the file cannot be created.
-    atomic_output(std::string npy_path, std::string json_path, const std::vector<uint64_t>& shape);
-    ~atomic_output(); ///< Removes the temporaries unless commit() succeeded.
-    atomic_output(const atomic_output&) = delete;
-    atomic_output& operator=(const atomic_output&) = delete;
+    /// Stage `path` sized for `shape`.  @throws std::runtime_error with the OS reason.
+    npy_output(const std::string& path, const std::vector<uint64_t>& shape);
 
     /// Write `count` floats at element offset `element` of the array (thread-safe: pwrite).
     void write(uint64_t element, const float* values, uint64_t count);
 
-    /// The sidecar fields that let a reader tell a complete file: "data_bytes" and "data_crc32",
-    /// the CRC-32 (zlib's, the one of PNG and gzip) of every byte after the .npy header, computed
-    /// by reading the written file back.  Call after the last write().
-    std::string checksum_fields() const;
+    /// Data bytes and their zlib CRC-32 (the one of PNG and gzip), computed by reading the
+    /// written file back: what reached the file, not what was meant to.  After the last write().
+    std::pair<uint64_t, uint32_t> checksum() const;
 
-    /// Flush, write the sidecar text, and rename both into place.
-    void commit(const std::string& sidecar_json);
+    /// The staged file, for publish().
+    apps::staged_file& file() noexcept { return file_; }
 
   private:
-    std::string npy_path_, json_path_, npy_tmp_, json_tmp_;
-    int fd_ = -1;
-    uint64_t data_offset_ = 0;
-    uint64_t data_bytes_ = 0;
-    bool committed_ = false;
+    apps::staged_file file_;
+    uint64_t data_offset_ = 0, data_bytes_ = 0;
 };
 
-/// The sidecar's checksum fields for `bytes` data bytes with zlib CRC-32 `crc` (two JSON members,
-/// indented, no trailing comma).
-std::string checksum_json(uint64_t bytes, uint32_t crc);
+/// CRC-32 (zlib) of `size` bytes continuing `crc` (start with 0).
+uint32_t crc32_of(uint32_t crc, const void* data, uint64_t size);
 
-/// Write `text` to `path` through a temporary name beside it, flushed to disk and renamed, so the
-/// final name never holds a partial file.
-/// @throws std::runtime_error with the OS reason.
-void write_text_atomically(const std::string& path, const std::string& text);
-
-/// Remove the temporaries of any live atomic_output on SIGINT/SIGTERM, then exit 128 + signal.
-void install_interrupt_cleanup();
-
-/// Bytes free for unprivileged writes on the filesystem holding `path`'s directory, if known.
-bool free_bytes_near(const std::string& path, uint64_t& bytes);
+/// The CRC-32 as the sidecar writes it: eight lower-case hex digits.
+std::string crc_hex(uint32_t crc);
 
 } // namespace strata::cli

@@ -3,7 +3,8 @@
 // ships beside the binary (python3-matplotlib).
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "npy.hpp"
+#include "apps/common/json_text.hpp"
+#include "apps/common/staged_file.hpp"
 #include "progress.hpp"
 #include "quality/report.hpp"
 
@@ -65,53 +66,64 @@ int run_plot_script(const std::string& script, const std::string& out_dir) {
 
 } // namespace
 
-int command_quality(const std::vector<std::string>& words) {
+quality_job parse_quality(const std::vector<std::string>& words) {
     const arguments args(words, {"--out", "--pixels", "--max-spp", "--seed", "--no-plots"},
                          {"--no-plots"});
-    const std::string out = args.required("--out");
-    quality::quality_options options;
-    options.film_side = static_cast<uint32_t>(
+    quality_job job;
+    job.out = args.required("--out");
+    job.options.film_side = static_cast<uint32_t>(
         parse_unsigned("--pixels", args.value("--pixels").value_or("16"), 1, 256));
     const auto max_spp =
         parse_unsigned("--max-spp", args.value("--max-spp").value_or("4096"), 1, 65536);
     if ((max_spp & (max_spp - 1)) != 0)
         throw usage_error("--max-spp must be a power of two in [1, 65536], got " +
                           std::to_string(max_spp));
-    options.seed = parse_unsigned("--seed", args.value("--seed").value_or("1"), 0, UINT64_MAX);
-    options.spps.clear();
+    job.options.seed = parse_unsigned("--seed", args.value("--seed").value_or("1"), 0, UINT64_MAX);
+    job.options.spps.clear();
     for (uint64_t spp = 1; spp <= max_spp; spp *= 4)
-        options.spps.push_back(static_cast<uint32_t>(spp));
-    if (options.spps.back() != max_spp) options.spps.push_back(static_cast<uint32_t>(max_spp));
-    const bool plots = !args.flag("--no-plots");
+        job.options.spps.push_back(static_cast<uint32_t>(spp));
+    if (job.options.spps.back() != max_spp)
+        job.options.spps.push_back(static_cast<uint32_t>(max_spp));
+    job.plots = !args.flag("--no-plots");
+    return job;
+}
 
+int run_quality(const quality_job& job) {
+    const std::string& out = job.out;
+    quality::quality_options options = job.options;
     // Refuse an unusable destination before the measurements, not after.
     std::error_code error;
+    const std::string shown = "'" + apps::clip_for_message(out) + "'";
     if (std::filesystem::exists(out, error) && !std::filesystem::is_directory(out, error))
-        throw usage_error("--out must name a writable directory, got '" + out + "'");
+        throw usage_error("--out must name a writable directory, got " + shown);
     std::filesystem::create_directories(out, error); // like mkdir -p
     if (error)
-        throw std::runtime_error("cannot create the --out directory '" + out +
-                                 "': " + error.message());
+        throw std::runtime_error("cannot create the --out directory " + shown + ": " +
+                                 error.message());
     struct stat st {};
     if (stat(out.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || access(out.c_str(), W_OK) != 0)
-        throw usage_error("--out must name a writable directory, got '" + out + "'");
-    const std::string script = plots ? find_plot_script() : "";
-    if (plots && script.empty())
+        throw usage_error("--out must name a writable directory, got " + shown);
+    const std::string script = job.plots ? find_plot_script() : "";
+    if (job.plots && script.empty())
         throw std::runtime_error("plot_quality.py was not found beside the strata binary; "
                                  "reinstall, or pass --no-plots for the tables only");
+    // Staged now: an unwritable directory fails here, before minutes of measuring.
+    apps::staged_file csv(out + "/quality.csv"), patterns(out + "/patterns.csv"),
+        markdown(out + "/quality.md");
 
     progress_meter meter("quality", "steps");
     options.progress = [&](double fraction) {
         meter.update(static_cast<uint64_t>(fraction * 1000), 1000);
     };
     const quality::quality_report report = quality::run_quality(options);
-
-    write_text_atomically(out + "/quality.csv", quality::render_csv(report));
-    write_text_atomically(out + "/patterns.csv", quality::render_patterns_csv(report));
-    write_text_atomically(out + "/quality.md", quality::render_markdown(report));
+    for (auto [file, text] : {std::pair{&csv, quality::render_csv(report)},
+                              std::pair{&patterns, quality::render_patterns_csv(report)},
+                              std::pair{&markdown, quality::render_markdown(report)}})
+        file->write(text.data(), text.size());
+    apps::publish({&csv, &patterns, &markdown});
     std::cerr << "strata: wrote " << out << "/quality.md, quality.csv and patterns.csv ("
               << report.seconds << " s)\n";
-    if (!plots) return 0;
+    if (!job.plots) return 0;
     const int status = run_plot_script(script, out);
     if (status != 0) {
         std::cerr << "strata: error: the figures were not drawn (" << script << " exited with "

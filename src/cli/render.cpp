@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `strata render`: the example renderer, with its RMSE against a cached converged reference.
+#include "apps/common/json_text.hpp"
+#include "apps/common/staged_file.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
@@ -8,17 +10,14 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <iterator>
-#include <sstream>
 
 namespace strata::cli {
 
 namespace {
 
-/// FNV-1a over the bytes: a cache key, not a security measure.
+/// FNV-1a over the bytes: a cache key, not a security measure (the cache is private: see
+/// make_private_directory and read_own_file).
 uint64_t fnv1a(const std::string& bytes) {
     uint64_t h = 0xcbf29ce484222325ull;
     for (unsigned char c : bytes) {
@@ -40,62 +39,73 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::string json_number(double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
+/// Render, turning the library's argument errors (an ISA this CPU lacks, a film beyond the
+/// renderer's limits) into usage errors.
+render::image render_or_refuse(const scene& s, const render::render_options& options) {
+    try {
+        return render::render_scene(s, options);
+    } catch (const std::invalid_argument& e) {
+        throw usage_error(e.what());
+    }
 }
 
 } // namespace
 
-int command_render(const std::vector<std::string>& words) {
-    const arguments args(words,
-                         {"--scene", "--out", "--sampler", "--spp", "--seed", "--randomize",
-                          "--no-jitter", "--width", "--height", "--threads", "--isa",
-                          "--reference-spp", "--reference-cache"},
-                         {"--no-jitter"});
-    const std::string scene_file = args.required("--scene");
-    const std::string out = args.required("--out");
-    if (out.size() < 5 || out.compare(out.size() - 4, 4, ".png") != 0)
-        throw usage_error("--out must name a file ending in .png, got '" + out + "'");
-    // Read once: the same text is parsed and keys the reference cache.
-    std::ifstream in(scene_file, std::ios::binary);
-    if (!in) throw usage_error("cannot read scene file '" + scene_file + "'");
-    const std::string scene_text((std::istreambuf_iterator<char>(in)),
-                                 std::istreambuf_iterator<char>());
-    scene s;
+render_job parse_render(const std::vector<std::string>& words) {
+    std::vector<std::string> allowed = film_option_names;
+    allowed.insert(allowed.end(), {"--scene", "--out", "--threads", "--isa", "--reference-spp",
+                                   "--reference-cache"});
+    const arguments args(words, allowed, {"--no-jitter"});
+    render_job job;
+    job.scene_file = args.required("--scene");
+    job.out = args.required("--out");
+    if (job.out.size() <= 4 || job.out.compare(job.out.size() - 4, 4, ".png") != 0)
+        throw usage_error("--out must name a file ending in .png, got '" +
+                          apps::clip_for_message(job.out) + "'");
     try {
-        s = parse_scene(scene_text);
+        // Read once: the same text is parsed and keys the reference cache.
+        job.scene_text = read_scene_file(job.scene_file);
     } catch (const scene_error& e) {
-        throw usage_error(std::string("invalid scene: ") + e.what() + " (in '" + scene_file + "')");
+        throw usage_error(std::string("invalid scene: ") + e.what());
     }
-    // Command-line overrides of the scene's film.
-    if (auto v = args.value("--sampler")) {
-        s.film.sampler = *parse_sampler(parse_choice("--sampler", *v, sampler_names_list()));
-    }
-    if (auto v = args.value("--spp"))
-        s.film.spp = static_cast<uint32_t>(parse_unsigned("--spp", *v, 1, 1u << 16));
-    if (auto v = args.value("--seed")) s.film.seed = parse_unsigned("--seed", *v, 0, UINT64_MAX);
-    if (auto v = args.value("--randomize"))
-        s.film.randomize =
-            *parse_randomize(parse_choice("--randomize", *v, {"default", "none", "scramble"}));
-    if (args.flag("--no-jitter")) s.film.jitter = false;
-    if (auto v = args.value("--width"))
-        s.film.width = static_cast<uint32_t>(parse_unsigned("--width", *v, 1, 16384));
-    if (auto v = args.value("--height"))
-        s.film.height = static_cast<uint32_t>(parse_unsigned("--height", *v, 1, 16384));
-    render::render_options options;
-    options.threads = static_cast<uint32_t>(
-        parse_unsigned("--threads", args.value("--threads").value_or("0"), 0, 1024));
-    options.isa = args.value("--isa").value_or("auto");
-    const auto reference_spp = static_cast<uint32_t>(parse_unsigned(
-        "--reference-spp", args.value("--reference-spp").value_or("1024"), 0, 1u << 16));
     try {
-        resolve_layout(s.film, sampling_for(s).request);
+        job.scene_description = parse_scene(job.scene_text);
+    } catch (const scene_error& e) {
+        throw usage_error(std::string("invalid scene: ") + e.what() + " (in '" +
+                          apps::clip_for_message(job.scene_file) + "')");
+    }
+    scene& s = job.scene_description;
+    s.film = parse_film_options(args, s.film);
+    job.threads = parse_threads(args);
+    job.isa = parse_isa(args);
+    job.reference_spp = static_cast<uint32_t>(parse_unsigned(
+        "--reference-spp", args.value("--reference-spp").value_or("1024"), 0, 1u << 16));
+    job.reference_cache = args.value("--reference-cache").value_or(default_cache_directory());
+    try {
+        const sample_layout layout = resolve_layout(s.film, sampling_for(s).request);
+        if (uint64_t{s.film.width} * s.film.height > render::max_image_pixels)
+            throw usage_error("render: --width x --height must be at most 2^28 pixels (16384 x "
+                              "16384), got " +
+                              std::to_string(uint64_t{s.film.width} * s.film.height));
+        if (uint64_t{layout.spp} * layout.columns.size() > render::max_pixel_values)
+            throw usage_error("render: spp x columns must be at most 2^24 (one pixel's samples "
+                              "in one buffer), got " +
+                              std::to_string(uint64_t{layout.spp} * layout.columns.size()));
     } catch (const std::invalid_argument& e) {
         throw usage_error(e.what());
     }
+    return job;
+}
+
+int run_render(const render_job& job) {
+    const scene& s = job.scene_description;
+    // Every destination is checked before the minutes of rendering: the cache directory, and
+    // the PNG's directory (its temporary is created now, published last, after the reference).
+    if (job.reference_spp > 0) apps::make_private_directory(job.reference_cache);
+    apps::staged_file png(job.out);
+    render::render_options options;
+    options.threads = job.threads;
+    options.isa = job.isa;
 
     render::image img;
     double seconds = 0;
@@ -103,56 +113,57 @@ int command_render(const std::vector<std::string>& words) {
         progress_meter meter("render", "tiles");
         options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
         const auto start = std::chrono::steady_clock::now();
-        try {
-            img = render::render_scene(s, options);
-        } catch (const std::invalid_argument& e) {
-            throw usage_error(e.what()); // e.g. an ISA this CPU lacks
-        }
+        img = render_or_refuse(s, options);
         seconds = seconds_since(start);
     }
-    render::write_png(out, img);
 
     // The converged reference: zero-two at reference_spp with an independent seed, cached by the
     // scene's text, size and sample count.
-    std::string reference_path;
     double error = -1;
-    if (reference_spp > 0) {
-        const std::string cache =
-            args.value("--reference-cache").value_or(default_cache_directory());
-        std::filesystem::create_directories(cache);
-        const uint64_t key =
-            fnv1a(scene_text + "|" + std::to_string(s.film.width) + "x" +
-                  std::to_string(s.film.height) + "|" + std::to_string(reference_spp) + "|" +
-                  version_string + "|renderer " + std::to_string(render::renderer_revision));
+    if (job.reference_spp > 0) {
+        const uint64_t key = fnv1a(job.scene_text + "|" + std::to_string(s.film.width) + "x" +
+                                   std::to_string(s.film.height) + "|" +
+                                   std::to_string(job.reference_spp) + "|" + version_string +
+                                   "|renderer " + std::to_string(render::renderer_revision));
         char name[40];
         std::snprintf(name, sizeof name, "/reference-%016llx.bin",
                       static_cast<unsigned long long>(key));
-        reference_path = cache + name;
+        const std::string reference_path = job.reference_cache + name;
         render::image reference;
-        if (!render::load_image(reference_path, reference) || reference.width != img.width ||
-            reference.height != img.height) {
+        const auto cached =
+            apps::read_own_file(reference_path, 16 + uint64_t{img.width} * img.height * 4);
+        if (!cached || !render::decode_image(*cached, reference) ||
+            reference.width != img.width || reference.height != img.height) {
             scene ref = s;
             ref.film.sampler = sampler_kind::zero_two;
             ref.film.randomize = randomize_mode::standard;
             ref.film.jitter = true;
-            ref.film.spp = reference_spp;
+            ref.film.spp = job.reference_spp;
             ref.film.seed = s.film.seed ^ 0x5eed5eed5eedull;
             progress_meter meter("reference", "tiles");
             options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
-            reference = render::render_scene(ref, options);
-            render::save_image(reference_path, reference);
+            reference = render_or_refuse(ref, options);
+            apps::write_file_atomically(reference_path, render::encode_image(reference));
         }
         error = render::rmse(img, reference);
     }
-    std::cout << "{\"scene\": \"" << scene_file << "\", \"sampler\": \""
-              << sampler_name(s.film.sampler) << "\", \"randomize\": \""
-              << randomize_name(s.film.randomize)
-              << "\", \"jitter\": " << (s.film.jitter ? "true" : "false")
-              << ", \"spp\": " << resolve_layout(s.film, sampling_for(s).request).spp
-              << ", \"width\": " << s.film.width << ", \"height\": " << s.film.height
-              << ", \"seconds\": " << json_number(seconds)
-              << ", \"rmse\": " << (error >= 0 ? json_number(error) : "null")
-              << ", \"reference_spp\": " << reference_spp << ", \"out\": \"" << out << "\"}\n";
+    const std::string bytes = render::encode_png(img);
+    png.write(bytes.data(), bytes.size());
+    apps::publish({&png});
+
+    nlohmann::ordered_json line;
+    line["scene"] = job.scene_file;
+    line["sampler"] = sampler_name(s.film.sampler);
+    line["randomize"] = randomize_name(s.film.randomize);
+    line["jitter"] = s.film.jitter;
+    line["spp"] = resolve_layout(s.film, sampling_for(s).request).spp;
+    line["width"] = s.film.width;
+    line["height"] = s.film.height;
+    line["seconds"] = seconds;
+    line["rmse"] = error >= 0 ? nlohmann::ordered_json(error) : nlohmann::ordered_json(nullptr);
+    line["reference_spp"] = job.reference_spp;
+    line["out"] = job.out;
+    std::cout << apps::json_document(line, -1);
     return 0;
 }
 

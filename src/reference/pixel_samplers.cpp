@@ -7,6 +7,7 @@
 #include "pixel_samplers.hpp"
 
 #include "hash.hpp"
+#include "radical_inverse.hpp"
 #include "purposes.hpp"
 #include "strata/sequences.hpp"
 
@@ -20,6 +21,10 @@ bool is_hammersley(sampler_kind k) {
 
 bool is_zaremba(sampler_kind k) {
     return k == sampler_kind::halton_zaremba || k == sampler_kind::hammersley_zaremba;
+}
+
+bool is_halton_family(sampler_kind k) {
+    return k == sampler_kind::halton || is_hammersley(k) || is_zaremba(k);
 }
 
 /// zero-two: the sequence point a slot uses.  pbrt-v2's two-level shuffle: the pixel's n * N points
@@ -89,6 +94,8 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
     : film(f), layout(l), seed_key(strata::reference::seed_key(f.seed)) {
     // Halton family: column j gets the j-th prime (Hammersley: column 0 is s/N, then primes).
     const bool hammersley = is_hammersley(f.sampler);
+    // Only that family has bases: other samplers may have more columns than there are primes.
+    if (!is_halton_family(f.sampler)) return;
     column_base.resize(l.columns.size());
     for (size_t j = 0; j < l.columns.size(); ++j) {
         if (hammersley && j == 0)
@@ -127,11 +134,13 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
             // Random digit permutations (Faure and Tezuka 2002): they keep the radical inverse's
             // stratification of every b^k prefix, unlike the rotation, which only shifts it.
             const uint64_t seed = absorb(absorb(pixel_key, purpose_digits), column_index);
-            return radical_inverse_fixed32({base, fold, digit_scramble::permutation, seed}, sample);
+            return reference::radical_inverse_fixed32({base, fold, digit_scramble::permutation, seed},
+                                                      sample);
         }
         const uint32_t raw =
-            base == 0 ? hammersley_first_fixed32(sample, spp)
-                      : radical_inverse_fixed32({base, fold, digit_scramble::none, 0}, sample);
+            base == 0
+                ? reference::hammersley_first_fixed32(sample, spp)
+                : reference::radical_inverse_fixed32({base, fold, digit_scramble::none, 0}, sample);
         if (!randomized) return raw;
         // Cranley-Patterson rotation (Cranley and Patterson 1976) modulo 1 in fixed point: each
         // pixel gets a shifted copy of the same point set, which keeps its discrepancy within a

@@ -4,7 +4,12 @@
 
 #include "exact_fraction.hpp"
 #include "hash.hpp"
+#include "radical_inverse.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace strata {
@@ -111,9 +116,45 @@ uint32_t prime_count() noexcept {
     return static_cast<uint32_t>(prime_table().size());
 }
 
-uint32_t prime(uint32_t i) noexcept {
+uint32_t prime(uint32_t i) {
+    if (i >= prime_count())
+        throw std::out_of_range("prime index must be in [0, " + std::to_string(prime_count() - 1) +
+                                "], got " + std::to_string(i));
     return prime_table()[i];
 }
+
+bool is_table_prime(uint32_t b) noexcept {
+    const std::vector<uint32_t>& table = prime_table();
+    return std::binary_search(table.begin(), table.end(), b);
+}
+
+namespace reference {
+
+void check_spec(const radical_inverse_spec& spec) {
+    if (!is_table_prime(spec.base))
+        throw std::invalid_argument("radical inverse base must be a prime below 131072, got " +
+                                    std::to_string(spec.base));
+    if (spec.fold != digit_fold::none && spec.fold != digit_fold::zaremba)
+        throw std::invalid_argument("radical inverse fold must be digit_fold::none or zaremba");
+    if (spec.scramble != digit_scramble::none && spec.scramble != digit_scramble::shift &&
+        spec.scramble != digit_scramble::permutation)
+        throw std::invalid_argument(
+            "radical inverse scramble must be digit_scramble::none, shift or permutation");
+}
+
+} // namespace reference
+
+namespace {
+
+void check_fraction(uint64_t i, uint64_t n) {
+    if (i >= n)
+        throw std::invalid_argument("hammersley_first needs i < n, got i = " + std::to_string(i) +
+                                    ", n = " + std::to_string(n));
+}
+
+} // namespace
+
+namespace reference {
 
 uint32_t radical_inverse_fixed32(const radical_inverse_spec& spec, uint64_t index) noexcept {
     const fraction_digits digits(spec, index);
@@ -127,7 +168,24 @@ uint64_t radical_inverse_fixed64(const radical_inverse_spec& spec, uint64_t inde
     return (static_cast<uint64_t>(w[0]) << 32) | w[1];
 }
 
-float radical_inverse_float(const radical_inverse_spec& spec, uint64_t index) noexcept {
+uint32_t hammersley_first_fixed32(uint64_t i, uint64_t n) noexcept {
+    return static_cast<uint32_t>((static_cast<unsigned __int128>(i) << 32) / n);
+}
+
+} // namespace reference
+
+uint32_t radical_inverse_fixed32(const radical_inverse_spec& spec, uint64_t index) {
+    reference::check_spec(spec);
+    return reference::radical_inverse_fixed32(spec, index);
+}
+
+uint64_t radical_inverse_fixed64(const radical_inverse_spec& spec, uint64_t index) {
+    reference::check_spec(spec);
+    return reference::radical_inverse_fixed64(spec, index);
+}
+
+float radical_inverse_float(const radical_inverse_spec& spec, uint64_t index) {
+    reference::check_spec(spec);
     const fraction_digits digits(spec, index);
     const double v =
         reference::fraction_truncated(spec.base, digits, digits.known(), digits.infinite(), 24);
@@ -136,16 +194,19 @@ float radical_inverse_float(const radical_inverse_spec& spec, uint64_t index) no
     return v < 0x1p-126 ? 0.0f : static_cast<float>(v);
 }
 
-double radical_inverse_double(const radical_inverse_spec& spec, uint64_t index) noexcept {
+double radical_inverse_double(const radical_inverse_spec& spec, uint64_t index) {
+    reference::check_spec(spec);
     const fraction_digits digits(spec, index);
     return reference::fraction_truncated(spec.base, digits, digits.known(), digits.infinite(), 53);
 }
 
-uint32_t hammersley_first_fixed32(uint64_t i, uint64_t n) noexcept {
-    return static_cast<uint32_t>((static_cast<unsigned __int128>(i) << 32) / n);
+uint32_t hammersley_first_fixed32(uint64_t i, uint64_t n) {
+    check_fraction(i, n);
+    return reference::hammersley_first_fixed32(i, n);
 }
 
-float hammersley_first_float(uint64_t i, uint64_t n) noexcept {
+float hammersley_first_float(uint64_t i, uint64_t n) {
+    check_fraction(i, n);
     if (i == 0) return 0.0f;
     // Long division of i / n, 64 bits at a time, until 24 significant bits are known.
     unsigned __int128 remainder = i;

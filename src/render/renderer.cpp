@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -391,6 +390,15 @@ image render_scene(const scene& s, const render_options& options) {
     const bool lens = columns.lens_u >= 0; // only when the layout has lens samples
     const bool motion = columns.time >= 0;
 
+    if (uint64_t{s.film.width} * s.film.height > max_image_pixels)
+        throw std::invalid_argument("the renderer's images have at most 2^28 pixels (16384 x "
+                                    "16384), this film " +
+                                    std::to_string(uint64_t{s.film.width} * s.film.height));
+    if (uint64_t{e.layout().spp} * e.layout().columns.size() > max_pixel_values)
+        throw std::invalid_argument(
+            "the renderer needs each pixel's samples in one buffer: spp x columns at most 2^24, "
+            "this scene " +
+            std::to_string(uint64_t{e.layout().spp} * e.layout().columns.size()));
     image out;
     out.width = s.film.width;
     out.height = s.film.height;
@@ -398,6 +406,7 @@ image render_scene(const scene& s, const render_options& options) {
     generate_options go;
     go.threads = options.threads;
     go.progress = options.progress;
+    go.max_tile_values = max_pixel_values; // whole pixels (checked above)
     e.generate(go, [&](const tile_buffer& t) {
         const uint32_t spp = t.spp;
         for (uint32_t y = 0; y < t.rect.height; ++y)
@@ -447,32 +456,26 @@ double rmse(const image& a, const image& b) {
 
 namespace {
 
-std::string temporary_beside(const std::string& path) {
-    return path + ".tmp-" + std::to_string(getpid());
+void append_png_bytes(png_structp png, png_bytep data, png_size_t size) {
+    static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data),
+                                                          size);
 }
+void flush_nothing(png_structp) {}
 
-void commit_file(const std::string& tmp, const std::string& path) {
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string message = "cannot rename into '" + path + "': " + std::strerror(errno);
-        std::remove(tmp.c_str());
-        throw std::runtime_error(message);
-    }
-}
+constexpr char image_magic[8] = {'S', 'T', 'R', 'A', 'I', 'M', 'G', '1'};
+constexpr size_t image_header = sizeof image_magic + 2 * sizeof(uint32_t);
 
 } // namespace
 
-void write_png(const std::string& path, const image& img) {
-    const std::string tmp = temporary_beside(path);
-    FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (f == nullptr)
-        throw std::runtime_error("cannot create '" + tmp + "': " + std::strerror(errno));
+std::string encode_png(const image& img) {
+    std::string bytes;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
     std::vector<png_byte> row(img.width);
     // volatile: assigned after setjmp and read after a possible longjmp from libpng.
     volatile bool ok = png != nullptr && info != nullptr;
     if (ok && setjmp(png_jmpbuf(png)) == 0) {
-        png_init_io(png, f);
+        png_set_write_fn(png, &bytes, &append_png_bytes, &flush_nothing);
         png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
                      PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
         png_write_info(png, info);
@@ -489,49 +492,31 @@ void write_png(const std::string& path, const image& img) {
         ok = false;
     }
     png_destroy_write_struct(png != nullptr ? &png : nullptr, info != nullptr ? &info : nullptr);
-    const bool flushed = std::fflush(f) == 0 && fsync(fileno(f)) == 0;
-    if (std::fclose(f) != 0 || !ok || !flushed) {
-        std::remove(tmp.c_str());
-        throw std::runtime_error("cannot write PNG '" + path + "'");
-    }
-    commit_file(tmp, path);
+    if (!ok) throw std::runtime_error("libpng could not encode the image");
+    return bytes;
 }
 
-namespace {
-constexpr char image_magic[8] = {'S', 'T', 'R', 'A', 'I', 'M', 'G', '1'};
+std::string encode_image(const image& img) {
+    std::string bytes(image_magic, sizeof image_magic);
+    bytes.append(reinterpret_cast<const char*>(&img.width), sizeof img.width);
+    bytes.append(reinterpret_cast<const char*>(&img.height), sizeof img.height);
+    bytes.append(reinterpret_cast<const char*>(img.pixels.data()),
+                 img.pixels.size() * sizeof(float));
+    return bytes;
 }
 
-void save_image(const std::string& path, const image& img) {
-    const std::string tmp = temporary_beside(path);
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out.write(image_magic, sizeof image_magic);
-        out.write(reinterpret_cast<const char*>(&img.width), sizeof img.width);
-        out.write(reinterpret_cast<const char*>(&img.height), sizeof img.height);
-        out.write(reinterpret_cast<const char*>(img.pixels.data()),
-                  static_cast<std::streamsize>(img.pixels.size() * sizeof(float)));
-        if (!out.flush()) {
-            std::remove(tmp.c_str());
-            throw std::runtime_error("cannot write '" + tmp + "'");
-        }
-    }
-    commit_file(tmp, path);
-}
-
-bool load_image(const std::string& path, image& img) {
-    std::ifstream in(path, std::ios::binary);
-    char magic[8];
-    if (!in.read(magic, sizeof magic) || std::memcmp(magic, image_magic, sizeof magic) != 0)
+bool decode_image(std::string_view bytes, image& img) {
+    if (bytes.size() < image_header || std::memcmp(bytes.data(), image_magic, sizeof image_magic))
         return false;
     image loaded;
-    if (!in.read(reinterpret_cast<char*>(&loaded.width), sizeof loaded.width) ||
-        !in.read(reinterpret_cast<char*>(&loaded.height), sizeof loaded.height) ||
-        loaded.width == 0 || loaded.height == 0 || loaded.width > 16384 || loaded.height > 16384)
+    std::memcpy(&loaded.width, bytes.data() + sizeof image_magic, sizeof loaded.width);
+    std::memcpy(&loaded.height, bytes.data() + sizeof image_magic + 4, sizeof loaded.height);
+    if (loaded.width == 0 || loaded.height == 0 || loaded.width > 16384 || loaded.height > 16384 ||
+        bytes.size() != image_header + uint64_t{loaded.width} * loaded.height * sizeof(float))
         return false;
     loaded.pixels.resize(uint64_t{loaded.width} * loaded.height);
-    if (!in.read(reinterpret_cast<char*>(loaded.pixels.data()),
-                 static_cast<std::streamsize>(loaded.pixels.size() * sizeof(float))))
-        return false;
+    std::memcpy(loaded.pixels.data(), bytes.data() + image_header,
+                loaded.pixels.size() * sizeof(float));
     img = std::move(loaded);
     return true;
 }

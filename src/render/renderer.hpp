@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace strata::render {
@@ -31,20 +32,27 @@ struct render_options {
 
 /// Render `s` with its film settings.  Radiance estimates are averages over each pixel's samples
 /// (a box filter), so a pixel's value depends only on that pixel's samples.
+/// @throws std::invalid_argument beyond max_image_pixels or max_pixel_values.
 image render_scene(const scene& s, const render_options& options = {});
 
 /// Root mean square difference of two images of the same size.
 /// @throws std::invalid_argument when the sizes differ.
 double rmse(const image& a, const image& b);
 
-/// Write an 8-bit grey PNG (libpng): radiance clamped to [0, 1] and gamma 2.2 encoded.  Written to
-/// a temporary name beside `path` and renamed, so `path` never holds a partial file.
-/// @throws std::runtime_error naming the file on failure.
-void write_png(const std::string& path, const image& img);
+/// The bytes of an 8-bit grey PNG (libpng): radiance clamped to [0, 1] and gamma 2.2 encoded.
+/// The renderer writes no files; its callers write these bytes (apps/common/staged_file.hpp).
+/// @throws std::runtime_error when libpng fails.
+std::string encode_png(const image& img);
 
-/// Save / load an image as raw floats with a small header (the reference cache).
-void save_image(const std::string& path, const image& img);
-/// @return false when the file is absent or not a valid image of this format.
-bool load_image(const std::string& path, image& img);
+/// An image as raw floats with a small header (the reference cache's format).
+std::string encode_image(const image& img);
+/// @return false unless `bytes` is exactly one valid image of encode_image's format, at most
+///         16384 x 16384 pixels.
+bool decode_image(std::string_view bytes, image& img);
+
+/// Largest pixel count a rendered image may have (16384 x 16384), and the most values one pixel's
+/// samples may hold (spp x columns, all in one tile buffer: 2^24).
+inline constexpr uint64_t max_image_pixels = uint64_t{1} << 28;
+inline constexpr uint64_t max_pixel_values = uint64_t{1} << 24; ///< See max_image_pixels.
 
 } // namespace strata::render

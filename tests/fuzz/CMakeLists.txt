@@ -2,7 +2,7 @@
 # otherwise each is built with replay_main.cpp and ctest replays its seed corpus and every kept
 # regression input, so a crash once found stays a test.
 set(STRATA_FUZZ_TARGETS arguments scene kernels)
-set(fuzz_sources_arguments fuzz_arguments.cpp ${PROJECT_SOURCE_DIR}/src/cli/arguments.cpp)
+set(fuzz_sources_arguments fuzz_arguments.cpp)
 set(fuzz_sources_scene fuzz_scene.cpp)
 set(fuzz_sources_kernels fuzz_kernels.cpp)
 
@@ -20,3 +20,5 @@ foreach(target ${STRATA_FUZZ_TARGETS})
   target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(fuzz_${target} PRIVATE strata strata_render TBB::tbb)
 endforeach()
+# The argument fuzzer drives the real command parsers (the CLI's own library).
+target_link_libraries(fuzz_arguments PRIVATE strata_cli_commands)

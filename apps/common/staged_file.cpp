@@ -1,0 +1,343 @@
+// SPDX-License-Identifier: MIT
+#include "staged_file.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <pthread.h>
+#include <stdexcept>
+#include <sys/file.h>
+#include <sys/random.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace strata::apps {
+
+namespace {
+
+// Temporaries the signal handler must remove: fixed arrays, because a handler may not allocate
+// or lock.  A slot is filled before `live` is set and cleared after `live` is reset.
+constexpr int max_live = 32;
+constexpr size_t max_path = 4096;
+char live_path[max_live][max_path];
+volatile sig_atomic_t live[max_live];
+std::mutex slots_mutex;
+
+void on_interrupt(int signal_number) {
+    for (int i = 0; i < max_live; ++i)
+        if (live[i]) unlink(live_path[i]);
+    _exit(128 + signal_number);
+}
+
+int claim_slot(const std::string& path) {
+    if (path.size() >= max_path) return -1;
+    std::lock_guard lock(slots_mutex);
+    for (int i = 0; i < max_live; ++i)
+        if (!live[i]) {
+            std::memcpy(live_path[i], path.c_str(), path.size() + 1);
+            live[i] = 1;
+            return i;
+        }
+    return -1; // more live files than slots: still removed on exceptions, not on signals
+}
+
+void release_slot(int slot) {
+    if (slot < 0) return;
+    std::lock_guard lock(slots_mutex);
+    live[slot] = 0;
+}
+
+[[noreturn]] void fail(const std::string& what, const std::string& path, int error = errno) {
+    throw std::runtime_error(what + " '" + path + "': " + std::strerror(error));
+}
+
+std::string base_name_of(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+/// 16 unpredictable characters from the kernel's random source (getrandom), so that no other
+/// user can guess and pre-create the temporary name.
+std::string random_suffix() {
+    unsigned char bytes[12];
+    size_t got = 0;
+    while (got < sizeof bytes) {
+        const ssize_t n = getrandom(bytes + got, sizeof bytes - got, 0);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw std::runtime_error("getrandom failed: " + std::string(strerror(errno)));
+        got += static_cast<size_t>(n);
+    }
+    static constexpr char alphabet[] = "abcdefghijklmnopqrstuvwxyz012345";
+    std::string out;
+    for (size_t i = 0; i + 1 < sizeof bytes; i += 3) { // 24 bits -> 4 characters of 5 bits (+4)
+        const uint32_t v = bytes[i] | (bytes[i + 1] << 8) | (bytes[i + 2] << 16);
+        for (int k = 0; k < 4; ++k)
+            out += alphabet[(v >> (5 * k)) & 31];
+    }
+    return out;
+}
+
+void refuse_directory(const std::string& path) {
+    struct stat st {};
+    if (lstat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+        throw std::runtime_error("cannot write '" + path + "': it is a directory");
+}
+
+/// Holds SIGINT, SIGTERM and SIGHUP for its lifetime (on this thread).
+class signals_held {
+  public:
+    signals_held() {
+        sigset_t set;
+        sigemptyset(&set);
+        sigaddset(&set, SIGINT);
+        sigaddset(&set, SIGTERM);
+        sigaddset(&set, SIGHUP);
+        pthread_sigmask(SIG_BLOCK, &set, &previous_);
+    }
+    ~signals_held() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+
+  private:
+    sigset_t previous_;
+};
+
+/// An exclusive advisory lock on a directory, held for its lifetime.
+class directory_lock {
+  public:
+    explicit directory_lock(const std::string& directory) {
+        fd_ = open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        if (fd_ < 0) fail("cannot open the directory", directory);
+        // Bounded: in a shared directory another user could hold the lock for ever.
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+            if (errno != EWOULDBLOCK && errno != EINTR) {
+                const int error = errno;
+                close(fd_);
+                fail("cannot lock the directory", directory, error);
+            }
+            if (std::chrono::steady_clock::now() > deadline) {
+                close(fd_);
+                throw std::runtime_error("the directory '" + directory +
+                                         "' stayed locked by another writer for 60 s");
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+    }
+    ~directory_lock() { close(fd_); } // closing releases the lock
+    int fd() const { return fd_; }
+
+  private:
+    int fd_ = -1;
+};
+
+} // namespace
+
+std::string directory_of(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    if (slash == std::string::npos) return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+staged_file::staged_file(std::string final_path) : final_path_(std::move(final_path)) {
+    const std::string name = base_name_of(final_path_);
+    if (name.empty() || name == "." || name == "..")
+        throw std::runtime_error("cannot write '" + final_path_ + "': not a file name");
+    refuse_directory(final_path_);
+    const std::string directory = directory_of(final_path_);
+    const std::string prefix = (directory == "/" ? "/" : directory + "/") + "." + name + ".";
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        temporary_path_ = prefix + random_suffix() + ".tmp";
+        // Register before the file exists: a signal between open() and the registration would
+        // otherwise leave the temporary behind.
+        slot_ = claim_slot(temporary_path_);
+        fd_ = open(temporary_path_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
+                   0666);
+        if (fd_ >= 0) return;
+        const int error = errno;
+        release_slot(slot_);
+        slot_ = -1;
+        if (error != EEXIST) fail("cannot create a file in", directory, error);
+    }
+    throw std::runtime_error("cannot create a temporary file in '" + directory +
+                             "': 100 random names were taken");
+}
+
+staged_file::~staged_file() {
+    if (fd_ >= 0) close(fd_);
+    if (!published_) unlink(temporary_path_.c_str());
+    release_slot(slot_);
+}
+
+void staged_file::write(const void* data, uint64_t size) {
+    const char* p = static_cast<const char*>(data);
+    while (size > 0) {
+        const ssize_t n = ::write(fd_, p, size);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) fail("cannot write", final_path_);
+        p += n;
+        size -= static_cast<uint64_t>(n);
+    }
+}
+
+void staged_file::write_at(uint64_t offset, const void* data, uint64_t size) {
+    const char* p = static_cast<const char*>(data);
+    while (size > 0) {
+        const ssize_t n = pwrite(fd_, p, size, static_cast<off_t>(offset));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) fail("cannot write", final_path_);
+        p += n;
+        size -= static_cast<uint64_t>(n);
+        offset += static_cast<uint64_t>(n);
+    }
+}
+
+void staged_file::read_at(uint64_t offset, void* data, uint64_t size) const {
+    char* p = static_cast<char*>(data);
+    while (size > 0) {
+        const ssize_t n = pread(fd_, p, size, static_cast<off_t>(offset));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) fail("cannot read back", final_path_);
+        p += n;
+        size -= static_cast<uint64_t>(n);
+        offset += static_cast<uint64_t>(n);
+    }
+}
+
+void staged_file::resize(uint64_t size) {
+    if (ftruncate(fd_, static_cast<off_t>(size)) != 0) fail("cannot size", final_path_);
+}
+
+void staged_file::flush_and_close() {
+    if (fd_ < 0) return;
+    const bool synced = fsync(fd_) == 0;
+    const int error = errno;
+    const bool closed = close(fd_) == 0;
+    fd_ = -1;
+    if (!synced || !closed) fail("cannot flush", final_path_, synced ? errno : error);
+}
+
+void publish(std::initializer_list<staged_file*> files) {
+    if (files.size() == 0) return;
+    const std::string directory = directory_of((*files.begin())->final_path_);
+    for (staged_file* f : files)
+        if (directory_of(f->final_path_) != directory)
+            throw std::logic_error("publish: files in different directories");
+    for (staged_file* f : files)
+        f->flush_and_close();
+
+    enum class outcome { exchanged, created, replaced };
+    std::vector<std::pair<staged_file*, outcome>> done;
+    const directory_lock lock(directory);
+    const signals_held held;
+    auto roll_back = [&] {
+        for (auto it = done.rbegin(); it != done.rend(); ++it) {
+            const staged_file& f = *it->first;
+            if (it->second == outcome::exchanged)
+                renameat2(AT_FDCWD, f.temporary_path_.c_str(), AT_FDCWD, f.final_path_.c_str(),
+                          RENAME_EXCHANGE); // the previous file back under its name
+            else if (it->second == outcome::created)
+                unlink(f.final_path_.c_str());
+        }
+    };
+    for (staged_file* f : files) {
+        const char* from = f->temporary_path_.c_str();
+        const char* to = f->final_path_.c_str();
+        try {
+            refuse_directory(f->final_path_);
+        } catch (...) {
+            roll_back();
+            throw;
+        }
+        // An exchange keeps the previous file (under the temporary name) until the whole set
+        // is in place, so that a failure can put it back.
+        if (renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_EXCHANGE) == 0) {
+            done.emplace_back(f, outcome::exchanged);
+            continue;
+        }
+        const int error = errno;
+        const bool absent = error == ENOENT;
+        const bool unsupported = error == EINVAL || error == ENOSYS || error == EOPNOTSUPP;
+        if ((absent || unsupported) && std::rename(from, to) == 0) {
+            done.emplace_back(f, absent ? outcome::created : outcome::replaced);
+            continue;
+        }
+        const int rename_error = absent || unsupported ? errno : error;
+        roll_back();
+        fail("cannot rename into", f->final_path_, rename_error);
+    }
+    for (auto& [f, how] : done) {
+        if (how == outcome::exchanged) unlink(f->temporary_path_.c_str()); // the previous file
+        f->published_ = true;
+        release_slot(f->slot_);
+        f->slot_ = -1;
+    }
+    fsync(lock.fd()); // the renames themselves reach the disk
+}
+
+void write_file_atomically(const std::string& path, std::string_view bytes) {
+    staged_file file(path);
+    file.write(bytes.data(), bytes.size());
+    publish({&file});
+}
+
+void install_interrupt_cleanup() {
+    struct sigaction action {};
+    action.sa_handler = on_interrupt;
+    sigemptyset(&action.sa_mask);
+    for (int s : {SIGINT, SIGTERM, SIGHUP})
+        sigaction(s, &action, nullptr);
+}
+
+std::optional<std::string> read_own_file(const std::string& path, uint64_t max_bytes) {
+    const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) return std::nullopt;
+    struct stat st {};
+    std::optional<std::string> bytes;
+    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_uid == geteuid() &&
+        static_cast<uint64_t>(st.st_size) <= max_bytes) {
+        std::string text(static_cast<size_t>(st.st_size), '\0');
+        size_t got = 0;
+        while (got < text.size()) {
+            const ssize_t n = read(fd, text.data() + got, text.size() - got);
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) break;
+            got += static_cast<size_t>(n);
+        }
+        if (got == text.size()) bytes = std::move(text);
+    }
+    close(fd);
+    return bytes;
+}
+
+void make_private_directory(const std::string& directory) {
+    // Parents first (like mkdir -p); an existing component is left as it is.
+    for (size_t slash = directory.find('/', 1); slash != std::string::npos;
+         slash = directory.find('/', slash + 1))
+        mkdir(directory.substr(0, slash).c_str(), 0700);
+    if (mkdir(directory.c_str(), 0700) != 0 && errno != EEXIST)
+        fail("cannot create the directory", directory);
+    struct stat st {};
+    if (lstat(directory.c_str(), &st) != 0) fail("cannot use the directory", directory);
+    if (!S_ISDIR(st.st_mode))
+        throw std::runtime_error("cannot use '" + directory + "' as a directory: it is " +
+                                 (S_ISLNK(st.st_mode) ? "a symlink" : "not a directory"));
+    if (st.st_uid != geteuid() || (st.st_mode & (S_IWGRP | S_IWOTH)) != 0)
+        throw std::runtime_error("cannot use the directory '" + directory +
+                                 "': it must belong to this user and be writable by no one else");
+}
+
+bool free_bytes_near(const std::string& path, uint64_t& bytes) {
+    struct statvfs fs {};
+    if (statvfs(directory_of(path).c_str(), &fs) != 0) return false;
+    bytes = static_cast<uint64_t>(fs.f_bavail) * fs.f_frsize;
+    return true;
+}
+
+} // namespace strata::apps

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// Every file the strata applications create goes through this one helper.
+//
+// Threat model: the destination directory may be shared (a sticky /tmp) with users who can plant
+// names in it, symlinks included, and several strata runs may write the same outputs at once.
+// So a file is first created exclusively (O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC) under an
+// unpredictable hidden name in its destination directory, written and flushed there, and only
+// then renamed over its final name.  No name is ever opened through a symlink, a failed or
+// interrupted run leaves the names as they were, and outputs that belong together are published
+// as one step under a lock (publish()).
+#pragma once
+
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace strata::apps {
+
+/// A file being written under a temporary name beside its final one.  Removed on destruction
+/// unless published.  Not copyable; one thread writes it (write_at may be called concurrently).
+class staged_file {
+  public:
+    /// Create the temporary `<dir>/.<name>.<random>.tmp` exclusively.
+    /// @throws std::runtime_error naming the path and the OS reason: the directory is missing or
+    ///         not writable, or the final name is a directory.
+    explicit staged_file(std::string final_path);
+    ~staged_file();
+    staged_file(const staged_file&) = delete;
+    staged_file& operator=(const staged_file&) = delete;
+
+    /// Append `size` bytes. @throws std::runtime_error (e.g. ENOSPC).
+    void write(const void* data, uint64_t size);
+    /// Write `size` bytes at byte `offset` (pwrite: safe from several threads at once).
+    void write_at(uint64_t offset, const void* data, uint64_t size);
+    /// Read back `size` bytes at `offset` (a checksum of what reached the file).
+    void read_at(uint64_t offset, void* data, uint64_t size) const;
+    /// Set the file's size (sparse until written).
+    void resize(uint64_t size);
+
+    /// The name the file will have once published.
+    const std::string& final_path() const noexcept { return final_path_; }
+    /// The temporary name (for messages and for a child process that writes the file).
+    const std::string& temporary_path() const noexcept { return temporary_path_; }
+
+  private:
+    friend void publish(std::initializer_list<staged_file*> files);
+    void flush_and_close();
+
+    std::string final_path_, temporary_path_;
+    int fd_ = -1;
+    int slot_ = -1; // in the interrupt cleanup table
+    bool published_ = false;
+};
+
+/// Rename every file into place as one step.  All files must be in one directory; an advisory
+/// lock on that directory (flock, waited for at most 60 s) serialises concurrent publishers, so
+/// the last publisher's set wins whole.  Should a rename fail, the names already renamed get
+/// their previous files back (renameat2 RENAME_EXCHANGE) or are removed if they were new, and
+/// the temporaries are removed: a failed run changes no output that existed before it.  SIGINT,
+/// SIGTERM and SIGHUP are held while the set is renamed.
+/// @throws std::runtime_error naming the path and the OS reason.
+void publish(std::initializer_list<staged_file*> files);
+
+/// Write `bytes` to `path` through a staged file and publish it.
+void write_file_atomically(const std::string& path, std::string_view bytes);
+
+/// On SIGINT, SIGTERM and SIGHUP, remove the temporaries of every live staged_file, then exit with
+/// status 128 + signal.  Call once, early, from the main thread.
+void install_interrupt_cleanup();
+
+/// Bytes free for unprivileged writes on the filesystem holding `path`'s directory, if known.
+bool free_bytes_near(const std::string& path, uint64_t& bytes);
+
+/// The bytes of `path` if it is a regular file owned by this user, not a symlink, of at most
+/// `max_bytes`; std::nullopt otherwise (absent, planted by someone else, too large, unreadable).
+/// For caches in directories other users may write to.
+std::optional<std::string> read_own_file(const std::string& path, uint64_t max_bytes);
+
+/// Make `directory` (and its parents) if missing, with mode 0700 for the ones made, and check
+/// that it is a directory owned by this user that no one else may write to.
+/// @throws std::runtime_error naming the directory and the reason.
+void make_private_directory(const std::string& directory);
+
+/// The directory part of `path` ("." for a bare name, "/" for "/x").
+std::string directory_of(const std::string& path);
+
+} // namespace strata::apps

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+// `strata points`: the first points of a low-discrepancy sequence as a float32 .npy.
+#include "apps/common/json_text.hpp"
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "npy.hpp"
+#include "progress.hpp"
+
+#include "reference/hash.hpp"
+#include "strata/strata.hpp"
+
+#include <algorithm>
+
+namespace strata::cli {
+
+namespace {
+
+const std::vector<std::string> sequences = {"vdc",        "sobol02",        "halton",
+                                            "hammersley", "halton-zaremba", "hammersley-zaremba"};
+
+bool is_binary(const std::string& sequence) {
+    return sequence == "vdc" || sequence == "sobol02";
+}
+
+} // namespace
+
+points_job parse_points(const std::vector<std::string>& words) {
+    const arguments args(
+        words, {"--sequence", "--count", "--start", "--dims", "--scramble", "--seed", "--out"});
+    points_job job;
+    job.sequence = parse_choice("--sequence", args.required("--sequence"), sequences);
+    job.count = parse_unsigned("--count", args.required("--count"), 1, uint64_t{1} << 40);
+    job.start = parse_unsigned("--start", args.value("--start").value_or("0"), 0,
+                               UINT64_MAX - (job.count - 1));
+    const bool binary = is_binary(job.sequence);
+    const bool hammersley = job.sequence.rfind("hammersley", 0) == 0;
+    job.scramble = parse_choice("--scramble", args.value("--scramble").value_or("none"),
+                                binary ? std::vector<std::string>{"none", "xor"}
+                                       : std::vector<std::string>{"none", "xor", "digit-permutation"});
+    job.seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
+    job.dims = job.sequence == "vdc" ? 1 : 2;
+    if (const auto d = args.value("--dims")) {
+        // vdc and sobol02 have a fixed dimension; the parse only accepts that value.
+        job.dims = binary ? parse_unsigned("--dims", *d, job.dims, job.dims)
+                          : parse_unsigned("--dims", *d, 1, prime_count() + (hammersley ? 1 : 0));
+    }
+    job.out = args.required("--out");
+    if (job.out.size() <= 4 || job.out.compare(job.out.size() - 4, 4, ".npy") != 0)
+        throw usage_error("--out must name a file ending in .npy, got '" +
+                          apps::clip_for_message(job.out) + "'");
+    if ((static_cast<unsigned __int128>(job.count) * job.dims * 4) >
+        (static_cast<unsigned __int128>(1) << 62))
+        throw usage_error("--count would need more than 2^62 bytes, beyond 64-bit file offsets");
+    return job;
+}
+
+int run_points(const points_job& job) {
+    const uint64_t count = job.count, dims = job.dims;
+    uint64_t free_bytes = 0;
+    const uint64_t bytes = count * dims * 4 + 4096;
+    if (const char* skip = std::getenv("STRATA_TEST_IGNORE_FREE_SPACE");
+        !(skip && *skip == '1') && apps::free_bytes_near(job.out, free_bytes) && bytes > free_bytes)
+        throw std::runtime_error("output needs " + std::to_string(bytes) + " bytes but only " +
+                                 std::to_string(free_bytes) + " are free at '" +
+                                 apps::clip_for_message(job.out) + "'");
+    const bool hammersley = job.sequence.rfind("hammersley", 0) == 0;
+    radical_inverse_spec spec;
+    spec.fold =
+        job.sequence.find("zaremba") != std::string::npos ? digit_fold::zaremba : digit_fold::none;
+    spec.scramble = job.scramble == "none"  ? digit_scramble::none
+                    : job.scramble == "xor" ? digit_scramble::shift
+                                            : digit_scramble::permutation;
+    spec.seed = job.seed;
+    const uint32_t key = reference::seed_key(job.seed);
+    const uint32_t xor_x = job.scramble == "xor" ? reference::absorb(key, 1) : 0u;
+    const uint32_t xor_y = job.scramble == "xor" ? reference::absorb(key, 2) : 0u;
+
+    const std::string sidecar_path = job.out.substr(0, job.out.size() - 4) + ".json";
+    npy_output data(job.out, {count, dims});
+    apps::staged_file json(sidecar_path);
+    progress_meter meter("points", "points");
+    const uint64_t chunk_rows = std::max<uint64_t>(1, (uint64_t{1} << 20) / dims);
+    std::vector<float> chunk;
+    for (uint64_t first = 0; first < count; first += chunk_rows) {
+        const uint64_t rows = std::min(chunk_rows, count - first);
+        chunk.assign(rows * dims, 0.0f);
+        for (uint64_t r = 0; r < rows; ++r) {
+            const uint64_t row = first + r, index = job.start + row;
+            float* p = chunk.data() + r * dims;
+            if (job.sequence == "vdc") {
+                p[0] = to_unit_float(van_der_corput64(index, xor_x));
+            } else if (job.sequence == "sobol02") {
+                p[0] = to_unit_float(van_der_corput64(index, xor_x));
+                p[1] = to_unit_float(sobol2_64(index, xor_y));
+            } else {
+                for (uint64_t j = 0; j < dims; ++j) {
+                    if (hammersley && j == 0) {
+                        p[0] = hammersley_first_float(row, count);
+                        continue;
+                    }
+                    spec.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
+                    p[j] = radical_inverse_float(spec, index);
+                }
+            }
+        }
+        data.write(first * dims, chunk.data(), chunk.size());
+        meter.update(first + rows, count);
+    }
+    const auto [data_bytes, crc] = data.checksum();
+    nlohmann::ordered_json j;
+    j["version"] = version_string;
+    j["sequence"] = job.sequence;
+    j["count"] = count;
+    j["start"] = job.start;
+    j["dims"] = dims;
+    j["scramble"] = job.scramble;
+    j["seed"] = job.seed;
+    j["dtype"] = "float32";
+    j["shape"] = {count, dims};
+    j["data_bytes"] = data_bytes;
+    j["data_crc32"] = crc_hex(crc);
+    const std::string text = apps::json_document(j);
+    json.write(text.data(), text.size());
+    apps::publish({&data.file(), &json});
+    return 0;
+}
+
+} // namespace strata::cli
