@@ -83,6 +83,18 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     // The halton family's digit permutations differ per pixel at every digit: no per-film table
     // serves them, so the scalar reference computes them on every ISA.
     if (radical && film.randomize == randomize_mode::scramble) vectorized_ = false;
+    // The tables' size, bounded before any is built: the radical family keeps spp entries per
+    // column; stratified and lhs at most 4 per stratum of each distinct set size (bounds, spans,
+    // the 2D split's two index tables).
+    uint64_t needed = radical ? uint64_t{spp} * layout.columns.size() : 0;
+    if (strata_sampler) {
+        std::map<uint32_t, bool> sizes{{spp, true}};
+        for (const column& col : layout.columns)
+            sizes[col.array_size] = true;
+        for (const auto& [size, _] : sizes)
+            needed += 4 * uint64_t{size};
+    }
+    if (needed > max_table_entries) vectorized_ = false;
     columns_.reserve(layout.columns.size());
     for (uint32_t c = 0; c < layout.columns.size(); ++c) {
         const column& col = layout.columns[c];

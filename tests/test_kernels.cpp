@@ -115,6 +115,38 @@ TEST_P(IsaMatchesReference, NoJitterLargeSppAndFarPixels) {
     }
 }
 
+TEST_P(IsaMatchesReference, SampleRangesEqualTheWholePixelsSamples) {
+    // fill_samples (a pixel too large for one buffer, delivered in pieces) must give exactly the
+    // values of the whole-pixel fill, for every sampler and mode, ranges starting anywhere and of
+    // every length around the lane counts, on multi-pixel tiles too.
+    for (sampler_kind kind : all_samplers())
+        for (randomize_mode mode : randomize_modes(kind))
+            for (uint32_t spp : {7u, 16u, 64u, 100u}) {
+                film_config f = film_of(kind, spp, 5, 3, 77);
+                f.randomize = mode;
+                const engine vector(f, full_request(), GetParam());
+                const uint32_t n = vector.layout().spp;
+                const auto columns = static_cast<uint32_t>(vector.layout().columns.size());
+                const tile_rect rect{1, 1, 3, 2};
+                tile_buffer whole, part;
+                vector.fill_tile(rect, whole);
+                for (uint32_t first : {0u, 1u, 5u, n / 2, n - 1})
+                    for (uint32_t count : {1u, 3u, 15u, 16u, 17u, n}) {
+                        if (first >= n || count > n - first) continue;
+                        vector.fill_samples(rect, first, count, part);
+                        ASSERT_EQ(part.spp, count);
+                        ASSERT_EQ(part.first_sample, first);
+                        for (uint32_t c = 0; c < columns; ++c)
+                            for (uint32_t y = 0; y < rect.height; ++y)
+                                for (uint32_t x = 0; x < rect.width; ++x)
+                                    for (uint32_t s = 0; s < count; ++s)
+                                        ASSERT_EQ(part.at(x, y, s, c), whole.at(x, y, first + s, c))
+                                            << GetParam() << " " << sampler_name(kind) << " spp "
+                                            << n << " range " << first << "+" << count;
+                    }
+            }
+}
+
 TEST_P(IsaMatchesReference, SequenceBatchesEveryBaseStartAndTail) {
     auto expect_same = [&](const sequence_spec& spec, uint64_t first, uint64_t count,
                            const std::string& what) {

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <pthread.h>
@@ -246,7 +247,15 @@ void publish(std::initializer_list<staged_file*> files) {
                 unlink(f.final_path_.c_str());
         }
     };
+    // Test hook: STRATA_TEST_FAIL_RENAME=N makes the Nth rename of this set fail with EIO, so
+    // the tests can see the roll-back put the earlier files back.
+    const char* fail_at = std::getenv("STRATA_TEST_FAIL_RENAME");
+    int renames = 0;
     for (staged_file* f : files) {
+        if (fail_at != nullptr && ++renames == std::atoi(fail_at)) {
+            roll_back();
+            fail("cannot rename into", f->final_path_, EIO);
+        }
         const char* from = f->temporary_path_.c_str();
         const char* to = f->final_path_.c_str();
         try {

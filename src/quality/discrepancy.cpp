@@ -9,13 +9,32 @@
 
 namespace strata::quality {
 
+namespace {
+
+/// Neumaier's compensated sum (an improved Kahan summation, Neumaier 1974): the rounding error
+/// of each addition is carried along, so millions of terms lose no more than a few ulps.
+class compensated_sum {
+  public:
+    void add(long double x) {
+        const long double t = sum_ + x;
+        compensation_ += std::fabs(sum_) >= std::fabs(x) ? (sum_ - t) + x : (x - t) + sum_;
+        sum_ = t;
+    }
+    long double value() const { return sum_ + compensation_; }
+
+  private:
+    long double sum_ = 0, compensation_ = 0;
+};
+
+} // namespace
+
 double l2_star_discrepancy(std::span<const double> points, uint32_t dims) {
     if (dims == 0 || points.size() % dims != 0)
         throw std::invalid_argument(
             "l2_star_discrepancy: points.size() must be a multiple of dims");
     const size_t n = points.size() / dims;
     if (n == 0) throw std::invalid_argument("l2_star_discrepancy: no points");
-    long double single = 0, pairs = 0;
+    compensated_sum single, pairs;
     for (size_t i = 0; i < n; ++i) {
         const double* xi = points.data() + i * dims;
         long double p = 1, diagonal = 1;
@@ -23,19 +42,22 @@ double l2_star_discrepancy(std::span<const double> points, uint32_t dims) {
             p *= 1.0L - static_cast<long double>(xi[k]) * xi[k];
             diagonal *= 1.0L - xi[k];
         }
-        single += p;
-        pairs += diagonal;
+        single.add(p);
+        pairs.add(diagonal);
+        compensated_sum row; // this point's pairs: summed apart, then added once
         for (size_t j = i + 1; j < n; ++j) {
             const double* xj = points.data() + j * dims;
             double q = 1;
             for (uint32_t k = 0; k < dims; ++k)
                 q *= 1.0 - std::max(xi[k], xj[k]);
-            pairs += 2.0L * q;
+            row.add(q);
         }
+        pairs.add(2.0L * row.value());
     }
     const long double nn = static_cast<long double>(n);
     const long double t2 = std::pow(3.0L, -static_cast<long double>(dims)) -
-                           std::pow(2.0L, 1.0L - dims) / nn * single + pairs / (nn * nn);
+                           std::pow(2.0L, 1.0L - dims) / nn * single.value() +
+                           pairs.value() / (nn * nn);
     return static_cast<double>(std::sqrt(std::max(t2, 0.0L))); // rounding can dip below 0
 }
 

@@ -72,7 +72,7 @@ stratification_set set_of(const column& col, uint32_t dim_key, uint32_t spp, uin
 /// than diagonal) over 1D strata; stratified shares one stratum between the components of a 2D
 /// dimension and splits it into nx x ny.
 uint32_t strata_sample(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
-                       bool randomized, bool jitter, bool latin) {
+                       bool randomized, bool jitter, bool latin, uint32_t nx) {
     const stratification_set set = set_of(col, dim_key, spp, sample);
     const uint32_t tag = latin ? purpose_strata + col.component : purpose_strata;
     const uint32_t stratum =
@@ -83,7 +83,7 @@ uint32_t strata_sample(const column& col, uint32_t dim_key, uint32_t spp, uint32
     const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
                        col.kind == dimension_kind::array_2d;
     if (latin || !two_d) return stratum_point(stratum, set.size, u);
-    const auto [nx, ny] = strata_split(set.size);
+    const uint32_t ny = set.size / nx; // nx x ny = strata_split(set.size)
     return col.component == 0 ? stratum_point(stratum % nx, nx, u)
                               : stratum_point(stratum / nx, ny, u);
 }
@@ -94,6 +94,15 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
     : film(f), layout(l), seed_key(strata::reference::seed_key(f.seed)) {
     // Halton family: column j gets the j-th prime (Hammersley: column 0 is s/N, then primes).
     const bool hammersley = is_hammersley(f.sampler);
+    if (f.sampler == sampler_kind::stratified) {
+        column_nx.resize(l.columns.size());
+        for (size_t j = 0; j < l.columns.size(); ++j) {
+            const column& col = l.columns[j];
+            const bool array =
+                col.kind == dimension_kind::array_1d || col.kind == dimension_kind::array_2d;
+            column_nx[j] = strata_split(array ? col.array_size : l.spp).first;
+        }
+    }
     // Only that family has bases: other samplers may have more columns than there are primes.
     if (!is_halton_family(f.sampler)) return;
     column_base.resize(l.columns.size());
@@ -118,9 +127,10 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
     case sampler_kind::random:
         return absorb(absorb(absorb(dim_key, purpose_random + col.component), sample), col.element);
     case sampler_kind::stratified:
-        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, false);
+        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, false,
+                             plan.column_nx[column_index]);
     case sampler_kind::lhs:
-        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, true);
+        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, true, 1);
     case sampler_kind::zero_two:
         return zero_two(col, dim_key, spp, sample, randomized,
                         film.randomize == randomize_mode::standard);

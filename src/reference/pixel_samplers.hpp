@@ -16,6 +16,9 @@ struct film_plan {
     sample_layout layout;
     uint32_t seed_key = 0;             ///< seed_key(film.seed).
     std::vector<uint32_t> column_base; ///< halton family: the prime of each column (0 = s/N).
+    /// stratified: nx of strata_split(set size) of each column, found once per film rather than
+    /// per value (a divisor search of up to sqrt(spp) steps).
+    std::vector<uint32_t> column_nx;
 
     film_plan(const film_config& f, const sample_layout& l);
 };

@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: MIT
+// The library's API boundary: every public function either handles every value of its parameter
+// types or throws its documented exception (never a crash, never a silent wrong answer), and every
+// documented limit works at the limit.
+#include "sampler_test_util.hpp"
+
+#include "quality/discrepancy.hpp"
+#include "strata/convert.hpp"
+#include "strata/sequences.hpp"
+
+#include <gmpxx.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+
+namespace {
+
+using namespace strata;
+using test::film_of;
+
+TEST(Boundaries, PrimeIndexPastTheTableThrows) {
+    // Guard: prime() checks its index (it read past the table: a crash at 1000000).
+    EXPECT_EQ(prime(prime_count() - 1), 131071u);
+    EXPECT_THROW(prime(prime_count()), std::out_of_range);
+    EXPECT_THROW(prime(1000000), std::out_of_range);
+    EXPECT_THROW(prime(UINT32_MAX), std::out_of_range);
+    EXPECT_TRUE(is_table_prime(2));
+    EXPECT_TRUE(is_table_prime(131071));
+    for (uint32_t b : {0u, 1u, 4u, 9u, 131073u, UINT32_MAX})
+        EXPECT_FALSE(is_table_prime(b)) << b;
+}
+
+TEST(Boundaries, RadicalInverseRefusesBasesThatAreNotTablePrimes) {
+    // Guard: check_spec at the API boundary (base 0 raised SIGFPE, base 1 looped for ever or
+    // crashed, base 4 returned a value).
+    for (uint32_t base : {0u, 1u, 4u, 6u, 65536u, 131073u, UINT32_MAX}) {
+        const radical_inverse_spec spec{base, digit_fold::none, digit_scramble::none, 0};
+        EXPECT_THROW(radical_inverse_fixed32(spec, 5), std::invalid_argument) << base;
+        EXPECT_THROW(radical_inverse_fixed64(spec, 5), std::invalid_argument) << base;
+        EXPECT_THROW(radical_inverse_float(spec, 5), std::invalid_argument) << base;
+        EXPECT_THROW(radical_inverse_double(spec, 5), std::invalid_argument) << base;
+    }
+    radical_inverse_spec bad_enum{3, static_cast<digit_fold>(7), digit_scramble::none, 0};
+    EXPECT_THROW(radical_inverse_fixed32(bad_enum, 1), std::invalid_argument);
+    bad_enum = {3, digit_fold::none, static_cast<digit_scramble>(9), 0};
+    EXPECT_THROW(radical_inverse_float(bad_enum, 1), std::invalid_argument);
+    // The largest table prime still works: 1 in base 131071 is 1/131071.
+    const radical_inverse_spec top{131071, digit_fold::none, digit_scramble::none, 0};
+    EXPECT_EQ(radical_inverse_fixed32(top, 1), static_cast<uint32_t>((uint64_t{1} << 32) / 131071));
+    sequence_spec batch;
+    batch.kind = sequence_kind::radical_inverse;
+    batch.radical.base = 1;
+    std::vector<uint32_t> out(4);
+    EXPECT_THROW(fill_sequence_fixed32(batch, 0, out), std::invalid_argument);
+    batch.kind = static_cast<sequence_kind>(42);
+    EXPECT_THROW(fill_sequence_fixed32(batch, 0, out), std::invalid_argument);
+}
+
+TEST(Boundaries, HammersleyFractionNeedsIBelowN) {
+    EXPECT_EQ(hammersley_first_fixed32(1, 2), 0x80000000u);
+    EXPECT_THROW(hammersley_first_fixed32(2, 2), std::invalid_argument);
+    EXPECT_THROW(hammersley_first_fixed32(0, 0), std::invalid_argument);
+    EXPECT_THROW(hammersley_first_float(5, 3), std::invalid_argument);
+}
+
+TEST(Boundaries, EnumValuesOutsideTheirTypeAreRefused) {
+    // Guard: resolve_layout checks the enums (sampler_kind{99} was accepted and ran a
+    // switch with no case).
+    film_config f = film_of(sampler_kind::random, 1);
+    f.sampler = static_cast<sampler_kind>(99);
+    EXPECT_THROW(resolve_layout(f, {}), std::invalid_argument);
+    EXPECT_THROW(engine(f, {}), std::invalid_argument);
+    f = film_of(sampler_kind::zero_two, 1);
+    f.randomize = static_cast<randomize_mode>(-3);
+    EXPECT_THROW(engine(f, {}), std::invalid_argument);
+}
+
+TEST(Boundaries, MovedFromEngineAccessorsThrow) {
+    // Guard: every accessor checks impl_ (isa() dereferenced a null pointer).
+    engine moved(film_of(sampler_kind::random, 1), {});
+    const engine taken(std::move(moved));
+    EXPECT_THROW(moved.isa(), std::logic_error);
+    EXPECT_THROW(moved.film(), std::logic_error);
+    EXPECT_THROW(moved.layout(), std::logic_error);
+    tile_buffer t;
+    EXPECT_THROW(moved.fill_samples({0, 0, 1, 1}, 0, 1, t), std::logic_error);
+    EXPECT_EQ(taken.layout().spp, 1u);
+}
+
+TEST(Boundaries, HugeTileSizesCoverTheFilm) {
+    // Guard: tile counts in 64 bits after clipping (UINT32_MAX wrapped to zero tiles, and the
+    // film was silently not generated).
+    const engine e(film_of(sampler_kind::zero_two, 4, 37, 5), {});
+    for (uint32_t side : {UINT32_MAX, UINT32_MAX - 1, 1u << 31}) {
+        generate_options o;
+        o.tile_width = side;
+        o.tile_height = side;
+        std::atomic<uint64_t> pixels{0};
+        e.generate(o, [&](const tile_buffer& t) { pixels += uint64_t{t.rect.width} * t.rect.height; });
+        EXPECT_EQ(pixels.load(), 37u * 5) << side;
+    }
+    generate_options zero;
+    zero.max_tile_values = 0;
+    EXPECT_THROW(e.generate(zero, [](const tile_buffer&) {}), std::invalid_argument);
+}
+
+TEST(Boundaries, SampleRangesAreChecked) {
+    const engine e(film_of(sampler_kind::lhs, 10, 4, 4), {});
+    tile_buffer t;
+    EXPECT_THROW(e.fill_samples({0, 0, 1, 1}, 0, 0, t), std::invalid_argument);
+    EXPECT_THROW(e.fill_samples({0, 0, 1, 1}, 10, 1, t), std::invalid_argument);
+    EXPECT_THROW(e.fill_samples({0, 0, 1, 1}, 3, 8, t), std::invalid_argument);
+    EXPECT_THROW(e.fill_samples({0, 0, 1, 1}, UINT32_MAX, 2, t), std::invalid_argument);
+    EXPECT_THROW(e.fill_samples({3, 3, 2, 1}, 0, 1, t), std::invalid_argument);
+    e.fill_samples({0, 0, 1, 1}, 3, 7, t);
+    EXPECT_EQ(t.spp, 7u);
+}
+
+TEST(Boundaries, PixelsLargerThanABufferArriveInSampleRanges) {
+    // Guard: generate() splits a pixel above max_tile_values into sample ranges, so its memory is
+    // one bounded buffer per worker however large spp is; the pieces are the pixel's samples.
+    const engine e(film_of(sampler_kind::zero_two, 256, 3, 2), test::full_request());
+    const uint64_t columns = e.layout().columns.size();
+    generate_options o;
+    o.max_tile_values = 64 * columns; // a quarter of a pixel
+    std::mutex m;
+    std::map<std::pair<uint32_t, uint32_t>, std::set<uint32_t>> seen;
+    e.generate(o, [&](const tile_buffer& t) {
+        ASSERT_LE(t.values.size(), o.max_tile_values);
+        ASSERT_EQ(t.rect.width * t.rect.height, 1u);
+        tile_buffer whole;
+        e.fill_tile(t.rect, whole);
+        for (uint32_t c = 0; c < t.columns; ++c)
+            for (uint32_t s = 0; s < t.spp; ++s)
+                ASSERT_EQ(t.at(0, 0, s, c), whole.at(0, 0, t.first_sample + s, c));
+        std::lock_guard lock(m);
+        for (uint32_t s = 0; s < t.spp; ++s)
+            EXPECT_TRUE((seen[{t.rect.x0, t.rect.y0}].insert(t.first_sample + s).second));
+    });
+    ASSERT_EQ(seen.size(), 6u);
+    for (const auto& [pixel, samples] : seen)
+        EXPECT_EQ(samples.size(), 256u);
+}
+
+TEST(Boundaries, ColumnLimitWorksAtTheLimitAndRefusesOnePast) {
+    // Guard: max_columns, checked before any column is built; and the halton primes are only
+    // looked up for the halton family (every sampler looked one up per column: a crash past the
+    // prime table at 65536 columns).
+    scene_request r;
+    r.arrays_1d = {65536, 65536, 65536, 65534}; // 2 + 262142 = 2^18 columns
+    const engine at_limit(film_of(sampler_kind::random, 1, 1, 1), r);
+    EXPECT_EQ(at_limit.layout().columns.size(), max_columns);
+    tile_buffer t;
+    at_limit.fill_tile({0, 0, 1, 1}, t);
+    for (float v : t.values)
+        ASSERT_TRUE(v >= 0.0f && v < 1.0f);
+    r.arrays_1d.back() = 65535;
+    EXPECT_THROW(engine(film_of(sampler_kind::random, 1, 1, 1), r), std::invalid_argument);
+    // 2D arrays: 2 values a column pair.
+    scene_request two_d;
+    two_d.arrays_2d = {32768};
+    EXPECT_NO_THROW(engine(film_of(sampler_kind::lhs, 1, 1, 1), two_d));
+    // Prime columns: 12251 for halton (image + 12249 array values), 12252 for hammersley.
+    scene_request primes;
+    primes.arrays_1d = {12249};
+    EXPECT_NO_THROW(engine(film_of(sampler_kind::halton, 1, 1, 1), primes));
+    EXPECT_NO_THROW(engine(film_of(sampler_kind::hammersley, 1, 1, 1), scene_request{false, false, {12250}, {}}));
+    primes.arrays_1d = {12250};
+    EXPECT_THROW(engine(film_of(sampler_kind::halton, 1, 1, 1), primes), std::invalid_argument);
+    EXPECT_NO_THROW(resolve_layout(film_of(sampler_kind::random, 1, 1, 1), primes));
+    // Arrays: 1024 of each kind, n * spp <= 2^32 for zero-two.
+    scene_request many;
+    many.arrays_1d.assign(max_arrays, 1);
+    many.arrays_2d.assign(max_arrays, 1);
+    EXPECT_NO_THROW(resolve_layout(film_of(sampler_kind::zero_two, 4), many));
+    many.arrays_2d.push_back(1);
+    EXPECT_THROW(resolve_layout(film_of(sampler_kind::zero_two, 4), many), std::invalid_argument);
+    scene_request big;
+    big.arrays_1d = {65536};
+    EXPECT_NO_THROW(resolve_layout(film_of(sampler_kind::zero_two, 65536), big));
+    EXPECT_THROW(resolve_layout(film_of(sampler_kind::zero_two, 65537), big),
+                 std::invalid_argument);
+}
+
+TEST(Boundaries, HugeSppBuildsNoSppSizedTables) {
+    // Guard: prepared_film::max_table_entries (the halton family kept spp entries per column and
+    // stratified / lhs spp-sized bound tables: gigabytes at spp 2^24).  Over the bound the film
+    // runs the reference on every ISA, which gives the same values.
+    for (sampler_kind kind : {sampler_kind::halton, sampler_kind::stratified, sampler_kind::lhs}) {
+        const film_config f = film_of(kind, 1u << 24, 1, 1, 5);
+        const engine vector(f, test::full_request()), scalar(f, test::full_request(), "scalar");
+        tile_buffer a, b;
+        for (uint32_t first : {0u, (1u << 24) - 1000}) {
+            vector.fill_samples({0, 0, 1, 1}, first, 1000, a);
+            scalar.fill_samples({0, 0, 1, 1}, first, 1000, b);
+            EXPECT_EQ(a.values, b.values) << sampler_name(kind);
+        }
+    }
+}
+
+// Exact L2-star discrepancy of points on the dyadic grid a / 2^12, from Warnock's formula in
+// integers and rationals: every product of (1 - x) terms is an integer over a power of two.
+double exact_l2_star(const std::vector<uint32_t>& a, uint32_t dims) {
+    constexpr uint32_t k = 12, one = 1u << k;
+    const size_t n = a.size() / dims;
+    unsigned __int128 single = 0, pairs = 0; // scaled by 2^(2k dims) and 2^(k dims)
+    for (size_t i = 0; i < n; ++i) {
+        unsigned __int128 p = 1;
+        for (uint32_t d = 0; d < dims; ++d)
+            p *= uint64_t{one} * one - uint64_t{a[i * dims + d]} * a[i * dims + d];
+        single += p;
+        for (size_t j = 0; j < n; ++j) {
+            uint64_t q = 1;
+            for (uint32_t d = 0; d < dims; ++d)
+                q *= one - std::max(a[i * dims + d], a[j * dims + d]);
+            pairs += q;
+        }
+    }
+    auto big = [](unsigned __int128 v) {
+        const mpz_class hi(static_cast<unsigned long>(static_cast<uint64_t>(v >> 64)));
+        const mpz_class lo(static_cast<unsigned long>(static_cast<uint64_t>(v)));
+        return mpz_class((hi << 64) + lo);
+    };
+    const mpz_class scale_single = mpz_class(1) << (2 * k * dims);
+    const mpz_class scale_pairs = mpz_class(1) << (k * dims);
+    mpq_class three_d = 1;
+    for (uint32_t d = 0; d < dims; ++d)
+        three_d /= 3;
+    const mpq_class nn(static_cast<unsigned long>(n));
+    // Warnock (1972): T^2 = 3^-d - 2^(1-d)/n sum_i prod (1 - x^2) + 1/n^2 sum_ij prod (1 - max).
+    mpq_class t2 = three_d -
+                   mpq_class(mpz_class(2), mpz_class(1) << dims) / nn *
+                       mpq_class(big(single), scale_single) +
+                   mpq_class(big(pairs), scale_pairs) / (nn * nn);
+    t2.canonicalize();
+    return std::sqrt(t2.get_d());
+}
+
+TEST(Boundaries, L2StarSumIsAccurateAtThousandsOfPoints) {
+    // Guard: compensated (Neumaier) sums in l2_star_discrepancy.  One long-double running sum over
+    // the 8M pair terms of 4096 points lost about 1e-7 relative.
+    for (uint32_t n : {64u, 4096u}) {
+        std::vector<uint32_t> grid(2 * n);
+        std::vector<double> points(2 * n);
+        for (uint32_t i = 0; i < 2 * n; ++i) {
+            grid[i] = (i * 2654435761u >> 7) % 4096; // deterministic, spread over the grid
+            points[i] = grid[i] / 4096.0;
+        }
+        const double exact = exact_l2_star(grid, 2);
+        EXPECT_NEAR(quality::l2_star_discrepancy(points, 2) / exact, 1.0, 1e-12) << n;
+    }
+}
+
+} // namespace
