@@ -107,32 +107,42 @@ int command_verify(const std::vector<std::string>& words) {
                 const uint64_t n = uint64_t{rect.width} * rect.height * spp * columns;
                 std::vector<uint32_t> expected(n), got(n);
                 scalar.fill_tile_fixed(rect, expected);
-                tile_buffer expected_floats, got_floats;
+                tile_buffer expected_floats, got_floats, expected_range, got_range;
                 scalar.fill_tile(rect, expected_floats);
+                // A sample range as generate() delivers pixels too large for one buffer: from a
+                // third of the way in to the end (odd starts and lengths on purpose).
+                const auto range_first = static_cast<uint32_t>(spp / 3);
+                const auto range_count = static_cast<uint32_t>(spp - range_first);
+                scalar.fill_samples(rect, range_first, range_count, expected_range);
+                const uint64_t m = expected_range.values.size();
                 for (size_t v = 0; v < isas.size(); ++v) {
                     const std::string& isa = isas[v];
                     const engine& vector = vectors[v];
                     // Both entry points: the fractions, and the floats with the fused conversion.
                     vector.fill_tile_fixed(rect, got);
                     vector.fill_tile(rect, got_floats);
+                    vector.fill_samples(rect, range_first, range_count, got_range);
                     if (corrupt) got[n / 2] ^= 1u;
                     tally& t = table[{std::string(sampler_name(c.film.sampler)), isa}];
-                    t.values += 2 * n;
-                    for (uint64_t i = 0; i < 2 * n; ++i) {
+                    t.values += 2 * n + m;
+                    for (uint64_t i = 0; i < 2 * n + m; ++i) {
                         uint32_t a, b;
                         if (i < n) {
                             a = got[i];
                             b = expected[i];
-                        } else {
+                        } else if (i < 2 * n) {
                             std::memcpy(&a, &got_floats.values[i - n], 4);
                             std::memcpy(&b, &expected_floats.values[i - n], 4);
+                        } else {
+                            std::memcpy(&a, &got_range.values[i - 2 * n], 4);
+                            std::memcpy(&b, &expected_range.values[i - 2 * n], 4);
                         }
                         if (a == b) continue;
                         if (t.mismatches++ == 0) {
                             char where[256];
                             std::snprintf(where, sizeof where,
-                                          "%ux%u spp %u tile %u,%u value %llu (fractions, then "
-                                          "floats): %08x != %08x",
+                                          "%ux%u spp %u tile %u,%u value %llu (fractions, "
+                                          "floats, then a sample range): %08x != %08x",
                                           c.film.width, c.film.height, c.film.spp, x0, y0,
                                           static_cast<unsigned long long>(i), a, b);
                             t.first = where;
