@@ -244,6 +244,9 @@ TEST_F(HostileCli, PeakMemoryIsBoundedWhateverThreadsAndSpp) {
     // Guard: buffers sized by buffer_budget_bytes over the workers that exist (not --threads),
     // and pixels beyond a buffer split into sample ranges.  --threads 1024 peaked at 1.3 GB and
     // spp 2^24 with lens and time at 1.97 GB.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    GTEST_SKIP() << "a sanitizer's shadow memory and quarantine are not the program's";
+#endif
     const std::vector<std::string> film{"generate", "--width", "2048", "--height", "2048",
                                         "--out", "-"};
     auto with = [&](std::vector<std::string> extra) {
