@@ -84,8 +84,9 @@ if(STRATA_BUILD_CLI)
   # The figures of `strata quality` are drawn by this script (python3-matplotlib), found beside
   # the binary in the build tree and in share/strata once installed.
   configure_file(tools/plot_quality.py ${PROJECT_BINARY_DIR}/plot_quality.py COPYONLY)
+  configure_file(tools/safe_write.py ${PROJECT_BINARY_DIR}/safe_write.py COPYONLY)
   install(TARGETS strata_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(FILES tools/plot_quality.py DESTINATION ${CMAKE_INSTALL_DATADIR}/strata)
+  install(FILES tools/plot_quality.py tools/safe_write.py DESTINATION ${CMAKE_INSTALL_DATADIR}/strata)
 endif()
 
 # Package: exported targets, config and version files (find_package(strata)).

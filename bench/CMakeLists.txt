@@ -8,3 +8,4 @@ target_include_directories(strata_bench PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJ
 target_link_libraries(strata_bench PRIVATE strata benchmark::benchmark TBB::tbb)
 # The summary script sits next to the binary it runs.
 configure_file(summary.py ${CMAKE_CURRENT_BINARY_DIR}/summary.py COPYONLY)
+configure_file(${PROJECT_SOURCE_DIR}/tools/safe_write.py ${CMAKE_CURRENT_BINARY_DIR}/safe_write.py COPYONLY)

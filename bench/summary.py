@@ -16,6 +16,10 @@ import os
 import platform
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from safe_write import write_text  # noqa: E402
 import datetime
 
 SAMPLERS = ["random", "stratified", "lhs", "zero-two", "halton", "hammersley",
@@ -147,8 +151,7 @@ def main():
         print("| zero-two pinhole costs ≤ 45 %% of camera | %.1f %% | %s |" % (
             100 * cost, "yes" if cost <= 0.45 else "**no**"))
     if args.json:
-        with open(args.json, "w") as f:
-            json.dump({"context": context, "medians": m}, f, indent=1)
+        write_text(args.json, json.dumps({"context": context, "medians": m}, indent=1))
 
 
 if __name__ == "__main__":

@@ -15,8 +15,10 @@ import collections
 import csv
 import math
 import os
-import tempfile
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from safe_write import replace_file  # noqa: E402  (beside this script, build tree or share/)
 
 try:
     import matplotlib
@@ -67,27 +69,11 @@ def style(meta, config):
 
 
 def save(fig, directory, name):
-    """Write a figure as strata writes every file: created exclusively under an unpredictable
-    name in the destination directory (mkstemp: O_EXCL, no symlink followed), then renamed."""
-    path = os.path.join(directory, name)
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, format="png", dpi=110, bbox_inches="tight")
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644 & ~current_umask())
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    """Write a figure as strata writes every file (safe_write.replace_file)."""
+    replace_file(os.path.join(directory, name),
+                 lambda f: fig.savefig(f, format="png", dpi=110, bbox_inches="tight"),
+                 binary=True)
     plt.close(fig)
-
-
-def current_umask():
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def label(ax, title, xlabel, ylabel=None):

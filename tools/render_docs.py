@@ -14,6 +14,9 @@ import json
 import os
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from safe_write import write_text  # noqa: E402
 import tempfile
 
 import matplotlib
@@ -110,11 +113,10 @@ def main():
     if sys.stderr.isatty():
         print(file=sys.stderr)
 
-    with open(os.path.join(args.out, "renders.csv.tmp"), "w") as f:
-        f.write("scene,sampler,spp,rmse,seconds\n")
-        for scene, sampler, spp, rmse, seconds in rows:
-            f.write(f"{scene},{sampler},{spp},{rmse:.6g},{seconds:.6g}\n")
-    os.replace(os.path.join(args.out, "renders.csv.tmp"), os.path.join(args.out, "renders.csv"))
+    csv_text = "scene,sampler,spp,rmse,seconds\n" + "".join(
+        f"{scene},{sampler},{spp},{rmse:.6g},{seconds:.6g}\n"
+        for scene, sampler, spp, rmse, seconds in rows)
+    write_text(os.path.join(args.out, "renders.csv"), csv_text)
 
     md = []
     for scene in SCENES:
@@ -126,9 +128,7 @@ def main():
                      if sc == scene and sa == sampler]
             md.append(f"| {sampler} | " + " | ".join(cells) + " |")
         md.append("")
-    with open(os.path.join(args.out, "renders.md.tmp"), "w") as f:
-        f.write("\n".join(md))
-    os.replace(os.path.join(args.out, "renders.md.tmp"), os.path.join(args.out, "renders.md"))
+    write_text(os.path.join(args.out, "renders.md"), "\n".join(md))
     print(f"render_docs.py: wrote {args.out}/*.png, renders.md, renders.csv", file=sys.stderr)
 
 
