@@ -177,14 +177,8 @@ staged_file::~staged_file() {
 }
 
 void staged_file::write(const void* data, uint64_t size) {
-    const char* p = static_cast<const char*>(data);
-    while (size > 0) {
-        const ssize_t n = ::write(fd_, p, size);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) fail("cannot write", final_path_);
-        p += n;
-        size -= static_cast<uint64_t>(n);
-    }
+    write_at(appended_, data, size);
+    appended_ += size;
 }
 
 void staged_file::write_at(uint64_t offset, const void* data, uint64_t size) {

@@ -30,7 +30,8 @@ class staged_file {
     staged_file(const staged_file&) = delete;
     staged_file& operator=(const staged_file&) = delete;
 
-    /// Append `size` bytes. @throws std::runtime_error (e.g. ENOSPC).
+    /// Append `size` bytes after the previous write() (not after write_at's).
+    /// @throws std::runtime_error (e.g. ENOSPC).
     void write(const void* data, uint64_t size);
     /// Write `size` bytes at byte `offset` (pwrite: safe from several threads at once).
     void write_at(uint64_t offset, const void* data, uint64_t size);
@@ -50,7 +51,8 @@ class staged_file {
 
     std::string final_path_, temporary_path_;
     int fd_ = -1;
-    int slot_ = -1; // in the interrupt cleanup table
+    int slot_ = -1;         // in the interrupt cleanup table
+    uint64_t appended_ = 0; // where write() goes next
     bool published_ = false;
 };
 
