@@ -275,7 +275,7 @@ TEST_F(HostileCli, JsonOutputRoundTripsForHostileNames) {
     const std::string hostile = "q\"\\\n\x01 \xff\xfe";
     const std::string scene = path(hostile + "scene.json");
     fs::copy_file(std::string(STRATA_SOURCE_DIR) + "/examples/scenes/soft-shadows.json", scene);
-    const std::string quoted = "'" + path(hostile) + "'";
+    const std::string quoted = std::string(1, '\'').append(path(hostile)).append("'");
     ASSERT_EQ(run("generate --scene '" + scene + "' --width 4 --height 4 --out " + quoted +
                   ".npy")
                   .status,

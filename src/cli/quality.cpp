@@ -93,7 +93,8 @@ int run_quality(const quality_job& job) {
     quality::quality_options options = job.options;
     // Refuse an unusable destination before the measurements, not after.
     std::error_code error;
-    const std::string shown = "'" + apps::clip_for_message(out) + "'";
+    // Appended rather than "'" + ...: g++ 12 warns falsely there (-Wrestrict, GCC PR 105329).
+    const std::string shown = std::string(1, '\'').append(apps::clip_for_message(out)).append("'");
     if (std::filesystem::exists(out, error) && !std::filesystem::is_directory(out, error))
         throw usage_error("--out must name a writable directory, got " + shown);
     std::filesystem::create_directories(out, error); // like mkdir -p
