@@ -6,6 +6,7 @@
 // and ns_per_column (ns_per_pixel / columns / spp: the cost of one value).  If absent effects cost
 // nothing and each effect costs its columns, ns_per_column stays flat from scene to scene while
 // ns_per_pixel grows with the columns.
+#include "render/scene.hpp"
 #include "strata/strata.hpp"
 
 #include <benchmark/benchmark.h>

@@ -33,8 +33,12 @@ add_dependencies(strata_tests strata_cli)
 gtest_discover_tests(strata_tests DISCOVERY_MODE PRE_TEST)
 
 # Package test: install to a temporary prefix, then build and run a consumer with find_package.
+# A fresh prefix each time, so that files an older build installed cannot hide a change.
+add_test(NAME package_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${PROJECT_BINARY_DIR}/_install)
+set_tests_properties(package_clean PROPERTIES FIXTURES_SETUP strata_install_prefix)
 add_test(NAME package_install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${PROJECT_BINARY_DIR}/_install)
+set_tests_properties(package_install PROPERTIES FIXTURES_REQUIRED strata_install_prefix)
 set_tests_properties(package_install PROPERTIES FIXTURES_SETUP strata_installed)
 add_test(NAME package_consumer
          COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test
@@ -44,4 +48,8 @@ add_test(NAME package_consumer
                                  -DCMAKE_BUILD_TYPE=Release
                  --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
 set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED strata_installed)
+add_test(NAME package_dependencies
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${PROJECT_BINARY_DIR}/_install
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package_dependencies.cmake)
+set_tests_properties(package_dependencies PROPERTIES FIXTURES_REQUIRED strata_installed)
 add_subdirectory(fuzz)

@@ -2,7 +2,7 @@
 // Scene files, the layout they imply, and the example renderer against closed-form radiance.
 #include "render/renderer.hpp"
 #include "strata/engine.hpp"
-#include "strata/scene.hpp"
+#include "render/scene.hpp"
 
 #include <gtest/gtest.h>
 

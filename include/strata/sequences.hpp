@@ -43,6 +43,12 @@ uint32_t sobol2_32(uint32_t index, uint32_t scramble = 0) noexcept;
 /// 2^32 the sequence continues as a (0,2)-sequence at 64-bit resolution.
 uint64_t sobol2_64(uint64_t index, uint32_t scramble = 0) noexcept;
 
+/// The 32-bit XOR scramble `strata points --scramble xor` gives coordinate `dimension` (0: the
+/// van der Corput one, 1: Sobol's second) of vdc and sobol02 for `seed`: absorb(seed_key(seed),
+/// dimension + 1) in the hash functions the README spells out ("Seeds and scrambles"), so that
+/// the masks can be reproduced outside strata.
+uint32_t xor_scramble(uint64_t seed, uint32_t dimension) noexcept;
+
 /// Number of primes in strata's table (all primes below 131072: 12251 of them).
 uint32_t prime_count() noexcept;
 

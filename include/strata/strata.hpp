@@ -6,6 +6,5 @@
 #include "strata/convert.hpp"
 #include "strata/engine.hpp"
 #include "strata/sampler.hpp"
-#include "strata/scene.hpp"
 #include "strata/sequences.hpp"
 #include "strata/version.hpp"

@@ -51,6 +51,10 @@ uint64_t sobol2_64(uint64_t index, uint32_t scramble) noexcept {
     return result;
 }
 
+uint32_t xor_scramble(uint64_t seed, uint32_t dimension) noexcept {
+    return reference::absorb(reference::seed_key(seed), dimension + 1);
+}
+
 namespace {
 
 const std::vector<uint32_t>& prime_table() {

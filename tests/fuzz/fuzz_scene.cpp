@@ -3,7 +3,7 @@
 // and 1 spp so that each input stays fast).  Invalid text must end in scene_error; an accepted
 // scene must resolve to a layout and render without crashing.
 #include "render/renderer.hpp"
-#include "strata/scene.hpp"
+#include "render/scene.hpp"
 
 #include <algorithm>
 #include <cstddef>

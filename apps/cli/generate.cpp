@@ -2,7 +2,7 @@
 // `strata generate`: a film's samples as a float32 .npy with a JSON sidecar, or streamed to stdout.
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "apps/common/json_text.hpp"
+#include "common/json_text.hpp"
 #include "npy.hpp"
 #include "progress.hpp"
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Scene files (JSON, read with nlohmann-json) and the sample layout a scene implies.
-#include "strata/scene.hpp"
+#include "render/scene.hpp"
 
 #include <nlohmann/json.hpp>
 

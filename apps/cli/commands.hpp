@@ -5,7 +5,7 @@
 
 #include "quality/report.hpp"
 #include "strata/sampler.hpp"
-#include "strata/scene.hpp"
+#include "render/scene.hpp"
 
 #include <cstdint>
 #include <optional>

@@ -3,8 +3,8 @@
 // ships beside the binary (python3-matplotlib).
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "apps/common/json_text.hpp"
-#include "apps/common/staged_file.hpp"
+#include "common/json_text.hpp"
+#include "common/staged_file.hpp"
 #include "progress.hpp"
 #include "quality/report.hpp"
 

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: MIT
 // `strata points`: the first points of a low-discrepancy sequence as a float32 .npy.
-#include "apps/common/json_text.hpp"
+#include "common/json_text.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "npy.hpp"
 #include "progress.hpp"
 
-#include "reference/hash.hpp"
 #include "strata/strata.hpp"
 
 #include <algorithm>
@@ -71,9 +70,8 @@ int run_points(const points_job& job) {
                     : job.scramble == "xor" ? digit_scramble::shift
                                             : digit_scramble::permutation;
     spec.seed = job.seed;
-    const uint32_t key = reference::seed_key(job.seed);
-    const uint32_t xor_x = job.scramble == "xor" ? reference::absorb(key, 1) : 0u;
-    const uint32_t xor_y = job.scramble == "xor" ? reference::absorb(key, 2) : 0u;
+    const uint32_t xor_x = job.scramble == "xor" ? xor_scramble(job.seed, 0) : 0u;
+    const uint32_t xor_y = job.scramble == "xor" ? xor_scramble(job.seed, 1) : 0u;
 
     const std::string sidecar_path = job.out.substr(0, job.out.size() - 4) + ".json";
     npy_output data(job.out, {count, dims});

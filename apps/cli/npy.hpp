@@ -3,7 +3,7 @@
 // one file-creation helper (apps/common/staged_file.hpp), so that it appears only complete.
 #pragma once
 
-#include "apps/common/staged_file.hpp"
+#include "common/staged_file.hpp"
 
 #include <cstdint>
 #include <string>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `strata render`: the example renderer, with its RMSE against a cached converged reference.
-#include "apps/common/json_text.hpp"
-#include "apps/common/staged_file.hpp"
+#include "common/json_text.hpp"
+#include "common/staged_file.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "progress.hpp"

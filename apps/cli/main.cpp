@@ -3,8 +3,8 @@
 //
 // Exit status: 0 success, 2 usage error (the message names the option and its allowed range),
 // 1 runtime failure.  Output files appear only complete (apps/common/staged_file.hpp).
-#include "apps/common/json_text.hpp"
-#include "apps/common/staged_file.hpp"
+#include "common/json_text.hpp"
+#include "common/staged_file.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
 

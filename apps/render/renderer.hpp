@@ -4,7 +4,7 @@
 // it evaluates only the effects its scene has (a pinhole camera never reads lens samples).
 #pragma once
 
-#include "strata/scene.hpp"
+#include "render/scene.hpp"
 
 #include <cstdint>
 #include <functional>
