@@ -14,16 +14,13 @@ namespace strata {
 
 namespace {
 
-constexpr std::array<std::pair<sampler_kind, std::string_view>, 8> sampler_names{{
-    {sampler_kind::random, "random"},
-    {sampler_kind::stratified, "stratified"},
-    {sampler_kind::lhs, "lhs"},
-    {sampler_kind::zero_two, "zero-two"},
-    {sampler_kind::halton, "halton"},
-    {sampler_kind::hammersley, "hammersley"},
-    {sampler_kind::halton_zaremba, "halton-zaremba"},
-    {sampler_kind::hammersley_zaremba, "hammersley-zaremba"},
-}};
+// Rows in enum order: traits() indexes the table by the enum value.
+constexpr bool table_in_enum_order() {
+    for (size_t i = 0; i < std::size(sampler_table); ++i)
+        if (static_cast<size_t>(sampler_table[i].kind) != i) return false;
+    return true;
+}
+static_assert(table_in_enum_order(), "sampler_table rows must follow sampler_kind's order");
 
 constexpr std::array<std::pair<randomize_mode, std::string_view>, 3> randomize_names{{
     {randomize_mode::standard, "default"},
@@ -52,19 +49,27 @@ void require(bool ok, const std::string& message) {
     if (!ok) throw std::invalid_argument(message);
 }
 
-bool is_halton_family(sampler_kind k) {
-    return k == sampler_kind::halton || k == sampler_kind::hammersley ||
-           k == sampler_kind::halton_zaremba || k == sampler_kind::hammersley_zaremba;
+bool in_table(sampler_kind kind) {
+    return static_cast<size_t>(kind) < std::size(sampler_table);
 }
 
 } // namespace
 
+const sampler_traits& traits(sampler_kind kind) {
+    if (!in_table(kind))
+        throw std::invalid_argument("sampler must be a sampler_kind, got " +
+                                    std::to_string(static_cast<long long>(kind)));
+    return sampler_table[static_cast<size_t>(kind)];
+}
+
 std::string_view sampler_name(sampler_kind kind) noexcept {
-    return name_in(sampler_names, kind);
+    return in_table(kind) ? sampler_table[static_cast<size_t>(kind)].name : "unknown";
 }
 
 std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept {
-    return value_in(sampler_names, name);
+    for (const sampler_traits& row : sampler_table)
+        if (row.name == name) return row.kind;
+    return std::nullopt;
 }
 
 std::string_view randomize_name(randomize_mode mode) noexcept {
@@ -85,7 +90,10 @@ std::vector<std::string> names_of(const Table& table) {
 }
 
 std::vector<std::string> sampler_names_list() {
-    return names_of(sampler_names);
+    std::vector<std::string> names;
+    for (const sampler_traits& row : sampler_table)
+        names.emplace_back(row.name);
+    return names;
 }
 
 std::vector<std::string> randomize_names_list() {
@@ -93,17 +101,18 @@ std::vector<std::string> randomize_names_list() {
 }
 
 std::vector<randomize_mode> randomize_modes(sampler_kind kind) {
-    if (kind == sampler_kind::random) return {randomize_mode::standard};
-    if (kind == sampler_kind::zero_two || is_halton_family(kind))
-        return {randomize_mode::standard, randomize_mode::none, randomize_mode::scramble};
-    return {randomize_mode::standard, randomize_mode::none};
+    std::vector<randomize_mode> modes;
+    for (const auto& [mode, name] : randomize_names)
+        if (in_table(kind) && (traits(kind).randomize_modes & randomize_bit(mode)) != 0)
+            modes.push_back(mode);
+    return modes;
 }
 
 const std::vector<sampler_kind>& all_samplers() {
     static const std::vector<sampler_kind> all = [] {
         std::vector<sampler_kind> v;
-        for (const auto& entry : sampler_names)
-            v.push_back(entry.first);
+        for (const sampler_traits& row : sampler_table)
+            v.push_back(row.kind);
         return v;
     }();
     return all;
@@ -117,9 +126,7 @@ std::pair<uint32_t, uint32_t> strata_split(uint32_t n) noexcept {
 }
 
 sample_layout resolve_layout(const film_config& film, const scene_request& request) {
-    require(sampler_name(film.sampler) != "unknown",
-            "sampler must be a sampler_kind, got " +
-                std::to_string(static_cast<long long>(film.sampler)));
+    const sampler_traits& sampler = traits(film.sampler); // refuses values outside the enum
     require(randomize_name(film.randomize) != "unknown",
             "randomize must be a randomize_mode, got " +
                 std::to_string(static_cast<long long>(film.randomize)));
@@ -145,9 +152,9 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
     // The column count first, before any column is built (1D array: n columns, 2D: 2n).
     uint64_t columns = 2 + (request.lens ? 2 : 0) + (request.time ? 1 : 0);
     for (uint32_t n : request.arrays_1d)
-        columns += film.sampler == sampler_kind::zero_two ? std::bit_ceil(uint64_t{n}) : n;
+        columns += sampler.power_of_two ? std::bit_ceil(uint64_t{n}) : n;
     for (uint32_t n : request.arrays_2d)
-        columns += 2 * (film.sampler == sampler_kind::zero_two ? std::bit_ceil(uint64_t{n}) : n);
+        columns += 2 * (sampler.power_of_two ? std::bit_ceil(uint64_t{n}) : n);
     require(columns <= max_columns, "a film has at most " + std::to_string(max_columns) +
                                         " columns (image, lens, time and each array element's "
                                         "components), the request needs " +
@@ -155,13 +162,13 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
 
     sample_layout layout;
     layout.spp = film.spp;
-    const bool zero_two = film.sampler == sampler_kind::zero_two;
-    if (zero_two && !std::has_single_bit(film.spp)) {
+    const std::string name(sampler.name);
+    if (sampler.power_of_two && !std::has_single_bit(film.spp)) {
         layout.spp = std::bit_ceil(film.spp);
-        layout.warnings.push_back("zero-two needs a power-of-two spp: " + std::to_string(film.spp) +
+        layout.warnings.push_back(name + " needs a power-of-two spp: " + std::to_string(film.spp) +
                                   " rounded up to " + std::to_string(layout.spp));
     }
-    if (film.sampler == sampler_kind::stratified)
+    if (splits_2d_strata(sampler))
         std::tie(layout.strata_x, layout.strata_y) = strata_split(layout.spp);
 
     auto add = [&](dimension_kind kind, uint32_t id, uint32_t component, uint32_t array_index,
@@ -183,10 +190,9 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
                                                    std::to_string(max_array_size) + "], got " +
                                                    std::to_string(n));
         uint32_t eff = n;
-        if (zero_two && !std::has_single_bit(n)) {
+        if (sampler.power_of_two && !std::has_single_bit(n)) {
             eff = std::bit_ceil(n);
-            layout.warnings.push_back(std::string("zero-two needs power-of-two array sizes: ") +
-                                      option + " #" + std::to_string(i) + " " + std::to_string(n) +
+            layout.warnings.push_back(name + " needs power-of-two array sizes: " + option + " #" + std::to_string(i) + " " + std::to_string(n) +
                                       " rounded up to " + std::to_string(eff));
         }
         // Sequence points per pixel are 32-bit (n * spp of them for zero-two).
@@ -212,12 +218,10 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
                 base + std::to_string(k) + "].y");
         }
     }
-    if (is_halton_family(film.sampler)) {
-        const bool hammersley = film.sampler == sampler_kind::hammersley ||
-                                film.sampler == sampler_kind::hammersley_zaremba;
-        const uint64_t primes_needed = layout.columns.size() - (hammersley ? 1 : 0);
+    if (sampler.family == sampler_family::radical_inverse) {
+        const uint64_t primes_needed = layout.columns.size() - (sampler.hammersley ? 1 : 0);
         require(primes_needed <= prime_count(),
-                std::string(sampler_name(film.sampler)) + " supports at most " +
+                name + " supports at most " +
                     std::to_string(prime_count()) + " prime-based columns, the request needs " +
                     std::to_string(primes_needed));
     }

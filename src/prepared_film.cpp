@@ -7,19 +7,19 @@ namespace {
 
 constexpr size_t min_table_entries = 16; // the widest vector: 16 lanes
 
-kernels::kernel_sampler kernel_sampler_of(sampler_kind kind) {
-    switch (kind) {
-    case sampler_kind::random:
+/// The kernel body of a sampler: its family (the strata family has one body per kind).
+kernels::kernel_sampler kernel_sampler_of(const sampler_traits& sampler) {
+    switch (sampler.family) {
+    case sampler_family::independent:
         return kernels::kernel_sampler::random;
-    case sampler_kind::stratified:
-        return kernels::kernel_sampler::stratified;
-    case sampler_kind::lhs:
-        return kernels::kernel_sampler::lhs;
-    case sampler_kind::zero_two:
+    case sampler_family::strata:
+        return sampler.latin ? kernels::kernel_sampler::lhs : kernels::kernel_sampler::stratified;
+    case sampler_family::zero_two:
         return kernels::kernel_sampler::zero_two;
-    default:
-        return kernels::kernel_sampler::radical_inverse;
+    case sampler_family::radical_inverse:
+        break;
     }
+    return kernels::kernel_sampler::radical_inverse;
 }
 
 bool is_two_d(dimension_kind k) {
@@ -70,10 +70,9 @@ const uint32_t* prepared_film::along_table(uint32_t set_size, uint32_t component
 prepared_film::prepared_film(const film_config& film, const sample_layout& layout)
     : reference_(film, layout) {
     const uint32_t spp = layout.spp;
-    const bool strata_sampler =
-        film.sampler == sampler_kind::stratified || film.sampler == sampler_kind::lhs;
-    const bool radical =
-        kernel_sampler_of(film.sampler) == kernels::kernel_sampler::radical_inverse;
+    const sampler_traits& sampler = traits(film.sampler);
+    const bool strata_sampler = sampler.family == sampler_family::strata;
+    const bool radical = sampler.family == sampler_family::radical_inverse;
     // The radical-inverse family's unrotated pattern is the same in every pixel: evaluate it once
     // per film with the reference itself, so the kernels only add each pixel's rotation.
     film_config raw_film = film;
@@ -110,7 +109,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
         if (strata_sampler) {
             k.set_size = k.is_array ? col.array_size : spp;
             k.strata = k.set_size;
-            if (film.sampler == sampler_kind::stratified && k.two_d) {
+            if (splits_2d_strata(sampler) && k.two_d) {
                 const auto [nx, ny] = strata_split(k.set_size);
                 k.strata = col.component == 0 ? nx : ny;
 
@@ -127,7 +126,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
         }
         columns_.push_back(k);
     }
-    kernel_.sampler = kernel_sampler_of(film.sampler);
+    kernel_.sampler = kernel_sampler_of(sampler);
     kernel_.seed_key = reference_.seed_key;
     kernel_.spp = spp;
     kernel_.randomized = film.randomize != randomize_mode::none ? 1 : 0;

@@ -74,7 +74,7 @@ nlohmann::ordered_json sidecar(const generate_job& job, const engine& eng, uint6
     j["randomize"] = randomize_name(job.film.randomize);
     j["jitter"] = job.film.jitter;
     if (job.scene_file) j["scene"] = *job.scene_file;
-    if (job.film.sampler == sampler_kind::stratified)
+    if (splits_2d_strata(traits(job.film.sampler)))
         j["strata"] = {layout.strata_x, layout.strata_y};
     j["isa"] = eng.isa();
     j["dtype"] = "float32";

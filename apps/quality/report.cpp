@@ -23,25 +23,11 @@ namespace strata::quality {
 namespace {
 
 std::string describe(sampler_kind kind, randomize_mode mode, bool jitter) {
-    if (mode == randomize_mode::none) {
-        if (kind == sampler_kind::stratified) return "none: row-major stratum centres";
-        if (kind == sampler_kind::lhs) return "none: centred diagonal";
-        return "none: the raw pattern in every pixel";
-    }
-    switch (kind) {
-    case sampler_kind::random:
-        return "independent hashed values";
-    case sampler_kind::stratified:
-        return jitter ? "shuffled strata + jitter" : "shuffled strata, centred (no jitter)";
-    case sampler_kind::lhs:
-        return "permuted rows + jitter";
-    case sampler_kind::zero_two:
-        return mode == randomize_mode::scramble ? "XOR scramble, unshuffled"
-                                                : "XOR scramble + sample shuffle";
-    default:
-        return mode == randomize_mode::scramble ? "random digit permutations"
-                                                : "Cranley-Patterson rotation";
-    }
+    const sampler_traits& sampler = traits(kind);
+    if (mode == randomize_mode::none) return std::string(sampler.raw);
+    if (mode == randomize_mode::scramble) return std::string(sampler.scramble);
+    if (!jitter) return "shuffled strata, centred (no jitter)"; // the film's option, not a row
+    return std::string(sampler.standard);
 }
 
 /// Seconds per call of f: the fastest of three trials, each repeating f for >= min_seconds.
@@ -294,7 +280,8 @@ std::vector<sampler_config> all_configs() {
             const std::string base = std::string(sampler_name(kind)) + "/";
             out.push_back({kind, mode, true, base + std::string(randomize_name(mode)),
                            describe(kind, mode, true)});
-            if (kind == sampler_kind::stratified && mode == randomize_mode::standard)
+            const sampler_traits& sampler = traits(kind);
+            if (splits_2d_strata(sampler) && mode == randomize_mode::standard)
                 out.push_back({kind, mode, false, base + "no-jitter", describe(kind, mode, false)});
         }
     return out;

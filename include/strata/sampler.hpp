@@ -24,17 +24,6 @@ enum class sampler_kind {
     hammersley_zaremba, ///< Hammersley with the folded radical inverse.
 };
 
-/// The sampler's CLI name ("zero-two", "halton-zaremba", ...).
-std::string_view sampler_name(sampler_kind kind) noexcept;
-
-/// Parse a CLI sampler name; std::nullopt when unknown.
-std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept;
-
-/// The CLI names of all samplers, in declaration order (for option lists and error messages).
-std::vector<std::string> sampler_names_list();
-/// All samplers in declaration order.
-const std::vector<sampler_kind>& all_samplers();
-
 /// How each pixel's pattern is randomized.
 enum class randomize_mode {
     standard, ///< The sampler's documented randomization ("default" on the CLI).
@@ -53,6 +42,91 @@ std::string_view randomize_name(randomize_mode mode) noexcept;
 std::optional<randomize_mode> parse_randomize(std::string_view name) noexcept;
 /// The CLI names of all randomize modes, in declaration order.
 std::vector<std::string> randomize_names_list();
+
+/// Which generator body a sampler runs (in the reference and in the kernels).
+enum class sampler_family : uint32_t {
+    independent,     ///< Hashed values, no structure (random).
+    strata,          ///< One value per stratum of a permuted set (stratified, lhs).
+    zero_two,        ///< A scrambled, shuffled (0,2)-sequence per dimension.
+    radical_inverse, ///< One prime base per column, the pattern shared by all pixels.
+};
+
+/// Bit `1 << m` for randomize_mode m, in sampler_traits::randomize_modes.
+constexpr uint32_t randomize_bit(randomize_mode m) noexcept {
+    return 1u << static_cast<uint32_t>(m);
+}
+
+/// One row of the sampler table: all that strata's code asks of a sampler.  Adding a sampler is
+/// a row here, its reference function, its kernel body and its tests.
+struct sampler_traits {
+    sampler_kind kind;         ///< The enum value (rows are in enum order).
+    std::string_view name;     ///< CLI and file name ("zero-two").
+    sampler_family family;     ///< Generator body.
+    bool latin;                ///< strata family: Latin hypercube (per-component permutations).
+    bool hammersley;           ///< radical_inverse family: column 0 is s / N.
+    bool folded;               ///< radical_inverse family: Zaremba's folded radical inverse.
+    bool power_of_two;         ///< spp and array sizes are rounded up to powers of two.
+    uint32_t randomize_modes;  ///< randomize_bit() of every mode it accepts.
+    std::string_view standard; ///< What randomize "default" does (report text).
+    std::string_view raw;      ///< What randomize "none" gives (report text).
+    std::string_view scramble; ///< What randomize "scramble" does ("" when not accepted).
+};
+
+namespace detail {
+inline constexpr uint32_t all_modes = randomize_bit(randomize_mode::standard) |
+                                      randomize_bit(randomize_mode::none) |
+                                      randomize_bit(randomize_mode::scramble);
+inline constexpr uint32_t raw_or_standard =
+    randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none);
+inline constexpr std::string_view raw_pattern = "none: the raw pattern in every pixel";
+} // namespace detail
+
+/// The sampler table: the single place a sampler is registered.  Everything else (names, modes,
+/// layout rules, reference and kernel dispatch, reports, option lists) iterates over it.
+inline constexpr sampler_traits sampler_table[] = {
+    {sampler_kind::random, "random", sampler_family::independent, false, false, false, false,
+     randomize_bit(randomize_mode::standard), "independent hashed values", "", ""},
+    {sampler_kind::stratified, "stratified", sampler_family::strata, false, false, false, false,
+     detail::raw_or_standard, "shuffled strata + jitter", "none: row-major stratum centres", ""},
+    {sampler_kind::lhs, "lhs", sampler_family::strata, true, false, false, false,
+     detail::raw_or_standard, "permuted rows + jitter", "none: centred diagonal", ""},
+    {sampler_kind::zero_two, "zero-two", sampler_family::zero_two, false, false, false, true,
+     detail::all_modes, "XOR scramble + sample shuffle", detail::raw_pattern,
+     "XOR scramble, unshuffled"},
+    {sampler_kind::halton, "halton", sampler_family::radical_inverse, false, false, false, false,
+     detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
+     "random digit permutations"},
+    {sampler_kind::hammersley, "hammersley", sampler_family::radical_inverse, false, true, false,
+     false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
+     "random digit permutations"},
+    {sampler_kind::halton_zaremba, "halton-zaremba", sampler_family::radical_inverse, false, false,
+     true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
+     "random digit permutations"},
+    {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse,
+     false, true, true, false, detail::all_modes, "Cranley-Patterson rotation",
+     detail::raw_pattern, "random digit permutations"},
+};
+
+/// Whether a sampler splits the strata of 2D dimensions into nx x ny (stratified; Latin
+/// hypercubes permute each component over N one-dimensional strata instead).
+constexpr bool splits_2d_strata(const sampler_traits& sampler) noexcept {
+    return sampler.family == sampler_family::strata && !sampler.latin;
+}
+
+/// The table row of `kind`.  @throws std::invalid_argument for a value outside sampler_kind.
+const sampler_traits& traits(sampler_kind kind);
+
+/// The sampler's CLI name ("zero-two", "halton-zaremba", ...); "unknown" outside the enum.
+std::string_view sampler_name(sampler_kind kind) noexcept;
+
+/// Parse a CLI sampler name; std::nullopt when unknown.
+std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept;
+
+/// The CLI names of all samplers, in table order (for option lists and error messages).
+std::vector<std::string> sampler_names_list();
+/// All samplers in table order.
+const std::vector<sampler_kind>& all_samplers();
+
 /// The randomize modes `kind` accepts, standard first (random: standard only; stratified and
 /// lhs: standard and none; zero-two and the halton family: standard, none and scramble).
 std::vector<randomize_mode> randomize_modes(sampler_kind kind);

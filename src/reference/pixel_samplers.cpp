@@ -15,17 +15,6 @@ namespace strata::reference {
 
 namespace {
 
-bool is_hammersley(sampler_kind k) {
-    return k == sampler_kind::hammersley || k == sampler_kind::hammersley_zaremba;
-}
-
-bool is_zaremba(sampler_kind k) {
-    return k == sampler_kind::halton_zaremba || k == sampler_kind::hammersley_zaremba;
-}
-
-bool is_halton_family(sampler_kind k) {
-    return k == sampler_kind::halton || is_hammersley(k) || is_zaremba(k);
-}
 
 /// zero-two: the sequence point a slot uses.  pbrt-v2's two-level shuffle: the pixel's n * N points
 /// form N aligned blocks of n; the sample picks a block, the element a point inside it.
@@ -91,10 +80,11 @@ uint32_t strata_sample(const column& col, uint32_t dim_key, uint32_t spp, uint32
 } // namespace
 
 film_plan::film_plan(const film_config& f, const sample_layout& l)
-    : film(f), layout(l), seed_key(strata::reference::seed_key(f.seed)) {
+    : film(f), layout(l), sampler(&traits(f.sampler)), seed_key(strata::reference::seed_key(f.seed)) {
     // Halton family: column j gets the j-th prime (Hammersley: column 0 is s/N, then primes).
-    const bool hammersley = is_hammersley(f.sampler);
-    if (f.sampler == sampler_kind::stratified) {
+    const sampler_traits& sampler = *this->sampler;
+    const bool hammersley = sampler.hammersley;
+    if (splits_2d_strata(sampler)) {
         column_nx.resize(l.columns.size());
         for (size_t j = 0; j < l.columns.size(); ++j) {
             const column& col = l.columns[j];
@@ -104,7 +94,7 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
         }
     }
     // Only that family has bases: other samplers may have more columns than there are primes.
-    if (!is_halton_family(f.sampler)) return;
+    if (sampler.family != sampler_family::radical_inverse) return;
     column_base.resize(l.columns.size());
     for (size_t j = 0; j < l.columns.size(); ++j) {
         if (hammersley && j == 0)
@@ -123,23 +113,19 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
     const uint32_t pixel_key = absorb(absorb(plan.seed_key, px), py);
     const uint32_t dim_key = absorb(pixel_key, col.dimension_id);
 
-    switch (film.sampler) {
-    case sampler_kind::random:
+    const sampler_traits& sampler = *plan.sampler;
+    switch (sampler.family) {
+    case sampler_family::independent:
         return absorb(absorb(absorb(dim_key, purpose_random + col.component), sample), col.element);
-    case sampler_kind::stratified:
-        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, false,
-                             plan.column_nx[column_index]);
-    case sampler_kind::lhs:
-        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, true, 1);
-    case sampler_kind::zero_two:
+    case sampler_family::strata:
+        return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, sampler.latin,
+                             sampler.latin ? 1 : plan.column_nx[column_index]);
+    case sampler_family::zero_two:
         return zero_two(col, dim_key, spp, sample, randomized,
                         film.randomize == randomize_mode::standard);
-    case sampler_kind::halton:
-    case sampler_kind::hammersley:
-    case sampler_kind::halton_zaremba:
-    case sampler_kind::hammersley_zaremba: {
+    case sampler_family::radical_inverse: {
         const uint32_t base = plan.column_base[column_index];
-        const digit_fold fold = is_zaremba(film.sampler) ? digit_fold::zaremba : digit_fold::none;
+        const digit_fold fold = sampler.folded ? digit_fold::zaremba : digit_fold::none;
         if (base != 0 && film.randomize == randomize_mode::scramble) {
             // Random digit permutations (Faure and Tezuka 2002): they keep the radical inverse's
             // stratification of every b^k prefix, unlike the rotation, which only shifts it.

@@ -14,6 +14,7 @@ namespace strata::reference {
 struct film_plan {
     film_config film;
     sample_layout layout;
+    const sampler_traits* sampler;     ///< The film's row of the sampler table.
     uint32_t seed_key = 0;             ///< seed_key(film.seed).
     std::vector<uint32_t> column_base; ///< halton family: the prime of each column (0 = s/N).
     /// stratified: nx of strata_split(set size) of each column, found once per film rather than
