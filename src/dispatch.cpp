@@ -99,28 +99,44 @@ bool always() {
     return true;
 }
 
+// The entry: the kind, its one spelling (the namespace and folder of its kernels), then the table.
 #define STRATA_KERNEL_ENTRY(isa)                                                                   \
-    &kernel_fill<&kernels::isa::fill_tile, uint32_t>,                                              \
+    isa_kind::isa, #isa, &kernel_fill<&kernels::isa::fill_tile, uint32_t>,                         \
         &kernel_fill<&kernels::isa::fill_tile_float, float>, &kernels::isa::convert_to_float,      \
         &kernels::isa::fill_sequence, &kernels::isa::store_ceiling
 
-const std::array<implementation, 5> implementations{{
-    {"avx512icl", "AVX-512BW + GFNI + VBMI (Ice Lake / Zen 4 class): 16 lanes, GFNI bit reversal",
+constexpr std::array<implementation, 5> implementations{{
+    {"AVX-512BW + GFNI + VBMI (Ice Lake / Zen 4 class): 16 lanes, GFNI bit reversal",
      &has_avx512icl, STRATA_KERNEL_ENTRY(avx512icl)},
-    {"avx512", "AVX-512F/BW/DQ/VL/CD: 16 lanes, masked tail stores", &has_avx512,
+    {"AVX-512F/BW/DQ/VL/CD: 16 lanes, masked tail stores", &has_avx512,
      STRATA_KERNEL_ENTRY(avx512)},
-    {"avx2", "AVX2: 8 lanes", &has_avx2, STRATA_KERNEL_ENTRY(avx2)},
-    {"sse4.2", "SSE4.2: 4 lanes", &has_sse4_2, STRATA_KERNEL_ENTRY(sse4_2)},
-    {"scalar", "portable scalar reference (the specification)", &always, &scalar_fill_fixed,
-     &scalar_fill_float, &scalar_convert, nullptr, &scalar_store_ceiling},
+    {"AVX2: 8 lanes", &has_avx2, STRATA_KERNEL_ENTRY(avx2)},
+    {"SSE4.2: 4 lanes", &has_sse4_2, STRATA_KERNEL_ENTRY(sse4_2)},
+    {"portable scalar reference (the specification)", &always, isa_kind::scalar, "scalar",
+     &scalar_fill_fixed, &scalar_fill_float, &scalar_convert, nullptr, &scalar_store_ceiling},
 }};
 
 #undef STRATA_KERNEL_ENTRY
 
 } // namespace
 
+// The registry's order is isa_kind's order, so that an enum value indexes it.
+constexpr bool registry_in_enum_order() {
+    for (size_t i = 0; i < implementations.size(); ++i)
+        if (static_cast<size_t>(implementations[i].id) != i) return false;
+    return true;
+}
+static_assert(registry_in_enum_order(), "implementations must follow isa_kind's order");
+
 std::span<const implementation> registry() {
     return implementations;
+}
+
+const implementation& select(isa_kind kind) {
+    if (static_cast<size_t>(kind) >= implementations.size())
+        throw std::invalid_argument("isa must be an isa_kind, got " +
+                                    std::to_string(static_cast<long long>(kind)));
+    return select(implementations[static_cast<size_t>(kind)].name);
 }
 
 const implementation& select(std::string_view name) {

@@ -4,7 +4,8 @@
 #pragma once
 
 #include "prepared_film.hpp"
-#include "strata/engine.hpp"
+#include "strata/isa.hpp"
+#include "strata/tile.hpp"
 
 #include <cstdint>
 #include <span>
@@ -39,9 +40,10 @@ using store_fn = void (*)(float* dst, uint64_t count, float value);
 
 /// One implementation: a name, what it needs, and its function table.
 struct implementation {
-    std::string_view name;        ///< e.g. "avx512icl"; what STRATA_ISA and --isa accept.
     std::string_view description; ///< For `strata info`.
     bool (*supported)();          ///< Whether this CPU (and OS) can run it.
+    isa_kind id;                  ///< The enum value (registry order is enum order).
+    std::string_view name;        ///< isa_name(id); what STRATA_ISA and --isa accept.
     fill_fixed_fn fill_fixed;     ///< Fill a tile's fractions.
     fill_float_fn fill_float;     ///< Fill a tile's floats (conversion fused into the store).
     convert_fn convert;           ///< The final uint -> float conversion on its own.
@@ -55,5 +57,7 @@ std::span<const implementation> registry();
 /// Resolve "auto" (STRATA_ISA if set, else the best supported) or a name.
 /// @throws std::invalid_argument for an unknown name or one this CPU cannot run.
 const implementation& select(std::string_view name);
+/// The implementation of `kind`.  @throws std::invalid_argument as above.
+const implementation& select(isa_kind kind);
 
 } // namespace strata::dispatch

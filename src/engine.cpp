@@ -25,9 +25,8 @@ struct engine::impl {
     prepared_film prepared;
     const dispatch::implementation* implementation;
 
-    impl(const film_config& f, const scene_request& r, std::string_view isa)
-        : film(f), layout(resolve_layout(f, r)), prepared(f, layout),
-          implementation(&dispatch::select(isa)) {}
+    impl(const film_config& f, const scene_request& r, const dispatch::implementation& isa)
+        : film(f), layout(resolve_layout(f, r)), prepared(f, layout), implementation(&isa) {}
 
     void check(const tile_rect& rect) const {
         if (rect.width == 0 || rect.height == 0)
@@ -58,7 +57,9 @@ struct engine::impl {
 };
 
 engine::engine(const film_config& film, const scene_request& request, std::string_view isa)
-    : impl_(std::make_unique<impl>(film, request, isa)) {}
+    : impl_(std::make_unique<impl>(film, request, dispatch::select(isa))) {}
+engine::engine(const film_config& film, const scene_request& request, isa_kind isa)
+    : impl_(std::make_unique<impl>(film, request, dispatch::select(isa))) {}
 engine::~engine() = default;
 engine::engine(engine&&) noexcept = default;
 engine& engine::operator=(engine&&) noexcept = default;
@@ -80,6 +81,10 @@ const sample_layout& engine::layout() const {
 std::string_view engine::isa() const {
     if (!impl_) used_after_move();
     return impl_->implementation->name;
+}
+isa_kind engine::isa_id() const {
+    if (!impl_) used_after_move();
+    return impl_->implementation->id;
 }
 
 void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) const {
@@ -185,10 +190,23 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
     arena.execute(run);
 }
 
+std::string_view isa_name(isa_kind kind) noexcept {
+    const auto all = dispatch::registry();
+    return static_cast<size_t>(kind) < all.size() ? all[static_cast<size_t>(kind)].name
+                                                  : "unknown";
+}
+
+std::optional<isa_kind> parse_isa(std::string_view name) noexcept {
+    for (const auto& impl : dispatch::registry())
+        if (impl.name == name) return impl.id;
+    return std::nullopt;
+}
+
 std::vector<isa_info> list_isas() {
     std::vector<isa_info> out;
     for (const auto& impl : dispatch::registry())
-        out.push_back({std::string(impl.name), std::string(impl.description), impl.supported()});
+        out.push_back(
+            {impl.id, std::string(impl.name), std::string(impl.description), impl.supported()});
     return out;
 }
 

@@ -118,6 +118,17 @@ const std::vector<sampler_kind>& all_samplers() {
     return all;
 }
 
+std::optional<uint32_t> sample_layout::find(std::string_view name) const noexcept {
+    for (size_t i = 0; i < columns.size(); ++i)
+        if (columns[i].name == name) return static_cast<uint32_t>(i);
+    return std::nullopt;
+}
+
+uint32_t sample_layout::index_of(std::string_view name) const {
+    if (const auto i = find(name)) return *i;
+    throw std::out_of_range("the layout has no column '" + std::string(name) + "'");
+}
+
 std::pair<uint32_t, uint32_t> strata_split(uint32_t n) noexcept {
     uint32_t ny = 1;
     for (uint32_t d = 1; uint64_t{d} * d <= n; ++d)

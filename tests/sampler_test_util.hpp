@@ -33,10 +33,8 @@ inline pixel_values fetch_pixel(const engine& e, uint32_t x, uint32_t y) {
 
 /// Index of the column named `name` in the engine's layout (or -1).
 inline int column_index(const engine& e, const std::string& name) {
-    const auto& cols = e.layout().columns;
-    for (size_t i = 0; i < cols.size(); ++i)
-        if (cols[i].name == name) return static_cast<int>(i);
-    return -1;
+    const auto i = e.layout().find(name);
+    return i ? static_cast<int>(*i) : -1;
 }
 
 /// The request used by "full" layouts: lens, time, two 1D arrays and two 2D arrays.

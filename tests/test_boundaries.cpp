@@ -256,3 +256,63 @@ TEST(Boundaries, L2StarSumIsAccurateAtThousandsOfPoints) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Boundaries, IsasHaveOneSpellingAndAnEnum) {
+    const auto all = strata::list_isas();
+    ASSERT_EQ(all.size(), 5u);
+    for (const strata::isa_info& i : all) {
+        EXPECT_EQ(strata::isa_name(i.id), i.name);
+        EXPECT_EQ(strata::parse_isa(i.name), i.id);
+        EXPECT_EQ(i.name.find('.'), std::string::npos) << "one spelling: the kernels' namespace";
+    }
+    EXPECT_EQ(strata::isa_name(strata::isa_kind::sse4_2), "sse4_2");
+    EXPECT_FALSE(strata::parse_isa("sse4.2"));
+    EXPECT_FALSE(strata::parse_isa("auto"));
+    EXPECT_EQ(strata::isa_name(static_cast<strata::isa_kind>(77)), "unknown");
+    const strata::engine e(strata::test::film_of(strata::sampler_kind::lhs, 4), {},
+                           strata::isa_kind::scalar);
+    EXPECT_EQ(e.isa_id(), strata::isa_kind::scalar);
+    EXPECT_EQ(e.isa(), "scalar");
+    EXPECT_THROW(strata::engine(strata::test::film_of(strata::sampler_kind::lhs, 4), {},
+                                static_cast<strata::isa_kind>(77)),
+                 std::invalid_argument);
+}
+
+TEST(Boundaries, LayoutFindsColumnsByName) {
+    strata::scene_request r;
+    r.lens = true;
+    r.arrays_2d = {3};
+    const strata::sample_layout l =
+        strata::resolve_layout(strata::test::film_of(strata::sampler_kind::random, 1), r);
+    EXPECT_EQ(l.index_of("image.x"), 0u);
+    EXPECT_EQ(l.index_of("lens.v"), 3u);
+    EXPECT_EQ(l.index_of("array2d[0][2].y"), 9u);
+    EXPECT_EQ(l.columns[l.index_of("array2d[0][1].x")].element, 1u);
+    EXPECT_FALSE(l.find("time"));
+    EXPECT_THROW(l.index_of("time"), std::out_of_range);
+}
+
+TEST(Boundaries, EverySamplerHasOneTableRow) {
+    // The table is the single registration: names, enum order and mode lists come from it.
+    std::set<std::string_view> names;
+    for (size_t i = 0; i < std::size(strata::sampler_table); ++i) {
+        const strata::sampler_traits& row = strata::sampler_table[i];
+        EXPECT_EQ(static_cast<size_t>(row.kind), i);
+        EXPECT_TRUE(names.insert(row.name).second) << row.name;
+        EXPECT_EQ(strata::parse_sampler(row.name), row.kind);
+        EXPECT_EQ(&strata::traits(row.kind), &row);
+        EXPECT_NE(row.randomize_modes & strata::randomize_bit(strata::randomize_mode::standard),
+                  0u)
+            << "every sampler has a default randomization";
+        EXPECT_EQ(row.scramble.empty(),
+                  (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::scramble)) ==
+                      0)
+            << row.name << ": a scramble mode needs its description and the other way round";
+    }
+    EXPECT_EQ(strata::all_samplers().size(), std::size(strata::sampler_table));
+    EXPECT_THROW(strata::traits(static_cast<strata::sampler_kind>(8)), std::invalid_argument);
+}
+
+} // namespace

@@ -159,7 +159,7 @@ uint32_t parse_threads(const arguments& args) {
         parse_unsigned("--threads", args.value("--threads").value_or("0"), 0, 1024));
 }
 
-std::string parse_isa(const arguments& args) {
+std::string parse_isa_option(const arguments& args) {
     std::vector<std::string> names{"auto"};
     for (const isa_info& isa : list_isas())
         names.push_back(isa.name);

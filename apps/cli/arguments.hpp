@@ -72,7 +72,7 @@ uint32_t parse_threads(const arguments& args);
 
 /// --isa: "auto" or a compiled-in implementation name (list_isas()); whether this CPU runs it is
 /// checked when the engine is made.
-std::string parse_isa(const arguments& args);
+std::string parse_isa_option(const arguments& args);
 
 /// The worker threads a run really has: `threads` (0: all) capped at the cores.  Buffers are
 /// sized by this, not by the request.

@@ -203,7 +203,7 @@ generate_job parse_generate(const std::vector<std::string>& words) {
     }
     job.film = parse_film_options(args, base);
     job.threads = parse_threads(args);
-    job.isa = parse_isa(args);
+    job.isa = parse_isa_option(args);
     if (const auto tile = args.value("--tile"))
         std::tie(job.tile_width, job.tile_height) = parse_tile(*tile);
     job.out = args.required("--out");

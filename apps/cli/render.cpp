@@ -77,7 +77,7 @@ render_job parse_render(const std::vector<std::string>& words) {
     scene& s = job.scene_description;
     s.film = parse_film_options(args, s.film);
     job.threads = parse_threads(args);
-    job.isa = parse_isa(args);
+    job.isa = parse_isa_option(args);
     job.reference_spp = static_cast<uint32_t>(parse_unsigned(
         "--reference-spp", args.value("--reference-spp").value_or("1024"), 0, 1u << 16));
     job.reference_cache = args.value("--reference-cache").value_or(default_cache_directory());

@@ -87,10 +87,15 @@ void measure_accuracy(const sampler_config& config, const quality_options& optio
     e.fill_tile_fixed({0, 0, side, side}, fixed);
     auto as_float = [&](uint64_t k) { return double{to_unit_float(fixed[k])}; };
     auto as_double = [&](uint64_t k) { return to_unit_double(fixed[k]); };
-    // Columns 0-4 of the camera layout: image x, y, lens u, v, time.
+    // The camera layout's planes, by column name.
+    const sample_layout& layout = e.layout();
+    const uint64_t at_x = layout.index_of("image.x") * plane,
+                   at_y = layout.index_of("image.y") * plane,
+                   at_u = layout.index_of("lens.u") * plane,
+                   at_v = layout.index_of("lens.v") * plane, at_t = layout.index_of("time") * plane;
     auto sample_at = [&](uint64_t k, const auto& value) {
-        return camera_sample{value(k), value(plane + k), value(2 * plane + k), value(3 * plane + k),
-                             value(4 * plane + k)};
+        return camera_sample{value(at_x + k), value(at_y + k), value(at_u + k), value(at_v + k),
+                             value(at_t + k)};
     };
 
     const auto fs = integrands();
@@ -125,8 +130,8 @@ void measure_accuracy(const sampler_config& config, const quality_options& optio
     std::vector<double> xy(2 * uint64_t{spp}), x(spp), y(spp);
     auto load = [&](uint32_t p) {
         for (uint32_t s = 0; s < spp; ++s) {
-            x[s] = xy[2 * s] = as_float(uint64_t{p} * spp + s);
-            y[s] = xy[2 * s + 1] = as_float(plane + uint64_t{p} * spp + s);
+            x[s] = xy[2 * s] = as_float(at_x + uint64_t{p} * spp + s);
+            y[s] = xy[2 * s + 1] = as_float(at_y + uint64_t{p} * spp + s);
         }
     };
     cell.l2_pixels = pixels_for(uint64_t{1} << 25, spp, pixels);

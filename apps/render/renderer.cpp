@@ -205,36 +205,23 @@ struct column_map {
     std::vector<uint32_t> size_1d, size_2d; ///< effective n of each array
 
     explicit column_map(const sample_layout& layout) {
-        for (size_t c = 0; c < layout.columns.size(); ++c) {
-            const column& col = layout.columns[c];
-            const int i = static_cast<int>(c);
-            auto first_of = [&](std::vector<int>& cols, std::vector<uint32_t>& sizes) {
-                if (cols.size() <= col.array_index) {
-                    cols.resize(col.array_index + 1, -1);
-                    sizes.resize(col.array_index + 1, 0);
-                }
-                if (col.element == 0 && col.component == 0) {
-                    cols[col.array_index] = i;
-                    sizes[col.array_index] = col.array_size;
-                }
-            };
-            switch (col.kind) {
-            case dimension_kind::image:
-                (col.component == 0 ? image_x : image_y) = i;
-                break;
-            case dimension_kind::lens:
-                (col.component == 0 ? lens_u : lens_v) = i;
-                break;
-            case dimension_kind::time:
-                time = i;
-                break;
-            case dimension_kind::array_1d:
-                first_of(array_1d, size_1d);
-                break;
-            case dimension_kind::array_2d:
-                first_of(array_2d, size_2d);
-                break;
-            }
+        auto at = [&](const std::string& name) {
+            const auto i = layout.find(name);
+            return i ? static_cast<int>(*i) : -1;
+        };
+        image_x = at("image.x");
+        image_y = at("image.y");
+        lens_u = at("lens.u");
+        lens_v = at("lens.v");
+        time = at("time");
+        // Arrays in request order, each by its element 0 (2D: its x component).
+        for (int c; (c = at("array1d[" + std::to_string(array_1d.size()) + "][0]")) >= 0;) {
+            array_1d.push_back(c);
+            size_1d.push_back(layout.columns[c].array_size);
+        }
+        for (int c; (c = at("array2d[" + std::to_string(array_2d.size()) + "][0].x")) >= 0;) {
+            array_2d.push_back(c);
+            size_2d.push_back(layout.columns[c].array_size);
         }
     }
 };

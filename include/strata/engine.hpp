@@ -4,7 +4,9 @@
 /// a whole film, tile by tile, to a consumer, spread over cores with oneTBB.
 #pragma once
 
+#include "strata/isa.hpp"
 #include "strata/sampler.hpp"
+#include "strata/tile.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -15,38 +17,6 @@
 #include <vector>
 
 namespace strata {
-
-/// A rectangle of pixels: [x0, x0 + width) x [y0, y0 + height).
-struct tile_rect {
-    uint32_t x0 = 0;     ///< First column.
-    uint32_t y0 = 0;     ///< First row.
-    uint32_t width = 0;  ///< Columns, >= 1.
-    uint32_t height = 0; ///< Rows, >= 1.
-};
-
-/// Samples of one tile, structure of arrays: one plane per output column; inside a plane the
-/// pixels are in row-major order and the samples of a pixel are contiguous.  A buffer holds
-/// either every sample of its pixels (first_sample 0, spp the effective spp) or, for pixels too
-/// large for one buffer, the range [first_sample, first_sample + spp) of them.
-struct tile_buffer {
-    tile_rect rect;            ///< The pixels held.
-    uint32_t spp = 0;          ///< Samples held per pixel (the effective spp for whole pixels).
-    uint32_t first_sample = 0; ///< Sample index of each pixel's first held sample.
-    uint32_t columns = 0;      ///< Number of planes (sample_layout::columns.size()).
-    std::vector<float> values; ///< columns * (width * height * spp) floats.
-
-    /// Values per plane: width * height * spp.
-    uint64_t plane_size() const noexcept { return uint64_t{rect.width} * rect.height * spp; }
-    /// Plane `c` (all held samples of column c).  Unchecked: @pre c < columns.
-    float* plane(uint32_t c) noexcept { return values.data() + c * plane_size(); }
-    /// Plane `c`, read-only.
-    const float* plane(uint32_t c) const noexcept { return values.data() + c * plane_size(); }
-    /// The value of column c, held sample s, pixel (x, y) in tile-local coordinates.
-    /// Unchecked, like std::vector::operator[]: @pre x < width, y < height, s < spp, c < columns.
-    float at(uint32_t x, uint32_t y, uint32_t s, uint32_t c) const noexcept {
-        return plane(c)[(uint64_t{y} * rect.width + x) * spp + s];
-    }
-};
 
 /// Receives each finished tile.  Called from worker threads, possibly concurrently, in no
 /// particular order; the buffer is reused after the call returns.
@@ -78,8 +48,11 @@ struct generate_options {
 class engine {
   public:
     /// Validate and prepare.  @param isa "auto" or an implementation name from list_isas().
-    /// @throws std::invalid_argument naming the bad parameter and its allowed range.
+    /// @throws std::invalid_argument naming the bad parameter and its allowed range, or an ISA
+    ///         this CPU cannot run.
     engine(const film_config& film, const scene_request& request, std::string_view isa = "auto");
+    /// The same with the ISA as an enum value.
+    engine(const film_config& film, const scene_request& request, isa_kind isa);
     ~engine();
     engine(engine&&) noexcept;
     engine& operator=(engine&&) noexcept;
@@ -92,6 +65,8 @@ class engine {
     /// Name of the implementation in use ("scalar", ...).
     /// @throws std::logic_error on a moved-from engine.
     std::string_view isa() const;
+    /// The implementation in use.  @throws std::logic_error on a moved-from engine.
+    isa_kind isa_id() const;
 
     /// Fill `out` with the samples of `rect` (resized as needed).
     /// @throws std::invalid_argument if the rectangle is empty or leaves the film.
@@ -119,18 +94,5 @@ class engine {
     struct impl;
     std::unique_ptr<impl> impl_;
 };
-
-/// One implementation known to the dispatch registry.
-struct isa_info {
-    std::string name;        ///< e.g. "scalar".
-    std::string description; ///< Human-readable summary.
-    bool supported;          ///< Whether this CPU can run it.
-};
-
-/// Every implementation compiled into this build, best first.
-std::vector<isa_info> list_isas();
-
-/// The implementation "auto" selects on this CPU (honouring the STRATA_ISA environment variable).
-std::string default_isa();
 
 } // namespace strata

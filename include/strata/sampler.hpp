@@ -172,6 +172,13 @@ struct sample_layout {
     uint32_t strata_y = 1;             ///< stratified: strata along y; strata_x * strata_y == spp.
     std::vector<column> columns;       ///< The output columns.
     std::vector<std::string> warnings; ///< Roundings applied (e.g. spp 100 -> 128 for zero-two).
+
+    /// The index of the column named `name` ("lens.u", "array2d[1][0].x"; see column::name),
+    /// or std::nullopt when the layout has no such column.  Linear in the column count: look
+    /// columns up once per film, not per sample.
+    std::optional<uint32_t> find(std::string_view name) const noexcept;
+    /// find(), for a column that must exist.  @throws std::out_of_range naming the column.
+    uint32_t index_of(std::string_view name) const;
 };
 
 /// Dimension identities: image 0, lens 1, time 2, 1D array i -> 1024 + i, 2D array i -> 2048 + i.
