@@ -145,29 +145,58 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
     const uint64_t tiles_y = (f.height + tile_h - 1) / tile_h;
     const uint64_t items = tiles_x * tiles_y * chunks;
     std::atomic<uint64_t> done{0};
-    tbb::enumerable_thread_specific<tile_buffer> buffers;
+    // Work item -> (tile, sample range): items in order are the film in order.
+    auto fill_item = [&](uint64_t item, tile_buffer& buffer) {
+        const uint64_t t = item / chunks, chunk = item % chunks;
+        tile_rect rect;
+        rect.x0 = static_cast<uint32_t>((t % tiles_x) * tile_w);
+        rect.y0 = static_cast<uint32_t>((t / tiles_x) * tile_h);
+        rect.width = static_cast<uint32_t>(std::min<uint64_t>(tile_w, f.width - rect.x0));
+        rect.height = static_cast<uint32_t>(std::min<uint64_t>(tile_h, f.height - rect.y0));
+        const uint64_t first = chunk * chunk_samples;
+        impl_->fill(rect,
+                    {static_cast<uint32_t>(first),
+                     static_cast<uint32_t>(std::min(chunk_samples, spp - first))},
+                    buffer);
+    };
+    auto deliver = [&](const tile_buffer& buffer) {
+        consumer(buffer);
+        const uint64_t finished = done.fetch_add(1) + 1;
+        if (options.progress) options.progress(finished, items);
+    };
+    const int cores = tbb::info::default_concurrency();
+    const int threads = options.threads == 0 ? cores : static_cast<int>(options.threads);
 
+    if (options.in_order) {
+        // A window of 2 items per worker is generated in parallel, then handed over in order.
+        const uint64_t workers = static_cast<uint64_t>(std::min(threads, cores));
+        const uint64_t window = std::min<uint64_t>(2 * workers, items);
+        std::vector<tile_buffer> slots(window);
+        tbb::task_arena arena(static_cast<int>(workers));
+        for (uint64_t first = 0; first < items; first += window) {
+            const uint64_t count = std::min(window, items - first);
+            if (workers == 1 || count == 1)
+                for (uint64_t i = 0; i < count; ++i)
+                    fill_item(first + i, slots[i]);
+            else
+                arena.execute([&] {
+                    tbb::parallel_for(uint64_t{0}, count,
+                                      [&](uint64_t i) { fill_item(first + i, slots[i]); });
+                });
+            for (uint64_t i = 0; i < count; ++i)
+                deliver(slots[i]);
+        }
+        return;
+    }
+
+    tbb::enumerable_thread_specific<tile_buffer> buffers;
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
         tile_buffer& buffer = buffers.local();
         for (uint64_t item = range.begin(); item != range.end(); ++item) {
-            const uint64_t t = item / chunks, chunk = item % chunks;
-            tile_rect rect;
-            rect.x0 = static_cast<uint32_t>((t % tiles_x) * tile_w);
-            rect.y0 = static_cast<uint32_t>((t / tiles_x) * tile_h);
-            rect.width = static_cast<uint32_t>(std::min<uint64_t>(tile_w, f.width - rect.x0));
-            rect.height = static_cast<uint32_t>(std::min<uint64_t>(tile_h, f.height - rect.y0));
-            const uint64_t first = chunk * chunk_samples;
-            impl_->fill(rect,
-                        {static_cast<uint32_t>(first),
-                         static_cast<uint32_t>(std::min(chunk_samples, spp - first))},
-                        buffer);
-            consumer(buffer);
-            const uint64_t finished = done.fetch_add(1) + 1;
-            if (options.progress) options.progress(finished, items);
+            fill_item(item, buffer);
+            deliver(buffer);
         }
     };
-    const int threads =
-        options.threads == 0 ? tbb::info::default_concurrency() : static_cast<int>(options.threads);
     // Small work must not pay for waking workers: one thread, one item, or less than about
     // 50 microseconds of generation runs on the calling thread.
     constexpr uint64_t inline_values = uint64_t{1} << 16;

@@ -211,3 +211,38 @@ TEST(Engine, IsaSelection) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Engine, InOrderDeliveryIsFilmOrderOnTheCallingThread) {
+    // generate_options::in_order: what streaming output needs; tiles of one row, and pixels too
+    // large for a buffer in sample ranges, arrive in the order of the .npy file.
+    using namespace strata;
+    const engine e(test::film_of(sampler_kind::zero_two, 64, 7, 3, 2), test::full_request());
+    const uint64_t columns = e.layout().columns.size();
+    for (uint64_t max_values : {uint64_t{1} << 24, 3 * 64 * columns, 16 * columns}) {
+        generate_options o;
+        o.in_order = true;
+        o.tile_width = 7;
+        o.tile_height = 1;
+        o.max_tile_values = max_values;
+        uint64_t next = 0; // position in the file: (pixel * spp + sample)
+        const auto caller = std::this_thread::get_id();
+        e.generate(o, [&](const tile_buffer& t) {
+            EXPECT_EQ(std::this_thread::get_id(), caller);
+            ASSERT_EQ(t.rect.height, 1u);
+            const uint64_t at = (uint64_t{t.rect.y0} * 7 + t.rect.x0) * 64 + t.first_sample;
+            ASSERT_EQ(at, next) << "out of order";
+            tile_buffer whole;
+            e.fill_tile(t.rect, whole);
+            for (uint32_t c = 0; c < t.columns; ++c)
+                for (uint32_t x = 0; x < t.rect.width; ++x)
+                    for (uint32_t s = 0; s < t.spp; ++s)
+                        ASSERT_EQ(t.at(x, 0, s, c), whole.at(x, 0, t.first_sample + s, c));
+            next += uint64_t{t.rect.width} * t.spp;
+        });
+        EXPECT_EQ(next, 7u * 3 * 64) << max_values;
+    }
+}
+
+} // namespace

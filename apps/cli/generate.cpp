@@ -8,10 +8,6 @@
 
 #include "strata/strata.hpp"
 
-#include <oneapi/tbb/enumerable_thread_specific.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -88,31 +84,14 @@ nlohmann::ordered_json sidecar(const generate_job& job, const engine& eng, uint6
     return j;
 }
 
-/// --out -: the .npy stream on stdout, in pixel order, in a bounded window: chunks (a piece of a
-/// pixel row, or a sample range of one pixel too large for a chunk) are generated a window at a
-/// time in parallel, then written in order.  Returns the data bytes and their CRC-32.
+/// --out -: the .npy stream on stdout, in pixel order: engine::generate in film order over tiles
+/// that are pieces of one row (or sample ranges of one pixel too large for a piece), so memory is
+/// the window of buffers whatever the film.  Returns the data bytes and their CRC-32.
 std::pair<uint64_t, uint32_t> stream_film(const engine& eng, uint32_t threads) {
     const film_config& film = eng.film();
     const sample_layout& layout = eng.layout();
     const uint64_t spp = layout.spp, columns = layout.columns.size();
-    const uint32_t workers = effective_workers(threads);
-    // The window holds 2 chunks per worker, each worker one tile buffer: 3 chunk-sized buffers
-    // per worker, so the total is the budget whatever --threads asks for.
-    const uint64_t window = 2 * uint64_t{workers};
-    const uint64_t chunk_values =
-        std::max<uint64_t>(columns, buffer_budget_bytes / sizeof(float) / (3 * workers));
-    const uint64_t pixel_values = spp * columns;
-    const bool whole_pixels = pixel_values <= chunk_values;
-    const uint64_t chunk_width =
-        whole_pixels ? std::min<uint64_t>(chunk_values / pixel_values, film.width) : 1;
-    const uint64_t chunk_samples = whole_pixels ? spp : chunk_values / columns;
-    const uint64_t per_row = (film.width + chunk_width - 1) / chunk_width;
-    const uint64_t per_pixel = (spp + chunk_samples - 1) / chunk_samples;
-    const uint64_t chunks = per_row * per_pixel * film.height;
-    std::vector<std::vector<float>> interleaved(window);
-    tbb::enumerable_thread_specific<tile_buffer> tiles;
     std::signal(SIGPIPE, SIG_IGN); // a closed reader becomes EPIPE, reported below
-
     auto write_all = [](const void* data, size_t size) {
         const char* p = static_cast<const char*>(data);
         while (size > 0) {
@@ -127,37 +106,27 @@ std::pair<uint64_t, uint32_t> stream_film(const engine& eng, uint32_t threads) {
     };
     const std::string header = npy_header({film.height, film.width, spp, columns});
     write_all(header.data(), header.size());
+
+    generate_options options;
+    options.threads = threads;
+    options.in_order = true;
+    options.tile_width = film.width;
+    options.tile_height = 1;
+    // The engine holds 2 buffers per worker and the row below one more of the same size.
+    options.max_tile_values = std::max<uint64_t>(
+        1, buffer_budget_bytes / sizeof(float) / (2 * uint64_t{effective_workers(threads)} + 1));
+    progress_meter meter("generate", "chunks");
+    options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
     uint32_t crc = 0;
     uint64_t data_bytes = 0;
-    progress_meter meter("generate", "chunks");
-    tbb::task_arena arena(static_cast<int>(workers));
-    for (uint64_t first = 0; first < chunks; first += window) {
-        const uint64_t count = std::min(window, chunks - first);
-        arena.execute([&] {
-            tbb::parallel_for(uint64_t{0}, count, [&](uint64_t i) {
-                const uint64_t chunk = first + i;
-                const uint64_t piece = chunk / per_pixel, part = chunk % per_pixel;
-                tile_rect rect;
-                rect.y0 = static_cast<uint32_t>(piece / per_row);
-                rect.x0 = static_cast<uint32_t>((piece % per_row) * chunk_width);
-                rect.width = static_cast<uint32_t>(std::min<uint64_t>(chunk_width, film.width - rect.x0));
-                rect.height = 1;
-                const uint64_t s0 = part * chunk_samples;
-                tile_buffer& tile = tiles.local();
-                eng.fill_samples(rect, static_cast<uint32_t>(s0),
-                                 static_cast<uint32_t>(std::min(chunk_samples, spp - s0)), tile);
-                interleave_row(tile, 0, interleaved[i]);
-            });
-        });
-        for (uint64_t i = 0; i < count; ++i) {
-            const std::vector<float>& row = interleaved[i];
-            const size_t size = row.size() * sizeof(float);
-            crc = crc32_of(crc, row.data(), size);
-            write_all(row.data(), size);
-            data_bytes += size;
-        }
-        meter.update(first + count, chunks);
-    }
+    std::vector<float> row;
+    eng.generate(options, [&](const tile_buffer& tile) {
+        interleave_row(tile, 0, row);
+        const size_t size = row.size() * sizeof(float);
+        crc = crc32_of(crc, row.data(), size);
+        write_all(row.data(), size);
+        data_bytes += size;
+    });
     return {data_bytes, crc};
 }
 

@@ -63,15 +63,45 @@ int run_points(const points_job& job) {
                                  std::to_string(free_bytes) + " are free at '" +
                                  apps::clip_for_message(job.out) + "'");
     const bool hammersley = job.sequence.rfind("hammersley", 0) == 0;
-    radical_inverse_spec spec;
-    spec.fold =
+    const bool binary = is_binary(job.sequence);
+    radical_inverse_spec radical;
+    radical.fold =
         job.sequence.find("zaremba") != std::string::npos ? digit_fold::zaremba : digit_fold::none;
-    spec.scramble = job.scramble == "none"  ? digit_scramble::none
-                    : job.scramble == "xor" ? digit_scramble::shift
-                                            : digit_scramble::permutation;
-    spec.seed = job.seed;
-    const uint32_t xor_x = job.scramble == "xor" ? xor_scramble(job.seed, 0) : 0u;
-    const uint32_t xor_y = job.scramble == "xor" ? xor_scramble(job.seed, 1) : 0u;
+    radical.scramble = job.scramble == "none"  ? digit_scramble::none
+                       : job.scramble == "xor" ? digit_scramble::shift
+                                               : digit_scramble::permutation;
+    radical.seed = job.seed;
+    const bool scrambled = job.scramble == "xor";
+    // Coordinate j of point `row` (index start + row) exactly as a float: the 64-bit scalar
+    // functions, used past the batch path's 32-bit indices and below 2^-8 (where 32 fractional
+    // bits hold fewer than a float's 24 significant bits).
+    auto exact = [&](uint64_t row, uint64_t j) -> float {
+        const uint64_t index = job.start + row;
+        if (binary) {
+            const uint32_t mask = scrambled ? xor_scramble(job.seed, static_cast<uint32_t>(j)) : 0u;
+            return to_unit_float(j == 0 ? van_der_corput64(index, mask) : sobol2_64(index, mask));
+        }
+        if (hammersley && j == 0) return hammersley_first_float(row, count);
+        radical_inverse_spec spec = radical;
+        spec.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
+        return radical_inverse_float(spec, index);
+    };
+    // The batch path (dispatched ISA) for coordinate j: its 32-bit fractions.
+    auto batch_spec = [&](uint64_t j) {
+        sequence_spec spec;
+        if (binary) {
+            spec.kind = j == 0 ? sequence_kind::van_der_corput : sequence_kind::sobol2;
+            spec.scramble = scrambled ? xor_scramble(job.seed, static_cast<uint32_t>(j)) : 0u;
+        } else if (hammersley && j == 0) {
+            spec.kind = sequence_kind::hammersley_first;
+            spec.total = count;
+        } else {
+            spec.kind = sequence_kind::radical_inverse;
+            spec.radical = radical;
+            spec.radical.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
+        }
+        return spec;
+    };
 
     const std::string sidecar_path = job.out.substr(0, job.out.size() - 4) + ".json";
     npy_output data(job.out, {count, dims});
@@ -79,27 +109,21 @@ int run_points(const points_job& job) {
     progress_meter meter("points", "points");
     const uint64_t chunk_rows = std::max<uint64_t>(1, (uint64_t{1} << 20) / dims);
     std::vector<float> chunk;
+    std::vector<uint32_t> fractions;
     for (uint64_t first = 0; first < count; first += chunk_rows) {
         const uint64_t rows = std::min(chunk_rows, count - first);
         chunk.assign(rows * dims, 0.0f);
-        for (uint64_t r = 0; r < rows; ++r) {
-            const uint64_t row = first + r, index = job.start + row;
-            float* p = chunk.data() + r * dims;
-            if (job.sequence == "vdc") {
-                p[0] = to_unit_float(van_der_corput64(index, xor_x));
-            } else if (job.sequence == "sobol02") {
-                p[0] = to_unit_float(van_der_corput64(index, xor_x));
-                p[1] = to_unit_float(sobol2_64(index, xor_y));
-            } else {
-                for (uint64_t j = 0; j < dims; ++j) {
-                    if (hammersley && j == 0) {
-                        p[0] = hammersley_first_float(row, count);
-                        continue;
-                    }
-                    spec.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
-                    p[j] = radical_inverse_float(spec, index);
-                }
-            }
+        fractions.resize(rows);
+        for (uint64_t j = 0; j < dims; ++j) {
+            const sequence_spec spec = batch_spec(j);
+            const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
+            const uint64_t index = hammersley_column ? first : job.start + first;
+            const bool batch = hammersley_column || index + rows <= (uint64_t{1} << 32);
+            if (batch) fill_sequence_fixed32(spec, index, fractions);
+            for (uint64_t r = 0; r < rows; ++r)
+                chunk[r * dims + j] = batch && fractions[r] >= (1u << 24)
+                                          ? to_unit_float(fractions[r])
+                                          : exact(first + r, j);
         }
         data.write(first * dims, chunk.data(), chunk.size());
         meter.update(first + rows, count);

@@ -19,7 +19,8 @@
 namespace strata {
 
 /// Receives each finished tile.  Called from worker threads, possibly concurrently, in no
-/// particular order; the buffer is reused after the call returns.
+/// particular order (see generate_options::in_order for the other way); the buffer is reused
+/// after the call returns.
 using tile_consumer = std::function<void(const tile_buffer&)>;
 
 /// How generate() walks the film.
@@ -35,6 +36,11 @@ struct generate_options {
     uint64_t max_tile_values = uint64_t{1} << 24;
     /// Optional progress report (tiles done, tiles total), called from worker threads.
     std::function<void(uint64_t, uint64_t)> progress;
+    /// Deliver the tiles in film order (row-major tiles, a pixel's sample ranges in order), one
+    /// at a time on the calling thread, for consumers that stream: tiles are generated ahead in a
+    /// window of two per worker (so up to 2 x workers buffers of max_tile_values are held).  With
+    /// tile_height 1 and tile_width the film's width, film order is the order of the .npy file.
+    bool in_order = false;
 };
 
 /// A configured sampler for one film and scene request.  Immutable and thread-safe: any number of
