@@ -118,7 +118,8 @@ int run_points(const points_job& job) {
             const sequence_spec spec = batch_spec(j);
             const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
             const uint64_t index = hammersley_column ? first : job.start + first;
-            const bool batch = hammersley_column || index + rows <= (uint64_t{1} << 32);
+            constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
+            const bool batch = hammersley_column || (index < batch_end && rows <= batch_end - index);
             if (batch) fill_sequence_fixed32(spec, index, fractions);
             for (uint64_t r = 0; r < rows; ++r)
                 chunk[r * dims + j] = batch && fractions[r] >= (1u << 24)
