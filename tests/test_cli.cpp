@@ -253,6 +253,22 @@ TEST_F(Cli, InterruptedRunLeavesNoFiles) {
     EXPECT_TRUE(outputs().empty());
 }
 
+TEST_F(Cli, PointsXorMasksAreTheReadmesFormula) {
+    // The masks of README "Seeds and scrambles", computed there in Python from the formula:
+    // point 0 of vdc and sobol02 is 0, so its coordinates are the masks themselves.
+    const std::pair<uint64_t, std::pair<uint32_t, uint32_t>> expected[] = {
+        {0, {0x0fd73283u, 0xc09ea249u}}, {1, {0xd44d22e1u, 0xc4e37643u}}};
+    for (const auto& [seed, masks] : expected) {
+        std::vector<uint64_t> shape;
+        const auto d = produce("points --sequence sobol02 --count 1 --scramble xor --seed " +
+                                   std::to_string(seed),
+                               "m.npy", shape);
+        ASSERT_EQ(d.size(), 2u);
+        EXPECT_EQ(d[0], strata::to_unit_float(masks.first)) << seed;
+        EXPECT_EQ(d[1], strata::to_unit_float(masks.second)) << seed;
+    }
+}
+
 TEST_F(Cli, PointsMatchTheSequences) {
     std::vector<uint64_t> shape;
     auto d = produce("points --sequence halton --count 50 --start 1000 --dims 4", "h.npy", shape);
