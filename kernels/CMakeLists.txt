@@ -20,7 +20,7 @@ separate_arguments(strata_kernel_extra UNIX_COMMAND "${STRATA_KERNEL_EXTRA_FLAGS
 
 set(STRATA_KERNEL_OBJECTS "")
 foreach(isa sse4_2 avx2 avx512 avx512icl)
-  add_library(strata_kernels_${isa} OBJECT ${isa}/pixel_kernels.cpp)
+  add_library(strata_kernels_${isa} OBJECT ${isa}/kernels.cpp)
   # -O3 in every build type: it is worth about 30 % on the pixel kernels here, and g++ 12
   # cannot compile xsimd's AVX-512 select at -O0 anyway (Debug).  g++ 12 reports false
   # (maybe-)uninitialized warnings inside its own avx512fintrin.h (__Y), so those are off here.

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-/// Declares what every kernel translation unit (kernels/common/pixel_kernels.inl) defines.
+/// Declares what every kernel translation unit (kernels/common/kernels.inl) defines.
 #define STRATA_DECLARE_KERNELS(isa)                                                                \
     namespace strata::kernels::isa {                                                               \
     void fill_tile(const kernel_plan& plan, const kernel_tile& tile);                              \

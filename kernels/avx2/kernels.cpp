@@ -1,0 +1,10 @@
+// SPDX-License-Identifier: MIT
+// The kernels compiled for avx2 (flags: see kernels/CMakeLists.txt): the portable primitives
+// and those of kernels/avx2/, under the common bodies.
+#define STRATA_KERNEL_NS avx2
+#define STRATA_KERNEL_ARCH xsimd::avx2
+#define STRATA_KERNEL_TAG strata::kernels::avx2_tag
+#include "kernels/common/vector_types.inl"
+#include "kernels/common/primitives.inl"
+#include "kernels/avx2/primitives.inl"
+#include "kernels/common/kernels.inl"

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// AVX2 primitives (avx2_tag; also what AVX-512 builds on where it has nothing better): hardware
+// gathers, vpermd tables and vpmuludq products.
+namespace strata::kernels::STRATA_KERNEL_NS {
+namespace {
+
+STRATA_INLINE vec mulhi32(vec a, vec b, avx2_tag) {
+    const __m256i even = _mm256_srli_epi64(_mm256_mul_epu32(a, b), 32);
+    const __m256i odd = _mm256_mul_epu32(_mm256_srli_epi64(a, 32), _mm256_srli_epi64(b, 32));
+    return _mm256_blend_epi32(even, odd, 0xAA);
+}
+
+constexpr uint32_t register_table_entries(avx2_tag) {
+    return 8;
+}
+
+/// A table of at most 8 entries is one vpermd; larger ones a hardware gather.
+STRATA_INLINE vec lookup(const uint32_t* table, uint32_t size, vec index, avx2_tag) {
+    if (size <= 8) return _mm256_permutevar8x32_epi32(vec::load_unaligned(table), index);
+    return _mm256_i32gather_epi32(reinterpret_cast<const int*>(table), index, 4);
+}
+
+} // namespace
+} // namespace strata::kernels::STRATA_KERNEL_NS

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+// Hashing and hash permutations, lane by lane (reference: src/reference/hash.hpp).
+namespace strata::kernels::STRATA_KERNEL_NS {
+namespace {
+
+STRATA_INLINE vec mix32(vec x) {
+    x ^= x >> 16;
+    x *= vec(0x7feb352du);
+    x ^= x >> 15;
+    x *= vec(0x846ca68bu);
+    x ^= x >> 16;
+    return x;
+}
+
+STRATA_INLINE vec absorb(vec key, vec word) {
+    return mix32(key ^ (word * vec(0x9e3779b9u) + vec(0x7f4a7c15u)));
+}
+
+STRATA_INLINE vec absorb(vec key, uint32_t word) {
+    return mix32(key ^ vec(word * 0x9e3779b9u + 0x7f4a7c15u));
+}
+
+/// The round keys of one hash permutation, derived once from its key (reference: permute).
+struct permutation_keys {
+    vec k0, odd1, k2, k1s, odd0;
+};
+
+STRATA_INLINE permutation_keys permutation_keys_of(vec key) {
+    const vec k0 = absorb(key, permute_round_0), k1 = absorb(key, permute_round_1),
+              k2 = absorb(key, permute_round_2);
+    return {k0, k1 | vec(1u), k2, k1 >> 7, (k0 >> 3) | vec(1u)};
+}
+
+/// Cycle-walking hash permutation of [0, n), lane by lane: lanes that land outside [0, n) walk
+/// again while the others keep their result (reference: permute).
+/// One pass of the keyed w-bit bijection.  The reference masks after every step; here only the
+/// xorshifts need a clean value, because the low w bits of a xor, add or multiply depend only on
+/// the low w bits of its operands, so the results are identical.
+STRATA_INLINE vec permutation_round(vec x, vec m, int half, const permutation_keys& k) {
+    vec y = ((x ^ k.k0) * k.odd1) & m;
+    y ^= y >> half;
+    y = ((y + k.k2) * vec(permute_multiplier)) & m;
+    y ^= y >> half;
+    y = ((y ^ k.k1s) * k.odd0) & m;
+    return y ^ (y >> half);
+}
+
+STRATA_INLINE vec permute(vec index, uint32_t n, const permutation_keys& k) {
+    if (n <= 1) return vec(0u);
+    const int width = 32 - __builtin_clz(n - 1);
+    const vec m(width == 32 ? ~0u : (1u << width) - 1u);
+    const int half = (width + 1) / 2;
+    vec x = permutation_round(index, m, half, k);
+    if ((n & (n - 1)) == 0) return x; // a power of two: already a bijection of [0, n)
+    const vec limit(n);
+    for (mask walking = x >= limit; xsimd::any(walking); walking = walking & (x >= limit))
+        x = xsimd::select(walking, permutation_round(x, m, half, k), x);
+    return x;
+}
+
+STRATA_INLINE vec permute(vec index, uint32_t n, vec key) {
+    if (n <= 1) return vec(0u);
+    return permute(index, n, permutation_keys_of(key));
+}
+
+} // namespace
+} // namespace strata::kernels::STRATA_KERNEL_NS

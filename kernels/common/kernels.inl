@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// The kernels of one ISA, after kernels/common/vector_types.inl and the ISA's primitives: the
+// hashing, the base-2 sequences, the pixel bodies, the tile walks, the sequence batches, and
+// the entry points declared in kernels/kernels.hpp.
+#include "kernels/common/hash.inl"
+#include "kernels/common/base2_sequences.inl"
+#include "kernels/common/pixel_bodies.inl"
+#include "kernels/common/tile_walks.inl"
+#include "kernels/common/sequence_fill.inl"
+
+namespace strata::kernels::STRATA_KERNEL_NS {
+
+/// Convert `count` fractions to floats (see convert.hpp); `in` and `out` may not overlap.
+void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
+    uint64_t i = 0;
+    for (; i + lanes <= count; i += lanes)
+        unit_float(vec::load_unaligned(in + i), tag{}).store_unaligned(out + i);
+    if (i < count) {
+        alignas(64) uint32_t tail_in[lanes] = {};
+        alignas(64) float tail_out[lanes];
+        std::memcpy(tail_in, in + i, (count - i) * sizeof(uint32_t));
+        unit_float(vec::load_aligned(tail_in), tag{}).store_aligned(tail_out);
+        std::memcpy(out + i, tail_out, (count - i) * sizeof(float));
+    }
+}
+
+/// The store ceiling: fill dst[0, count) with `value` as fast as this ISA stores (4 vectors per
+/// step), the roof that benchmarks divide generation speed by.
+void store_ceiling(float* dst, uint64_t count, float value) {
+    const fvec v(value);
+    uint64_t i = 0;
+    for (; i + 4 * lanes <= count; i += 4 * lanes) {
+        v.store_unaligned(dst + i);
+        v.store_unaligned(dst + i + lanes);
+        v.store_unaligned(dst + i + 2 * lanes);
+        v.store_unaligned(dst + i + 3 * lanes);
+    }
+    for (; i + lanes <= count; i += lanes)
+        v.store_unaligned(dst + i);
+    for (; i < count; ++i) // the benchmarks' sizes are whole vectors; this only keeps it correct
+        dst[i] = value;
+}
+
+/// Fill every column of one tile with 32-bit fractions (see kernel_plan.hpp).
+void fill_tile(const kernel_plan& plan, const kernel_tile& tile) {
+    fill<false>(plan, tile);
+}
+
+/// Fill every column of one tile with floats: the fractions converted as to_unit_float does.
+void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile) {
+    fill<true>(plan, tile);
+}
+
+} // namespace strata::kernels::STRATA_KERNEL_NS
+
+#undef STRATA_INLINE

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// The portable primitives (generic_tag): plain xsimd code that every ISA can run.  The ISA
+// folders overload some of them with raw intrinsics (kernels/<isa>/primitives.inl); the
+// overload for the nearest tag wins.  Bit for bit the same results on every ISA.
+namespace strata::kernels::STRATA_KERNEL_NS {
+namespace {
+
+/// Reverse the 32 bits of every lane: five swap stages.
+STRATA_INLINE vec reverse_bits(vec v, generic_tag) {
+    v = (v << 16) | (v >> 16);
+    v = ((v & vec(0x00ff00ffu)) << 8) | ((v >> 8) & vec(0x00ff00ffu));
+    v = ((v & vec(0x0f0f0f0fu)) << 4) | ((v >> 4) & vec(0x0f0f0f0fu));
+    v = ((v & vec(0x33333333u)) << 2) | ((v >> 2) & vec(0x33333333u));
+    v = ((v & vec(0x55555555u)) << 1) | ((v >> 1) & vec(0x55555555u));
+    return v;
+}
+
+/// High 32 bits of a * b per lane: four 16 x 16-bit partial products, exact in 32 bits.
+STRATA_INLINE vec mulhi32(vec a, vec b, generic_tag) {
+    const vec lo16(0xffffu);
+    const vec al = a & lo16, ah = a >> 16, bl = b & lo16, bh = b >> 16;
+    const vec ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+    const vec middle = (ll >> 16) + (lh & lo16) + (hl & lo16);
+    return hh + (lh >> 16) + (hl >> 16) + (middle >> 16);
+}
+
+/// How many entries a table may have to be read by one in-register permutation (0: none).
+constexpr uint32_t register_table_entries(generic_tag) {
+    return 0;
+}
+
+/// table[index] per lane.  Tables hold at least `lanes` entries (padded by the engine).
+STRATA_INLINE vec lookup(const uint32_t* table, uint32_t, vec index, generic_tag) {
+    alignas(64) uint32_t idx[lanes], out[lanes];
+    index.store_aligned(idx);
+    for (int i = 0; i < lanes; ++i)
+        out[i] = table[idx[i]];
+    return vec::load_aligned(out);
+}
+
+/// to_unit_float lane by lane: the largest float <= u / 2^32 (reference:
+/// include/strata/convert.hpp).  Clear the bits below the 24 most significant: smear the top bit
+/// down, shift the smear past the 24 bits that stay, and mask.  The conversion of what is left
+/// is then exact.
+STRATA_INLINE fvec unit_float(vec u, generic_tag) {
+    vec smear = u | (u >> 1);
+    smear |= smear >> 2;
+    smear |= smear >> 4;
+    smear |= smear >> 8;
+    smear |= smear >> 16;
+    const vec kept = u & ~(smear >> 24);
+    return xsimd::batch_cast<float>(kept) * fvec(0x1p-32f);
+}
+
+/// Store the first `count` (< lanes) lanes of v at dst: the full vector was computed by the same
+/// code; only `count` lanes land.
+template <class V, class T>
+STRATA_INLINE void store_tail(T* dst, V v, uint32_t count, generic_tag) {
+    alignas(64) T lanes_out[lanes];
+    v.store_aligned(lanes_out);
+    std::memcpy(dst, lanes_out, count * sizeof(T));
+}
+
+} // namespace
+} // namespace strata::kernels::STRATA_KERNEL_NS

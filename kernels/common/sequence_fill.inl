@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+// Batches of the 1D sequences (reference: src/reference/sequences.cpp; planned by
+// src/sequence_batch.cpp).
+namespace strata::kernels::STRATA_KERNEL_NS {
+
+/// out[i] = the sequence's 32-bit fraction at index first + i, for i < count.
+/// @pre first + count <= 2^32 (hammersley_first: <= total).
+/// Van der Corput or Sobol' (both linear over GF(2)) of consecutive indices.  Inside an aligned
+/// block of 256 indices, f(base + k) = f(base) ^ f(k): one scalar evaluation per block, then one
+/// XOR with a table of the first 256 points per vector (limits.md, kernel (f)).  Blocks the range
+/// only partly covers are evaluated lane by lane.
+template <bool sobol>
+void fill_linear_sequence(uint32_t scramble, uint64_t first, uint32_t* out, uint64_t count) {
+    constexpr uint32_t block = 256;
+    const vec iota = lane_indices();
+    auto point = [](vec index) { return sobol ? sobol2(index) : reverse_bits(index, tag{}); };
+    alignas(64) uint32_t table[block];
+    for (uint32_t k = 0; k < block; k += lanes)
+        point(vec(k) + iota).store_aligned(table + k);
+    uint64_t done = 0;
+    while (done < count) {
+        const uint64_t index = first + done;
+        const uint64_t in_block = index % block;
+        // No std::min here: kernel TUs keep to their own namespace (no shared inline code).
+        const uint64_t take = block - in_block < count - done ? block - in_block : count - done;
+        if (in_block == 0 && take == block) {
+            // f(base) for the block: its lowest lane (the table's entry 0 is f(0) = 0).
+            alignas(64) uint32_t head[lanes];
+            point(vec(static_cast<uint32_t>(index))).store_aligned(head);
+            const vec base(head[0] ^ scramble);
+            for (uint32_t k = 0; k < block; k += lanes)
+                (base ^ vec::load_aligned(table + k)).store_unaligned(out + done + k);
+        } else {
+            for (uint64_t k = 0; k < take; k += lanes) {
+                const vec v = point(vec(static_cast<uint32_t>(index + k)) + iota) ^ vec(scramble);
+                const uint64_t left = take - k;
+                store<false>(out, done + k, v,
+                             left < static_cast<uint64_t>(lanes) ? static_cast<uint32_t>(left)
+                                                                 : lanes);
+            }
+        }
+        done += take;
+    }
+}
+
+void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uint64_t count) {
+    if (plan.kind == sequence_kind::van_der_corput)
+        return fill_linear_sequence<false>(plan.scramble, first, out, count);
+    if (plan.kind == sequence_kind::sobol2)
+        return fill_linear_sequence<true>(plan.scramble, first, out, count);
+    const vec iota = lane_indices();
+    vec index = vec(static_cast<uint32_t>(first)) + iota;
+    // Hammersley's i / N advances by lanes / N per vector: an exact fixed-point step with carry.
+    vec ham_value(0u), ham_rem(0u);
+    uint32_t step_q = 0, step_r = 0;
+    if (plan.kind == sequence_kind::hammersley_first) {
+        alignas(64) uint32_t v0[lanes], r0[lanes];
+        for (int i = 0; i < lanes; ++i) {
+            const unsigned __int128 num = static_cast<unsigned __int128>(first + i) << 32;
+            v0[i] = static_cast<uint32_t>(num / plan.total);
+            r0[i] = static_cast<uint32_t>(num % plan.total);
+        }
+        ham_value = vec::load_aligned(v0);
+        ham_rem = vec::load_aligned(r0);
+        const unsigned __int128 step = static_cast<unsigned __int128>(lanes) << 32;
+        step_q = static_cast<uint32_t>(step / plan.total);
+        step_r = static_cast<uint32_t>(step % plan.total);
+    }
+    const vec base(plan.base), magic(plan.magic), quotient(plan.quotient),
+        remainder(plan.remainder);
+    auto divide = [&](vec n) { // floor(n / base), exact for every 32-bit n
+        const vec t = mulhi32(magic, n, tag{});
+        return (t + ((n - t) >> 1)) >> static_cast<int>(plan.shift);
+    };
+    for (uint64_t done = 0; done < count;
+         done += lanes, index += vec(static_cast<uint32_t>(lanes))) {
+        vec v;
+        switch (plan.kind) {
+        case sequence_kind::van_der_corput:
+            v = reverse_bits(index, tag{}) ^ vec(plan.scramble);
+            break;
+        case sequence_kind::sobol2:
+            v = sobol2(index) ^ vec(plan.scramble);
+            break;
+        case sequence_kind::hammersley_first:
+            v = ham_value;
+            break;
+        case sequence_kind::radical_inverse: {
+            // Digits of the index, least significant first, then the exact nested floor
+            // F_k = floor((e_k 2^32 + F_{k+1}) / b) from the deepest digit up (reference: the
+            // identity floor((a + floor(y)) / b) = floor((a + y) / b)).  The product e_k 2^32 is
+            // split as e_k (Q b + R) so every step stays in 32 bits: b < 2^16.
+            vec digit[32];
+            vec n = index;
+            for (uint32_t k = 0; k < plan.digits; ++k) {
+                const vec q = divide(n);
+                digit[k] = n - q * base;
+                n = q;
+            }
+            vec f(plan.folded ? plan.tail : 0u);
+            for (uint32_t k = plan.digits; k-- > 0;) {
+                vec e = digit[k];
+                if (plan.folded) {
+                    e += vec(k % plan.base);
+                    e = xsimd::select(e >= base, e - base, e);
+                }
+                const vec f_div = divide(f);
+                const vec f_mod = f - f_div * base;
+                f = e * quotient + f_div + divide(e * remainder + f_mod);
+            }
+            v = f;
+            break;
+        }
+        }
+        const uint64_t left = count - done;
+        store<false>(out, done, v,
+                     left < static_cast<uint64_t>(lanes) ? static_cast<uint32_t>(left) : lanes);
+        if (plan.kind == sequence_kind::hammersley_first) {
+            ham_value += vec(step_q);
+            ham_rem += vec(step_r);
+            const mask carry = (ham_rem >= vec(static_cast<uint32_t>(plan.total))) |
+                               (ham_rem < vec(step_r)); // wrapped past 2^32
+            ham_rem =
+                xsimd::select(carry, ham_rem - vec(static_cast<uint32_t>(plan.total)), ham_rem);
+            ham_value = xsimd::select(carry, ham_value + vec(1u), ham_value);
+        }
+    }
+}
+
+} // namespace strata::kernels::STRATA_KERNEL_NS

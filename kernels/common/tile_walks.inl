@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+// The tile walks: which (pixel, sample) pairs each vector holds, the keys per pixel or per lane,
+// and the stores (integers first, floats last, converted once).
+namespace strata::kernels::STRATA_KERNEL_NS {
+namespace {
+
+/// Store the first `count` lanes of v at element `offset` of the tile's planes: as 32-bit
+/// fractions, or converted to float right here (integers first, floats last, converted once).
+template <bool to_float>
+STRATA_INLINE void store(void* out, uint64_t offset, vec v, uint32_t count) {
+    if constexpr (to_float) {
+        const fvec f = unit_float(v, tag{});
+        float* dst = static_cast<float*>(out) + offset;
+        if (count == static_cast<uint32_t>(lanes))
+            f.store_unaligned(dst);
+        else
+            store_tail(dst, f, count, tag{});
+    } else {
+        uint32_t* dst = static_cast<uint32_t*>(out) + offset;
+        if (count == static_cast<uint32_t>(lanes))
+            v.store_unaligned(dst);
+        else
+            store_tail(dst, v, count, tag{});
+    }
+}
+
+STRATA_INLINE vec lane_indices() {
+    alignas(64) uint32_t iota[lanes];
+    for (int i = 0; i < lanes; ++i)
+        iota[i] = static_cast<uint32_t>(i);
+    return vec::load_aligned(iota);
+}
+
+/// Any spp or sample range: walk the tile's (pixel, sample) pairs `lanes` at a time in output
+/// order, with keys per lane.  Pixel coordinates and sample positions advance by constant steps
+/// with one conditional wrap each, so no lane needs a division.  A lane's sample index is its
+/// position in the pixel's range plus the range's first sample.
+template <bool to_float, class Body>
+void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
+    const kernel_plan plan = shared_plan; // local copies, as in walk_pixels
+    const kernel_tile tile = shared_tile;
+    const uint32_t spp = tile.sample_count; // positions per pixel; plan.spp stays the film's
+    const uint64_t total = tile.plane_size;
+    const uint32_t ds = lanes % spp, dp = lanes / spp;
+    const uint32_t dpx = dp % tile.width, dpy = dp / tile.width;
+    alignas(64) uint32_t s0[lanes], px0[lanes], py0[lanes];
+    for (int i = 0; i < lanes; ++i) {
+        const uint32_t p = static_cast<uint32_t>(i) / spp;
+        s0[i] = static_cast<uint32_t>(i) % spp;
+        px0[i] = p % tile.width;
+        py0[i] = p / tile.width;
+    }
+    vec s = vec::load_aligned(s0), px = vec::load_aligned(px0), py = vec::load_aligned(py0);
+    const vec spp_v(spp), width_v(tile.width), seed(plan.seed_key);
+    const vec x0(tile.x0), y0(tile.y0), first_sample(tile.sample_first);
+    for (uint64_t first = 0; first < total; first += lanes) {
+        const auto count = static_cast<uint32_t>(
+            total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
+        const vec pixel_key = absorb(absorb(seed, x0 + px), y0 + py);
+        for (uint32_t c = 0; c < plan.column_count; ++c) {
+            const kernel_column col = plan.columns[c];
+            column_keys k;
+            for (vec& v : k.v)
+                v = vec(0u);
+            body.keys(plan, col, pixel_key, k);
+            store<to_float>(tile.out, c * tile.plane_size + first, body.value(plan, col, k, s + first_sample),
+                            count);
+        }
+        // Advance every lane by `lanes` positions: s += lanes mod spp, with carry into the pixel.
+        s += vec(ds);
+        const mask carry = s >= spp_v;
+        s = xsimd::select(carry, s - spp_v, s);
+        px += vec(dpx) + xsimd::select(carry, vec(1u), vec(0u));
+        py += vec(dpy);
+        const mask wrap = px >= width_v;
+        px = xsimd::select(wrap, px - width_v, px);
+        py = xsimd::select(wrap, py + vec(1u), py);
+    }
+}
+
+template <class Body>
+constexpr bool has_pair = requires(const Body& b, const kernel_plan& p, const kernel_column& c,
+                                   const column_keys& k, vec s, vec& out) {
+    b.pair(p, c, c, k, k, s, out, out);
+};
+
+/// Whether columns c and c + 1 are the two components of one 2D dimension (or array element).
+STRATA_INLINE bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
+    if (c + 1 >= plan.column_count) return false;
+    const kernel_column &x = plan.columns[c], &y = plan.columns[c + 1];
+    return x.two_d && x.component == 0 && y.component == 1 && x.dimension_id == y.dimension_id &&
+           x.element == y.element;
+}
+
+/// walk_pixels for a pair of columns: both components of each sample from one pair() call.
+template <bool to_float, class Body>
+STRATA_INLINE void walk_pair(const kernel_plan& plan, const kernel_tile& tile, const Body& body,
+                             uint32_t c, vec pixel_key, uint32_t first_pixel, uint32_t batch) {
+    const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
+    // Local copies: the output stores cannot alias them, so per-column work leaves the loop.
+    const kernel_column cx = plan.columns[c], cy = plan.columns[c + 1];
+    column_keys kx, ky;
+    for (int i = 0; i < column_keys::count; ++i)
+        kx.v[i] = ky.v[i] = vec(0u);
+    body.pair_keys(plan, cx, pixel_key, kx, ky);
+    alignas(64) uint32_t store_x[column_keys::count * lanes], store_y[column_keys::count * lanes];
+    for (int i = 0; i < column_keys::count; ++i) {
+        kx.v[i].store_aligned(store_x + i * lanes);
+        ky.v[i].store_aligned(store_y + i * lanes);
+    }
+    const vec iota = lane_indices();
+    uint64_t offset = uint64_t{first_pixel} * spp;
+    uint32_t q = 0;
+    if (vectors_per_pixel == 1) {
+        // Two pixels per step: two independent permutation chains in flight.
+        for (; q + 2 <= batch; q += 2, offset += 2 * lanes) {
+            const broadcast_keys ax{store_x, q}, ay{store_y, q}, bx{store_x, q + 1},
+                by{store_y, q + 1};
+            vec x0, y0, x1, y1;
+            body.pair(plan, cx, cy, ax, ay, iota, x0, y0);
+            body.pair(plan, cx, cy, bx, by, iota, x1, y1);
+            store<to_float>(tile.out, c * tile.plane_size + offset, x0, lanes);
+            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset, y0, lanes);
+            store<to_float>(tile.out, c * tile.plane_size + offset + lanes, x1, lanes);
+            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset + lanes, y1, lanes);
+        }
+    }
+    for (; q < batch; ++q) {
+        const broadcast_keys mx{store_x, q}, my{store_y, q};
+        for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
+            vec x, y;
+            body.pair(plan, cx, cy, mx, my, vec(j * lanes) + iota, x, y);
+            store<to_float>(tile.out, c * tile.plane_size + offset, x, lanes);
+            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset, y, lanes);
+        }
+    }
+}
+
+/// spp a multiple of the lane count: every sample vector lies inside one pixel.  Keys are
+/// derived for `lanes` pixels at once (one pixel per lane), then broadcast to each pixel's
+/// sample vectors, so their cost is shared by all of a pixel's samples.
+template <bool to_float, class Body>
+void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
+    // Local copies: intrinsic stores may alias anything, so fields read through references would
+    // be reloaded after every store; locals whose address stays here cannot be hit by them.
+    const kernel_plan plan = shared_plan;
+    const kernel_tile tile = shared_tile;
+    const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
+    const uint32_t pixels = tile.width * tile.height;
+    const vec iota = lane_indices(), seed(plan.seed_key);
+    alignas(64) uint32_t px_store[lanes], py_store[lanes];
+    alignas(64) uint32_t key_store[column_keys::count * lanes];
+    uint32_t cursor_x = 0, cursor_y = 0; // tile-local coordinates of the batch's next pixel
+    for (uint32_t first_pixel = 0; first_pixel < pixels; first_pixel += lanes) {
+        const uint32_t batch = pixels - first_pixel < static_cast<uint32_t>(lanes)
+                                   ? pixels - first_pixel
+                                   : static_cast<uint32_t>(lanes);
+        // Walk the pixels' coordinates with a cursor: no division per pixel.
+        for (int i = 0; i < lanes; ++i) {
+            px_store[i] = tile.x0 + cursor_x;
+            py_store[i] = tile.y0 + cursor_y;
+            if (++cursor_x == tile.width) {
+                cursor_x = 0;
+                ++cursor_y;
+            }
+        }
+        const vec pixel_key =
+            absorb(absorb(seed, vec::load_aligned(px_store)), vec::load_aligned(py_store));
+        for (uint32_t c = 0; c < plan.column_count; ++c) {
+            if constexpr (has_pair<Body>) {
+                if (pairs_with_next(plan, c)) {
+                    walk_pair<to_float>(plan, tile, body, c, pixel_key, first_pixel, batch);
+                    ++c;
+                    continue;
+                }
+            }
+            const kernel_column col = plan.columns[c];
+            column_keys k;
+            for (vec& v : k.v)
+                v = vec(0u);
+            body.keys(plan, col, pixel_key, k);
+            for (int i = 0; i < column_keys::count; ++i)
+                k.v[i].store_aligned(key_store + i * lanes);
+            uint64_t offset = c * tile.plane_size + uint64_t{first_pixel} * spp;
+            uint32_t q = 0;
+            if (vectors_per_pixel == 1) // two pixels per step, as in walk_pair
+                for (; q + 2 <= batch; q += 2, offset += 2 * lanes) {
+                    const vec a = body.value(plan, col, broadcast_keys{key_store, q}, iota);
+                    const vec b = body.value(plan, col, broadcast_keys{key_store, q + 1}, iota);
+                    store<to_float>(tile.out, offset, a, lanes);
+                    store<to_float>(tile.out, offset + lanes, b, lanes);
+                }
+            for (; q < batch; ++q) {
+                const broadcast_keys mine{key_store, q};
+                for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes)
+                    store<to_float>(tile.out, offset,
+                                    body.value(plan, col, mine, vec(j * lanes) + iota), lanes);
+            }
+        }
+    }
+}
+
+template <bool to_float, class Body>
+void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
+    if (tile.sample_count == plan.spp && plan.spp % lanes == 0)
+        walk_pixels<to_float>(plan, tile, body);
+    else
+        walk_lanes<to_float>(plan, tile, body);
+}
+
+template <bool to_float>
+void fill(const kernel_plan& plan, const kernel_tile& tile) {
+    switch (plan.sampler) {
+    case kernel_sampler::random:
+        walk<to_float>(plan, tile, random_body{});
+        break;
+    case kernel_sampler::stratified:
+        walk<to_float>(plan, tile, strata_body<false>{});
+        break;
+    case kernel_sampler::lhs:
+        walk<to_float>(plan, tile, strata_body<true>{});
+        break;
+    case kernel_sampler::zero_two:
+        if (plan.shuffled)
+            walk<to_float>(plan, tile, zero_two_body<true, true>{});
+        else if (plan.randomized)
+            walk<to_float>(plan, tile, zero_two_body<true, false>{});
+        else
+            walk<to_float>(plan, tile, zero_two_body<false, false>{});
+        break;
+    case kernel_sampler::radical_inverse:
+        walk<to_float>(plan, tile, radical_inverse_body{});
+        break;
+    }
+}
+
+} // namespace
+} // namespace strata::kernels::STRATA_KERNEL_NS
