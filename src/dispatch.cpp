@@ -5,8 +5,8 @@
 #include "strata/convert.hpp"
 
 #include <array>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -69,14 +69,11 @@ void kernel_fill(const prepared_film& film, const tile_rect& rect, sample_range 
             scalar_fill_fixed(film, rect, samples, out);
         return;
     }
-    const kernels::kernel_tile tile{rect.x0,
-                                    rect.y0,
-                                    rect.width,
-                                    rect.height,
-                                    samples.first,
-                                    samples.count,
-                                    out.data(),
-                                    uint64_t{rect.width} * rect.height * samples.count};
+    const kernels::kernel_tile tile{
+        rect.x0,       rect.y0,
+        rect.width,    rect.height,
+        samples.first, samples.count,
+        out.data(),    uint64_t{rect.width} * rect.height * samples.count};
     Kernel(film.kernel(), tile);
 }
 

@@ -221,8 +221,7 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
 
 std::string_view isa_name(isa_kind kind) noexcept {
     const auto all = dispatch::registry();
-    return static_cast<size_t>(kind) < all.size() ? all[static_cast<size_t>(kind)].name
-                                                  : "unknown";
+    return static_cast<size_t>(kind) < all.size() ? all[static_cast<size_t>(kind)].name : "unknown";
 }
 
 std::optional<isa_kind> parse_isa(std::string_view name) noexcept {

@@ -203,7 +203,8 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
         uint32_t eff = n;
         if (sampler.power_of_two && !std::has_single_bit(n)) {
             eff = std::bit_ceil(n);
-            layout.warnings.push_back(name + " needs power-of-two array sizes: " + option + " #" + std::to_string(i) + " " + std::to_string(n) +
+            layout.warnings.push_back(name + " needs power-of-two array sizes: " + option + " #" +
+                                      std::to_string(i) + " " + std::to_string(n) +
                                       " rounded up to " + std::to_string(eff));
         }
         // Sequence points per pixel are 32-bit (n * spp of them for zero-two).
@@ -232,9 +233,8 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
     if (sampler.family == sampler_family::radical_inverse) {
         const uint64_t primes_needed = layout.columns.size() - (sampler.hammersley ? 1 : 0);
         require(primes_needed <= prime_count(),
-                name + " supports at most " +
-                    std::to_string(prime_count()) + " prime-based columns, the request needs " +
-                    std::to_string(primes_needed));
+                name + " supports at most " + std::to_string(prime_count()) +
+                    " prime-based columns, the request needs " + std::to_string(primes_needed));
     }
     return layout;
 }

@@ -100,7 +100,8 @@ TEST(Boundaries, HugeTileSizesCoverTheFilm) {
         o.tile_width = side;
         o.tile_height = side;
         std::atomic<uint64_t> pixels{0};
-        e.generate(o, [&](const tile_buffer& t) { pixels += uint64_t{t.rect.width} * t.rect.height; });
+        e.generate(o,
+                   [&](const tile_buffer& t) { pixels += uint64_t{t.rect.width} * t.rect.height; });
         EXPECT_EQ(pixels.load(), 37u * 5) << side;
     }
     generate_options zero;
@@ -168,7 +169,8 @@ TEST(Boundaries, ColumnLimitWorksAtTheLimitAndRefusesOnePast) {
     scene_request primes;
     primes.arrays_1d = {12249};
     EXPECT_NO_THROW(engine(film_of(sampler_kind::halton, 1, 1, 1), primes));
-    EXPECT_NO_THROW(engine(film_of(sampler_kind::hammersley, 1, 1, 1), scene_request{false, false, {12250}, {}}));
+    EXPECT_NO_THROW(engine(film_of(sampler_kind::hammersley, 1, 1, 1),
+                           scene_request{false, false, {12250}, {}}));
     primes.arrays_1d = {12250};
     EXPECT_THROW(engine(film_of(sampler_kind::halton, 1, 1, 1), primes), std::invalid_argument);
     EXPECT_NO_THROW(resolve_layout(film_of(sampler_kind::random, 1, 1, 1), primes));
@@ -232,10 +234,10 @@ double exact_l2_star(const std::vector<uint32_t>& a, uint32_t dims) {
         three_d /= 3;
     const mpq_class nn(static_cast<unsigned long>(n));
     // Warnock (1972): T^2 = 3^-d - 2^(1-d)/n sum_i prod (1 - x^2) + 1/n^2 sum_ij prod (1 - max).
-    mpq_class t2 = three_d -
-                   mpq_class(mpz_class(2), mpz_class(1) << dims) / nn *
-                       mpq_class(big(single), scale_single) +
-                   mpq_class(big(pairs), scale_pairs) / (nn * nn);
+    mpq_class t2 =
+        three_d -
+        mpq_class(mpz_class(2), mpz_class(1) << dims) / nn * mpq_class(big(single), scale_single) +
+        mpq_class(big(pairs), scale_pairs) / (nn * nn);
     t2.canonicalize();
     return std::sqrt(t2.get_d());
 }
@@ -303,8 +305,7 @@ TEST(Boundaries, EverySamplerHasOneTableRow) {
         EXPECT_TRUE(names.insert(row.name).second) << row.name;
         EXPECT_EQ(strata::parse_sampler(row.name), row.kind);
         EXPECT_EQ(&strata::traits(row.kind), &row);
-        EXPECT_NE(row.randomize_modes & strata::randomize_bit(strata::randomize_mode::standard),
-                  0u)
+        EXPECT_NE(row.randomize_modes & strata::randomize_bit(strata::randomize_mode::standard), 0u)
             << "every sampler has a default randomization";
         EXPECT_EQ(row.scramble.empty(),
                   (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::scramble)) ==

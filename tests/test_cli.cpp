@@ -29,7 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 TEST_F(Cli, GenerateWritesTheEngineOutputAndSidecar) {
     const result r = run("generate --sampler stratified --width 5 --height 3 --spp 6 --seed 9 "
                          "--lens --time --array1d 2 --array2d 3 --tile 2x2 --threads 2 --out " +
@@ -64,8 +63,8 @@ TEST_F(Cli, GenerateWritesTheEngineOutputAndSidecar) {
     EXPECT_EQ(json["randomize"], "default");
     EXPECT_EQ(json["version"], "0.1.0");
     EXPECT_EQ(json["isa"], strata::default_isa());
-    const std::vector<std::string> first{"image.x",       "image.y",       "lens.u",
-                                         "lens.v",        "time",          "array1d[0][0]",
+    const std::vector<std::string> first{"image.x",       "image.y",        "lens.u",
+                                         "lens.v",        "time",           "array1d[0][0]",
                                          "array1d[0][1]", "array2d[0][0].x"};
     ASSERT_GE(json["columns"].size(), first.size());
     for (size_t i = 0; i < first.size(); ++i)

@@ -55,9 +55,10 @@ TEST_F(HostileCli, OutputsNeverFollowPlantedSymlinks) {
     ASSERT_EQ(shell(dir_.string(), "bash -c '" + planted +
                                        "exec $0 generate --width 8 --height 8 --out a.npy' $S"),
               0);
-    ASSERT_EQ(shell(dir_.string(), "bash -c '" + planted +
-                                       "exec $0 points --sequence halton --count 5 --out a.npy' $S"),
-              0);
+    ASSERT_EQ(
+        shell(dir_.string(),
+              "bash -c '" + planted + "exec $0 points --sequence halton --count 5 --out a.npy' $S"),
+        0);
     EXPECT_EQ(slurp(path("victim")), "keep") << "a planted symlink was followed";
     EXPECT_FALSE(fs::is_symlink(path("a.json"))) << "the final name is replaced, not its target";
     EXPECT_TRUE(pair_matches(path("a.npy"), path("a.json")));
@@ -183,12 +184,14 @@ TEST_F(HostileCli, EveryDocumentedLimitWorksAtTheLimitAndIsRefusedOnePast) {
     refused("points --sequence vdc --count 1099511627777", "--count must be in [1, 1099511627776]");
     // The renderer: images up to 2^28 pixels (its own bound, beside the film's).
     const std::string scene = std::string(STRATA_SOURCE_DIR) + "/examples/scenes/soft-shadows.json";
-    result r = run("render --scene " + scene + " --width 1048576 --height 257 --out " +
-                   path("r.png"));
+    result r =
+        run("render --scene " + scene + " --width 1048576 --height 257 --out " + path("r.png"));
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("at most 2^28 pixels"), std::string::npos) << r.err;
-    r = run("render --scene " + scene + " --width 16384 --height 1 --spp 1 --reference-spp 0 "
-                                        "--out " + path("r.png"));
+    r = run("render --scene " + scene +
+            " --width 16384 --height 1 --spp 1 --reference-spp 0 "
+            "--out " +
+            path("r.png"));
     EXPECT_EQ(r.status, 0) << r.err;
 }
 
@@ -247,8 +250,8 @@ TEST_F(HostileCli, PeakMemoryIsBoundedWhateverThreadsAndSpp) {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
     GTEST_SKIP() << "a sanitizer's shadow memory and quarantine are not the program's";
 #endif
-    const std::vector<std::string> film{"generate", "--width", "2048", "--height", "2048",
-                                        "--out", "-"};
+    const std::vector<std::string> film{"generate", "--width", "2048", "--height",
+                                        "2048",     "--out",   "-"};
     auto with = [&](std::vector<std::string> extra) {
         std::vector<std::string> args = film;
         args.insert(args.end(), extra.begin(), extra.end());
@@ -262,9 +265,9 @@ TEST_F(HostileCli, PeakMemoryIsBoundedWhateverThreadsAndSpp) {
                                           "16777216", "--lens", "--time", "--out", "-"});
     ASSERT_GT(huge_pixel, 0);
     EXPECT_LT(huge_pixel, 96 * 1024) << "KiB for one pixel of 2^24 samples";
-    const long huge_file = peak_rss_kib({"generate", "--width", "1", "--height", "1", "--spp",
-                                         "16777216", "--sampler", "halton", "--lens", "--out",
-                                         path("h.npy")});
+    const long huge_file =
+        peak_rss_kib({"generate", "--width", "1", "--height", "1", "--spp", "16777216", "--sampler",
+                      "halton", "--lens", "--out", path("h.npy")});
     ASSERT_GT(huge_file, 0);
     EXPECT_LT(huge_file, 128 * 1024) << "KiB writing one halton pixel of 2^24 samples";
 }
@@ -276,26 +279,26 @@ TEST_F(HostileCli, JsonOutputRoundTripsForHostileNames) {
     const std::string scene = path(hostile + "scene.json");
     fs::copy_file(std::string(STRATA_SOURCE_DIR) + "/examples/scenes/soft-shadows.json", scene);
     const std::string quoted = std::string(1, '\'').append(path(hostile)).append("'");
-    ASSERT_EQ(run("generate --scene '" + scene + "' --width 4 --height 4 --out " + quoted +
-                  ".npy")
+    ASSERT_EQ(run("generate --scene '" + scene + "' --width 4 --height 4 --out " + quoted + ".npy")
                   .status,
               0);
     ASSERT_EQ(run("points --sequence vdc --count 3 --out " + quoted + "p.npy").status, 0);
-    result r = run("render --scene '" + scene + "' --width 8 --height 8 --spp 1 --reference-spp 0 "
-                   "--out " + quoted + ".png");
+    result r = run("render --scene '" + scene +
+                   "' --width 8 --height 8 --spp 1 --reference-spp 0 "
+                   "--out " +
+                   quoted + ".png");
     ASSERT_EQ(r.status, 0) << r.err;
     std::ofstream(path("line.json"), std::ios::binary) << r.out;
     // Python's own json module reads each document, and the names survive (bytes that are not
     // UTF-8 become U+FFFD).
-    const std::string check =
-        "/usr/bin/python3 -c \"import json,sys\n"
-        "for p in sys.argv[1:]:\n"
-        "    d = json.load(open(p, encoding='utf-8'))\n"
-        "    v = d.get('scene', d.get('out', d.get('sequence')))\n"
-        "    assert v is not None, p\n"
-        "    assert 'q\\\"' in v or v == 'vdc', v\n"
-        "\" " +
-        quoted + ".json " + quoted + "p.json " + path("line.json");
+    const std::string check = "/usr/bin/python3 -c \"import json,sys\n"
+                              "for p in sys.argv[1:]:\n"
+                              "    d = json.load(open(p, encoding='utf-8'))\n"
+                              "    v = d.get('scene', d.get('out', d.get('sequence')))\n"
+                              "    assert v is not None, p\n"
+                              "    assert 'q\\\"' in v or v == 'vdc', v\n"
+                              "\" " +
+                              quoted + ".json " + quoted + "p.json " + path("line.json");
     EXPECT_EQ(std::system(check.c_str()), 0);
 }
 
@@ -303,9 +306,9 @@ TEST_F(HostileCli, SmallerMends) {
     // Guard: the render command publishes its PNG last, after the reference; an unusable
     // reference cache fails before rendering and leaves no PNG (it was left behind at exit 1).
     const std::string scene = std::string(STRATA_SOURCE_DIR) + "/examples/scenes/soft-shadows.json";
-    result r = run("render --scene " + scene +
-                   " --width 8 --height 8 --spp 1 --reference-cache /etc/passwd --out " +
-                   path("r.png"));
+    result r =
+        run("render --scene " + scene +
+            " --width 8 --height 8 --spp 1 --reference-cache /etc/passwd --out " + path("r.png"));
     EXPECT_EQ(r.status, 1);
     EXPECT_FALSE(fs::exists(path("r.png")));
     EXPECT_TRUE(outputs().empty());

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Scene files, the layout they imply, and the example renderer against closed-form radiance.
 #include "render/renderer.hpp"
-#include "strata/engine.hpp"
 #include "render/scene.hpp"
+#include "strata/engine.hpp"
 
 #include <gtest/gtest.h>
 

@@ -135,7 +135,8 @@ film_config parse_film_options(const arguments& args, film_config film) {
         film.height = static_cast<uint32_t>(parse_unsigned("--height", *v, 1, max_film_side));
     if (const auto v = args.value("--spp"))
         film.spp = static_cast<uint32_t>(parse_unsigned("--spp", *v, 1, max_spp));
-    if (const auto v = args.value("--seed")) film.seed = parse_unsigned("--seed", *v, 0, UINT64_MAX);
+    if (const auto v = args.value("--seed"))
+        film.seed = parse_unsigned("--seed", *v, 0, UINT64_MAX);
     if (const auto v = args.value("--randomize"))
         film.randomize = *parse_randomize(parse_choice("--randomize", *v, randomize_names_list()));
     if (args.flag("--no-jitter")) film.jitter = false;

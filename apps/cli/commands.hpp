@@ -4,8 +4,8 @@
 #pragma once
 
 #include "quality/report.hpp"
-#include "strata/sampler.hpp"
 #include "render/scene.hpp"
+#include "strata/sampler.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -54,14 +54,14 @@ int run_points(const points_job& job);
 
 /// `strata render`, parsed (the scene read and validated).
 struct render_job {
-    scene scene_description;          ///< With the command line's film overrides.
-    std::string scene_file;           ///< --scene.
-    std::string scene_text;           ///< Its text (the reference cache key).
-    std::string out;                  ///< IMAGE.png.
-    std::string isa = "auto";         ///< --isa.
-    uint32_t threads = 0;             ///< --threads.
-    uint32_t reference_spp = 1024;    ///< --reference-spp (0: no reference).
-    std::string reference_cache;      ///< --reference-cache or the default directory.
+    scene scene_description;       ///< With the command line's film overrides.
+    std::string scene_file;        ///< --scene.
+    std::string scene_text;        ///< Its text (the reference cache key).
+    std::string out;               ///< IMAGE.png.
+    std::string isa = "auto";      ///< --isa.
+    uint32_t threads = 0;          ///< --threads.
+    uint32_t reference_spp = 1024; ///< --reference-spp (0: no reference).
+    std::string reference_cache;   ///< --reference-cache or the default directory.
 };
 /// @throws usage_error naming the option and its allowed range.
 render_job parse_render(const std::vector<std::string>& words);

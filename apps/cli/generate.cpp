@@ -230,8 +230,8 @@ int run_generate(const generate_job& job) {
     options.threads = job.threads;
     options.tile_width = job.tile_width;
     options.tile_height = job.tile_height;
-    options.max_tile_values = std::max<uint64_t>(
-        1, buffer_budget_bytes / (2 * sizeof(float)) / effective_workers(job.threads));
+    options.max_tile_values = std::max<uint64_t>(1, buffer_budget_bytes / (2 * sizeof(float)) /
+                                                        effective_workers(job.threads));
     npy_output data(job.out, {job.film.height, job.film.width, spp, columns});
     apps::staged_file json(job.sidecar);
     progress_meter meter("generate", "tiles");

@@ -3,10 +3,10 @@
 //
 // Exit status: 0 success, 2 usage error (the message names the option and its allowed range),
 // 1 runtime failure.  Output files appear only complete (apps/common/staged_file.hpp).
-#include "common/json_text.hpp"
-#include "common/staged_file.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "common/json_text.hpp"
+#include "common/staged_file.hpp"
 
 #include "strata/strata.hpp"
 
@@ -26,12 +26,14 @@ struct command_usage {
 
 // One entry per command: `strata help` prints them all, `strata CMD --help` its own.
 const command_usage usages[] = {
-    {"points", R"(  strata points   --sequence vdc|sobol02|halton|hammersley|halton-zaremba|hammersley-zaremba
+    {"points",
+     R"(  strata points   --sequence vdc|sobol02|halton|hammersley|halton-zaremba|hammersley-zaremba
                   --count N [--start I] [--dims D] [--scramble none|xor|digit-permutation]
                   [--seed S] --out FILE.npy
                   # N in [1, 2^40]; D: 1 (vdc), 2 (sobol02), up to 12251 primes (+1 hammersley)
 )"},
-    {"generate", R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
+    {"generate",
+     R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
                    hammersley-zaremba] [--width W] [--height H] [--spp N] [--seed S]
                   [--lens] [--time] [--array1d n]... [--array2d n]...
                   [--randomize default|none|scramble] [--no-jitter] [--threads T] [--tile WxH]
@@ -44,12 +46,14 @@ const command_usage usages[] = {
                   # --out -: the .npy on stdout; --sidecar writes its JSON description
                   # output: float32 (H, W, spp, D) and FILE.json beside it
 )"},
-    {"verify", R"(  strata verify   [--quick]   # every vectorized ISA against the scalar reference, bit for bit
+    {"verify",
+     R"(  strata verify   [--quick]   # every vectorized ISA against the scalar reference, bit for bit
 )"},
     {"quality", R"(  strata quality  --out DIR [--pixels P] [--max-spp N] [--seed S] [--no-plots]
                   # error, discrepancy and cost of every sampler: DIR/quality.md, .csv, PNGs
 )"},
-    {"render", R"(  strata render   --scene FILE.json --out IMAGE.png [--sampler S] [--spp N] [--seed S]
+    {"render",
+     R"(  strata render   --scene FILE.json --out IMAGE.png [--sampler S] [--spp N] [--seed S]
                   [--randomize R] [--no-jitter] [--width W] [--height H] [--threads T]
                   [--isa I] [--reference-spp N] [--reference-cache DIR]
                   # the example renderer; prints time and RMSE against a converged reference
@@ -72,8 +76,8 @@ int command_info() {
 }
 
 std::string unknown_command(const std::string& command) {
-    return "unknown command '" + apps::clip_for_message(command) + "' (commands: " +
-           join(command_names(), " ") + ")";
+    return "unknown command '" + apps::clip_for_message(command) +
+           "' (commands: " + join(command_names(), " ") + ")";
 }
 
 } // namespace

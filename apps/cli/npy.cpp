@@ -24,8 +24,7 @@ std::string npy_header(const std::vector<uint64_t>& shape) {
     return header + dict;
 }
 
-npy_output::npy_output(const std::string& path, const std::vector<uint64_t>& shape)
-    : file_(path) {
+npy_output::npy_output(const std::string& path, const std::vector<uint64_t>& shape) : file_(path) {
     const std::string header = npy_header(shape);
     data_offset_ = header.size();
     uint64_t elements = 1;

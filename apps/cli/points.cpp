@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `strata points`: the first points of a low-discrepancy sequence as a float32 .npy.
-#include "common/json_text.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "common/json_text.hpp"
 #include "npy.hpp"
 #include "progress.hpp"
 
@@ -33,9 +33,10 @@ points_job parse_points(const std::vector<std::string>& words) {
                                UINT64_MAX - (job.count - 1));
     const bool binary = is_binary(job.sequence);
     const bool hammersley = job.sequence.rfind("hammersley", 0) == 0;
-    job.scramble = parse_choice("--scramble", args.value("--scramble").value_or("none"),
-                                binary ? std::vector<std::string>{"none", "xor"}
-                                       : std::vector<std::string>{"none", "xor", "digit-permutation"});
+    job.scramble =
+        parse_choice("--scramble", args.value("--scramble").value_or("none"),
+                     binary ? std::vector<std::string>{"none", "xor"}
+                            : std::vector<std::string>{"none", "xor", "digit-permutation"});
     job.seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
     job.dims = job.sequence == "vdc" ? 1 : 2;
     if (const auto d = args.value("--dims")) {
@@ -119,7 +120,8 @@ int run_points(const points_job& job) {
             const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
             const uint64_t index = hammersley_column ? first : job.start + first;
             constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
-            const bool batch = hammersley_column || (index < batch_end && rows <= batch_end - index);
+            const bool batch =
+                hammersley_column || (index < batch_end && rows <= batch_end - index);
             if (batch) fill_sequence_fixed32(spec, index, fractions);
             for (uint64_t r = 0; r < rows; ++r)
                 chunk[r * dims + j] = batch && fractions[r] >= (1u << 24)

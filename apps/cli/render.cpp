@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `strata render`: the example renderer, with its RMSE against a cached converged reference.
-#include "common/json_text.hpp"
-#include "common/staged_file.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "common/json_text.hpp"
+#include "common/staged_file.hpp"
 #include "progress.hpp"
 #include "render/renderer.hpp"
 #include "strata/version.hpp"
@@ -121,10 +121,10 @@ int run_render(const render_job& job) {
     // scene's text, size and sample count.
     double error = -1;
     if (job.reference_spp > 0) {
-        const uint64_t key = fnv1a(job.scene_text + "|" + std::to_string(s.film.width) + "x" +
-                                   std::to_string(s.film.height) + "|" +
-                                   std::to_string(job.reference_spp) + "|" + version_string +
-                                   "|renderer " + std::to_string(render::renderer_revision));
+        const uint64_t key =
+            fnv1a(job.scene_text + "|" + std::to_string(s.film.width) + "x" +
+                  std::to_string(s.film.height) + "|" + std::to_string(job.reference_spp) + "|" +
+                  version_string + "|renderer " + std::to_string(render::renderer_revision));
         char name[40];
         std::snprintf(name, sizeof name, "/reference-%016llx.bin",
                       static_cast<unsigned long long>(key));
@@ -132,8 +132,8 @@ int run_render(const render_job& job) {
         render::image reference;
         const auto cached =
             apps::read_own_file(reference_path, 16 + uint64_t{img.width} * img.height * 4);
-        if (!cached || !render::decode_image(*cached, reference) ||
-            reference.width != img.width || reference.height != img.height) {
+        if (!cached || !render::decode_image(*cached, reference) || reference.width != img.width ||
+            reference.height != img.height) {
             scene ref = s;
             ref.film.sampler = sampler_kind::zero_two;
             ref.film.randomize = randomize_mode::standard;

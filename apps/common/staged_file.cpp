@@ -158,8 +158,8 @@ staged_file::staged_file(std::string final_path) : final_path_(std::move(final_p
         // Register before the file exists: a signal between open() and the registration would
         // otherwise leave the temporary behind.
         slot_ = claim_slot(temporary_path_);
-        fd_ = open(temporary_path_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC,
-                   0666);
+        fd_ =
+            open(temporary_path_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd_ >= 0) return;
         const int error = errno;
         release_slot(slot_);

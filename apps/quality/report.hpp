@@ -31,11 +31,11 @@ std::vector<sampler_config> all_configs();
 /// What to measure.
 struct quality_options {
     std::vector<uint32_t> spps{1, 4, 16, 64, 256, 1024, 4096}; ///< Powers of two.
-    uint32_t film_side = 16;   ///< Pixels per side: film_side^2 independently randomized pixels.
-    uint64_t seed = 1;         ///< Film seed.
+    uint32_t film_side = 16; ///< Pixels per side: film_side^2 independently randomized pixels.
+    uint64_t seed = 1;       ///< Film seed.
     /// spp of the one-pixel scatter patterns (the largest measured spp up to it).
     uint32_t pattern_spp = 64;
-    bool measure_cost = true;  ///< Time the generation (false: ns fields stay 0, no precision).
+    bool measure_cost = true; ///< Time the generation (false: ns fields stay 0, no precision).
     /// Called with the fraction done in [0, 1], possibly from worker threads concurrently.
     std::function<void(double)> progress;
 };

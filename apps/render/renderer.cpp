@@ -444,8 +444,8 @@ double rmse(const image& a, const image& b) {
 namespace {
 
 void append_png_bytes(png_structp png, png_bytep data, png_size_t size) {
-    static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data),
-                                                          size);
+    static_cast<std::string*>(png_get_io_ptr(png))
+        ->append(reinterpret_cast<const char*>(data), size);
 }
 void flush_nothing(png_structp) {}
 

@@ -10,10 +10,10 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
-#include <set>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <set>
 #include <sstream>
 
 namespace strata {

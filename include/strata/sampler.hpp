@@ -102,9 +102,9 @@ inline constexpr sampler_traits sampler_table[] = {
     {sampler_kind::halton_zaremba, "halton-zaremba", sampler_family::radical_inverse, false, false,
      true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
      "random digit permutations"},
-    {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse,
-     false, true, true, false, detail::all_modes, "Cranley-Patterson rotation",
-     detail::raw_pattern, "random digit permutations"},
+    {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse, false,
+     true, true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
+     "random digit permutations"},
 };
 
 /// Whether a sampler splits the strata of 2D dimensions into nx x ny (stratified; Latin

@@ -4,8 +4,11 @@
 #define STRATA_KERNEL_NS avx512icl
 #define STRATA_KERNEL_ARCH xsimd::avx512bw
 #define STRATA_KERNEL_TAG strata::kernels::avx512icl_tag
+// The order is the dependency order.
+// clang-format off
 #include "kernels/common/vector_types.inl"
 #include "kernels/common/primitives.inl"
 #include "kernels/avx512/primitives.inl"
 #include "kernels/avx512icl/primitives.inl"
 #include "kernels/common/kernels.inl"
+// clang-format on

@@ -2,11 +2,14 @@
 // The kernels of one ISA, after kernels/common/vector_types.inl and the ISA's primitives: the
 // hashing, the base-2 sequences, the pixel bodies, the tile walks, the sequence batches, and
 // the entry points declared in kernels/kernels.hpp.
+// The order is the dependency order.
+// clang-format off
 #include "kernels/common/hash.inl"
 #include "kernels/common/base2_sequences.inl"
 #include "kernels/common/pixel_bodies.inl"
 #include "kernels/common/tile_walks.inl"
 #include "kernels/common/sequence_fill.inl"
+// clang-format on
 
 namespace strata::kernels::STRATA_KERNEL_NS {
 

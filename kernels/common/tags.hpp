@@ -7,10 +7,10 @@
 
 namespace strata::kernels {
 
-struct generic_tag {};                     ///< Portable xsimd code (kernels/common/).
-struct sse4_2_tag : generic_tag {};        ///< SSE4.2: the portable code.
-struct avx2_tag : sse4_2_tag {};           ///< kernels/avx2/primitives.inl.
-struct avx512_tag : avx2_tag {};           ///< kernels/avx512/primitives.inl.
-struct avx512icl_tag : avx512_tag {};      ///< kernels/avx512icl/primitives.inl (GFNI).
+struct generic_tag {};                ///< Portable xsimd code (kernels/common/).
+struct sse4_2_tag : generic_tag {};   ///< SSE4.2: the portable code.
+struct avx2_tag : sse4_2_tag {};      ///< kernels/avx2/primitives.inl.
+struct avx512_tag : avx2_tag {};      ///< kernels/avx512/primitives.inl.
+struct avx512icl_tag : avx512_tag {}; ///< kernels/avx512icl/primitives.inl (GFNI).
 
 } // namespace strata::kernels

@@ -63,8 +63,8 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
             for (vec& v : k.v)
                 v = vec(0u);
             body.keys(plan, col, pixel_key, k);
-            store<to_float>(tile.out, c * tile.plane_size + first, body.value(plan, col, k, s + first_sample),
-                            count);
+            store<to_float>(tile.out, c * tile.plane_size + first,
+                            body.value(plan, col, k, s + first_sample), count);
         }
         // Advance every lane by `lanes` positions: s += lanes mod spp, with carry into the pixel.
         s += vec(ds);

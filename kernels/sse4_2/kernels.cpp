@@ -4,6 +4,9 @@
 #define STRATA_KERNEL_NS sse4_2
 #define STRATA_KERNEL_ARCH xsimd::sse4_2
 #define STRATA_KERNEL_TAG strata::kernels::sse4_2_tag
+// The order is the dependency order.
+// clang-format off
 #include "kernels/common/vector_types.inl"
 #include "kernels/common/primitives.inl"
 #include "kernels/common/kernels.inl"
+// clang-format on

@@ -7,14 +7,13 @@
 #include "pixel_samplers.hpp"
 
 #include "hash.hpp"
-#include "radical_inverse.hpp"
 #include "purposes.hpp"
+#include "radical_inverse.hpp"
 #include "strata/sequences.hpp"
 
 namespace strata::reference {
 
 namespace {
-
 
 /// zero-two: the sequence point a slot uses.  pbrt-v2's two-level shuffle: the pixel's n * N points
 /// form N aligned blocks of n; the sample picks a block, the element a point inside it.
@@ -80,7 +79,8 @@ uint32_t strata_sample(const column& col, uint32_t dim_key, uint32_t spp, uint32
 } // namespace
 
 film_plan::film_plan(const film_config& f, const sample_layout& l)
-    : film(f), layout(l), sampler(&traits(f.sampler)), seed_key(strata::reference::seed_key(f.seed)) {
+    : film(f), layout(l), sampler(&traits(f.sampler)),
+      seed_key(strata::reference::seed_key(f.seed)) {
     // Halton family: column j gets the j-th prime (Hammersley: column 0 is s/N, then primes).
     const sampler_traits& sampler = *this->sampler;
     const bool hammersley = sampler.hammersley;
@@ -130,8 +130,8 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
             // Random digit permutations (Faure and Tezuka 2002): they keep the radical inverse's
             // stratification of every b^k prefix, unlike the rotation, which only shifts it.
             const uint64_t seed = absorb(absorb(pixel_key, purpose_digits), column_index);
-            return reference::radical_inverse_fixed32({base, fold, digit_scramble::permutation, seed},
-                                                      sample);
+            return reference::radical_inverse_fixed32(
+                {base, fold, digit_scramble::permutation, seed}, sample);
         }
         const uint32_t raw =
             base == 0

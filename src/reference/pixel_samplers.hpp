@@ -34,7 +34,8 @@ constexpr uint32_t mulhi32(uint32_t a, uint32_t b) noexcept {
     return static_cast<uint32_t>((uint64_t{a} * b) >> 32);
 }
 
-/// Where stratum `stratum` of n equal strata of [0, 1) may put a value: low + mulhi32(jitter, span).
+/// Where stratum `stratum` of n equal strata of [0, 1) may put a value: low + mulhi32(jitter,
+/// span).
 ///
 /// The stratum's ends are rounded inward to where a float can represent them: the low end up to a
 /// multiple of 2^-24, and the value stays below the exclusive high end ceil((stratum+1) 2^32 / n).
