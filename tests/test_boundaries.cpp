@@ -204,56 +204,52 @@ TEST(Boundaries, HugeSppBuildsNoSppSizedTables) {
     }
 }
 
-// Exact L2-star discrepancy of points on the dyadic grid a / 2^12, from Warnock's formula in
+// Exact L2-star discrepancy of 2D points on the dyadic grid a / 2^24, from Warnock's formula in
 // integers and rationals: every product of (1 - x) terms is an integer over a power of two.
-double exact_l2_star(const std::vector<uint32_t>& a, uint32_t dims) {
-    constexpr uint32_t k = 12, one = 1u << k;
-    const size_t n = a.size() / dims;
-    unsigned __int128 single = 0, pairs = 0; // scaled by 2^(2k dims) and 2^(k dims)
+double exact_l2_star_2d(const std::vector<uint32_t>& a) {
+    constexpr uint32_t k = 24;
+    constexpr uint64_t one = uint64_t{1} << k;
+    const size_t n = a.size() / 2;
+    unsigned __int128 single = 0, pairs = 0; // scaled by 2^(4k) and 2^(2k)
     for (size_t i = 0; i < n; ++i) {
-        unsigned __int128 p = 1;
-        for (uint32_t d = 0; d < dims; ++d)
-            p *= uint64_t{one} * one - uint64_t{a[i * dims + d]} * a[i * dims + d];
-        single += p;
-        for (size_t j = 0; j < n; ++j) {
-            uint64_t q = 1;
-            for (uint32_t d = 0; d < dims; ++d)
-                q *= one - std::max(a[i * dims + d], a[j * dims + d]);
-            pairs += q;
-        }
+        const uint64_t x = a[2 * i], y = a[2 * i + 1];
+        single += static_cast<unsigned __int128>(one * one - x * x) * (one * one - y * y);
+        for (size_t j = 0; j < n; ++j)
+            pairs += (one - std::max<uint64_t>(x, a[2 * j])) *
+                     (one - std::max<uint64_t>(y, a[2 * j + 1]));
     }
     auto big = [](unsigned __int128 v) {
         const mpz_class hi(static_cast<unsigned long>(static_cast<uint64_t>(v >> 64)));
         const mpz_class lo(static_cast<unsigned long>(static_cast<uint64_t>(v)));
         return mpz_class((hi << 64) + lo);
     };
-    const mpz_class scale_single = mpz_class(1) << (2 * k * dims);
-    const mpz_class scale_pairs = mpz_class(1) << (k * dims);
-    mpq_class three_d = 1;
-    for (uint32_t d = 0; d < dims; ++d)
-        three_d /= 3;
     const mpq_class nn(static_cast<unsigned long>(n));
     // Warnock (1972): T^2 = 3^-d - 2^(1-d)/n sum_i prod (1 - x^2) + 1/n^2 sum_ij prod (1 - max).
-    mpq_class t2 =
-        three_d -
-        mpq_class(mpz_class(2), mpz_class(1) << dims) / nn * mpq_class(big(single), scale_single) +
-        mpq_class(big(pairs), scale_pairs) / (nn * nn);
+    mpq_class t2 = mpq_class(1, 9) -
+                   mpq_class(1, 2) / nn * mpq_class(big(single), mpz_class(1) << (4 * k)) +
+                   mpq_class(big(pairs), mpz_class(1) << (2 * k)) / (nn * nn);
     t2.canonicalize();
     return std::sqrt(t2.get_d());
 }
 
 TEST(Boundaries, L2StarSumIsAccurateAtThousandsOfPoints) {
     // Guard: compensated (Neumaier) sums in l2_star_discrepancy.  One long-double running sum over
-    // the 8M pair terms of 4096 points lost about 1e-7 relative.
-    for (uint32_t n : {64u, 4096u}) {
-        std::vector<uint32_t> grid(2 * n);
-        std::vector<double> points(2 * n);
-        for (uint32_t i = 0; i < 2 * n; ++i) {
-            grid[i] = (i * 2654435761u >> 7) % 4096; // deterministic, spread over the grid
-            points[i] = grid[i] / 4096.0;
-        }
-        const double exact = exact_l2_star(grid, 2);
-        EXPECT_NEAR(quality::l2_star_discrepancy(points, 2) / exact, 1.0, 1e-12) << n;
+    // the 8M pair terms of a 4096-sample zero-two pixel (an L2-star near 2e-4, so the formula's
+    // terms cancel to 1e-7 of their size) lost about 1e-7 relative.  The points are that pixel's
+    // image samples on the 2^-24 grid, where the exact value is a rational.
+    for (uint32_t spp : {64u, 4096u}) {
+        const engine e(film_of(sampler_kind::zero_two, spp, 1, 1, 1), {});
+        std::vector<uint32_t> fixed(2 * uint64_t{spp});
+        e.fill_tile_fixed({0, 0, 1, 1}, fixed);
+        std::vector<uint32_t> grid(2 * spp);
+        std::vector<double> points(2 * spp);
+        for (uint32_t s = 0; s < spp; ++s)
+            for (uint32_t c = 0; c < 2; ++c) {
+                grid[2 * s + c] = fixed[c * spp + s] >> 8;
+                points[2 * s + c] = std::ldexp(grid[2 * s + c], -24);
+            }
+        const double exact = exact_l2_star_2d(grid);
+        EXPECT_NEAR(quality::l2_star_discrepancy(points, 2) / exact, 1.0, 1e-11) << spp;
     }
 }
 
