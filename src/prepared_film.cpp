@@ -38,7 +38,7 @@ bool prepared_film::room_for(uint64_t entries) {
 }
 
 const uint32_t* prepared_film::store(std::vector<uint32_t> table) {
-    // Kernels may load a whole vector of a short table (see lookup in pixel_kernels.inl).
+    // Kernels may load a whole vector of a short table (see lookup in kernels/*/primitives.inl).
     if (table.size() < min_table_entries) table.resize(min_table_entries, 0);
     tables_.push_back(std::move(table));
     return tables_.back().data();

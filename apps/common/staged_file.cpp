@@ -181,28 +181,32 @@ void staged_file::write(const void* data, uint64_t size) {
     appended_ += size;
 }
 
-void staged_file::write_at(uint64_t offset, const void* data, uint64_t size) {
-    const char* p = static_cast<const char*>(data);
+namespace {
+
+/// All `size` bytes through pread or pwrite (`io`), which may move fewer at a time.
+template <class Io, class Byte>
+void transfer_all(Io io, Byte* p, uint64_t size, uint64_t offset, const char* what,
+                  const std::string& path) {
     while (size > 0) {
-        const ssize_t n = pwrite(fd_, p, size, static_cast<off_t>(offset));
+        const ssize_t n = io(p, size, static_cast<off_t>(offset));
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) fail("cannot write", final_path_);
+        if (n <= 0) fail(what, path);
         p += n;
         size -= static_cast<uint64_t>(n);
         offset += static_cast<uint64_t>(n);
     }
 }
 
+} // namespace
+
+void staged_file::write_at(uint64_t offset, const void* data, uint64_t size) {
+    transfer_all([this](const char* p, uint64_t n, off_t at) { return pwrite(fd_, p, n, at); },
+                 static_cast<const char*>(data), size, offset, "cannot write", final_path_);
+}
+
 void staged_file::read_at(uint64_t offset, void* data, uint64_t size) const {
-    char* p = static_cast<char*>(data);
-    while (size > 0) {
-        const ssize_t n = pread(fd_, p, size, static_cast<off_t>(offset));
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) fail("cannot read back", final_path_);
-        p += n;
-        size -= static_cast<uint64_t>(n);
-        offset += static_cast<uint64_t>(n);
-    }
+    transfer_all([this](char* p, uint64_t n, off_t at) { return pread(fd_, p, n, at); },
+                 static_cast<char*>(data), size, offset, "cannot read back", final_path_);
 }
 
 void staged_file::resize(uint64_t size) {
