@@ -19,7 +19,8 @@ add_executable(strata_tests
   test_quality.cpp
   test_scene.cpp
   test_boundaries.cpp
-  test_hostile_cli.cpp)
+  test_hostile_cli.cpp
+  test_sobol.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)
 target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${GMPXX_INCLUDE_DIR})
@@ -52,4 +53,14 @@ add_test(NAME package_dependencies
          COMMAND ${CMAKE_COMMAND} -DPREFIX=${PROJECT_BINARY_DIR}/_install
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package_dependencies.cmake)
 set_tests_properties(package_dependencies PROPERTIES FIXTURES_REQUIRED strata_installed)
+# Sobol' against scipy's own generator (the same direction numbers), when Debian's scipy is here.
+execute_process(COMMAND /usr/bin/python3 -c "import scipy.stats" RESULT_VARIABLE strata_no_scipy
+                OUTPUT_QUIET ERROR_QUIET)
+if(strata_no_scipy EQUAL 0)
+  add_test(NAME sobol_matches_scipy
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sobol_matches_scipy.py
+                   $<TARGET_FILE:strata_cli>)
+else()
+  message(STATUS "python3-scipy not found: the sobol_matches_scipy test is left out")
+endif()
 add_subdirectory(fuzz)

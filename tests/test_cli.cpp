@@ -127,7 +127,7 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("points --sequence halton --count 0", "--count must be in [1, ");
     expect_usage_error("points --sequence halton --count 2 --start 18446744073709551615",
                        "--start must be in [0, 18446744073709551614]");
-    expect_usage_error("points --count 2 --sequence sobol",
+    expect_usage_error("points --count 2 --sequence sobol3",
                        "--sequence must be one of vdc|sobol02");
     expect_usage_error("frobnicate", "unknown command 'frobnicate' (commands: points generate "
                                      "verify quality render info help)");
@@ -266,6 +266,39 @@ TEST_F(Cli, PointsXorMasksAreTheReadmesFormula) {
         EXPECT_EQ(d[0], strata::to_unit_float(masks.first)) << seed;
         EXPECT_EQ(d[1], strata::to_unit_float(masks.second)) << seed;
     }
+}
+
+TEST_F(Cli, PointsSobolTakesRawOrDerivedSeeds) {
+    // --scramble-seed X: every dimension's raw 32-bit seed (pbrt-v4's scramblers take it so);
+    // --seed S: dimension d's seed is xor_scramble(S, d), the README's formula, so sobol's first
+    // two dimensions with xor equal sobol02 with the same --seed.
+    std::vector<uint64_t> shape;
+    const auto raw = produce("points --sequence sobol --count 64 --dims 5 --scramble owen "
+                             "--scramble-seed 0x1234abcd",
+                             "raw.npy", shape);
+    ASSERT_EQ(shape, (std::vector<uint64_t>{64, 5}));
+    for (uint64_t i = 0; i < 64; ++i)
+        for (uint32_t d = 0; d < 5; ++d)
+            ASSERT_EQ(raw[i * 5 + d], strata::to_unit_float(strata::sobol32(
+                                          i, d, strata::sobol_scramble::owen, 0x1234abcdu)));
+    const auto derived = produce(
+        "points --sequence sobol --count 64 --dims 2 --scramble xor --seed 7", "d.npy", shape);
+    const auto sobol02 =
+        produce("points --sequence sobol02 --count 64 --scramble xor --seed 7", "s.npy", shape);
+    EXPECT_EQ(derived, sobol02);
+}
+
+TEST_F(Cli, PointsSobolRefusesWhatItCannotServe) {
+    expect_usage_error("points --sequence sobol --count 2 --dims 1025",
+                       "--dims must be in [1, 1024]");
+    expect_usage_error("points --sequence sobol --count 2 --scramble-seed 1 --seed 2",
+                       "--scramble-seed and --seed exclude each other");
+    expect_usage_error("points --sequence halton --count 2 --scramble-seed 1",
+                       "--scramble-seed is for --sequence sobol");
+    expect_usage_error("points --sequence sobol --count 2 --scramble digit-permutation",
+                       "--scramble must be one of none|xor|fast-owen|owen");
+    expect_usage_error("points --sequence sobol --count 2 --start 4503599627370495",
+                       "at most 2^52");
 }
 
 TEST_F(Cli, PointsMatchTheSequences) {

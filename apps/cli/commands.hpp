@@ -39,13 +39,14 @@ int run_generate(const generate_job& job);
 
 /// `strata points`, parsed.
 struct points_job {
-    std::string sequence; ///< vdc, sobol02, halton, ...
-    uint64_t count = 0;   ///< Points, [1, 2^40].
-    uint64_t start = 0;   ///< First index.
-    uint64_t dims = 1;    ///< Coordinates per point.
-    std::string scramble; ///< none, xor, digit-permutation.
-    uint64_t seed = 0;    ///< --seed.
-    std::string out;      ///< FILE.npy.
+    std::string sequence;                  ///< vdc, sobol02, halton, ...
+    uint64_t count = 0;                    ///< Points, [1, 2^40].
+    uint64_t start = 0;                    ///< First index.
+    uint64_t dims = 1;                     ///< Coordinates per point.
+    std::string scramble;                  ///< none, xor, digit-permutation.
+    uint64_t seed = 0;                     ///< --seed.
+    std::optional<uint32_t> scramble_seed; ///< sobol --scramble-seed: one raw seed for every dim.
+    std::string out;                       ///< FILE.npy.
 };
 /// @throws usage_error naming the option and its allowed range.
 points_job parse_points(const std::vector<std::string>& words);

@@ -27,10 +27,13 @@ struct command_usage {
 // One entry per command: `strata help` prints them all, `strata CMD --help` its own.
 const command_usage usages[] = {
     {"points",
-     R"(  strata points   --sequence vdc|sobol02|halton|hammersley|halton-zaremba|hammersley-zaremba
-                  --count N [--start I] [--dims D] [--scramble none|xor|digit-permutation]
-                  [--seed S] --out FILE.npy
-                  # N in [1, 2^40]; D: 1 (vdc), 2 (sobol02), up to 12251 primes (+1 hammersley)
+     R"(  strata points   --sequence vdc|sobol02|sobol|halton|hammersley|halton-zaremba|
+                  hammersley-zaremba --count N [--start I] [--dims D]
+                  [--scramble none|xor|digit-permutation|fast-owen|owen]
+                  [--seed S | --scramble-seed X] --out FILE.npy
+                  # N in [1, 2^40]; D: 1 (vdc), 2 (sobol02), up to 1024 (sobol), up to 12251
+                  # primes (+1 hammersley); fast-owen and owen are sobol's; --scramble-seed X
+                  # (sobol only): every dimension's raw 32-bit seed, as pbrt-v4's scramblers
 )"},
     {"generate",
      R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|

@@ -14,8 +14,16 @@ namespace strata::cli {
 
 namespace {
 
-const std::vector<std::string> sequences = {"vdc",        "sobol02",        "halton",
-                                            "hammersley", "halton-zaremba", "hammersley-zaremba"};
+const std::vector<std::string> sequences = {
+    "vdc", "sobol02", "sobol", "halton", "hammersley", "halton-zaremba", "hammersley-zaremba"};
+
+/// The Sobol' randomization a --scramble name stands for.
+sobol_scramble sobol_scramble_of(const std::string& name) {
+    return name == "xor"         ? sobol_scramble::xor_shift
+           : name == "fast-owen" ? sobol_scramble::fast_owen
+           : name == "owen"      ? sobol_scramble::owen
+                                 : sobol_scramble::none;
+}
 
 bool is_binary(const std::string& sequence) {
     return sequence == "vdc" || sequence == "sobol02";
@@ -24,8 +32,8 @@ bool is_binary(const std::string& sequence) {
 } // namespace
 
 points_job parse_points(const std::vector<std::string>& words) {
-    const arguments args(
-        words, {"--sequence", "--count", "--start", "--dims", "--scramble", "--seed", "--out"});
+    const arguments args(words, {"--sequence", "--count", "--start", "--dims", "--scramble",
+                                 "--seed", "--scramble-seed", "--out"});
     points_job job;
     job.sequence = parse_choice("--sequence", args.required("--sequence"), sequences);
     job.count = parse_unsigned("--count", args.required("--count"), 1, uint64_t{1} << 40);
@@ -33,17 +41,33 @@ points_job parse_points(const std::vector<std::string>& words) {
                                UINT64_MAX - (job.count - 1));
     const bool binary = is_binary(job.sequence);
     const bool hammersley = job.sequence.rfind("hammersley", 0) == 0;
+    const bool sobol = job.sequence == "sobol";
     job.scramble =
         parse_choice("--scramble", args.value("--scramble").value_or("none"),
-                     binary ? std::vector<std::string>{"none", "xor"}
-                            : std::vector<std::string>{"none", "xor", "digit-permutation"});
+                     sobol    ? std::vector<std::string>{"none", "xor", "fast-owen", "owen"}
+                     : binary ? std::vector<std::string>{"none", "xor"}
+                              : std::vector<std::string>{"none", "xor", "digit-permutation"});
     job.seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
+    if (const auto raw = args.value("--scramble-seed")) {
+        if (!sobol) throw usage_error("--scramble-seed is for --sequence sobol");
+        if (args.value("--seed"))
+            throw usage_error("--scramble-seed and --seed exclude each other: the first gives "
+                              "every dimension one raw 32-bit seed, the second derives one per "
+                              "dimension");
+        job.scramble_seed =
+            static_cast<uint32_t>(parse_unsigned("--scramble-seed", *raw, 0, UINT32_MAX));
+    }
     job.dims = job.sequence == "vdc" ? 1 : 2;
     if (const auto d = args.value("--dims")) {
         // vdc and sobol02 have a fixed dimension; the parse only accepts that value.
-        job.dims = binary ? parse_unsigned("--dims", *d, job.dims, job.dims)
-                          : parse_unsigned("--dims", *d, 1, prime_count() + (hammersley ? 1 : 0));
+        job.dims = binary  ? parse_unsigned("--dims", *d, job.dims, job.dims)
+                   : sobol ? parse_unsigned("--dims", *d, 1, sobol_dimensions)
+                           : parse_unsigned("--dims", *d, 1, prime_count() + (hammersley ? 1 : 0));
     }
+    if (sobol && (job.start >= sobol_index_limit || job.count > sobol_index_limit - job.start))
+        throw usage_error("--start + --count must be at most 2^52 for --sequence sobol (its "
+                          "generator matrices have 52 columns), got --start " +
+                          std::to_string(job.start));
     job.out = args.required("--out");
     if (job.out.size() <= 4 || job.out.compare(job.out.size() - 4, 4, ".npy") != 0)
         throw usage_error("--out must name a file ending in .npy, got '" +
@@ -76,8 +100,15 @@ int run_points(const points_job& job) {
     // Coordinate j of point `row` (index start + row) exactly as a float: the 64-bit scalar
     // functions, used past the batch path's 32-bit indices and below 2^-8 (where 32 fractional
     // bits hold fewer than a float's 24 significant bits).
+    const sobol_scramble sobol_mode = sobol_scramble_of(job.scramble);
     auto exact = [&](uint64_t row, uint64_t j) -> float {
         const uint64_t index = job.start + row;
+        if (job.sequence == "sobol") {
+            const uint32_t seed = job.scramble_seed
+                                      ? *job.scramble_seed
+                                      : xor_scramble(job.seed, static_cast<uint32_t>(j));
+            return to_unit_float(sobol32(index, static_cast<uint32_t>(j), sobol_mode, seed));
+        }
         if (binary) {
             const uint32_t mask = scrambled ? xor_scramble(job.seed, static_cast<uint32_t>(j)) : 0u;
             return to_unit_float(j == 0 ? van_der_corput64(index, mask) : sobol2_64(index, mask));
@@ -120,8 +151,10 @@ int run_points(const points_job& job) {
             const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
             const uint64_t index = hammersley_column ? first : job.start + first;
             constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
+            // sobol: the scalar reference for now (its batch kernels are still to come).
             const bool batch =
-                hammersley_column || (index < batch_end && rows <= batch_end - index);
+                job.sequence != "sobol" &&
+                (hammersley_column || (index < batch_end && rows <= batch_end - index));
             if (batch) fill_sequence_fixed32(spec, index, fractions);
             for (uint64_t r = 0; r < rows; ++r)
                 chunk[r * dims + j] = batch && fractions[r] >= (1u << 24)
@@ -140,6 +173,7 @@ int run_points(const points_job& job) {
     j["dims"] = dims;
     j["scramble"] = job.scramble;
     j["seed"] = job.seed;
+    if (job.scramble_seed) j["scramble_seed"] = *job.scramble_seed;
     j["dtype"] = "float32";
     j["shape"] = {count, dims};
     j["data_bytes"] = data_bytes;

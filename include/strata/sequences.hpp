@@ -49,6 +49,27 @@ uint64_t sobol2_64(uint64_t index, uint32_t scramble = 0) noexcept;
 /// the masks can be reproduced outside strata.
 uint32_t xor_scramble(uint64_t seed, uint32_t dimension) noexcept;
 
+/// Dimensions of strata's Sobol' sequence: the first 1024 of Joe and Kuo's new-joe-kuo-6.21201
+/// (2008); dimension 0 is van der Corput, dimension 1 the second dimension of sobol2.
+inline constexpr uint32_t sobol_dimensions = 1024;
+/// Sobol' indices are below 2^52: the generator matrices have 52 columns (as pbrt-v4's).
+inline constexpr uint64_t sobol_index_limit = uint64_t{1} << 52;
+
+/// How a Sobol' dimension's 32-bit value is randomized by a 32-bit seed.  Bit for bit pbrt-v4's
+/// randomizers of SobolSample.
+enum class sobol_scramble {
+    none,      ///< The deterministic sequence (pbrt-v4 NoRandomizer).
+    xor_shift, ///< v ^ seed, a random digital shift (BinaryPermuteScrambler).
+    fast_owen, ///< Hash-based nested uniform scrambling (FastOwenScrambler; Laine-Karras).
+    owen,      ///< Full Owen scrambling, 31 hashes per value (OwenScrambler).
+};
+
+/// Dimension `dimension` of Sobol' point `index` as a 32-bit fraction, randomized by `scramble`
+/// with `seed`.  Convert it with to_unit_float (which never returns 1.0).
+/// @throws std::invalid_argument unless dimension < 1024, index < 2^52 and scramble is valid.
+uint32_t sobol32(uint64_t index, uint32_t dimension, sobol_scramble scramble = sobol_scramble::none,
+                 uint32_t seed = 0);
+
 /// Number of primes in strata's table (all primes below 131072: 12251 of them).
 uint32_t prime_count() noexcept;
 

@@ -5,6 +5,7 @@
 #include "exact_fraction.hpp"
 #include "hash.hpp"
 #include "radical_inverse.hpp"
+#include "sobol.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -49,6 +50,26 @@ uint64_t sobol2_64(uint64_t index, uint32_t scramble) noexcept {
     for (; index != 0; index >>= 1, column ^= column >> 1)
         if (index & 1u) result ^= column;
     return result;
+}
+
+uint32_t sobol32(uint64_t index, uint32_t dimension, sobol_scramble scramble, uint32_t seed) {
+    if (dimension >= sobol_dimensions)
+        throw std::invalid_argument("Sobol' dimension must be in [0, 1023], got " +
+                                    std::to_string(dimension));
+    if (index >= sobol_index_limit)
+        throw std::invalid_argument("Sobol' index must be below 2^52, got " +
+                                    std::to_string(index));
+    switch (scramble) {
+    case sobol_scramble::none:
+        return reference::sobol_sample(index, dimension, reference::unscrambled{});
+    case sobol_scramble::xor_shift:
+        return reference::sobol_sample(index, dimension, reference::xor_shift{seed});
+    case sobol_scramble::fast_owen:
+        return reference::sobol_sample(index, dimension, reference::fast_owen{seed});
+    case sobol_scramble::owen:
+        return reference::sobol_sample(index, dimension, reference::owen{seed});
+    }
+    throw std::invalid_argument("sobol_scramble must be none, xor_shift, fast_owen or owen");
 }
 
 uint32_t xor_scramble(uint64_t seed, uint32_t dimension) noexcept {

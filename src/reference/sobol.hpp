@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+// Sobol' points and their randomizations (the specification; strata/sequences.hpp is the API).
+//
+// The randomizations are small functors applied to a dimension's 32-bit value, all passed to one
+// generator body, as pbrt-v4 does; their values equal pbrt-v4's NoRandomizer,
+// BinaryPermuteScrambler, FastOwenScrambler and OwenScrambler bit for bit.
+#pragma once
+
+#include <cstdint>
+
+namespace strata::reference {
+
+#include "sobol_matrices.inc"
+
+/// The unscrambled 32-bit value of dimension `dim` at `index`: the XOR of the generator-matrix
+/// columns that index's set bits select.  @pre dim < 1024, index < 2^52.
+constexpr uint32_t sobol_unscrambled(uint64_t index, uint32_t dim) noexcept {
+    uint32_t v = 0;
+    for (const uint32_t* column = sobol_matrices[dim]; index != 0; index >>= 1, ++column)
+        if (index & 1) v ^= *column;
+    return v;
+}
+
+/// Reverse the 32 bits of v.
+constexpr uint32_t reverse32(uint32_t v) noexcept {
+    v = (v << 16) | (v >> 16);
+    v = ((v & 0x00ff00ffu) << 8) | ((v & 0xff00ff00u) >> 8);
+    v = ((v & 0x0f0f0f0fu) << 4) | ((v & 0xf0f0f0f0u) >> 4);
+    v = ((v & 0x33333333u) << 2) | ((v & 0xccccccccu) >> 2);
+    return ((v & 0x55555555u) << 1) | ((v & 0xaaaaaaaau) >> 1);
+}
+
+/// A 64-bit finalizer (D. Stafford's "Mix13"-style mixer, the one pbrt-v4 calls MixBits).
+constexpr uint64_t mix64(uint64_t v) noexcept {
+    v ^= v >> 31;
+    v *= 0x7fb5d329728ea185ull;
+    v ^= v >> 27;
+    v *= 0x81dadef4bc2dd44dull;
+    v ^= v >> 33;
+    return v;
+}
+
+/// No randomization.
+struct unscrambled {
+    constexpr uint32_t operator()(uint32_t v) const noexcept { return v; }
+};
+
+/// A random digital shift in base 2: an XOR with the seed (Kollig and Keller 2002).  Keeps every
+/// net a net, but not Owen scrambling's variance.
+struct xor_shift {
+    uint32_t seed;
+    constexpr uint32_t operator()(uint32_t v) const noexcept { return v ^ seed; }
+};
+
+/// Nested uniform scrambling approximated by one hash of the bit-reversed value (Laine and
+/// Karras 2011, with the constants of Vegdahl's improvement): in the reversed word a multiply
+/// carries only upwards, so each bit of the result depends on the bits above it in v only, which
+/// is what makes it an Owen scramble.
+struct fast_owen {
+    uint32_t seed;
+    constexpr uint32_t operator()(uint32_t v) const noexcept {
+        v = reverse32(v);
+        v ^= v * 0x3d20adeau;
+        v += seed;
+        v *= (seed >> 16) | 1u;
+        v ^= v * 0x05526c56u;
+        v ^= v * 0x53a22864u;
+        return reverse32(v);
+    }
+};
+
+/// Full Owen scrambling (Owen 1995): bit 31 flips with the seed's low bit; each lower bit b flips
+/// by a hash of the bits above it and the seed, 31 hashes per value.
+struct owen {
+    uint32_t seed;
+    constexpr uint32_t operator()(uint32_t v) const noexcept {
+        if (seed & 1u) v ^= 1u << 31;
+        for (int b = 1; b < 32; ++b) {
+            const uint32_t above = ~0u << (32 - b);
+            if (static_cast<uint32_t>(mix64((v & above) ^ seed)) & (1u << b)) v ^= 1u << (31 - b);
+        }
+        return v;
+    }
+};
+
+/// The one generator body: dimension `dim` of point `index`, randomized by `scramble`.
+template <class Scramble>
+constexpr uint32_t sobol_sample(uint64_t index, uint32_t dim, Scramble scramble) noexcept {
+    return scramble(sobol_unscrambled(index, dim));
+}
+
+} // namespace strata::reference
