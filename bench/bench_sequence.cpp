@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -54,10 +55,35 @@ void run_sequence(benchmark::State& state, sequence_choice choice, std::string i
                    " points, u32");
 }
 
+/// sobol-1024/scalar/<scramble>: the scalar reference of Sobol' (its batch kernels are still to
+/// come), 8 of its dimensions spread over the 1024, 8192 points each per iteration.
+void run_sobol_reference(benchmark::State& state, strata::sobol_scramble scramble) {
+    std::vector<uint32_t> buffer(points_per_iteration * 8);
+    uint64_t first = 0;
+    for (auto _ : state) {
+        for (uint32_t d = 0; d < 8; ++d)
+            for (uint64_t i = 0; i < points_per_iteration; ++i)
+                buffer[d * points_per_iteration + i] =
+                    strata::sobol32(first + i, d * 127 + 3, scramble, 0x9e3779b9u + d);
+        benchmark::DoNotOptimize(buffer.data());
+        benchmark::ClobberMemory();
+        first = (first + points_per_iteration) % (uint64_t{1} << 30);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(buffer.size()));
+    state.SetLabel("8 of 1024 dims x 8192 points, u32, scalar reference");
+}
+
 } // namespace
 
 /// Registers sequence/<name>/<isa> for every supported ISA.
 void register_sequence_benchmarks() {
+    for (const auto& [name, scramble] : {std::pair{"none", strata::sobol_scramble::none},
+                                         std::pair{"xor", strata::sobol_scramble::xor_shift},
+                                         std::pair{"fast-owen", strata::sobol_scramble::fast_owen},
+                                         std::pair{"owen", strata::sobol_scramble::owen}}) {
+        const std::string label = std::string("sequence/sobol-1024/scalar/") + name;
+        benchmark::RegisterBenchmark(label.c_str(), run_sobol_reference, scramble);
+    }
     const sequence_choice choices[] = {
         {"vdc", 1, false, false, true},
         {"sobol02", 2, false, false, true},

@@ -6,6 +6,8 @@
 // BinaryPermuteScrambler, FastOwenScrambler and OwenScrambler bit for bit.
 #pragma once
 
+#include "strata/sequences.hpp"
+
 #include <cstdint>
 
 namespace strata::reference {
@@ -19,15 +21,6 @@ constexpr uint32_t sobol_unscrambled(uint64_t index, uint32_t dim) noexcept {
     for (const uint32_t* column = sobol_matrices[dim]; index != 0; index >>= 1, ++column)
         if (index & 1) v ^= *column;
     return v;
-}
-
-/// Reverse the 32 bits of v.
-constexpr uint32_t reverse32(uint32_t v) noexcept {
-    v = (v << 16) | (v >> 16);
-    v = ((v & 0x00ff00ffu) << 8) | ((v & 0xff00ff00u) >> 8);
-    v = ((v & 0x0f0f0f0fu) << 4) | ((v & 0xf0f0f0f0u) >> 4);
-    v = ((v & 0x33333333u) << 2) | ((v & 0xccccccccu) >> 2);
-    return ((v & 0x55555555u) << 1) | ((v & 0xaaaaaaaau) >> 1);
 }
 
 /// A 64-bit finalizer (D. Stafford's "Mix13"-style mixer, the one pbrt-v4 calls MixBits).
@@ -58,14 +51,14 @@ struct xor_shift {
 /// is what makes it an Owen scramble.
 struct fast_owen {
     uint32_t seed;
-    constexpr uint32_t operator()(uint32_t v) const noexcept {
-        v = reverse32(v);
+    uint32_t operator()(uint32_t v) const noexcept {
+        v = reverse_bits32(v);
         v ^= v * 0x3d20adeau;
         v += seed;
         v *= (seed >> 16) | 1u;
         v ^= v * 0x05526c56u;
         v ^= v * 0x53a22864u;
-        return reverse32(v);
+        return reverse_bits32(v);
     }
 };
 
