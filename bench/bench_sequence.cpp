@@ -55,22 +55,28 @@ void run_sequence(benchmark::State& state, sequence_choice choice, std::string i
                    " points, u32");
 }
 
-/// sobol-1024/scalar/<scramble>: the scalar reference of Sobol' (its batch kernels are still to
-/// come), 8 of its dimensions spread over the 1024, 8192 points each per iteration.
-void run_sobol_reference(benchmark::State& state, strata::sobol_scramble scramble) {
+/// sequence/sobol-1024/<isa>/<scramble>: 8 of the 1024 Sobol' dimensions, 8192 points each per
+/// iteration, through the batch path (full Owen: the scalar reference on every ISA).
+void run_sobol(benchmark::State& state, strata::sobol_scramble scramble, std::string isa) {
     std::vector<uint32_t> buffer(points_per_iteration * 8);
     uint64_t first = 0;
     for (auto _ : state) {
-        for (uint32_t d = 0; d < 8; ++d)
-            for (uint64_t i = 0; i < points_per_iteration; ++i)
-                buffer[d * points_per_iteration + i] =
-                    strata::sobol32(first + i, d * 127 + 3, scramble, 0x9e3779b9u + d);
+        for (uint32_t d = 0; d < 8; ++d) {
+            strata::sequence_spec spec;
+            spec.kind = strata::sequence_kind::sobol;
+            spec.dimension = d * 127 + 3;
+            spec.sobol_mode = scramble;
+            spec.sobol_seed = 0x9e3779b9u + d;
+            strata::fill_sequence_fixed32(
+                spec, first,
+                std::span(buffer.data() + d * points_per_iteration, points_per_iteration), isa);
+        }
         benchmark::DoNotOptimize(buffer.data());
         benchmark::ClobberMemory();
-        first = (first + points_per_iteration) % (uint64_t{1} << 30);
+        first = (first + points_per_iteration) % (uint64_t{1} << 40);
     }
     state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(buffer.size()));
-    state.SetLabel("8 of 1024 dims x 8192 points, u32, scalar reference");
+    state.SetLabel("8 of 1024 dims x 8192 points, u32");
 }
 
 } // namespace
@@ -81,8 +87,11 @@ void register_sequence_benchmarks() {
                                          std::pair{"xor", strata::sobol_scramble::xor_shift},
                                          std::pair{"fast-owen", strata::sobol_scramble::fast_owen},
                                          std::pair{"owen", strata::sobol_scramble::owen}}) {
-        const std::string label = std::string("sequence/sobol-1024/scalar/") + name;
-        benchmark::RegisterBenchmark(label.c_str(), run_sobol_reference, scramble);
+        for (const strata::isa_info& isa : strata::list_isas()) {
+            if (!isa.supported) continue;
+            const std::string label = std::string("sequence/sobol-1024/") + isa.name + "/" + name;
+            benchmark::RegisterBenchmark(label.c_str(), run_sobol, scramble, isa.name);
+        }
     }
     const sequence_choice choices[] = {
         {"vdc", 1, false, false, true},

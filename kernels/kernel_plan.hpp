@@ -54,7 +54,13 @@ struct kernel_tile {
 namespace strata::kernels {
 
 /// Which 1D sequence a sequence kernel evaluates.
-enum class sequence_kind : uint32_t { van_der_corput, sobol2, radical_inverse, hammersley_first };
+enum class sequence_kind : uint32_t {
+    van_der_corput,
+    sobol2,
+    radical_inverse,
+    hammersley_first,
+    sobol
+};
 
 /// Per-sequence constants (built by src/sequence_batch.cpp).
 struct sequence_plan {
@@ -69,6 +75,8 @@ struct sequence_plan {
     uint32_t quotient;  ///< floor(2^32 / base).
     uint32_t remainder; ///< 2^32 mod base.
     uint64_t total;     ///< hammersley_first: N (the first coordinate is i / N), <= 2^32.
+    const uint32_t* sobol_columns; ///< sobol: the 52 generator-matrix columns of the dimension.
+    uint32_t sobol_fast_owen;      ///< sobol: 1 to apply the fast Owen scramble after the XOR.
 };
 
 } // namespace strata::kernels

@@ -3,6 +3,7 @@
 #include "dispatch.hpp"
 #include "reference/exact_fraction.hpp"
 #include "reference/radical_inverse.hpp"
+#include "reference/sobol.hpp"
 #include "strata/sequences.hpp"
 
 #include <stdexcept>
@@ -28,6 +29,14 @@ bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
         plan.kind = kernels::sequence_kind::hammersley_first;
         plan.total = spec.total;
         return spec.total < (uint64_t{1} << 32);
+    case sequence_kind::sobol:
+        // Full Owen scrambling (31 64-bit hashes per value) stays with the reference.
+        if (spec.sobol_mode == sobol_scramble::owen) return false;
+        plan.kind = kernels::sequence_kind::sobol;
+        plan.sobol_columns = reference::sobol_matrices[spec.dimension];
+        plan.sobol_fast_owen = spec.sobol_mode == sobol_scramble::fast_owen ? 1 : 0;
+        plan.scramble = spec.sobol_mode == sobol_scramble::none ? 0u : spec.sobol_seed;
+        return true;
     case sequence_kind::radical_inverse:
         break;
     }
@@ -83,6 +92,10 @@ void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<
     case sequence_kind::radical_inverse:
         reference::check_spec(spec.radical);
         break;
+    case sequence_kind::sobol:
+        // The API boundary of sobol32 (dimension, index range, mode), checked once per batch.
+        if (count > 0) (void)sobol32(first + count - 1, spec.dimension, spec.sobol_mode, 0);
+        break;
     default:
         throw std::invalid_argument("sequence_spec.kind is not a sequence_kind");
     }
@@ -106,6 +119,9 @@ void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<
             break;
         case sequence_kind::hammersley_first:
             out[i] = reference::hammersley_first_fixed32(n, spec.total);
+            break;
+        case sequence_kind::sobol:
+            out[i] = sobol32(n, spec.dimension, spec.sobol_mode, spec.sobol_seed);
             break;
         }
     }

@@ -147,6 +147,38 @@ TEST_P(IsaMatchesReference, SampleRangesEqualTheWholePixelsSamples) {
             }
 }
 
+TEST_P(IsaMatchesReference, SobolBatchesEveryModeStartAndTail) {
+    // The 1024-dimensional Sobol' batches: blocks of 256 entered at any offset, 64-bit starts up
+    // to the 2^52 limit, tails shorter than a vector, and each randomization the kernel takes
+    // (and full Owen, which the batch hands to the reference).
+    for (sobol_scramble mode : {sobol_scramble::none, sobol_scramble::xor_shift,
+                                sobol_scramble::fast_owen, sobol_scramble::owen})
+        for (uint32_t d : {0u, 1u, 2u, 31u, 517u, 1023u})
+            for (uint64_t first : {uint64_t{0}, uint64_t{1}, uint64_t{255}, uint64_t{1} << 32,
+                                   sobol_index_limit - 700})
+                for (uint64_t count : {1u, 7u, 16u, 17u, 255u, 513u}) {
+                    sequence_spec s;
+                    s.kind = sequence_kind::sobol;
+                    s.dimension = d;
+                    s.sobol_mode = mode;
+                    s.sobol_seed = 0x9e3779b9u ^ d;
+                    std::vector<uint32_t> got(count), want(count);
+                    fill_sequence_fixed32(s, first, got, GetParam());
+                    for (uint64_t i = 0; i < count; ++i)
+                        want[i] = sobol32(first + i, d, mode, s.sobol_seed);
+                    ASSERT_EQ(got, want)
+                        << GetParam() << " dim " << d << " mode " << static_cast<int>(mode)
+                        << " first " << first << " count " << count;
+                }
+    sequence_spec past;
+    past.kind = sequence_kind::sobol;
+    std::vector<uint32_t> two(2);
+    EXPECT_THROW(fill_sequence_fixed32(past, sobol_index_limit - 1, two, GetParam()),
+                 std::invalid_argument);
+    past.dimension = sobol_dimensions;
+    EXPECT_THROW(fill_sequence_fixed32(past, 0, two, GetParam()), std::invalid_argument);
+}
+
 TEST_P(IsaMatchesReference, SequenceBatchesEveryBaseStartAndTail) {
     auto expect_same = [&](const sequence_spec& spec, uint64_t first, uint64_t count,
                            const std::string& what) {

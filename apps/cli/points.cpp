@@ -121,7 +121,13 @@ int run_points(const points_job& job) {
     // The batch path (dispatched ISA) for coordinate j: its 32-bit fractions.
     auto batch_spec = [&](uint64_t j) {
         sequence_spec spec;
-        if (binary) {
+        if (job.sequence == "sobol") {
+            spec.kind = sequence_kind::sobol;
+            spec.dimension = static_cast<uint32_t>(j);
+            spec.sobol_mode = sobol_mode;
+            spec.sobol_seed = job.scramble_seed ? *job.scramble_seed
+                                                : xor_scramble(job.seed, static_cast<uint32_t>(j));
+        } else if (binary) {
             spec.kind = j == 0 ? sequence_kind::van_der_corput : sequence_kind::sobol2;
             spec.scramble = scrambled ? xor_scramble(job.seed, static_cast<uint32_t>(j)) : 0u;
         } else if (hammersley && j == 0) {
@@ -151,13 +157,14 @@ int run_points(const points_job& job) {
             const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
             const uint64_t index = hammersley_column ? first : job.start + first;
             constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
-            // sobol: the scalar reference for now (its batch kernels are still to come).
+            // sobol's batch takes indices up to 2^52 (checked by the parser), and its 32-bit value
+            // is its definition: no small value needs the exact path.
+            const bool sobol = spec.kind == sequence_kind::sobol;
             const bool batch =
-                job.sequence != "sobol" &&
-                (hammersley_column || (index < batch_end && rows <= batch_end - index));
+                hammersley_column || sobol || (index < batch_end && rows <= batch_end - index);
             if (batch) fill_sequence_fixed32(spec, index, fractions);
             for (uint64_t r = 0; r < rows; ++r)
-                chunk[r * dims + j] = batch && fractions[r] >= (1u << 24)
+                chunk[r * dims + j] = batch && (sobol || fractions[r] >= (1u << 24))
                                           ? to_unit_float(fractions[r])
                                           : exact(first + r, j);
         }

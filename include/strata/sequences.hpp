@@ -138,6 +138,7 @@ enum class sequence_kind {
     sobol2,           ///< sobol2_32(index, scramble)
     radical_inverse,  ///< radical_inverse_fixed32(radical, index)
     hammersley_first, ///< hammersley_first_fixed32(index, total)
+    sobol,            ///< sobol32(index, dimension, sobol_mode, sobol_seed)
 };
 
 /// What fill_sequence_fixed32 evaluates.  Small value type.
@@ -146,17 +147,21 @@ struct sequence_spec {
     uint32_t scramble = 0;                              ///< XOR mask (van der Corput, Sobol').
     radical_inverse_spec radical{};                     ///< Base, fold, scramble (radical inverse).
     uint64_t total = 0;                                 ///< N of i / N (hammersley_first).
+    uint32_t dimension = 0;                             ///< Sobol' dimension, below 1024.
+    sobol_scramble sobol_mode = sobol_scramble::none;   ///< Sobol' randomization.
+    uint32_t sobol_seed = 0;                            ///< Its 32-bit seed.
 };
 
 /// Batch evaluation: out[i] = the 32-bit fraction of `spec` at index first + i, bit-identical to
 /// the scalar functions above.  Runs on the dispatched ISA (see engine.hpp: list_isas) for van der
 /// Corput, Sobol', Hammersley's i / N and (folded) radical inverses in bases below 65536 of indices
-/// below 2^32; digit-scrambled radical inverses and larger bases or indices use the scalar
-/// reference.
+/// below 2^32, and the 1024-dimensional Sobol' (unscrambled, XOR or fast Owen) of indices below
+/// 2^52; digit-scrambled radical inverses, full Owen scrambling and larger bases or indices use the
+/// scalar reference.
 /// @param isa "auto" or an implementation name.
 /// @throws std::invalid_argument when an index leaves the sequence's domain (van der Corput and
-///         Sobol': first + count <= 2^32; hammersley_first: first + count <= total) or the base is
-///         not a prime below 131072.
+///         Sobol': first + count <= 2^32; hammersley_first: first + count <= total; sobol:
+///         first + count <= 2^52, dimension < 1024) or the base is not a prime below 131072.
 void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<uint32_t> out,
                            std::string_view isa = "auto");
 

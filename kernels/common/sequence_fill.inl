@@ -43,7 +43,45 @@ void fill_linear_sequence(uint32_t scramble, uint64_t first, uint32_t* out, uint
     }
 }
 
+/// One dimension of the 1024-dimensional Sobol' sequence over consecutive (64-bit) indices, by the
+/// same linearity: inside an aligned block of 256 indices the value is f(base) ^ f(k), with f(k)
+/// from a 256-entry table of the dimension (built from its columns: t[k] = t[k & (k - 1)] ^
+/// column[ctz k]) and f(base) one XOR of the columns of the index bits above 8.  A block the range
+/// covers only partly reads the table from its offset, so every value is a vector XOR; the XOR
+/// scramble folds into f(base) and the fast Owen scramble is applied per vector.
+void fill_sobol_dimension(const sequence_plan& plan, uint64_t first, uint32_t* out,
+                          uint64_t count) {
+    constexpr uint32_t block = 256;
+    alignas(64) uint32_t table[block + 64]; // padded: a partial block's last vector may overrun
+    table[0] = 0;
+    for (uint32_t k = 1; k < block; ++k)
+        table[k] = table[k & (k - 1)] ^ plan.sobol_columns[__builtin_ctz(k)];
+    for (uint32_t k = block; k < block + 64; ++k)
+        table[k] = 0;
+    const bool owen = plan.sobol_fast_owen != 0;
+    const uint32_t shift = owen ? 0u : plan.scramble; // the XOR shift, folded into the base
+    uint64_t done = 0;
+    while (done < count) {
+        const uint64_t index = first + done;
+        const uint64_t in_block = index % block;
+        const uint64_t take = block - in_block < count - done ? block - in_block : count - done;
+        uint32_t high = shift;
+        for (uint64_t bits = index / block, c = 8; bits != 0; bits >>= 1, ++c)
+            if (bits & 1u) high ^= plan.sobol_columns[c];
+        const vec base(high);
+        for (uint64_t k = 0; k < take; k += lanes) {
+            vec v = base ^ vec::load_unaligned(table + in_block + k);
+            if (owen) v = fast_owen(v, plan.scramble);
+            const uint64_t left = take - k;
+            store<false>(out, done + k, v,
+                         left < static_cast<uint64_t>(lanes) ? static_cast<uint32_t>(left) : lanes);
+        }
+        done += take;
+    }
+}
+
 void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uint64_t count) {
+    if (plan.kind == sequence_kind::sobol) return fill_sobol_dimension(plan, first, out, count);
     if (plan.kind == sequence_kind::van_der_corput)
         return fill_linear_sequence<false>(plan.scramble, first, out, count);
     if (plan.kind == sequence_kind::sobol2)
@@ -83,6 +121,7 @@ void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uin
             v = sobol2(index) ^ vec(plan.scramble);
             break;
         case sequence_kind::hammersley_first:
+        case sequence_kind::sobol: // handled by fill_sobol_dimension above
             v = ham_value;
             break;
         case sequence_kind::radical_inverse: {
