@@ -35,6 +35,7 @@ struct kernel_plan {
     uint32_t spp;
     uint32_t randomized; ///< 0 for the raw pattern.
     uint32_t shuffled;   ///< zero-two: 1 for the sample shuffle (randomized only).
+    uint32_t fast_owen;  ///< zero-two: 1 for the fast Owen scramble instead of the XOR.
     uint32_t jitter;     ///< stratified / lhs jitter on.
     uint32_t column_count;
     const kernel_column* columns;

@@ -22,10 +22,12 @@ constexpr bool table_in_enum_order() {
 }
 static_assert(table_in_enum_order(), "sampler_table rows must follow sampler_kind's order");
 
-constexpr std::array<std::pair<randomize_mode, std::string_view>, 3> randomize_names{{
+constexpr std::array<std::pair<randomize_mode, std::string_view>, 5> randomize_names{{
     {randomize_mode::standard, "default"},
     {randomize_mode::none, "none"},
     {randomize_mode::scramble, "scramble"},
+    {randomize_mode::fast_owen, "fast-owen"},
+    {randomize_mode::owen, "owen"},
 }};
 
 /// The CLI name of `value` in a (value, name) table.

@@ -82,6 +82,8 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     // The halton family's digit permutations differ per pixel at every digit: no per-film table
     // serves them, so the scalar reference computes them on every ISA.
     if (radical && film.randomize == randomize_mode::scramble) vectorized_ = false;
+    // Full Owen scrambling (31 64-bit hashes per value) is computed by the reference too.
+    if (film.randomize == randomize_mode::owen) vectorized_ = false;
     // The tables' size, bounded before any is built: the radical family keeps spp entries per
     // column; stratified and lhs at most 4 per stratum of each distinct set size (bounds, spans,
     // the 2D split's two index tables).
@@ -130,7 +132,10 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     kernel_.seed_key = reference_.seed_key;
     kernel_.spp = spp;
     kernel_.randomized = film.randomize != randomize_mode::none ? 1 : 0;
-    kernel_.shuffled = film.randomize == randomize_mode::standard ? 1 : 0;
+    kernel_.shuffled =
+        film.randomize != randomize_mode::none && film.randomize != randomize_mode::scramble ? 1
+                                                                                             : 0;
+    kernel_.fast_owen = film.randomize == randomize_mode::fast_owen ? 1 : 0;
     if (!vectorized_) { // the reference needs none of the tables
         tables_.clear();
         shared_.clear();

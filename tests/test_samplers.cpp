@@ -289,8 +289,9 @@ TEST(ZeroTwo, ShuffleDecorrelatesDimensions) {
                              vb = syy / spp - sy * sy / spp / spp;
                 mean_abs_r += std::abs(cov / std::sqrt(va * vb)) / 256;
             }
-        if (mode == randomize_mode::standard)
-            EXPECT_LT(mean_abs_r, 0.35);
+        if (mode == randomize_mode::standard || mode == randomize_mode::fast_owen ||
+            mode == randomize_mode::owen)
+            EXPECT_LT(mean_abs_r, 0.35) << randomize_name(mode) << " keeps the shuffle";
         else if (mode == randomize_mode::none)
             EXPECT_GT(mean_abs_r, 0.9); // the raw pattern pairs identical values
         else

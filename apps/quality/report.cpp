@@ -26,6 +26,8 @@ std::string describe(sampler_kind kind, randomize_mode mode, bool jitter) {
     const sampler_traits& sampler = traits(kind);
     if (mode == randomize_mode::none) return std::string(sampler.raw);
     if (mode == randomize_mode::scramble) return std::string(sampler.scramble);
+    if (mode == randomize_mode::fast_owen) return "fast " + std::string(sampler.owen);
+    if (mode == randomize_mode::owen) return std::string(sampler.owen);
     if (!jitter) return "shuffled strata, centred (no jitter)"; // the film's option, not a row
     return std::string(sampler.standard);
 }

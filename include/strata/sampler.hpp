@@ -35,6 +35,13 @@ enum class randomize_mode {
     /// and column (Faure and Tezuka 2002), instead of the rotation; Hammersley's s/N column keeps
     /// its rotation.  The halton-family form is computed by the scalar reference on every ISA.
     scramble,
+    /// zero-two only ("fast-owen"): nested uniform scrambling of every dimension's (0,2) points per
+    /// pixel by the hash-based Owen scramble (Laine and Karras 2011; pbrt-v4's FastOwenScrambler)
+    /// instead of the XOR, keeping the sample shuffle: pbrt-v4's PaddedSobolSampler idea.
+    fast_owen,
+    /// zero-two only ("owen"): the same with full Owen scrambling (31 hashes per value; pbrt-v4's
+    /// OwenScrambler), computed by the scalar reference on every ISA.
+    owen,
 };
 /// The CLI name of a randomize_mode ("default", "none", "scramble").
 std::string_view randomize_name(randomize_mode mode) noexcept;
@@ -70,6 +77,7 @@ struct sampler_traits {
     std::string_view standard; ///< What randomize "default" does (report text).
     std::string_view raw;      ///< What randomize "none" gives (report text).
     std::string_view scramble; ///< What randomize "scramble" does ("" when not accepted).
+    std::string_view owen;     ///< What "fast-owen" and "owen" do ("" when not accepted).
 };
 
 namespace detail {
@@ -79,32 +87,35 @@ inline constexpr uint32_t all_modes = randomize_bit(randomize_mode::standard) |
 inline constexpr uint32_t raw_or_standard =
     randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none);
 inline constexpr std::string_view raw_pattern = "none: the raw pattern in every pixel";
+inline constexpr uint32_t owen_modes =
+    all_modes | randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen);
 } // namespace detail
 
 /// The sampler table: the single place a sampler is registered.  Everything else (names, modes,
 /// layout rules, reference and kernel dispatch, reports, option lists) iterates over it.
 inline constexpr sampler_traits sampler_table[] = {
     {sampler_kind::random, "random", sampler_family::independent, false, false, false, false,
-     randomize_bit(randomize_mode::standard), "independent hashed values", "", ""},
+     randomize_bit(randomize_mode::standard), "independent hashed values", "", "", ""},
     {sampler_kind::stratified, "stratified", sampler_family::strata, false, false, false, false,
-     detail::raw_or_standard, "shuffled strata + jitter", "none: row-major stratum centres", ""},
+     detail::raw_or_standard, "shuffled strata + jitter", "none: row-major stratum centres", "",
+     ""},
     {sampler_kind::lhs, "lhs", sampler_family::strata, true, false, false, false,
-     detail::raw_or_standard, "permuted rows + jitter", "none: centred diagonal", ""},
+     detail::raw_or_standard, "permuted rows + jitter", "none: centred diagonal", "", ""},
     {sampler_kind::zero_two, "zero-two", sampler_family::zero_two, false, false, false, true,
-     detail::all_modes, "XOR scramble + sample shuffle", detail::raw_pattern,
-     "XOR scramble, unshuffled"},
+     detail::owen_modes, "XOR scramble + sample shuffle", detail::raw_pattern,
+     "XOR scramble, unshuffled", "Owen scramble + sample shuffle"},
     {sampler_kind::halton, "halton", sampler_family::radical_inverse, false, false, false, false,
      detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations"},
+     "random digit permutations", ""},
     {sampler_kind::hammersley, "hammersley", sampler_family::radical_inverse, false, true, false,
      false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations"},
+     "random digit permutations", ""},
     {sampler_kind::halton_zaremba, "halton-zaremba", sampler_family::radical_inverse, false, false,
      true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations"},
+     "random digit permutations", ""},
     {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse, false,
      true, true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations"},
+     "random digit permutations", ""},
 };
 
 /// Whether a sampler splits the strata of 2D dimensions into nx x ny (stratified; Latin

@@ -18,11 +18,11 @@ STRATA_INLINE vec sobol2(vec index) {
 
 /// The fast Owen scramble of a Sobol' value (reference: fast_owen in src/reference/sobol.hpp):
 /// 32-bit multiplies wrap the same way in every lane.
-STRATA_INLINE vec fast_owen(vec v, uint32_t seed) {
+STRATA_INLINE vec fast_owen(vec v, vec seed) {
     v = reverse_bits(v, tag{});
     v ^= v * vec(0x3d20adeau);
-    v += vec(seed);
-    v *= vec((seed >> 16) | 1u);
+    v += seed;
+    v *= (seed >> 16) | vec(1u);
     v ^= v * vec(0x05526c56u);
     v ^= v * vec(0x53a22864u);
     return reverse_bits(v, tag{});

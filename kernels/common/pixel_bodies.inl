@@ -84,9 +84,14 @@ STRATA_INLINE bool small_index_space(const kernel_plan& plan, const kernel_colum
 
 /// zero-two.  Keys: 0-4 the sample shuffle, 5 the XOR scramble, 6 the array-block shuffle base.
 /// Randomization is a template parameter so that the hot loops carry no test for it.
-template <bool scrambled, bool shuffled>
+template <bool scrambled, bool shuffled, bool owen = false>
 struct zero_two_body {
     static_assert(scrambled || !shuffled, "the shuffle comes with the scrambles");
+    static_assert(!owen || scrambled, "the Owen scramble replaces the XOR");
+    /// The scramble of one point by its key: an XOR, or the fast Owen scramble.
+    STRATA_INLINE static vec scramble(vec point, vec key) {
+        return owen ? fast_owen(point, key) : point ^ key;
+    }
     STRATA_INLINE static vec shared_keys(const kernel_column& col, vec pixel_key, column_keys& k) {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         if (!shuffled) return dim_key;
@@ -136,7 +141,7 @@ struct zero_two_body {
         const vec index = index_of(plan, col, k, s);
         const vec point =
             (col.two_d && col.component == 1) ? second(plan, col, index) : first(plan, col, index);
-        return scrambled ? point ^ k[5] : point;
+        return scrambled ? scramble(point, k[5]) : point;
     }
     /// Both components of a 2D dimension: one permuted index serves both (their keys differ only
     /// in the scramble).
@@ -148,8 +153,8 @@ struct zero_two_body {
         x = first(plan, cx, index);
         y = second(plan, cy, index);
         if (scrambled) {
-            x ^= kx[5];
-            y ^= ky[5];
+            x = scramble(x, kx[5]);
+            y = scramble(y, ky[5]);
         }
     }
 };

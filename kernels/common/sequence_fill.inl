@@ -71,7 +71,7 @@ void fill_sobol_dimension(const sequence_plan& plan, uint64_t first, uint32_t* o
         const vec base(high);
         for (uint64_t k = 0; k < take; k += lanes) {
             vec v = base ^ vec::load_unaligned(table + in_block + k);
-            if (owen) v = fast_owen(v, plan.scramble);
+            if (owen) v = fast_owen(v, vec(plan.scramble));
             const uint64_t left = take - k;
             store<false>(out, done + k, v,
                          left < static_cast<uint64_t>(lanes) ? static_cast<uint32_t>(left) : lanes);

@@ -221,7 +221,9 @@ void fill(const kernel_plan& plan, const kernel_tile& tile) {
         walk<to_float>(plan, tile, strata_body<true>{});
         break;
     case kernel_sampler::zero_two:
-        if (plan.shuffled)
+        if (plan.shuffled && plan.fast_owen)
+            walk<to_float>(plan, tile, zero_two_body<true, true, true>{});
+        else if (plan.shuffled)
             walk<to_float>(plan, tile, zero_two_body<true, true>{});
         else if (plan.randomized)
             walk<to_float>(plan, tile, zero_two_body<true, false>{});

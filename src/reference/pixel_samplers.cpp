@@ -9,6 +9,7 @@
 #include "hash.hpp"
 #include "purposes.hpp"
 #include "radical_inverse.hpp"
+#include "sobol.hpp"
 #include "strata/sequences.hpp"
 
 namespace strata::reference {
@@ -26,20 +27,32 @@ uint32_t zero_two_index(uint32_t dim_key, uint32_t spp, uint32_t n, uint32_t sam
     return block * n + within;
 }
 
-/// scrambled: the XOR scrambles (Kollig and Keller 2002) keep every (0,m,2)-net a net; shuffled:
-/// the sample shuffle that decorrelates dimensions (it needs the scrambles too).
+/// The randomizations of zero-two: the per-(pixel, dimension, component) key scrambles each
+/// point, by an XOR (Kollig and Keller 2002) or by Owen's nested uniform scrambling (fast: the
+/// hash of Laine and Karras 2011; full: one hash per bit), all of which keep every (0,m,2)-net a
+/// net; every mode but "scramble" also shuffles the samples, which decorrelates the dimensions.
 uint32_t zero_two(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
-                  bool scrambled, bool shuffled) {
+                  randomize_mode mode) {
+    const bool scrambled = mode != randomize_mode::none;
+    const bool shuffled = scrambled && mode != randomize_mode::scramble;
     const uint32_t index =
         zero_two_index(dim_key, spp, col.array_size, sample, col.element, shuffled);
     const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
                        col.kind == dimension_kind::array_2d;
-    const uint32_t scramble =
+    const uint32_t key =
         scrambled ? absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y)
                   : 0u;
     // 1D dimensions and the x of 2D ones use van der Corput, y the Sobol' second dimension.
-    if (!two_d || col.component == 0) return van_der_corput32(index, scramble);
-    return sobol2_32(index, scramble);
+    const uint32_t point =
+        (!two_d || col.component == 0) ? van_der_corput32(index) : sobol2_32(index);
+    switch (mode) {
+    case randomize_mode::fast_owen:
+        return fast_owen{key}(point);
+    case randomize_mode::owen:
+        return owen{key}(point);
+    default:
+        return point ^ key;
+    }
 }
 
 /// stratified and lhs: which set a value belongs to and its place in it.  Camera dimensions
@@ -121,8 +134,7 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
         return strata_sample(col, dim_key, spp, sample, randomized, film.jitter, sampler.latin,
                              sampler.latin ? 1 : plan.column_nx[column_index]);
     case sampler_family::zero_two:
-        return zero_two(col, dim_key, spp, sample, randomized,
-                        film.randomize == randomize_mode::standard);
+        return zero_two(col, dim_key, spp, sample, film.randomize);
     case sampler_family::radical_inverse: {
         const uint32_t base = plan.column_base[column_index];
         const digit_fold fold = sampler.folded ? digit_fold::zaremba : digit_fold::none;
