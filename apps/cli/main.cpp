@@ -39,7 +39,8 @@ const command_usage usages[] = {
      R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
                    hammersley-zaremba] [--width W] [--height H] [--spp N] [--seed S]
                   [--lens] [--time] [--array1d n]... [--array2d n]...
-                  [--randomize default|none|scramble] [--no-jitter] [--threads T] [--tile WxH]
+                  [--randomize default|none|scramble|fast-owen|owen] [--no-jitter]
+                  [--threads T] [--tile WxH]
                   [--isa auto|scalar|...] [--scene FILE.json] --out FILE.npy|-
                   [--sidecar FILE.json]
                   # defaults: zero-two, 64x64, 16 spp, seed 0, all cores, tiles of at most 16x16
