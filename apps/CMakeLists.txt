@@ -25,8 +25,8 @@ find_package(PNG REQUIRED)
 add_library(strata_render STATIC render/scene.cpp render/renderer.cpp)
 target_compile_options(strata_render PRIVATE -Wall -Wextra)
 target_include_directories(strata_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_render PUBLIC strata TBB::tbb PRIVATE nlohmann_json::nlohmann_json
-                      PNG::PNG)
+target_link_libraries(strata_render PUBLIC strata TBB::tbb PRIVATE strata_app_common
+                      nlohmann_json::nlohmann_json PNG::PNG)
 
 # The commands as a library (parsers and runners): the executable and the argument fuzzer.
 add_library(strata_cli_commands STATIC cli/main.cpp cli/generate.cpp cli/points.cpp cli/npy.cpp

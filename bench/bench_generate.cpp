@@ -119,6 +119,37 @@ void register_film_sizes() {
         }
 }
 
+/// randomize/zero-two/<isa>/<mode>/camera/spp:16/threads:1: what each randomization of
+/// zero-two costs against its default, in one run (the same film and walk as film/...).
+void register_randomize_modes() {
+    strata::scene_request camera;
+    camera.lens = camera.time = true;
+    const std::string isa = strata::default_isa();
+    for (strata::randomize_mode mode : strata::randomize_modes(strata::sampler_kind::zero_two)) {
+        const std::string name = "randomize/zero-two/" + isa + "/" +
+                                 std::string(strata::randomize_name(mode)) +
+                                 "/camera/spp:16/threads:1";
+        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+            strata::film_config film;
+            film.sampler = strata::sampler_kind::zero_two;
+            film.randomize = mode;
+            film.spp = 16;
+            film.width = film.height = 114; // about 2^20 values, as generate/...
+            const strata::engine engine(film, camera, isa);
+            strata::generate_options options;
+            options.threads = 1;
+            std::atomic<uint32_t> sink{0};
+            for (auto _ : state)
+                engine.generate(options, [&](const strata::tile_buffer& tile) {
+                    uint32_t bits;
+                    std::memcpy(&bits, tile.values.data(), 4);
+                    sink.fetch_xor(bits, std::memory_order_relaxed);
+                });
+            state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
+        })->UseRealTime();
+    }
+}
+
 } // namespace
 
 void register_sequence_benchmarks(); // bench_sequence.cpp
@@ -129,6 +160,7 @@ void register_scene_benchmarks();    // bench_scenes.cpp
 int main(int argc, char** argv) {
     register_generate();
     register_film_sizes();
+    register_randomize_modes();
     register_sequence_benchmarks();
     register_baseline_benchmarks();
     register_ceiling_benchmarks();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "prepared_film.hpp"
 
+#include <set>
+
 namespace strata {
 
 namespace {
@@ -89,10 +91,10 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     // the 2D split's two index tables).
     uint64_t needed = radical ? uint64_t{spp} * layout.columns.size() : 0;
     if (strata_sampler) {
-        std::map<uint32_t, bool> sizes{{spp, true}};
+        std::set<uint32_t> sizes{spp};
         for (const column& col : layout.columns)
-            sizes[col.array_size] = true;
-        for (const auto& [size, _] : sizes)
+            sizes.insert(col.array_size);
+        for (uint32_t size : sizes)
             needed += 4 * uint64_t{size};
     }
     if (needed > max_table_entries) vectorized_ = false;

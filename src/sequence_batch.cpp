@@ -120,8 +120,9 @@ void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<
         case sequence_kind::hammersley_first:
             out[i] = reference::hammersley_first_fixed32(n, spec.total);
             break;
-        case sequence_kind::sobol:
-            out[i] = sobol32(n, spec.dimension, spec.sobol_mode, spec.sobol_seed);
+        case sequence_kind::sobol: // checked once above
+            out[i] =
+                reference::sobol_scrambled(n, spec.dimension, spec.sobol_mode, spec.sobol_seed);
             break;
         }
     }

@@ -103,12 +103,6 @@ int run_points(const points_job& job) {
     const sobol_scramble sobol_mode = sobol_scramble_of(job.scramble);
     auto exact = [&](uint64_t row, uint64_t j) -> float {
         const uint64_t index = job.start + row;
-        if (job.sequence == "sobol") {
-            const uint32_t seed = job.scramble_seed
-                                      ? *job.scramble_seed
-                                      : xor_scramble(job.seed, static_cast<uint32_t>(j));
-            return to_unit_float(sobol32(index, static_cast<uint32_t>(j), sobol_mode, seed));
-        }
         if (binary) {
             const uint32_t mask = scrambled ? xor_scramble(job.seed, static_cast<uint32_t>(j)) : 0u;
             return to_unit_float(j == 0 ? van_der_corput64(index, mask) : sobol2_64(index, mask));

@@ -2,6 +2,8 @@
 // Scene files (JSON, read with nlohmann-json) and the sample layout a scene implies.
 #include "render/scene.hpp"
 
+#include "common/json_text.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
@@ -26,14 +28,9 @@ namespace {
 
 using json = nlohmann::json;
 
-/// At most about 100 characters of `text` (cut at a UTF-8 boundary), so that a hostile value
-/// cannot turn an error message into megabytes.
-std::string clip(const std::string& text, size_t keep = 100) {
-    if (text.size() <= keep) return text;
-    size_t cut = keep;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
-        --cut;
-    return text.substr(0, cut) + "... (" + std::to_string(text.size()) + " characters)";
+/// At most about `keep` characters of `text` for a message (the applications' one clip).
+std::string clip(std::string_view text, size_t keep = 100) {
+    return apps::clip_for_message(text, keep);
 }
 
 /// A value as JSON text for an error message, clipped.

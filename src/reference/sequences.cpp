@@ -59,18 +59,28 @@ uint32_t sobol32(uint64_t index, uint32_t dimension, sobol_scramble scramble, ui
     if (index >= sobol_index_limit)
         throw std::invalid_argument("Sobol' index must be below 2^52, got " +
                                     std::to_string(index));
-    switch (scramble) {
-    case sobol_scramble::none:
-        return reference::sobol_sample(index, dimension, reference::unscrambled{});
-    case sobol_scramble::xor_shift:
-        return reference::sobol_sample(index, dimension, reference::xor_shift{seed});
-    case sobol_scramble::fast_owen:
-        return reference::sobol_sample(index, dimension, reference::fast_owen{seed});
-    case sobol_scramble::owen:
-        return reference::sobol_sample(index, dimension, reference::owen{seed});
-    }
-    throw std::invalid_argument("sobol_scramble must be none, xor_shift, fast_owen or owen");
+    if (static_cast<uint32_t>(scramble) > static_cast<uint32_t>(sobol_scramble::owen))
+        throw std::invalid_argument("sobol_scramble must be none, xor_shift, fast_owen or owen");
+    return reference::sobol_scrambled(index, dimension, scramble, seed);
 }
+
+namespace reference {
+
+uint32_t sobol_scrambled(uint64_t index, uint32_t dim, sobol_scramble scramble,
+                         uint32_t seed) noexcept {
+    switch (scramble) {
+    case sobol_scramble::xor_shift:
+        return sobol_sample(index, dim, xor_shift{seed});
+    case sobol_scramble::fast_owen:
+        return sobol_sample(index, dim, fast_owen{seed});
+    case sobol_scramble::owen:
+        return sobol_sample(index, dim, owen{seed});
+    default:
+        return sobol_sample(index, dim, unscrambled{});
+    }
+}
+
+} // namespace reference
 
 uint32_t xor_scramble(uint64_t seed, uint32_t dimension) noexcept {
     return reference::absorb(reference::seed_key(seed), dimension + 1);

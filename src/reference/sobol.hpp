@@ -82,4 +82,8 @@ constexpr uint32_t sobol_sample(uint64_t index, uint32_t dim, Scramble scramble)
     return scramble(sobol_unscrambled(index, dim));
 }
 
+/// sobol_sample with the functor `scramble` names.  @pre as sobol_unscrambled, a valid enum.
+uint32_t sobol_scrambled(uint64_t index, uint32_t dim, sobol_scramble scramble,
+                         uint32_t seed) noexcept;
+
 } // namespace strata::reference
