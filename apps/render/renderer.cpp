@@ -173,10 +173,15 @@ class scene_evaluator {
         tangents(d.shape == shape_kind::sphere ? vec3{0, 1, 0} : normalize(d.normal), t1, t2);
         const vec3 p = h.position - d.point;
         const double u = dot(p, t1) / d.texture_scale, v = dot(p, t2) / d.texture_scale;
-        if (d.texture == texture_kind::checker)
-            return (static_cast<int64_t>(std::floor(u)) + static_cast<int64_t>(std::floor(v))) % 2
-                       ? d.albedo * 0.1
-                       : d.albedo;
+        if (d.texture == texture_kind::checker) {
+            // The parity of floor(x) in doubles: converting floor(x) to an integer is undefined
+            // past 2^63 (found by fuzz_scene: tests/fuzz/regressions/scene/huge_checker.json).
+            auto odd = [](double x) {
+                const double f = std::fmod(std::floor(x), 2.0);
+                return std::isfinite(f) && f != 0;
+            };
+            return odd(u) != odd(v) ? d.albedo * 0.1 : d.albedo;
+        }
         return d.albedo * 0.5 * (1 + std::cos(u * u + v * v)); // zone plate
     }
 
