@@ -29,6 +29,7 @@ add_library(strata
   src/sequence_batch.cpp
   src/reference/sequences.cpp
   src/reference/pixel_samplers.cpp
+  src/reference/sobol_samplers.cpp
   src/layout.cpp
   src/dispatch.cpp
   src/engine.cpp)

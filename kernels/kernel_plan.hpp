@@ -8,7 +8,15 @@
 namespace strata::kernels {
 
 /// Sampler selector (mirrors strata::sampler_kind; the halton family shares one body).
-enum class kernel_sampler : uint32_t { random, stratified, lhs, zero_two, radical_inverse };
+enum class kernel_sampler : uint32_t {
+    random,
+    stratified,
+    lhs,
+    zero_two,
+    radical_inverse,
+    sobol,
+    zsobol
+};
 
 /// One output column.
 struct kernel_column {

@@ -22,12 +22,13 @@ constexpr bool table_in_enum_order() {
 }
 static_assert(table_in_enum_order(), "sampler_table rows must follow sampler_kind's order");
 
-constexpr std::array<std::pair<randomize_mode, std::string_view>, 5> randomize_names{{
+constexpr std::array<std::pair<randomize_mode, std::string_view>, 6> randomize_names{{
     {randomize_mode::standard, "default"},
     {randomize_mode::none, "none"},
     {randomize_mode::scramble, "scramble"},
     {randomize_mode::fast_owen, "fast-owen"},
     {randomize_mode::owen, "owen"},
+    {randomize_mode::xor_shift, "xor"},
 }};
 
 /// The CLI name of `value` in a (value, name) table.
@@ -131,6 +132,26 @@ uint32_t sample_layout::index_of(std::string_view name) const {
     throw std::out_of_range("the layout has no column '" + std::string(name) + "'");
 }
 
+uint32_t sobol_dimension_of(const column& col) noexcept {
+    uint32_t d = 0;
+    switch (col.kind) {
+    case dimension_kind::image:
+        return col.component;
+    case dimension_kind::lens:
+        return 2 + col.component;
+    case dimension_kind::time:
+        return 4;
+    case dimension_kind::array_1d:
+        d = 5 + 3 * (col.dimension_id - dimension_id_array_1d);
+        break;
+    case dimension_kind::array_2d:
+        d = 6 + 3 * (col.dimension_id - dimension_id_array_2d) + col.component;
+        break;
+    }
+    constexpr uint32_t first_wrapped = 5;
+    return d < sobol_dimensions ? d : first_wrapped + (d - first_wrapped) % (sobol_dimensions - first_wrapped);
+}
+
 std::pair<uint32_t, uint32_t> strata_split(uint32_t n) noexcept {
     uint32_t ny = 1;
     for (uint32_t d = 1; uint64_t{d} * d <= n; ++d)
@@ -231,6 +252,23 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
             add(dimension_kind::array_2d, id, 1, static_cast<uint32_t>(i), k, n,
                 base + std::to_string(k) + "].y");
         }
+    }
+    if (sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol) {
+        uint64_t largest_array = 1;
+        for (const column& col : layout.columns)
+            largest_array = std::max<uint64_t>(largest_array, col.array_size);
+        const uint32_t extent_bits = static_cast<uint32_t>(
+            std::bit_width(std::bit_ceil(std::max(film.width, film.height))) - 1);
+        const uint32_t sample_bits =
+            static_cast<uint32_t>(std::bit_width(largest_array * layout.spp) - 1);
+        require(2 * extent_bits + sample_bits <= max_sobol_index_bits,
+                name + " needs 2m + log2(spp x n) <= " + std::to_string(max_sobol_index_bits) +
+                    " Sobol' index bits (2^m = " + std::to_string(1u << extent_bits) +
+                    ", the film's power-of-two extent; n the largest array size): width " +
+                    std::to_string(film.width) + ", height " + std::to_string(film.height) +
+                    ", spp " + std::to_string(layout.spp) + " and n " +
+                    std::to_string(largest_array) + " need " +
+                    std::to_string(2 * extent_bits + sample_bits));
     }
     if (sampler.family == sampler_family::radical_inverse) {
         const uint64_t primes_needed = layout.columns.size() - (sampler.hammersley ? 1 : 0);

@@ -20,6 +20,10 @@ kernels::kernel_sampler kernel_sampler_of(const sampler_traits& sampler) {
         return kernels::kernel_sampler::zero_two;
     case sampler_family::radical_inverse:
         break;
+    case sampler_family::sobol:
+        return kernels::kernel_sampler::sobol;
+    case sampler_family::zsobol:
+        return kernels::kernel_sampler::zsobol;
     }
     return kernels::kernel_sampler::radical_inverse;
 }
@@ -86,6 +90,8 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     if (radical && film.randomize == randomize_mode::scramble) vectorized_ = false;
     // Full Owen scrambling (31 64-bit hashes per value) is computed by the reference too.
     if (film.randomize == randomize_mode::owen) vectorized_ = false;
+    if (sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol)
+        vectorized_ = false; // TODO(kernels)
     // The tables' size, bounded before any is built: the radical family keeps spp entries per
     // column; stratified and lhs at most 4 per stratum of each distinct set size (bounds, spans,
     // the 2D split's two index tables).

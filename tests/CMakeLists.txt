@@ -20,7 +20,8 @@ add_executable(strata_tests
   test_scene.cpp
   test_boundaries.cpp
   test_hostile_cli.cpp
-  test_sobol.cpp)
+  test_sobol.cpp
+  test_sobol_samplers.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)
 target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
                            ${GMPXX_INCLUDE_DIR})

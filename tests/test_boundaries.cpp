@@ -309,7 +309,8 @@ TEST(Boundaries, EverySamplerHasOneTableRow) {
             << row.name << ": a scramble mode needs its description and the other way round";
     }
     EXPECT_EQ(strata::all_samplers().size(), std::size(strata::sampler_table));
-    EXPECT_THROW(strata::traits(static_cast<strata::sampler_kind>(8)), std::invalid_argument);
+    EXPECT_THROW(strata::traits(static_cast<strata::sampler_kind>(std::size(strata::sampler_table))),
+                 std::invalid_argument);
 }
 
 } // namespace

@@ -22,6 +22,12 @@ enum class sampler_kind {
     hammersley,         ///< Hammersley: first column s/N, then Halton columns.
     halton_zaremba,     ///< Halton with the folded radical inverse.
     hammersley_zaremba, ///< Hammersley with the folded radical inverse.
+    /// One global Sobol' sequence over the film (pbrt-v4's SobolSampler): a pixel's samples are
+    /// the points whose first two dimensions fall in it, over the film's power-of-two extent.
+    sobol,
+    /// Sobol' (0,2) points in a hierarchically permuted Morton order of the pixels (Ahmed and
+    /// Wonka 2020; pbrt-v4's ZSobolSampler), so that pixel errors are distributed as blue noise.
+    zsobol,
 };
 
 /// How each pixel's pattern is randomized.
@@ -35,15 +41,19 @@ enum class randomize_mode {
     /// and column (Faure and Tezuka 2002), instead of the rotation; Hammersley's s/N column keeps
     /// its rotation.  The halton-family form is computed by the scalar reference on every ISA.
     scramble,
-    /// zero-two only ("fast-owen"): nested uniform scrambling of every dimension's (0,2) points per
+    /// zero-two ("fast-owen"): nested uniform scrambling of every dimension's (0,2) points per
     /// pixel by the hash-based Owen scramble (Laine and Karras 2011; pbrt-v4's FastOwenScrambler)
-    /// instead of the XOR, keeping the sample shuffle: pbrt-v4's PaddedSobolSampler idea.
+    /// instead of the XOR, keeping the sample shuffle: pbrt-v4's PaddedSobolSampler idea.  sobol
+    /// and zsobol: the same scramble of each dimension (their default, as in pbrt-v4).
     fast_owen,
-    /// zero-two only ("owen"): the same with full Owen scrambling (31 hashes per value; pbrt-v4's
-    /// OwenScrambler), computed by the scalar reference on every ISA.
+    /// zero-two, sobol and zsobol ("owen"): the same with full Owen scrambling (31 hashes per
+    /// value; pbrt-v4's OwenScrambler), computed by the scalar reference on every ISA.
     owen,
+    /// sobol and zsobol only ("xor"): a random digital shift per dimension (pbrt-v4's
+    /// BinaryPermuteScrambler), which keeps the nets but not Owen scrambling's variance.
+    xor_shift,
 };
-/// The CLI name of a randomize_mode ("default", "none", "scramble").
+/// The CLI name of a randomize_mode ("default", "none", "scramble", "fast-owen", "owen", "xor").
 std::string_view randomize_name(randomize_mode mode) noexcept;
 /// Parse a CLI randomize name; std::nullopt when unknown.
 std::optional<randomize_mode> parse_randomize(std::string_view name) noexcept;
@@ -56,6 +66,8 @@ enum class sampler_family : uint32_t {
     strata,          ///< One value per stratum of a permuted set (stratified, lhs).
     zero_two,        ///< A scrambled, shuffled (0,2)-sequence per dimension.
     radical_inverse, ///< One prime base per column, the pattern shared by all pixels.
+    sobol,           ///< One Sobol' sequence over the whole film, scrambled per dimension.
+    zsobol,          ///< Sobol' (0,2) points at a digit-permuted Morton index of (pixel, sample).
 };
 
 /// Bit `1 << m` for randomize_mode m, in sampler_traits::randomize_modes.
@@ -89,6 +101,9 @@ inline constexpr uint32_t raw_or_standard =
 inline constexpr std::string_view raw_pattern = "none: the raw pattern in every pixel";
 inline constexpr uint32_t owen_modes =
     all_modes | randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen);
+inline constexpr uint32_t sobol_modes =
+    raw_or_standard | randomize_bit(randomize_mode::xor_shift) |
+    randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen);
 } // namespace detail
 
 /// The sampler table: the single place a sampler is registered.  Everything else (names, modes,
@@ -116,6 +131,12 @@ inline constexpr sampler_traits sampler_table[] = {
     {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse, false,
      true, true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
      "random digit permutations", ""},
+    {sampler_kind::sobol, "sobol", sampler_family::sobol, false, false, false, true,
+     detail::sobol_modes, "fast Owen scramble per dimension", "none: the unscrambled sequence", "",
+     "Owen scramble per dimension"},
+    {sampler_kind::zsobol, "zsobol", sampler_family::zsobol, false, false, false, true,
+     detail::sobol_modes, "digit-permuted Morton order + fast Owen scramble",
+     "none: plain Morton order, unscrambled", "", "digit-permuted Morton order + Owen scramble"},
 };
 
 /// Whether a sampler splits the strata of 2D dimensions into nx x ny (stratified; Latin
@@ -138,8 +159,9 @@ std::vector<std::string> sampler_names_list();
 /// All samplers in table order.
 const std::vector<sampler_kind>& all_samplers();
 
-/// The randomize modes `kind` accepts, standard first (random: standard only; stratified and
-/// lhs: standard and none; zero-two and the halton family: standard, none and scramble).
+/// The randomize modes `kind` accepts, standard first, in declaration order (random: standard
+/// only; stratified and lhs: standard and none; the halton family: standard, none and scramble;
+/// zero-two: those and fast-owen, owen; sobol and zsobol: standard, none, fast-owen, owen, xor).
 std::vector<randomize_mode> randomize_modes(sampler_kind kind);
 
 /// What a scene needs from the sampler per camera sample.  Image samples are always present.
@@ -209,6 +231,18 @@ inline constexpr uint32_t max_arrays = 1024;         ///< Arrays of each kind.
 /// Output columns of a film (image, lens, time and every array element's components): bounds the
 /// layout's memory (about 200 bytes a column) whatever the arrays ask for.
 inline constexpr uint32_t max_columns = 1u << 18;
+/// sobol and zsobol: most bits of a Sobol' index (the generator matrices have 52 columns).  A film
+/// needs 2m + log2(spp x n) of them, where 2^m = bit_ceil(max(width, height)) is the film's
+/// power-of-two extent and n the largest effective array size (1 without arrays); resolve_layout
+/// refuses a film that needs more (at width 2^20, spp x n <= 4096).
+inline constexpr uint32_t max_sobol_index_bits = 52;
+
+/// sobol: the Sobol' dimension a column reads.  Image x and y are dimensions 0 and 1 (they place
+/// the film's samples in pixels), lens u and v 2 and 3, time 4, 1D array i 5 + 3i, 2D array i
+/// 6 + 3i (x) and 7 + 3i (y): a function of the column's own identity, so an effect never moves
+/// another's dimension.  Past the table's 1024 dimensions d wraps to 5 + (d - 5) mod 1019; wrapped
+/// columns keep their own scramble seeds (identical only with randomize none).
+uint32_t sobol_dimension_of(const column& col) noexcept;
 
 /// Validate a film and request and compute the layout.  Every field is checked, enums included
 /// (a value outside sampler_kind or randomize_mode is refused).

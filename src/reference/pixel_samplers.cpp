@@ -10,11 +10,20 @@
 #include "purposes.hpp"
 #include "radical_inverse.hpp"
 #include "sobol.hpp"
+#include "sobol_samplers.hpp"
 #include "strata/sequences.hpp"
+
+#include <algorithm>
+#include <bit>
 
 namespace strata::reference {
 
 namespace {
+
+bool is_two_d(const column& col) {
+    return col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
+           col.kind == dimension_kind::array_2d;
+}
 
 /// zero-two: the sequence point a slot uses.  pbrt-v2's two-level shuffle: the pixel's n * N points
 /// form N aligned blocks of n; the sample picks a block, the element a point inside it.
@@ -37,8 +46,7 @@ uint32_t zero_two(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sa
     const bool shuffled = scrambled && mode != randomize_mode::scramble;
     const uint32_t index =
         zero_two_index(dim_key, spp, col.array_size, sample, col.element, shuffled);
-    const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
-                       col.kind == dimension_kind::array_2d;
+    const bool two_d = is_two_d(col);
     const uint32_t key =
         scrambled ? absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y)
                   : 0u;
@@ -81,15 +89,67 @@ uint32_t strata_sample(const column& col, uint32_t dim_key, uint32_t spp, uint32
     const uint32_t u = (randomized && jitter)
                            ? absorb(absorb(set.key, purpose_jitter + col.component), set.slot)
                            : 0x80000000u;
-    const bool two_d = col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
-                       col.kind == dimension_kind::array_2d;
+    const bool two_d = is_two_d(col);
     if (latin || !two_d) return stratum_point(stratum, set.size, u);
     const uint32_t ny = set.size / nx; // nx x ny = strata_split(set.size)
     return col.component == 0 ? stratum_point(stratum % nx, nx, u)
                               : stratum_point(stratum / nx, ny, u);
 }
 
+/// sobol and zsobol: the scramble a randomize mode names (the default is fast Owen, as pbrt-v4's).
+sobol_scramble sobol_scramble_of(randomize_mode mode) {
+    switch (mode) {
+    case randomize_mode::none:
+        return sobol_scramble::none;
+    case randomize_mode::xor_shift:
+        return sobol_scramble::xor_shift;
+    case randomize_mode::owen:
+        return sobol_scramble::owen;
+    default:
+        return sobol_scramble::fast_owen;
+    }
+}
+
+/// sobol: one global sequence; image columns keep only the offset inside the pixel (the bits
+/// below the pixel's m), which the scramble then fills: a nested scramble of those bits alone
+/// keeps every pixel's samples in the pixel and every aligned block of pixels a net.
+uint32_t global_sobol(const film_plan& plan, const column& col, uint32_t px, uint32_t py,
+                      uint32_t sample) {
+    const sobol_sample_slot slot = sobol_slot(plan, col, sample);
+    uint32_t v = sobol_unscrambled(plan.grid.index(px, py, slot.f), sobol_dimension_of(col));
+    if (col.kind == dimension_kind::image) v <<= plan.extent_bits;
+    return scrambled_value(v, plan.scramble, sobol_scramble_seed(plan, col));
+}
+
+/// zsobol: Sobol' dimensions 0 and 1 (the (0,2)-sequence) at the dimension's permuted Morton
+/// index, 1D dimensions and x from dimension 0, y from dimension 1, as zero-two.
+uint32_t z_sobol(const film_plan& plan, const column& col, uint32_t px, uint32_t py,
+                 uint32_t sample) {
+    const sobol_sample_slot slot = sobol_slot(plan, col, sample);
+    const uint32_t digit_key = absorb(sobol_dimension_key(plan, col), purpose_zsobol_digits);
+    const uint64_t index = zsobol_index(digit_key, plan.extent_bits, px, py, slot.f, slot.bits,
+                                        plan.film.randomize != randomize_mode::none);
+    const uint32_t dim = (is_two_d(col) && col.component == 1) ? 1 : 0;
+    return scrambled_value(sobol_unscrambled(index, dim), plan.scramble,
+                           sobol_scramble_seed(plan, col));
+}
+
 } // namespace
+
+uint32_t sobol_dimension_key(const film_plan& plan, const column& col) noexcept {
+    return absorb(plan.seed_key, col.dimension_id);
+}
+
+uint32_t sobol_scramble_seed(const film_plan& plan, const column& col) noexcept {
+    return absorb(sobol_dimension_key(plan, col),
+                  col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
+}
+
+sobol_sample_slot sobol_slot(const film_plan& plan, const column& col, uint32_t sample) noexcept {
+    const uint64_t count = uint64_t{plan.layout.spp} * col.array_size; // a power of two
+    return {uint64_t{sample} * col.array_size + col.element,
+            static_cast<uint32_t>(std::bit_width(count) - 1)};
+}
 
 film_plan::film_plan(const film_config& f, const sample_layout& l)
     : film(f), layout(l), sampler(&traits(f.sampler)),
@@ -105,6 +165,12 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
                 col.kind == dimension_kind::array_1d || col.kind == dimension_kind::array_2d;
             column_nx[j] = strata_split(array ? col.array_size : l.spp).first;
         }
+    }
+    if (sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol) {
+        extent_bits = static_cast<uint32_t>(
+            std::bit_width(std::bit_ceil(std::max(f.width, f.height))) - 1);
+        scramble = sobol_scramble_of(f.randomize);
+        if (sampler.family == sampler_family::sobol) grid = sobol_pixel_grid(extent_bits);
     }
     // Only that family has bases: other samplers may have more columns than there are primes.
     if (sampler.family != sampler_family::radical_inverse) return;
@@ -156,6 +222,10 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
         // family packs the lowest primes onto the columns present.
         return raw + absorb(absorb(pixel_key, purpose_rotation), column_index);
     }
+    case sampler_family::sobol:
+        return global_sobol(plan, col, px, py, sample);
+    case sampler_family::zsobol:
+        return z_sobol(plan, col, px, py, sample);
     }
     return 0;
 }

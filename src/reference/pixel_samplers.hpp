@@ -3,7 +3,9 @@
 // (film, pixel, sample, column).  This is the specification the vectorized kernels reproduce.
 #pragma once
 
+#include "sobol_samplers.hpp"
 #include "strata/sampler.hpp"
+#include "strata/sequences.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -20,6 +22,12 @@ struct film_plan {
     /// stratified: nx of strata_split(set size) of each column, found once per film rather than
     /// per value (a divisor search of up to sqrt(spp) steps).
     std::vector<uint32_t> column_nx;
+    /// sobol and zsobol: log2 of the film's power-of-two extent, bit_ceil(max(width, height)).
+    uint32_t extent_bits = 0;
+    /// sobol: where each pixel's samples sit in the global sequence.
+    sobol_pixel_grid grid{0};
+    /// sobol and zsobol: the scramble every dimension gets (randomize "default" is fast Owen).
+    sobol_scramble scramble = sobol_scramble::none;
 
     film_plan(const film_config& f, const sample_layout& l);
 };
@@ -28,6 +36,22 @@ struct film_plan {
 /// @pre px < width, py < height, sample < layout.spp, column < layout.columns.size().
 uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t sample,
                       uint32_t column) noexcept;
+
+/// sobol and zsobol: the per-film key of a column's dimension, which seeds its scramble (and
+/// zsobol's digit permutations): one key for the whole film, as pbrt-v4 seeds its Sobol' samplers.
+uint32_t sobol_dimension_key(const film_plan& plan, const column& col) noexcept;
+
+/// sobol and zsobol: the scramble seed of a column (a function of its dimension and component).
+uint32_t sobol_scramble_seed(const film_plan& plan, const column& col) noexcept;
+
+/// sobol and zsobol: which of its dimension's samples a value is, and how many bits count them:
+/// camera dimensions count the pixel's spp samples; an array of n counts n x spp, sample s's
+/// element k being s n + k (pbrt-v3's global samplers).
+struct sobol_sample_slot {
+    uint64_t f;
+    uint32_t bits;
+};
+sobol_sample_slot sobol_slot(const film_plan& plan, const column& col, uint32_t sample) noexcept;
 
 /// High 32 bits of the 64-bit product a * b: the fixed-point product of two fractions of 2^32.
 constexpr uint32_t mulhi32(uint32_t a, uint32_t b) noexcept {

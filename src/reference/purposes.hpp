@@ -10,14 +10,15 @@ namespace strata::reference {
 enum purpose : uint32_t {
     purpose_shuffle = 0x1001,       ///< zero-two: order of the pixel's samples (blocks)
     purpose_shuffle_block = 0x1002, ///< zero-two: order inside one array block
-    purpose_scramble_x = 0x1003,    ///< zero-two: XOR scramble of component 0
-    purpose_scramble_y = 0x1004,    ///< zero-two: XOR scramble of component 1
+    purpose_scramble_x = 0x1003,    ///< zero-two, sobol, zsobol: scramble of component 0
+    purpose_scramble_y = 0x1004,    ///< zero-two, sobol, zsobol: scramble of component 1
     purpose_strata = 0x1005,    ///< stratified / lhs: stratum of each slot (+ component for lhs)
     purpose_jitter = 0x1007,    ///< stratified / lhs: jitter (+ component)
     purpose_array_set = 0x1009, ///< stratified / lhs: per-sample set of an array
     purpose_random = 0x100a,    ///< random: the value (+ component)
     purpose_rotation = 0x100c,  ///< halton family: Cranley-Patterson shift of a column
     purpose_digits = 0x100d,    ///< halton family: digit permutations of a column (scramble)
+    purpose_zsobol_digits = 0x100e, ///< zsobol: the digit permutations of a dimension's index
 };
 
 /// Constants of the hash permutation's round keys and multiplier (see hash.hpp: permute).

@@ -66,18 +66,22 @@ uint32_t sobol32(uint64_t index, uint32_t dimension, sobol_scramble scramble, ui
 
 namespace reference {
 
-uint32_t sobol_scrambled(uint64_t index, uint32_t dim, sobol_scramble scramble,
-                         uint32_t seed) noexcept {
+uint32_t scrambled_value(uint32_t v, sobol_scramble scramble, uint32_t seed) noexcept {
     switch (scramble) {
     case sobol_scramble::xor_shift:
-        return sobol_sample(index, dim, xor_shift{seed});
+        return xor_shift{seed}(v);
     case sobol_scramble::fast_owen:
-        return sobol_sample(index, dim, fast_owen{seed});
+        return fast_owen{seed}(v);
     case sobol_scramble::owen:
-        return sobol_sample(index, dim, owen{seed});
+        return owen{seed}(v);
     default:
-        return sobol_sample(index, dim, unscrambled{});
+        return unscrambled{}(v);
     }
+}
+
+uint32_t sobol_scrambled(uint64_t index, uint32_t dim, sobol_scramble scramble,
+                         uint32_t seed) noexcept {
+    return scrambled_value(sobol_unscrambled(index, dim), scramble, seed);
 }
 
 } // namespace reference

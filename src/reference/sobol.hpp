@@ -82,6 +82,9 @@ constexpr uint32_t sobol_sample(uint64_t index, uint32_t dim, Scramble scramble)
     return scramble(sobol_unscrambled(index, dim));
 }
 
+/// `v` randomized by the functor `scramble` names.  @pre a valid enum.
+uint32_t scrambled_value(uint32_t v, sobol_scramble scramble, uint32_t seed) noexcept;
+
 /// sobol_sample with the functor `scramble` names.  @pre as sobol_unscrambled, a valid enum.
 uint32_t sobol_scrambled(uint64_t index, uint32_t dim, sobol_scramble scramble,
                          uint32_t seed) noexcept;
