@@ -68,13 +68,19 @@ void run_ceiling(benchmark::State& state, strata::dispatch::store_fn store, uint
 void register_baseline_benchmarks() {
     const layout_request layouts[] = {
         {"pinhole", 2, {}, {}}, {"camera", 5, {}, {}}, {"full", 5 + 8 + 16, {4, 4}, {4, 4}}};
-    for (strata::sampler_kind kind : strata::all_samplers())
+    for (strata::sampler_kind kind : strata::all_samplers()) {
+        // The Sobol' samplers have no pbrt-v2 textbook form: their baseline is the scalar
+        // reference (generate/<sampler>/scalar/...).
+        const strata::sampler_family family = strata::traits(kind).family;
+        if (family == strata::sampler_family::sobol || family == strata::sampler_family::zsobol)
+            continue;
         for (const layout_request& l : layouts) {
             const std::string name =
                 "baseline/textbook/" + std::string(strata::sampler_name(kind)) + "/" + l.name;
             benchmark::RegisterBenchmark(name.c_str(), run_textbook, kind, l)
                 ->Unit(benchmark::kMillisecond);
         }
+    }
 }
 
 /// Registers ceiling/store/<isa>/<bytes>: L1 (16 KiB), the sequence buffers (32 and 64 KiB), the

@@ -119,35 +119,38 @@ void register_film_sizes() {
         }
 }
 
-/// randomize/zero-two/<isa>/<mode>/camera/spp:16/threads:1: what each randomization of
-/// zero-two costs against its default, in one run (the same film and walk as film/...).
+/// randomize/<sampler>/<isa>/<mode>/camera/spp:16/threads:1: what each randomization of
+/// zero-two, sobol and zsobol costs against zero-two's default, in one run (the same film and walk
+/// as film/...); the scalar reference of each mode runs too (<isa> "scalar") for the ratio.
 void register_randomize_modes() {
     strata::scene_request camera;
     camera.lens = camera.time = true;
-    const std::string isa = strata::default_isa();
-    for (strata::randomize_mode mode : strata::randomize_modes(strata::sampler_kind::zero_two)) {
-        const std::string name = "randomize/zero-two/" + isa + "/" +
-                                 std::string(strata::randomize_name(mode)) +
-                                 "/camera/spp:16/threads:1";
-        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
-            strata::film_config film;
-            film.sampler = strata::sampler_kind::zero_two;
-            film.randomize = mode;
-            film.spp = 16;
-            film.width = film.height = 114; // about 2^20 values, as generate/...
-            const strata::engine engine(film, camera, isa);
-            strata::generate_options options;
-            options.threads = 1;
-            std::atomic<uint32_t> sink{0};
-            for (auto _ : state)
-                engine.generate(options, [&](const strata::tile_buffer& tile) {
-                    uint32_t bits;
-                    std::memcpy(&bits, tile.values.data(), 4);
-                    sink.fetch_xor(bits, std::memory_order_relaxed);
-                });
-            state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
-        })->UseRealTime();
-    }
+    for (strata::sampler_kind kind : {strata::sampler_kind::zero_two, strata::sampler_kind::sobol,
+                                      strata::sampler_kind::zsobol})
+        for (const std::string isa : {strata::default_isa(), std::string("scalar")})
+            for (strata::randomize_mode mode : strata::randomize_modes(kind)) {
+                const std::string name =
+                    "randomize/" + std::string(strata::sampler_name(kind)) + "/" + isa + "/" +
+                    std::string(strata::randomize_name(mode)) + "/camera/spp:16/threads:1";
+                benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+                    strata::film_config film;
+                    film.sampler = kind;
+                    film.randomize = mode;
+                    film.spp = 16;
+                    film.width = film.height = 114; // about 2^20 values, as generate/...
+                    const strata::engine engine(film, camera, isa);
+                    strata::generate_options options;
+                    options.threads = 1;
+                    std::atomic<uint32_t> sink{0};
+                    for (auto _ : state)
+                        engine.generate(options, [&](const strata::tile_buffer& tile) {
+                            uint32_t bits;
+                            std::memcpy(&bits, tile.values.data(), 4);
+                            sink.fetch_xor(bits, std::memory_order_relaxed);
+                        });
+                    state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
+                })->UseRealTime();
+            }
 }
 
 } // namespace

@@ -34,6 +34,16 @@ struct kernel_column {
     const uint32_t* index_along; ///< stratified 2D: t % nx (x) or t / nx (y), set_size entries.
     const uint32_t* raw;         ///< radical inverse family: the unrotated value of each sample.
     uint32_t column_index;       ///< Position of the column in the layout.
+
+    /// sobol: the column's unscrambled value is sobol_x[px] ^ sobol_y[py] ^ sobol_f[f] (the
+    /// Sobol' value is linear over GF(2) in the pixel and the sample; image columns are stored
+    /// shifted to their offset inside the pixel).  width, height and spp x n entries.
+    const uint32_t* sobol_x;
+    const uint32_t* sobol_y; ///< sobol: see sobol_x.
+    const uint32_t* sobol_f; ///< sobol: see sobol_x.
+    uint32_t scramble_seed;  ///< sobol, zsobol: the column's scramble seed.
+    uint32_t digit_key;      ///< zsobol: the key of the dimension's top digit.
+    uint32_t sample_bits;    ///< sobol, zsobol: log2 of spp x n, the dimension's samples.
 };
 
 /// The per-film constants.
@@ -41,10 +51,13 @@ struct kernel_plan {
     kernel_sampler sampler;
     uint32_t seed_key;
     uint32_t spp;
-    uint32_t randomized; ///< 0 for the raw pattern.
-    uint32_t shuffled;   ///< zero-two: 1 for the sample shuffle (randomized only).
-    uint32_t fast_owen;  ///< zero-two: 1 for the fast Owen scramble instead of the XOR.
-    uint32_t jitter;     ///< stratified / lhs jitter on.
+    uint32_t randomized;  ///< 0 for the raw pattern.
+    uint32_t shuffled;    ///< zero-two: 1 for the sample shuffle (randomized only).
+    uint32_t fast_owen;   ///< zero-two: 1 for the fast Owen scramble instead of the XOR.
+    uint32_t jitter;      ///< stratified / lhs jitter on.
+    uint32_t width;       ///< The film's width in pixels.
+    uint32_t height;      ///< The film's height in pixels.
+    uint32_t extent_bits; ///< sobol, zsobol: log2 of the film's power-of-two extent.
     uint32_t column_count;
     const kernel_column* columns;
 };

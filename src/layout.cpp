@@ -149,7 +149,9 @@ uint32_t sobol_dimension_of(const column& col) noexcept {
         break;
     }
     constexpr uint32_t first_wrapped = 5;
-    return d < sobol_dimensions ? d : first_wrapped + (d - first_wrapped) % (sobol_dimensions - first_wrapped);
+    return d < sobol_dimensions
+               ? d
+               : first_wrapped + (d - first_wrapped) % (sobol_dimensions - first_wrapped);
 }
 
 std::pair<uint32_t, uint32_t> strata_split(uint32_t n) noexcept {

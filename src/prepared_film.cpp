@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "prepared_film.hpp"
 
+#include "reference/hash.hpp"
+#include "reference/purposes.hpp"
+#include "reference/sobol.hpp"
+
 #include <set>
 
 namespace strata {
@@ -73,6 +77,41 @@ const uint32_t* prepared_film::along_table(uint32_t set_size, uint32_t component
     return shared_[key] = store(std::move(table));
 }
 
+void prepared_film::prepare_sobol_column(const column& col, kernels::kernel_column& k) {
+    const reference::film_plan& plan = reference_;
+    k.scramble_seed = reference::sobol_scramble_seed(plan, col);
+    k.digit_key = reference::absorb(reference::sobol_dimension_key(plan, col),
+                                    reference::purpose_zsobol_digits);
+    k.sample_bits = reference::sobol_slot(plan, col, 0).bits;
+    if (plan.sampler->family == sampler_family::zsobol) {
+        // The kernel keeps the whole index in 32 bits.
+        if (2 * plan.extent_bits + k.sample_bits > 32) vectorized_ = false;
+        return;
+    }
+    // sobol: three tables per Sobol' dimension, from the reference's own index (it is linear:
+    // index(px, py, f) = index(px, 0, 0) ^ index(0, py, 0) ^ index(0, 0, f)).
+    const uint32_t dim = sobol_dimension_of(col);
+    const uint32_t shift = col.kind == dimension_kind::image ? plan.extent_bits : 0;
+    auto table = [&](uint64_t key, uint64_t size, auto index_of) -> const uint32_t* {
+        if (auto it = shared_.find(key); it != shared_.end()) return it->second;
+        if (!room_for(size)) return nullptr;
+        std::vector<uint32_t> t(size);
+        for (uint64_t i = 0; i < size; ++i)
+            t[i] = reference::sobol_unscrambled(index_of(i), dim) << shift;
+        return shared_[key] = store(std::move(t));
+    };
+    const uint64_t samples = uint64_t{1} << k.sample_bits;
+    const uint64_t tag = uint64_t{8} << 40 | uint64_t{dim} << 20;
+    k.sobol_x = table(tag | 1, plan.film.width, [&](uint64_t px) {
+        return plan.grid.index(static_cast<uint32_t>(px), 0, 0);
+    });
+    k.sobol_y = table(tag | 2, plan.film.height, [&](uint64_t py) {
+        return plan.grid.index(0, static_cast<uint32_t>(py), 0);
+    });
+    k.sobol_f = table(tag | (uint64_t{k.sample_bits + 3}), samples,
+                      [&](uint64_t f) { return plan.grid.index(0, 0, f); });
+}
+
 prepared_film::prepared_film(const film_config& film, const sample_layout& layout)
     : reference_(film, layout) {
     const uint32_t spp = layout.spp;
@@ -90,8 +129,8 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     if (radical && film.randomize == randomize_mode::scramble) vectorized_ = false;
     // Full Owen scrambling (31 64-bit hashes per value) is computed by the reference too.
     if (film.randomize == randomize_mode::owen) vectorized_ = false;
-    if (sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol)
-        vectorized_ = false; // TODO(kernels)
+    const bool sobol_family =
+        sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol;
     // The tables' size, bounded before any is built: the radical family keeps spp entries per
     // column; stratified and lhs at most 4 per stratum of each distinct set size (bounds, spans,
     // the 2D split's two index tables).
@@ -134,6 +173,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
                 raw[s] = reference::sample_fixed(raw_plan, 0, 0, s, c);
             k.raw = store(std::move(raw));
         }
+        if (sobol_family) prepare_sobol_column(col, k);
         columns_.push_back(k);
     }
     kernel_.sampler = kernel_sampler_of(sampler);
@@ -144,6 +184,13 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
         film.randomize != randomize_mode::none && film.randomize != randomize_mode::scramble ? 1
                                                                                              : 0;
     kernel_.fast_owen = film.randomize == randomize_mode::fast_owen ? 1 : 0;
+    if (sobol_family) { // the default is the fast Owen scramble; there is no shuffle
+        kernel_.fast_owen = reference_.scramble == sobol_scramble::fast_owen ? 1 : 0;
+        kernel_.shuffled = 0;
+    }
+    kernel_.width = film.width;
+    kernel_.height = film.height;
+    kernel_.extent_bits = reference_.extent_bits;
     if (!vectorized_) { // the reference needs none of the tables
         tables_.clear();
         shared_.clear();

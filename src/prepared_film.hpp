@@ -33,6 +33,7 @@ class prepared_film {
   private:
     const uint32_t* bounds_table(uint32_t strata, bool spans);
     const uint32_t* along_table(uint32_t set_size, uint32_t component);
+    void prepare_sobol_column(const column& col, kernels::kernel_column& k);
     const uint32_t* store(std::vector<uint32_t> table);
     bool room_for(uint64_t entries);
 

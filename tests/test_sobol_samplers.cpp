@@ -20,8 +20,8 @@ namespace {
 using namespace strata;
 using namespace strata::test;
 
-film_config sobol_film(sampler_kind kind, uint32_t w, uint32_t h, uint32_t spp,
-                       randomize_mode mode, uint64_t seed = 5) {
+film_config sobol_film(sampler_kind kind, uint32_t w, uint32_t h, uint32_t spp, randomize_mode mode,
+                       uint64_t seed = 5) {
     film_config f = film_of(kind, spp, w, h, seed);
     f.randomize = mode;
     return f;
@@ -210,19 +210,18 @@ TEST(SobolSampler, ArraysAreStratifiedPerPixel) {
 
 TEST(SobolSampler, RefusesFilmsPastTheIndexBits) {
     // 2^20 pixels aside leave 12 index bits: spp 4096 fits, 8192 does not; arrays count too.
-    EXPECT_NO_THROW(resolve_layout(sobol_film(sampler_kind::sobol, 1u << 20, 1, 4096,
-                                              randomize_mode::standard),
-                                   {}));
-    EXPECT_THROW(resolve_layout(sobol_film(sampler_kind::sobol, 1u << 20, 1, 8192,
-                                           randomize_mode::standard),
-                                {}),
-                 std::invalid_argument);
+    EXPECT_NO_THROW(resolve_layout(
+        sobol_film(sampler_kind::sobol, 1u << 20, 1, 4096, randomize_mode::standard), {}));
+    EXPECT_THROW(
+        resolve_layout(sobol_film(sampler_kind::sobol, 1u << 20, 1, 8192, randomize_mode::standard),
+                       {}),
+        std::invalid_argument);
     scene_request arrays;
     arrays.arrays_2d = {4};
-    EXPECT_THROW(resolve_layout(sobol_film(sampler_kind::zsobol, 1, 1u << 20, 2048,
-                                           randomize_mode::standard),
-                                arrays),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        resolve_layout(
+            sobol_film(sampler_kind::zsobol, 1, 1u << 20, 2048, randomize_mode::standard), arrays),
+        std::invalid_argument);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -348,10 +347,10 @@ TEST(ZSobol, PixelErrorsAreBlueNoise) {
         for (int i = 0; i < 3; ++i)
             for (uint64_t seed : {1u, 2u, 3u})
                 share[i] += low_frequency_share(error_image(kinds[i], n, spp, seed), n, 0.25) / 3;
-        EXPECT_LT(share[0], 0.5 * share[1]) << "spp " << spp << " zsobol " << share[0]
-                                            << " random " << share[1];
-        EXPECT_LT(share[0], 0.5 * share[2]) << "spp " << spp << " zsobol " << share[0]
-                                            << " zero-two " << share[2];
+        EXPECT_LT(share[0], 0.5 * share[1])
+            << "spp " << spp << " zsobol " << share[0] << " random " << share[1];
+        EXPECT_LT(share[0], 0.5 * share[2])
+            << "spp " << spp << " zsobol " << share[0] << " zero-two " << share[2];
         RecordProperty("low_frequency_share_spp_" + std::to_string(spp),
                        std::to_string(share[0]) + " vs random " + std::to_string(share[1]) +
                            " zero-two " + std::to_string(share[2]));

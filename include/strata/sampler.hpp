@@ -101,9 +101,9 @@ inline constexpr uint32_t raw_or_standard =
 inline constexpr std::string_view raw_pattern = "none: the raw pattern in every pixel";
 inline constexpr uint32_t owen_modes =
     all_modes | randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen);
-inline constexpr uint32_t sobol_modes =
-    raw_or_standard | randomize_bit(randomize_mode::xor_shift) |
-    randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen);
+inline constexpr uint32_t sobol_modes = raw_or_standard | randomize_bit(randomize_mode::xor_shift) |
+                                        randomize_bit(randomize_mode::fast_owen) |
+                                        randomize_bit(randomize_mode::owen);
 } // namespace detail
 
 /// The sampler table: the single place a sampler is registered.  Everything else (names, modes,

@@ -9,6 +9,12 @@ namespace {
 // either evaluates keys() per lane (any spp) or once per pixel, 16 pixels per vector, and
 // broadcasts them to the pixel's sample vectors (spp a multiple of the lane count).
 
+/// The pixels of a vector's lanes: their key, absorb(absorb(seed key, x), y), and film
+/// coordinates (the Sobol' samplers place samples by coordinates).
+struct pixel_lanes {
+    vec key, x, y;
+};
+
 /// Per-(pixel, column) keys; which slot means what is up to each body.
 struct column_keys {
     static constexpr int count = 7;
@@ -44,9 +50,9 @@ STRATA_INLINE vec stratum_value(const kernel_column& col, vec stratum, vec jitte
 }
 
 struct random_body {
-    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, vec pixel_key,
+    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, const pixel_lanes& pixel,
                             column_keys& k) const {
-        k.v[0] = absorb(absorb(pixel_key, col.dimension_id), purpose_random + col.component);
+        k.v[0] = absorb(absorb(pixel.key, col.dimension_id), purpose_random + col.component);
     }
     template <class K>
     STRATA_INLINE vec value(const kernel_plan&, const kernel_column& col, const K& k, vec s) const {
@@ -99,19 +105,19 @@ struct zero_two_body {
         if (col.array_size > 1) k.v[6] = absorb(dim_key, purpose_shuffle_block); // arrays only
         return dim_key;
     }
-    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, vec pixel_key,
+    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, const pixel_lanes& pixel,
                             column_keys& k) const {
         if (!scrambled) return;
-        const vec dim_key = shared_keys(col, pixel_key, k);
+        const vec dim_key = shared_keys(col, pixel.key, k);
         k.v[5] = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
     }
     /// Keys of both components of a 2D dimension for pair(): the components share the dimension
     /// key and the shuffle, so only the scrambles are derived twice (pair() reads only slot 5 of
     /// ky; the reference derives the same values per component).
-    STRATA_INLINE void pair_keys(const kernel_plan&, const kernel_column& cx, vec pixel_key,
-                                 column_keys& kx, column_keys& ky) const {
+    STRATA_INLINE void pair_keys(const kernel_plan&, const kernel_column& cx,
+                                 const pixel_lanes& pixel, column_keys& kx, column_keys& ky) const {
         if (!scrambled) return;
-        const vec dim_key = shared_keys(cx, pixel_key, kx);
+        const vec dim_key = shared_keys(cx, pixel.key, kx);
         kx.v[5] = absorb(dim_key, purpose_scramble_x);
         ky.v[5] = absorb(dim_key, purpose_scramble_y);
     }
@@ -166,9 +172,9 @@ struct strata_body {
     static uint32_t permutation_tag(const kernel_column& col) {
         return latin ? purpose_strata + col.component : purpose_strata;
     }
-    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, vec pixel_key,
+    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, const pixel_lanes& pixel,
                             column_keys& k) const {
-        const vec dim_key = absorb(pixel_key, col.dimension_id);
+        const vec dim_key = absorb(pixel.key, col.dimension_id);
         if (col.is_array) {
             k.v[6] = absorb(dim_key, purpose_array_set);
             return;
@@ -178,10 +184,11 @@ struct strata_body {
     }
     /// Keys for pair(): the components share the stratum permutation (and an array's set key),
     /// so only the camera jitter is derived for y.
-    STRATA_INLINE void pair_keys(const kernel_plan& plan, const kernel_column& cx, vec pixel_key,
-                                 column_keys& kx, column_keys& ky) const requires(!latin) {
-        keys(plan, cx, pixel_key, kx);
-        if (!cx.is_array) ky.v[5] = absorb(absorb(pixel_key, cx.dimension_id), purpose_jitter + 1);
+    STRATA_INLINE void pair_keys(const kernel_plan& plan, const kernel_column& cx,
+                                 const pixel_lanes& pixel, column_keys& kx, column_keys& ky) const
+        requires(!latin) {
+        keys(plan, cx, pixel, kx);
+        if (!cx.is_array) ky.v[5] = absorb(absorb(pixel.key, cx.dimension_id), purpose_jitter + 1);
     }
     /// The stratum a sample's value falls in, and what its jitter is keyed by.  Camera
     /// dimensions stratify the pixel's samples; an array stratifies the n values of one sample,
@@ -236,15 +243,195 @@ struct strata_body {
 
 /// The radical-inverse family: the film's pattern plus one rotation per (pixel, column).
 struct radical_inverse_body {
-    STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col, vec pixel_key,
-                            column_keys& k) const {
-        k.v[0] = plan.randomized ? absorb(absorb(pixel_key, purpose_rotation), col.column_index)
+    STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col,
+                            const pixel_lanes& pixel, column_keys& k) const {
+        k.v[0] = plan.randomized ? absorb(absorb(pixel.key, purpose_rotation), col.column_index)
                                  : vec(0u);
     }
     template <class K>
     STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
                             vec s) const {
         return lookup(col.raw, plan.spp, s, tag{}) + k[0];
+    }
+};
+
+/// How the Sobol' samplers randomize a dimension (reference: scrambled_value).
+enum class sobol_randomizer { none, xor_shift, fast_owen };
+
+template <sobol_randomizer R>
+STRATA_INLINE vec sobol_randomize(vec v, const kernel_column& col) {
+    if constexpr (R == sobol_randomizer::xor_shift) return v ^ vec(col.scramble_seed);
+    if constexpr (R == sobol_randomizer::fast_owen) return fast_owen(v, vec(col.scramble_seed));
+    return v;
+}
+
+/// Which of its dimension's samples a lane's value is: s, or s n + k for element k of an array
+/// (reference: sobol_slot).
+STRATA_INLINE vec sobol_sample_of(const kernel_column& col, vec s) {
+    return col.array_size == 1 ? s : s * vec(col.array_size) + vec(col.element);
+}
+
+/// sobol.  The global index of a pixel's sample is linear over GF(2) in (px, py, f), and so is
+/// the Sobol' value (reference::sobol_pixel_grid), so the value is the XOR of three per-film
+/// table entries: the pixel's two (keys slot 0) and the sample's, then the scramble.
+template <sobol_randomizer R>
+struct sobol_body {
+    STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col,
+                            const pixel_lanes& pixel, column_keys& k) const {
+        // Lanes past a tile's last pixel may hold coordinates outside the film; their values are
+        // never stored, but their table reads must stay inside the tables.
+        const vec x = xsimd::min(pixel.x, vec(plan.width - 1));
+        const vec y = xsimd::min(pixel.y, vec(plan.height - 1));
+        k.v[0] =
+            lookup(col.sobol_x, plan.width, x, tag{}) ^ lookup(col.sobol_y, plan.height, y, tag{});
+    }
+    template <class K>
+    STRATA_INLINE vec value(const kernel_plan&, const kernel_column& col, const K& k, vec s) const {
+        const vec sample =
+            lookup(col.sobol_f, 1u << col.sample_bits, sobol_sample_of(col, s), tag{});
+        return sobol_randomize<R>(k[0] ^ sample, col);
+    }
+};
+
+/// zsobol: the permutation of base-4 digits a key picks (reference: permute_digit), as the
+/// choice and the matrix columns it selects.
+struct digit_permutation {
+    vec choice, columns;
+};
+
+STRATA_INLINE digit_permutation digit_permutation_of(vec key) {
+    constexpr uint32_t matrix_columns = 0x1 | 0x2 << 2 | 0x2 << 4 | 0x1 << 6 | 0x1 << 8 |
+                                        0x3 << 10 | 0x3 << 12 | 0x1 << 14 | 0x2 << 16 | 0x3 << 18 |
+                                        0x3 << 20 | 0x2 << 22;
+    const vec choice = ((key >> 8) * vec(24u)) >> 24;
+    return {choice, vec(matrix_columns) >> ((choice >> 2) << 2)};
+}
+
+/// One digit through the permutation of `key`.
+STRATA_INLINE vec permute_digit(vec key, vec digit) {
+    const digit_permutation p = digit_permutation_of(key);
+    const vec zero(0u), one(1u), three(3u);
+    const vec image = ((zero - (digit & one)) & (p.columns & three)) ^
+                      ((zero - ((digit >> 1) & one)) & ((p.columns >> 2) & three));
+    return image ^ (p.choice & three);
+}
+
+/// The images of digits 0, 1, 2, 3 under the permutation of `key`, 2 bits each: the permuted
+/// digit d is then (packed >> 2d) & 3.
+STRATA_INLINE vec packed_digit_permutation(vec key) {
+    const digit_permutation p = digit_permutation_of(key);
+    const vec three(3u), c = p.choice & three;
+    const vec a = p.columns & three, b = (p.columns >> 2) & three;
+    return c | ((a ^ c) << 2) | ((b ^ c) << 4) | ((a ^ b ^ c) << 6);
+}
+
+/// zsobol.  Keys: 0 the digit key below the pixel's digits, 1 and 2 the pixel's part of the
+/// dimension 0 and 1 values (linear, so the sample's part is XORed in later), 3 and 4 the sample
+/// digits' permutations when there are at most 4 sample bits (16 samples): the top digit's
+/// permutation, packed, and the four permutations (or flip bits) of the digit below it, one per
+/// value of the top digit, so that a sample needs no hash at all.  The film's index fits 32 bits
+/// here (the engine runs the reference otherwise).
+template <bool permuted, sobol_randomizer R>
+struct zsobol_body {
+    STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col,
+                            const pixel_lanes& pixel, column_keys& k) const {
+        vec key(col.digit_key), prefix(0u);
+        for (int j = static_cast<int>(plan.extent_bits) - 1; j >= 0; --j) {
+            const vec digit = (((pixel.y >> j) & vec(1u)) << 1) | ((pixel.x >> j) & vec(1u));
+            if constexpr (permuted) {
+                prefix = (prefix << 2) | permute_digit(key, digit);
+                key = absorb(key, digit);
+            } else {
+                prefix = (prefix << 2) | digit;
+            }
+        }
+        const vec high = prefix << col.sample_bits;
+        k.v[0] = key;
+        k.v[1] = reverse_bits(high, tag{});
+        k.v[2] = sobol2(high);
+        if (!permuted || col.sample_bits > 4) return;
+        switch (col.sample_bits) {
+        case 1:
+            k.v[3] = key & vec(1u);
+            break;
+        case 2:
+            k.v[3] = packed_digit_permutation(key);
+            break;
+        case 3:
+        case 4:
+            k.v[3] = packed_digit_permutation(key);
+            k.v[4] = vec(0u);
+            for (uint32_t d = 0; d < 4; ++d) {
+                const vec below = absorb(key, d);
+                k.v[4] |= col.sample_bits == 4 ? packed_digit_permutation(below) << (8 * d)
+                                               : (below & vec(1u)) << d;
+            }
+            break;
+        }
+    }
+    STRATA_INLINE void pair_keys(const kernel_plan& plan, const kernel_column& cx,
+                                 const pixel_lanes& pixel, column_keys& kx, column_keys& ky) const {
+        keys(plan, cx, pixel, kx);
+        ky = kx;
+    }
+    /// The sample's digits, permuted from the top by the chain of keys below the pixel's.
+    template <class K>
+    STRATA_INLINE static vec sample_index(const kernel_column& col, const K& k, vec s) {
+        const vec f = sobol_sample_of(col, s);
+        if constexpr (!permuted) return f;
+        const vec one(1u), three(3u);
+        switch (col.sample_bits) { // the tabulated permutations of keys() slots 3 and 4
+        case 0:
+            return f;
+        case 1:
+            return f ^ k[3];
+        case 2:
+            return (k[3] >> (f << 1)) & three;
+        case 3: {
+            const vec top = f >> 1;
+            return (((k[3] >> (top << 1)) & three) << 1) | ((f ^ (k[4] >> top)) & one);
+        }
+        case 4: {
+            const vec top = f >> 2;
+            return (((k[3] >> (top << 1)) & three) << 2) |
+                   ((k[4] >> ((top << 3) | ((f & three) << 1))) & three);
+        }
+        default:
+            break;
+        }
+        const uint32_t bits = col.sample_bits, lowest = bits & 1u;
+        vec key = k[0], out(0u);
+        for (uint32_t shift = bits; shift >= lowest + 2; shift -= 2) {
+            const vec digit = (f >> (shift - 2)) & vec(3u);
+            out |= permute_digit(key, digit) << (shift - 2);
+            if (shift > 2) key = absorb(key, digit); // the last digit's key is never used
+        }
+        if (lowest) out |= (f & vec(1u)) ^ (key & vec(1u));
+        return out;
+    }
+    STRATA_INLINE static vec first(const kernel_column& col, vec index) {
+        if ((1u << col.sample_bits) <= register_table_entries(tag{}))
+            return lookup(first_points.vdc, 16, index, tag{});
+        return reverse_bits(index, tag{});
+    }
+    STRATA_INLINE static vec second(const kernel_column& col, vec index) {
+        if ((1u << col.sample_bits) <= register_table_entries(tag{}))
+            return lookup(first_points.sobol, 16, index, tag{});
+        return sobol2(index);
+    }
+    template <class K>
+    STRATA_INLINE vec value(const kernel_plan&, const kernel_column& col, const K& k, vec s) const {
+        const vec index = sample_index(col, k, s);
+        const vec point = (col.two_d && col.component == 1) ? k[2] ^ second(col, index)
+                                                            : k[1] ^ first(col, index);
+        return sobol_randomize<R>(point, col);
+    }
+    template <class K>
+    STRATA_INLINE void pair(const kernel_plan&, const kernel_column& cx, const kernel_column& cy,
+                            const K& kx, const K&, vec s, vec& x, vec& y) const {
+        const vec index = sample_index(cx, kx, s);
+        x = sobol_randomize<R>(kx[1] ^ first(cx, index), cx);
+        y = sobol_randomize<R>(kx[2] ^ second(cy, index), cy);
     }
 };
 

@@ -56,13 +56,13 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     for (uint64_t first = 0; first < total; first += lanes) {
         const auto count = static_cast<uint32_t>(
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
-        const vec pixel_key = absorb(absorb(seed, x0 + px), y0 + py);
+        const pixel_lanes pixel{absorb(absorb(seed, x0 + px), y0 + py), x0 + px, y0 + py};
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const kernel_column col = plan.columns[c];
             column_keys k;
             for (vec& v : k.v)
                 v = vec(0u);
-            body.keys(plan, col, pixel_key, k);
+            body.keys(plan, col, pixel, k);
             store<to_float>(tile.out, c * tile.plane_size + first,
                             body.value(plan, col, k, s + first_sample), count);
         }
@@ -95,14 +95,15 @@ STRATA_INLINE bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
 /// walk_pixels for a pair of columns: both components of each sample from one pair() call.
 template <bool to_float, class Body>
 STRATA_INLINE void walk_pair(const kernel_plan& plan, const kernel_tile& tile, const Body& body,
-                             uint32_t c, vec pixel_key, uint32_t first_pixel, uint32_t batch) {
+                             uint32_t c, const pixel_lanes& pixel, uint32_t first_pixel,
+                             uint32_t batch) {
     const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
     // Local copies: the output stores cannot alias them, so per-column work leaves the loop.
     const kernel_column cx = plan.columns[c], cy = plan.columns[c + 1];
     column_keys kx, ky;
     for (int i = 0; i < column_keys::count; ++i)
         kx.v[i] = ky.v[i] = vec(0u);
-    body.pair_keys(plan, cx, pixel_key, kx, ky);
+    body.pair_keys(plan, cx, pixel, kx, ky);
     alignas(64) uint32_t store_x[column_keys::count * lanes], store_y[column_keys::count * lanes];
     for (int i = 0; i < column_keys::count; ++i) {
         kx.v[i].store_aligned(store_x + i * lanes);
@@ -156,7 +157,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
                                    ? pixels - first_pixel
                                    : static_cast<uint32_t>(lanes);
         // Walk the pixels' coordinates with a cursor: no division per pixel.
-        for (int i = 0; i < lanes; ++i) {
+        for (int i = 0; i < lanes; ++i) { // lanes past the tile's end: never stored
             px_store[i] = tile.x0 + cursor_x;
             py_store[i] = tile.y0 + cursor_y;
             if (++cursor_x == tile.width) {
@@ -164,12 +165,12 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
                 ++cursor_y;
             }
         }
-        const vec pixel_key =
-            absorb(absorb(seed, vec::load_aligned(px_store)), vec::load_aligned(py_store));
+        const vec px = vec::load_aligned(px_store), py = vec::load_aligned(py_store);
+        const pixel_lanes pixel{absorb(absorb(seed, px), py), px, py};
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             if constexpr (has_pair<Body>) {
                 if (pairs_with_next(plan, c)) {
-                    walk_pair<to_float>(plan, tile, body, c, pixel_key, first_pixel, batch);
+                    walk_pair<to_float>(plan, tile, body, c, pixel, first_pixel, batch);
                     ++c;
                     continue;
                 }
@@ -178,7 +179,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
             column_keys k;
             for (vec& v : k.v)
                 v = vec(0u);
-            body.keys(plan, col, pixel_key, k);
+            body.keys(plan, col, pixel, k);
             for (int i = 0; i < column_keys::count; ++i)
                 k.v[i].store_aligned(key_store + i * lanes);
             uint64_t offset = c * tile.plane_size + uint64_t{first_pixel} * spp;
@@ -232,6 +233,22 @@ void fill(const kernel_plan& plan, const kernel_tile& tile) {
         break;
     case kernel_sampler::radical_inverse:
         walk<to_float>(plan, tile, radical_inverse_body{});
+        break;
+    case kernel_sampler::sobol:
+        if (!plan.randomized)
+            walk<to_float>(plan, tile, sobol_body<sobol_randomizer::none>{});
+        else if (plan.fast_owen)
+            walk<to_float>(plan, tile, sobol_body<sobol_randomizer::fast_owen>{});
+        else
+            walk<to_float>(plan, tile, sobol_body<sobol_randomizer::xor_shift>{});
+        break;
+    case kernel_sampler::zsobol:
+        if (!plan.randomized)
+            walk<to_float>(plan, tile, zsobol_body<false, sobol_randomizer::none>{});
+        else if (plan.fast_owen)
+            walk<to_float>(plan, tile, zsobol_body<true, sobol_randomizer::fast_owen>{});
+        else
+            walk<to_float>(plan, tile, zsobol_body<true, sobol_randomizer::xor_shift>{});
         break;
     }
 }

@@ -167,8 +167,8 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
         }
     }
     if (sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol) {
-        extent_bits = static_cast<uint32_t>(
-            std::bit_width(std::bit_ceil(std::max(f.width, f.height))) - 1);
+        extent_bits =
+            static_cast<uint32_t>(std::bit_width(std::bit_ceil(std::max(f.width, f.height))) - 1);
         scramble = sobol_scramble_of(f.randomize);
         if (sampler.family == sampler_family::sobol) grid = sobol_pixel_grid(extent_bits);
     }
