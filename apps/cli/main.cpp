@@ -37,15 +37,18 @@ const command_usage usages[] = {
 )"},
     {"generate",
      R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
-                   hammersley-zaremba] [--width W] [--height H] [--spp N] [--seed S]
-                  [--lens] [--time] [--array1d n]... [--array2d n]...
-                  [--randomize default|none|scramble|fast-owen|owen] [--no-jitter]
+                   hammersley-zaremba|sobol|zsobol] [--width W] [--height H] [--spp N]
+                  [--seed S] [--lens] [--time] [--array1d n]... [--array2d n]...
+                  [--randomize default|none|scramble|fast-owen|owen|xor] [--no-jitter]
                   [--threads T] [--tile WxH]
                   [--isa auto|scalar|...] [--scene FILE.json] --out FILE.npy|-
                   [--sidecar FILE.json]
                   # defaults: zero-two, 64x64, 16 spp, seed 0, all cores, tiles of at most 16x16
                   # W, H in [1, 2^20]; N in [1, 2^24]; n in [1, 65536], each at most 1024 times;
                   # at most 2^18 columns; T in [0, 1024]
+                  # sobol, zsobol: 2m + log2(N n) <= 52, 2^m = the film's power-of-two extent
+                  # --randomize: scramble (zero-two, halton family), fast-owen and owen
+                  # (zero-two, sobol, zsobol), xor (sobol, zsobol; default is fast-owen)
                   # --scene: the scene's film and only the dimensions its effects need
                   # --out -: the .npy on stdout; --sidecar writes its JSON description
                   # output: float32 (H, W, spp, D) and FILE.json beside it
