@@ -14,7 +14,7 @@ target_link_libraries(strata_app_common PUBLIC nlohmann_json::nlohmann_json)
 
 # Sample-quality measurements (discrepancy, test integrands, the `strata quality` report).
 add_library(strata_quality STATIC quality/discrepancy.cpp quality/integrands.cpp
-            quality/report.cpp)
+            quality/report.cpp quality/spectrum.cpp)
 target_compile_options(strata_quality PRIVATE -Wall -Wextra)
 target_include_directories(strata_quality PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_quality PUBLIC strata TBB::tbb)

@@ -3,6 +3,7 @@
 // sequence's f-th net that falls in it, aligned pixel blocks form nets and the lens pair keeps the
 // t-value its generator matrices give.  zsobol: aligned blocks of 4^j pixels form nets, and the
 // error image of a smooth integrand has less low-frequency energy than random's and zero-two's.
+#include "quality/spectrum.hpp"
 #include "reference/sobol.hpp"
 #include "reference/sobol_samplers.hpp"
 #include "sampler_test_util.hpp"
@@ -11,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
 #include <random>
 #include <vector>
 
@@ -278,84 +278,43 @@ TEST(ZSobol, AlignedBlocksOf4jPixelsAreNets) {
         }
 }
 
-/// Share of the error image's energy (the mean removed) at radial frequencies below `cutoff`
-/// of Nyquist: 1/4 * pi * cutoff^2 for white noise, less for blue noise.
-double low_frequency_share(const std::vector<double>& error, uint32_t n, double cutoff) {
-    double mean = 0;
-    for (double e : error)
-        mean += e;
-    mean /= static_cast<double>(error.size());
-    // Separable DFT, rows then columns.
-    std::vector<std::complex<double>> rows(error.size()), spectrum(error.size());
-    const double tau = 2 * std::acos(-1.0);
+TEST(ZSobol, TheSpectrumMeasureSeparatesLowFromHighFrequencies) {
+    // A slow cosine is all low frequency, a checkerboard all Nyquist; white noise's share is the
+    // fraction of bins under the cutoff.
+    constexpr uint32_t n = 32;
+    std::vector<double> slow(n * n), checker(n * n);
     for (uint32_t y = 0; y < n; ++y)
-        for (uint32_t k = 0; k < n; ++k) {
-            std::complex<double> sum = 0;
-            for (uint32_t x = 0; x < n; ++x)
-                sum += (error[y * n + x] - mean) * std::polar(1.0, -tau * k * x / n);
-            rows[y * n + k] = sum;
+        for (uint32_t x = 0; x < n; ++x) {
+            slow[y * n + x] = std::cos(2 * std::acos(-1.0) * x / n);
+            checker[y * n + x] = ((x + y) & 1) ? 1.0 : -1.0;
         }
-    for (uint32_t k = 0; k < n; ++k)
-        for (uint32_t l = 0; l < n; ++l) {
-            std::complex<double> sum = 0;
-            for (uint32_t y = 0; y < n; ++y)
-                sum += rows[y * n + k] * std::polar(1.0, -tau * l * y / n);
-            spectrum[l * n + k] = sum;
-        }
-    double low = 0, total = 0;
-    for (uint32_t l = 0; l < n; ++l)
-        for (uint32_t k = 0; k < n; ++k) {
-            const double fx = (k <= n / 2 ? k : n - k) / (n / 2.0);
-            const double fy = (l <= n / 2 ? l : n - l) / (n / 2.0);
-            const double energy = std::norm(spectrum[l * n + k]);
-            total += energy;
-            if (std::hypot(fx, fy) < cutoff) low += energy;
-        }
-    return low / total;
-}
-
-/// The error image of a smooth integrand over the pixel's image samples.
-std::vector<double> error_image(sampler_kind kind, uint32_t n, uint32_t spp, uint64_t seed) {
-    film_config f = film_of(kind, spp, n, n, seed);
-    const engine e(f, {});
-    std::vector<uint32_t> raw(uint64_t{n} * n * spp * 2);
-    e.fill_tile_fixed({0, 0, n, n}, raw);
-    const uint64_t plane = uint64_t{n} * n * spp;
-    // f(x, y) = x y e^(x + y) ... its integral over the unit square is 1.
-    std::vector<double> error(uint64_t{n} * n);
-    for (uint64_t p = 0; p < uint64_t{n} * n; ++p) {
-        double sum = 0;
-        for (uint32_t s = 0; s < spp; ++s) {
-            const double x = (raw[p * spp + s] + 0.5) * 0x1p-32;
-            const double y = (raw[plane + p * spp + s] + 0.5) * 0x1p-32;
-            sum += x * y * std::exp(x + y);
-        }
-        error[p] = sum / spp - 1.0;
-    }
-    return error;
+    EXPECT_NEAR(quality::low_frequency_share(slow, n, 0.25), 1.0, 1e-12);
+    EXPECT_NEAR(quality::low_frequency_share(checker, n, 0.25), 0.0, 1e-12);
+    // Bins with radius below 1/4 of Nyquist on a 32 x 32 grid: |k|, |l| in units of 1/16.
+    uint32_t bins = 0;
+    for (int k = -15; k <= 16; ++k)
+        for (int l = -15; l <= 16; ++l)
+            if ((k != 0 || l != 0) && k * k + l * l < 16) ++bins;
+    EXPECT_DOUBLE_EQ(quality::white_noise_share(n, 0.25), bins / 1023.0);
 }
 
 TEST(ZSobol, PixelErrorsAreBlueNoise) {
-    // Energy below a quarter of Nyquist: white noise puts about pi / 64 = 4.9 % there.  zsobol's
-    // share must be under half of random's and of zero-two's at 1, 4 and 16 spp (averaged over
-    // three seeds).
-    constexpr uint32_t n = 64;
+    // The report's blue-noise ratio (the error image's energy below a quarter of Nyquist over
+    // white noise's) of a smooth integrand on a 64 x 64 film: zsobol's must be under half of
+    // random's and of zero-two's at 1, 4 and 16 spp (each averaged over three seeds).
     for (uint32_t spp : {1u, 4u, 16u}) {
-        double share[3] = {0, 0, 0};
+        double ratio[3] = {0, 0, 0};
         const sampler_kind kinds[3] = {sampler_kind::zsobol, sampler_kind::random,
                                        sampler_kind::zero_two};
         for (int i = 0; i < 3; ++i)
             for (uint64_t seed : {1u, 2u, 3u})
-                share[i] += low_frequency_share(error_image(kinds[i], n, spp, seed), n, 0.25) / 3;
-        EXPECT_LT(share[0], 0.5 * share[1])
-            << "spp " << spp << " zsobol " << share[0] << " random " << share[1];
-        EXPECT_LT(share[0], 0.5 * share[2])
-            << "spp " << spp << " zsobol " << share[0] << " zero-two " << share[2];
-        RecordProperty("low_frequency_share_spp_" + std::to_string(spp),
-                       std::to_string(share[0]) + " vs random " + std::to_string(share[1]) +
-                           " zero-two " + std::to_string(share[2]));
-        std::printf("spp %u: low-frequency share zsobol %.4f random %.4f zero-two %.4f\n", spp,
-                    share[0], share[1], share[2]);
+                ratio[i] += quality::blue_noise_ratio(film_of(kinds[i], spp, 64, 64, seed)) / 3;
+        EXPECT_LT(ratio[0], 0.5 * ratio[1])
+            << "spp " << spp << " zsobol " << ratio[0] << " random " << ratio[1];
+        EXPECT_LT(ratio[0], 0.5 * ratio[2])
+            << "spp " << spp << " zsobol " << ratio[0] << " zero-two " << ratio[2];
+        std::printf("spp %u: blue-noise ratio zsobol %.3f random %.3f zero-two %.3f\n", spp,
+                    ratio[0], ratio[1], ratio[2]);
     }
 }
 

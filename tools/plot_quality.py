@@ -40,8 +40,11 @@ SAMPLER_COLORS = {
     "hammersley": "#9467bd",
     "halton-zaremba": "#bcbd22",
     "hammersley-zaremba": "#e377c2",
+    "sobol": "#17becf",
+    "zsobol": "#7f7f7f",
 }
-LEVEL_STYLES = {"default": "-", "scramble": "--", "no-jitter": "-.", "none": ":"}
+LEVEL_STYLES = {"default": "-", "scramble": "--", "no-jitter": "-.", "none": ":",
+                "fast-owen": (0, (5, 1)), "owen": (0, (1, 1)), "xor": (0, (3, 1, 1, 1))}
 
 
 def load(directory):
@@ -178,6 +181,30 @@ def patterns(pats, directory):
         save(fig, directory, "patterns_lecture.png")
 
 
+def error_images(directory):
+    """The pixel errors of a smooth integrand: white noise (random, zero-two) against blue."""
+    path = os.path.join(directory, "error_images.csv")
+    if not os.path.exists(path):
+        return
+    images = collections.OrderedDict()
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            images.setdefault(row["config"], {})[(int(row["x"]), int(row["y"]))] = float(row["error"])
+    if not images:
+        return
+    side = 1 + max(x for pixels in images.values() for x, _ in pixels)
+    scale = max(abs(v) for pixels in images.values() for v in pixels.values()) or 1.0
+    fig, axes = plt.subplots(1, len(images), figsize=(3.4 * len(images), 3.6))
+    for ax, (config, pixels) in zip(axes if len(images) > 1 else [axes], images.items()):
+        grid = [[pixels[(x, y)] for x in range(side)] for y in range(side)]
+        ax.imshow(grid, cmap="RdBu", vmin=-scale, vmax=scale, interpolation="nearest")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        ax.set_title(f"{config}", fontsize=9)
+    fig.suptitle("pixel error of the gaussian, same colour scale", fontsize=10)
+    save(fig, directory, "error_images.png")
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: plot_quality.py DIR (the --out directory of strata quality)")
@@ -187,8 +214,10 @@ def main():
     error_vs_time(cells, meta, directory)
     discrepancy(cells, meta, directory)
     patterns(pats, directory)
+    error_images(directory)
     print(f"plot_quality.py: wrote {directory}/convergence.png, error_vs_time.png, "
-          "discrepancy.png, patterns.png, patterns_lecture.png\n", end="", file=sys.stderr)
+          "discrepancy.png, patterns.png, patterns_lecture.png, error_images.png\n", end="",
+          file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -110,7 +110,7 @@ int run_quality(const quality_job& job) {
                                  "reinstall, or pass --no-plots for the tables only");
     // Staged now: an unwritable directory fails here, before minutes of measuring.
     apps::staged_file csv(out + "/quality.csv"), patterns(out + "/patterns.csv"),
-        markdown(out + "/quality.md");
+        errors(out + "/error_images.csv"), markdown(out + "/quality.md");
 
     progress_meter meter("quality", "steps");
     options.progress = [&](double fraction) {
@@ -119,11 +119,13 @@ int run_quality(const quality_job& job) {
     const quality::quality_report report = quality::run_quality(options);
     for (auto [file, text] : {std::pair{&csv, quality::render_csv(report)},
                               std::pair{&patterns, quality::render_patterns_csv(report)},
+                              std::pair{&errors, quality::render_error_images_csv(report)},
                               std::pair{&markdown, quality::render_markdown(report)}})
         file->write(text.data(), text.size());
-    apps::publish({&csv, &patterns, &markdown});
-    std::cerr << "strata: wrote " << out << "/quality.md, quality.csv and patterns.csv ("
-              << report.seconds << " s)\n";
+    apps::publish({&csv, &patterns, &errors, &markdown});
+    std::cerr << "strata: wrote " << out
+              << "/quality.md, quality.csv, patterns.csv and error_images.csv (" << report.seconds
+              << " s)\n";
     if (!job.plots) return 0;
     const int status = run_plot_script(script, out);
     if (status != 0) {

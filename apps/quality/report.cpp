@@ -3,6 +3,7 @@
 
 #include "quality/discrepancy.hpp"
 #include "quality/integrands.hpp"
+#include "quality/spectrum.hpp"
 #include "strata/convert.hpp"
 #include "strata/engine.hpp"
 #include "strata/sequences.hpp"
@@ -362,6 +363,22 @@ quality_report run_quality(const quality_options& options) {
         done_weight += m.spp + 64;
         report_progress();
     });
+    // Pixel-error spectra, on their own square film, and the figure's error images.
+    report.blue_noise.assign(report.configs.size(), {});
+    tbb::parallel_for(size_t{0}, report.configs.size(), [&](size_t c) {
+        for (uint32_t spp : options.spectrum_spps) {
+            film_config f = film_of(report.configs[c], options, spp);
+            f.width = f.height = options.spectrum_side;
+            report.blue_noise[c].push_back(blue_noise_ratio(f));
+        }
+    });
+    for (const char* label : {"random/default", "zero-two/default", "zsobol/default"})
+        for (const sampler_config& c : report.configs)
+            if (c.label == label) {
+                film_config f = film_of(c, options, options.error_image_spp);
+                f.width = f.height = options.spectrum_side;
+                report.error_images.push_back({c.label, gaussian_error_image(f)});
+            }
     if (options.measure_cost) {
         for (measurement& m : report.cells) {
             const sampler_config& c = report.configs[m.config];
@@ -423,6 +440,25 @@ std::string render_markdown(const quality_report& r) {
     metric_table(md, r,
                  {{"L2* ", shown, [](const measurement& m) { return m.l2_star; }},
                   {"D* ", star_shown, [](const measurement& m) { return m.star; }}});
+    if (!r.blue_noise.empty() && !o.spectrum_spps.empty()) {
+        md << "\n### Pixel-error spectrum (blue noise)\n\nThe error image of the gaussian on a "
+           << o.spectrum_side << "x" << o.spectrum_side
+           << " film: its energy below a quarter of Nyquist over white noise's there (1: white "
+              "noise, below 1: blue noise, whose error a filter or the eye averages away).\n\n"
+              "| sampler |";
+        for (uint32_t spp : o.spectrum_spps)
+            md << " " << spp << " spp |";
+        md << "\n|---|";
+        for (size_t s = 0; s < o.spectrum_spps.size(); ++s)
+            md << "---:|";
+        md << "\n";
+        for (size_t c = 0; c < r.configs.size(); ++c) {
+            md << "| " << r.configs[c].label << " |";
+            for (double v : r.blue_noise[c])
+                md << " " << fixed2(v) << " |";
+            md << "\n";
+        }
+    }
     md << "\n### Cost\n\nns per value generated (single thread, " << r.isa
        << ", float output), pinhole (image only) and camera (image, lens, time) layouts.\n\n";
     metric_table(md, r,
@@ -514,11 +550,29 @@ std::string render_csv(const quality_report& r) {
     for (size_t c = 0; c < r.configs.size(); ++c)
         for (size_t i = 0; i < fs.size(); ++i)
             row(r.configs[c], "", "slope_" + std::string(fs[i].name), r.slope(c, i));
+    for (size_t c = 0; c < r.blue_noise.size(); ++c)
+        for (size_t s = 0; s < r.blue_noise[c].size(); ++s)
+            row(r.configs[c], std::to_string(r.options.spectrum_spps[s]), "blue_noise_ratio",
+                r.blue_noise[c][s]);
     for (const precision_row& p : r.precision) {
         char text[40];
         std::snprintf(text, sizeof text, "%.9g", p.ns_per_value);
         csv << "precision,,,,,\"" << p.what << "\"," << text << "\n";
     }
+    return csv.str();
+}
+
+std::string render_error_images_csv(const quality_report& r) {
+    std::ostringstream csv;
+    csv << "config,x,y,error\n";
+    const uint32_t n = r.options.spectrum_side;
+    for (const quality_report::error_image& image : r.error_images)
+        for (uint32_t y = 0; y < n; ++y)
+            for (uint32_t x = 0; x < n; ++x) {
+                char text[40];
+                std::snprintf(text, sizeof text, "%.9g", image.error[uint64_t{y} * n + x]);
+                csv << image.label << "," << x << "," << y << "," << text << "\n";
+            }
     return csv.str();
 }
 

@@ -35,7 +35,10 @@ struct quality_options {
     uint64_t seed = 1;       ///< Film seed.
     /// spp of the one-pixel scatter patterns (the largest measured spp up to it).
     uint32_t pattern_spp = 64;
-    bool measure_cost = true; ///< Time the generation (false: ns fields stay 0, no precision).
+    bool measure_cost = true;    ///< Time the generation (false: ns fields stay 0, no precision).
+    uint32_t spectrum_side = 64; ///< Film side of the blue-noise measure.
+    std::vector<uint32_t> spectrum_spps{1, 4, 16}; ///< spp of the blue-noise measure.
+    uint32_t error_image_spp = 4;                  ///< spp of the error images (the figure).
     /// Called with the fraction done in [0, 1], possibly from worker threads concurrently.
     std::function<void(double)> progress;
 };
@@ -72,6 +75,15 @@ struct quality_report {
     /// One pixel's image pattern at options.pattern_spp per config: (x, y) pairs.
     std::vector<std::vector<std::pair<double, double>>> patterns;
     double seconds = 0; ///< Wall time of the run.
+    /// Per config, per options.spectrum_spps: blue_noise_ratio of its film (1 white, < 1 blue).
+    std::vector<std::vector<double>> blue_noise;
+    /// One error image of the figure (spectrum_side^2 pixel errors, row-major).
+    struct error_image {
+        std::string label;         ///< The config ("zsobol/default").
+        std::vector<double> error; ///< Pixel estimate minus the exact integral.
+    };
+    /// random, zero-two and zsobol (their defaults) at options.error_image_spp.
+    std::vector<error_image> error_images;
 
     /// The slope of log RMSE against log spp for config c and integrand i (least squares over
     /// the spp with non-zero error).
@@ -89,5 +101,7 @@ std::string render_markdown(const quality_report& report);
 std::string render_csv(const quality_report& report);
 /// The scatter patterns: config,x,y.
 std::string render_patterns_csv(const quality_report& report);
+/// The error images: config,x,y,error.
+std::string render_error_images_csv(const quality_report& report);
 
 } // namespace strata::quality
