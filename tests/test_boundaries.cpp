@@ -307,10 +307,18 @@ TEST(Boundaries, EverySamplerHasOneTableRow) {
                   (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::scramble)) ==
                       0)
             << row.name << ": a scramble mode needs its description and the other way round";
+        EXPECT_EQ(
+            row.shift.empty(),
+            (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::xor_shift)) == 0)
+            << row.name << ": an xor mode needs its description and the other way round";
+        EXPECT_EQ(row.owen.empty(),
+                  (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::owen)) == 0)
+            << row.name << ": Owen modes need their description and the other way round";
     }
     EXPECT_EQ(strata::all_samplers().size(), std::size(strata::sampler_table));
-    EXPECT_THROW(strata::traits(static_cast<strata::sampler_kind>(std::size(strata::sampler_table))),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        strata::traits(static_cast<strata::sampler_kind>(std::size(strata::sampler_table))),
+        std::invalid_argument);
 }
 
 } // namespace

@@ -27,7 +27,11 @@ std::string describe(sampler_kind kind, randomize_mode mode, bool jitter) {
     const sampler_traits& sampler = traits(kind);
     if (mode == randomize_mode::none) return std::string(sampler.raw);
     if (mode == randomize_mode::scramble) return std::string(sampler.scramble);
-    if (mode == randomize_mode::fast_owen) return "fast " + std::string(sampler.owen);
+    if (mode == randomize_mode::xor_shift) return std::string(sampler.shift);
+    if (mode == randomize_mode::fast_owen) {
+        std::string text(sampler.owen);
+        return text.replace(text.find("Owen"), 4, "fast Owen");
+    }
     if (mode == randomize_mode::owen) return std::string(sampler.owen);
     if (!jitter) return "shuffled strata, centred (no jitter)"; // the film's option, not a row
     return std::string(sampler.standard);
@@ -444,7 +448,8 @@ std::string render_markdown(const quality_report& r) {
         md << "\n### Pixel-error spectrum (blue noise)\n\nThe error image of the gaussian on a "
            << o.spectrum_side << "x" << o.spectrum_side
            << " film: its energy below a quarter of Nyquist over white noise's there (1: white "
-              "noise, below 1: blue noise, whose error a filter or the eye averages away).\n\n"
+              "noise, below 1: blue noise, whose error a filter or the eye averages away; — for a "
+              "pattern that is the same in every pixel, whose error image is constant).\n\n"
               "| sampler |";
         for (uint32_t spp : o.spectrum_spps)
             md << " " << spp << " spp |";
@@ -455,7 +460,7 @@ std::string render_markdown(const quality_report& r) {
         for (size_t c = 0; c < r.configs.size(); ++c) {
             md << "| " << r.configs[c].label << " |";
             for (double v : r.blue_noise[c])
-                md << " " << fixed2(v) << " |";
+                md << " " << (std::isnan(v) ? std::string("—") : fixed2(v)) << " |";
             md << "\n";
         }
     }

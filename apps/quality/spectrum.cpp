@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -26,9 +27,11 @@ double radial_frequency(uint32_t k, uint32_t l, uint32_t n) {
 double low_frequency_share(const std::vector<double>& error, uint32_t n, double cutoff) {
     if (error.size() != uint64_t{n} * n || n < 2)
         throw std::invalid_argument("low_frequency_share: the image must be n x n with n >= 2");
-    double mean = 0;
-    for (double e : error)
+    double mean = 0, squares = 0;
+    for (double e : error) {
         mean += e;
+        squares += e * e;
+    }
     mean /= static_cast<double>(error.size());
     // A separable DFT (rows, then columns): n^3 work, a few ms at the report's 64 x 64.
     std::vector<std::complex<double>> twiddle(n), rows(error.size());
@@ -51,7 +54,9 @@ double low_frequency_share(const std::vector<double>& error, uint32_t n, double 
             total += energy;
             if (radial_frequency(k, l, n) < cutoff) low += energy;
         }
-    return total > 0 ? low / total : 0.0;
+    // A constant image (the same pattern in every pixel) has no spectrum, only rounding.
+    if (!(total > 1e-20 * squares * n * n)) return std::numeric_limits<double>::quiet_NaN();
+    return low / total;
 }
 
 double white_noise_share(uint32_t n, double cutoff) {

@@ -12,7 +12,8 @@
 namespace strata::quality {
 
 /// Share of the energy of an n x n error image (its mean removed) at radial frequencies below
-/// `cutoff` times Nyquist, from its discrete Fourier transform.  @pre error.size() == n * n.
+/// `cutoff` times Nyquist, from its discrete Fourier transform; NaN for a constant image (no
+/// energy but rounding).  @throws std::invalid_argument unless error.size() == n * n, n >= 2.
 double low_frequency_share(const std::vector<double>& error, uint32_t n, double cutoff);
 
 /// What white noise puts there in expectation: the fraction of the n x n DFT's bins (DC excluded)

@@ -89,7 +89,9 @@ struct sampler_traits {
     std::string_view standard; ///< What randomize "default" does (report text).
     std::string_view raw;      ///< What randomize "none" gives (report text).
     std::string_view scramble; ///< What randomize "scramble" does ("" when not accepted).
-    std::string_view owen;     ///< What "fast-owen" and "owen" do ("" when not accepted).
+    std::string_view owen;     ///< What "owen" does, "Owen" becoming "fast Owen" for "fast-owen"
+                               ///< ("" when not accepted).
+    std::string_view shift;    ///< What "xor" does ("" when not accepted).
 };
 
 namespace detail {
@@ -110,33 +112,34 @@ inline constexpr uint32_t sobol_modes = raw_or_standard | randomize_bit(randomiz
 /// layout rules, reference and kernel dispatch, reports, option lists) iterates over it.
 inline constexpr sampler_traits sampler_table[] = {
     {sampler_kind::random, "random", sampler_family::independent, false, false, false, false,
-     randomize_bit(randomize_mode::standard), "independent hashed values", "", "", ""},
+     randomize_bit(randomize_mode::standard), "independent hashed values", "", "", "", ""},
     {sampler_kind::stratified, "stratified", sampler_family::strata, false, false, false, false,
-     detail::raw_or_standard, "shuffled strata + jitter", "none: row-major stratum centres", "",
+     detail::raw_or_standard, "shuffled strata + jitter", "none: row-major stratum centres", "", "",
      ""},
     {sampler_kind::lhs, "lhs", sampler_family::strata, true, false, false, false,
-     detail::raw_or_standard, "permuted rows + jitter", "none: centred diagonal", "", ""},
+     detail::raw_or_standard, "permuted rows + jitter", "none: centred diagonal", "", "", ""},
     {sampler_kind::zero_two, "zero-two", sampler_family::zero_two, false, false, false, true,
      detail::owen_modes, "XOR scramble + sample shuffle", detail::raw_pattern,
-     "XOR scramble, unshuffled", "Owen scramble + sample shuffle"},
+     "XOR scramble, unshuffled", "Owen scramble + sample shuffle", ""},
     {sampler_kind::halton, "halton", sampler_family::radical_inverse, false, false, false, false,
      detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", ""},
+     "random digit permutations", "", ""},
     {sampler_kind::hammersley, "hammersley", sampler_family::radical_inverse, false, true, false,
      false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", ""},
+     "random digit permutations", "", ""},
     {sampler_kind::halton_zaremba, "halton-zaremba", sampler_family::radical_inverse, false, false,
      true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", ""},
+     "random digit permutations", "", ""},
     {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse, false,
      true, true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", ""},
+     "random digit permutations", "", ""},
     {sampler_kind::sobol, "sobol", sampler_family::sobol, false, false, false, true,
      detail::sobol_modes, "fast Owen scramble per dimension", "none: the unscrambled sequence", "",
-     "Owen scramble per dimension"},
+     "Owen scramble per dimension", "XOR (digital shift) per dimension"},
     {sampler_kind::zsobol, "zsobol", sampler_family::zsobol, false, false, false, true,
      detail::sobol_modes, "digit-permuted Morton order + fast Owen scramble",
-     "none: plain Morton order, unscrambled", "", "digit-permuted Morton order + Owen scramble"},
+     "none: plain Morton order, unscrambled", "", "digit-permuted Morton order + Owen scramble",
+     "digit-permuted Morton order + XOR per dimension"},
 };
 
 /// Whether a sampler splits the strata of 2D dimensions into nx x ny (stratified; Latin
