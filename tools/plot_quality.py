@@ -193,15 +193,16 @@ def error_images(directory):
     if not images:
         return
     side = 1 + max(x for pixels in images.values() for x, _ in pixels)
-    scale = max(abs(v) for pixels in images.values() for v in pixels.values()) or 1.0
-    fig, axes = plt.subplots(1, len(images), figsize=(3.4 * len(images), 3.6))
+    fig, axes = plt.subplots(1, len(images), figsize=(3.4 * len(images), 3.8))
     for ax, (config, pixels) in zip(axes if len(images) > 1 else [axes], images.items()):
         grid = [[pixels[(x, y)] for x in range(side)] for y in range(side)]
-        ax.imshow(grid, cmap="RdBu", vmin=-scale, vmax=scale, interpolation="nearest")
+        # Each image on its own scale (3 RMS): the structure, not the size, is what differs.
+        rms = math.sqrt(sum(v * v for v in pixels.values()) / len(pixels)) or 1.0
+        ax.imshow(grid, cmap="RdBu", vmin=-3 * rms, vmax=3 * rms, interpolation="nearest")
         ax.set_xticks([])
         ax.set_yticks([])
-        ax.set_title(f"{config}", fontsize=9)
-    fig.suptitle("pixel error of the gaussian, same colour scale", fontsize=10)
+        ax.set_title(f"{config}\nRMS error {rms:.3g}", fontsize=9)
+    fig.suptitle("pixel error of the gaussian, each on a scale of 3 RMS", fontsize=10)
     save(fig, directory, "error_images.png")
 
 
