@@ -23,7 +23,7 @@ from safe_write import write_text  # noqa: E402
 import datetime
 
 SAMPLERS = ["random", "stratified", "lhs", "zero-two", "halton", "hammersley",
-            "halton-zaremba", "hammersley-zaremba"]
+            "halton-zaremba", "hammersley-zaremba", "sobol", "zsobol"]
 LAYOUTS = {"pinhole": 2, "camera": 5, "full": 5 + 8 + 16}  # values per sample
 TILE_PIXELS, SPP = 16 * 16, 16
 
@@ -81,7 +81,8 @@ def main():
             sys.exit("summary.py: no benchmark binary at %s (build first, or pass --bench)"
                      % args.bench)
         context, m = run(args.bench, "^(generate/.*/spp:16/|baseline/textbook/|ceiling/store/|"
-                         "sequence/(vdc|sobol02|halton|halton-zaremba)/|film/)",
+                         "sequence/(vdc|sobol02|halton|halton-zaremba)/|film/|"
+                         "randomize/(zero-two|sobol|zsobol)/)",
                          args.repetitions, args.min_time)
     best = context.get("strata_default_isa", "scalar")
     threads_all = max(int(k.rsplit(":", 1)[1]) for k in m if k.startswith("generate/"))
@@ -150,6 +151,26 @@ def main():
         cost = (2 / p["v1"]) / (5 / c["v1"])
         print("| zero-two pinhole costs ≤ 45 %% of camera | %.1f %% | %s |" % (
             100 * cost, "yes" if cost <= 0.45 else "**no**"))
+
+    print("\nTargets (issue 13: Owen scrambling and the Sobol' samplers, camera 16 spp, 1 thread):\n")
+    print("| target | measured | met |\n|---|---:|:---:|")
+
+    def randomize(sampler, mode, isa=best):
+        return m.get("randomize/%s/%s/%s/camera/spp:16/threads:1" % (sampler, isa, mode))
+
+    fo, default = randomize("zero-two", "fast-owen"), randomize("zero-two", "default")
+    target("zero-two --randomize fast-owen ≥ 50 % of zero-two default",
+           fo and default and 100 * fo / default, 50, "%")
+    for sampler in ("sobol", "zsobol"):
+        v = randomize(sampler, "fast-owen")
+        shown = "%.2f G values/s" % (v / 1e9) if v else "n/a"
+        print("| %s fast-owen ≥ 2 G values/s | %s | %s |" % (
+            sampler, shown, "?" if v is None else ("yes" if v >= 2e9 else "**no**")))
+    paths = [("zero-two", "fast-owen")] + [(s, mode) for s in ("sobol", "zsobol")
+                                           for mode in ("none", "xor", "fast-owen")]
+    for sampler, mode in paths:
+        v, sc = randomize(sampler, mode), randomize(sampler, mode, "scalar")
+        target("%s %s ≥ 30× its scalar reference" % (sampler, mode), v and sc and v / sc, 30)
     if args.json:
         write_text(args.json, json.dumps({"context": context, "medians": m}, indent=1))
 
