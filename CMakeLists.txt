@@ -13,6 +13,13 @@ option(STRATA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STRATA_BUILD_CLI "Build the strata command-line tool" ON)
 option(STRATA_BUILD_BENCH "Build the Google Benchmark suite (strata_bench)" ON)
 option(STRATA_BUILD_FUZZERS "Build the fuzz targets with libFuzzer (clang; see tools/fuzz)" OFF)
+option(STRATA_BUILD_PYTHON "Build the Python module (pybind11-dev, python3-dev, python3-numpy)" ON)
+
+# The Python module is a shared object that links the static libraries: they are built
+# position-independent (on x86-64 that costs nothing measurable: RIP-relative addressing).
+if(STRATA_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -7,10 +7,10 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # What the applications share: the one helper that creates files (exclusively, under random
 # names, renamed into place under a lock) and JSON output.
-add_library(strata_app_common STATIC common/staged_file.cpp)
+add_library(strata_app_common STATIC common/staged_file.cpp common/points.cpp)
 target_compile_options(strata_app_common PRIVATE -Wall -Wextra)
 target_include_directories(strata_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_app_common PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(strata_app_common PUBLIC strata nlohmann_json::nlohmann_json)
 
 # Sample-quality measurements (discrepancy, test integrands, the `strata quality` report).
 add_library(strata_quality STATIC quality/discrepancy.cpp quality/integrands.cpp
@@ -52,4 +52,9 @@ if(STRATA_BUILD_CLI)
   install(TARGETS strata_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${PROJECT_SOURCE_DIR}/tools/plot_quality.py ${PROJECT_SOURCE_DIR}/tools/safe_write.py
           DESTINATION ${CMAKE_INSTALL_DATADIR}/strata)
+endif()
+
+# strata for Python (pybind11): a user of the library like the CLI.
+if(STRATA_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

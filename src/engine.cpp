@@ -219,6 +219,97 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
     arena.execute(run);
 }
 
+namespace {
+
+/// Row segments of a film, each filled into one worker's planes and scattered into the
+/// interleaved output: segments of at most `budget` values, a pixel above it in sample chunks.
+template <class T, class Fill>
+void interleave(const film_config& film, const sample_layout& layout, uint32_t first_row,
+                uint32_t rows, std::span<T> out, uint32_t threads, Fill fill) {
+    const uint64_t spp = layout.spp, columns = layout.columns.size(), width = film.width;
+    if (rows == 0 || uint64_t{first_row} + rows > film.height)
+        throw std::invalid_argument("rows [" + std::to_string(first_row) + ", " +
+                                    std::to_string(uint64_t{first_row} + rows) +
+                                    ") must be non-empty and inside the film's " +
+                                    std::to_string(film.height) + " rows");
+    const uint64_t needed = uint64_t{rows} * width * spp * columns;
+    if (out.size() != needed)
+        throw std::invalid_argument("the output holds " + std::to_string(out.size()) +
+                                    " values, rows " + std::to_string(first_row) + "+" +
+                                    std::to_string(rows) + " need " + std::to_string(needed));
+    constexpr uint64_t budget = uint64_t{1} << 20;
+    const uint64_t per_pixel = spp * columns;
+    const uint64_t segment = std::clamp<uint64_t>(budget / per_pixel, 1, width);
+    uint64_t chunk = spp;
+    if (per_pixel > budget) {
+        chunk = std::max<uint64_t>(1, budget / columns);
+        if (chunk >= 64) chunk &= ~uint64_t{63};
+    }
+    const uint64_t segments = (width + segment - 1) / segment, chunks = (spp + chunk - 1) / chunk;
+    const uint64_t items = uint64_t{rows} * segments * chunks;
+    tbb::enumerable_thread_specific<std::vector<T>> planes;
+    auto body = [&](const tbb::blocked_range<uint64_t>& range) {
+        std::vector<T>& buffer = planes.local();
+        for (uint64_t item = range.begin(); item != range.end(); ++item) {
+            const uint64_t row = item / (segments * chunks), rest = item % (segments * chunks);
+            const uint64_t x0 = (rest / chunks) * segment, first = (rest % chunks) * chunk;
+            const tile_rect rect{static_cast<uint32_t>(x0), static_cast<uint32_t>(first_row + row),
+                                 static_cast<uint32_t>(std::min(segment, width - x0)), 1};
+            const uint64_t count = std::min(chunk, spp - first);
+            const uint64_t plane = rect.width * count;
+            buffer.resize(plane * columns);
+            fill(rect,
+                 dispatch::sample_range{static_cast<uint32_t>(first), static_cast<uint32_t>(count)},
+                 std::span<T>(buffer.data(), buffer.size()));
+            // Planes -> (x, sample, column): one pass over the segment, columns innermost.
+            T* dst = out.data() + (row * width + x0) * per_pixel + first * columns;
+            for (uint64_t p = 0; p < rect.width; ++p, dst += per_pixel)
+                for (uint64_t s = 0; s < count; ++s)
+                    for (uint64_t c = 0; c < columns; ++c)
+                        dst[s * columns + c] = buffer[c * plane + p * count + s];
+        }
+    };
+    const int cores = tbb::info::default_concurrency();
+    const int workers = threads == 0 ? cores : static_cast<int>(std::min<uint32_t>(threads, 1024));
+    if (workers == 1 || items == 1 || needed < (uint64_t{1} << 16)) {
+        body(tbb::blocked_range<uint64_t>(0, items, 1));
+        return;
+    }
+    auto run = [&] {
+        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, items, 1), body,
+                          tbb::simple_partitioner{});
+    };
+    if (workers >= tbb::this_task_arena::max_concurrency()) {
+        run();
+        return;
+    }
+    tbb::task_arena arena(workers);
+    arena.execute(run);
+}
+
+} // namespace
+
+void engine::fill_interleaved(uint32_t first_row, uint32_t rows, std::span<float> out,
+                              uint32_t threads) const {
+    if (!impl_) used_after_move();
+    const impl& self = *impl_;
+    interleave(self.film, self.layout, first_row, rows, out, threads,
+               [&](const tile_rect& rect, dispatch::sample_range samples, std::span<float> planes) {
+                   self.implementation->fill_float(self.prepared, rect, samples, planes);
+               });
+}
+
+void engine::fill_interleaved_fixed(uint32_t first_row, uint32_t rows, std::span<uint32_t> out,
+                                    uint32_t threads) const {
+    if (!impl_) used_after_move();
+    const impl& self = *impl_;
+    interleave(
+        self.film, self.layout, first_row, rows, out, threads,
+        [&](const tile_rect& rect, dispatch::sample_range samples, std::span<uint32_t> planes) {
+            self.implementation->fill_fixed(self.prepared, rect, samples, planes);
+        });
+}
+
 std::string_view isa_name(isa_kind kind) noexcept {
     const auto all = dispatch::registry();
     return static_cast<size_t>(kind) < all.size() ? all[static_cast<size_t>(kind)].name : "unknown";

@@ -65,3 +65,13 @@ else()
   message(STATUS "python3-scipy not found: the sobol_matches_scipy test is left out")
 endif()
 add_subdirectory(fuzz)
+
+# The Python binding (pytest, Debian python3-pytest): films and points bit-identical to the CLI's
+# files, scipy's engine contract, errors, threads.
+if(STRATA_BUILD_PYTHON)
+  add_test(NAME python_binding
+           COMMAND ${STRATA_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_binding PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STRATA_CLI=$<TARGET_FILE:strata_cli>;STRATA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

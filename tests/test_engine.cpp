@@ -13,6 +13,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 #include <xmmintrin.h>
 
 namespace {
@@ -243,6 +244,54 @@ TEST(Engine, InOrderDeliveryIsFilmOrderOnTheCallingThread) {
         });
         EXPECT_EQ(next, 7u * 3 * 64) << max_values;
     }
+}
+
+} // namespace
+
+namespace {
+
+using namespace strata;
+using test::film_of;
+
+TEST(Engine, InterleavedRowsEqualTheTilesValues) {
+    // fill_interleaved is (row, x, sample, column) of the same values fill_tile gives, for any
+    // row range, thread count and segmenting (a pixel of 2^20 x 5 values goes in sample chunks).
+    for (auto [kind, spp, w, h] : {std::tuple{sampler_kind::zero_two, 16u, 37u, 5u},
+                                   std::tuple{sampler_kind::stratified, 7u, 3u, 4u},
+                                   std::tuple{sampler_kind::zsobol, 1u << 20, 1u, 1u}}) {
+        scene_request camera;
+        camera.lens = camera.time = true;
+        const engine e(film_of(kind, spp, w, h, 3), camera);
+        const uint32_t n = e.layout().spp, columns = 5;
+        tile_buffer whole;
+        e.fill_tile({0, 0, w, h}, whole);
+        for (uint32_t threads : {1u, 2u})
+            for (auto [first, rows] : {std::pair{0u, h}, std::pair{h - 1, 1u}}) {
+                std::vector<float> out(uint64_t{rows} * w * n * columns);
+                e.fill_interleaved(first, rows, out, threads);
+                std::vector<uint32_t> fixed(out.size());
+                e.fill_interleaved_fixed(first, rows, fixed, threads);
+                for (uint32_t y = 0; y < rows; ++y)
+                    for (uint32_t x = 0; x < w; ++x)
+                        for (uint32_t s = 0; s < n; s += (n > 64 ? 997 : 1))
+                            for (uint32_t c = 0; c < columns; ++c) {
+                                const uint64_t k = ((uint64_t{y} * w + x) * n + s) * columns + c;
+                                ASSERT_EQ(out[k], whole.at(x, first + y, s, c))
+                                    << sampler_name(kind) << " " << x << "," << y << " s " << s;
+                                ASSERT_EQ(to_unit_float(fixed[k]), out[k]);
+                            }
+            }
+    }
+}
+
+TEST(Engine, InterleavedRefusesBadRowsAndSizes) {
+    const engine e(film_of(sampler_kind::random, 2, 3, 4, 1), {});
+    std::vector<float> out(2 * 3 * 2 * 2);
+    EXPECT_THROW(e.fill_interleaved(3, 2, out), std::invalid_argument); // rows 3, 4 of 4
+    EXPECT_THROW(e.fill_interleaved(0, 0, out), std::invalid_argument);
+    std::vector<float> small(out.size() - 1);
+    EXPECT_THROW(e.fill_interleaved(0, 2, small), std::invalid_argument);
+    EXPECT_NO_THROW(e.fill_interleaved(2, 2, out));
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `strata points`: the first points of a low-discrepancy sequence as a float32 .npy.
+#include "common/points.hpp"
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "common/json_text.hpp"
@@ -14,17 +15,6 @@ namespace strata::cli {
 
 namespace {
 
-const std::vector<std::string> sequences = {
-    "vdc", "sobol02", "sobol", "halton", "hammersley", "halton-zaremba", "hammersley-zaremba"};
-
-/// The Sobol' randomization a --scramble name stands for.
-sobol_scramble sobol_scramble_of(const std::string& name) {
-    return name == "xor"         ? sobol_scramble::xor_shift
-           : name == "fast-owen" ? sobol_scramble::fast_owen
-           : name == "owen"      ? sobol_scramble::owen
-                                 : sobol_scramble::none;
-}
-
 bool is_binary(const std::string& sequence) {
     return sequence == "vdc" || sequence == "sobol02";
 }
@@ -35,18 +25,15 @@ points_job parse_points(const std::vector<std::string>& words) {
     const arguments args(words, {"--sequence", "--count", "--start", "--dims", "--scramble",
                                  "--seed", "--scramble-seed", "--out"});
     points_job job;
-    job.sequence = parse_choice("--sequence", args.required("--sequence"), sequences);
+    job.sequence = parse_choice("--sequence", args.required("--sequence"), apps::point_sequences());
     job.count = parse_unsigned("--count", args.required("--count"), 1, uint64_t{1} << 40);
     job.start = parse_unsigned("--start", args.value("--start").value_or("0"), 0,
                                UINT64_MAX - (job.count - 1));
     const bool binary = is_binary(job.sequence);
     const bool hammersley = job.sequence.rfind("hammersley", 0) == 0;
     const bool sobol = job.sequence == "sobol";
-    job.scramble =
-        parse_choice("--scramble", args.value("--scramble").value_or("none"),
-                     sobol    ? std::vector<std::string>{"none", "xor", "fast-owen", "owen"}
-                     : binary ? std::vector<std::string>{"none", "xor"}
-                              : std::vector<std::string>{"none", "xor", "digit-permutation"});
+    job.scramble = parse_choice("--scramble", args.value("--scramble").value_or("none"),
+                                apps::point_scrambles(job.sequence));
     job.seed = parse_unsigned("--seed", args.value("--seed").value_or("0"), 0, UINT64_MAX);
     if (const auto raw = args.value("--scramble-seed")) {
         if (!sobol) throw usage_error("--scramble-seed is for --sequence sobol");
@@ -87,53 +74,15 @@ int run_points(const points_job& job) {
         throw std::runtime_error("output needs " + std::to_string(bytes) + " bytes but only " +
                                  std::to_string(free_bytes) + " are free at '" +
                                  apps::clip_for_message(job.out) + "'");
-    const bool hammersley = job.sequence.rfind("hammersley", 0) == 0;
-    const bool binary = is_binary(job.sequence);
-    radical_inverse_spec radical;
-    radical.fold =
-        job.sequence.find("zaremba") != std::string::npos ? digit_fold::zaremba : digit_fold::none;
-    radical.scramble = job.scramble == "none"  ? digit_scramble::none
-                       : job.scramble == "xor" ? digit_scramble::shift
-                                               : digit_scramble::permutation;
-    radical.seed = job.seed;
-    const bool scrambled = job.scramble == "xor";
-    // Coordinate j of point `row` (index start + row) exactly as a float: the 64-bit scalar
-    // functions, used past the batch path's 32-bit indices and below 2^-8 (where 32 fractional
-    // bits hold fewer than a float's 24 significant bits).
-    const sobol_scramble sobol_mode = sobol_scramble_of(job.scramble);
-    auto exact = [&](uint64_t row, uint64_t j) -> float {
-        const uint64_t index = job.start + row;
-        if (binary) {
-            const uint32_t mask = scrambled ? xor_scramble(job.seed, static_cast<uint32_t>(j)) : 0u;
-            return to_unit_float(j == 0 ? van_der_corput64(index, mask) : sobol2_64(index, mask));
-        }
-        if (hammersley && j == 0) return hammersley_first_float(row, count);
-        radical_inverse_spec spec = radical;
-        spec.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
-        return radical_inverse_float(spec, index);
-    };
-    // The batch path (dispatched ISA) for coordinate j: its 32-bit fractions.
-    auto batch_spec = [&](uint64_t j) {
-        sequence_spec spec;
-        if (job.sequence == "sobol") {
-            spec.kind = sequence_kind::sobol;
-            spec.dimension = static_cast<uint32_t>(j);
-            spec.sobol_mode = sobol_mode;
-            spec.sobol_seed = job.scramble_seed ? *job.scramble_seed
-                                                : xor_scramble(job.seed, static_cast<uint32_t>(j));
-        } else if (binary) {
-            spec.kind = j == 0 ? sequence_kind::van_der_corput : sequence_kind::sobol2;
-            spec.scramble = scrambled ? xor_scramble(job.seed, static_cast<uint32_t>(j)) : 0u;
-        } else if (hammersley && j == 0) {
-            spec.kind = sequence_kind::hammersley_first;
-            spec.total = count;
-        } else {
-            spec.kind = sequence_kind::radical_inverse;
-            spec.radical = radical;
-            spec.radical.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
-        }
-        return spec;
-    };
+    apps::points_request request;
+    request.sequence = job.sequence;
+    request.count = count;
+    request.start = job.start;
+    request.dims = dims;
+    request.scramble = job.scramble;
+    request.seed = job.seed;
+    request.scramble_seed = job.scramble_seed;
+    apps::check_points(request, "--"); // parse_points checked the same; kept as the contract
 
     const std::string sidecar_path = job.out.substr(0, job.out.size() - 4) + ".json";
     npy_output data(job.out, {count, dims});
@@ -141,27 +90,10 @@ int run_points(const points_job& job) {
     progress_meter meter("points", "points");
     const uint64_t chunk_rows = std::max<uint64_t>(1, (uint64_t{1} << 20) / dims);
     std::vector<float> chunk;
-    std::vector<uint32_t> fractions;
     for (uint64_t first = 0; first < count; first += chunk_rows) {
         const uint64_t rows = std::min(chunk_rows, count - first);
-        chunk.assign(rows * dims, 0.0f);
-        fractions.resize(rows);
-        for (uint64_t j = 0; j < dims; ++j) {
-            const sequence_spec spec = batch_spec(j);
-            const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
-            const uint64_t index = hammersley_column ? first : job.start + first;
-            constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
-            // sobol's batch takes indices up to 2^52 (checked by the parser), and its 32-bit value
-            // is its definition: no small value needs the exact path.
-            const bool sobol = spec.kind == sequence_kind::sobol;
-            const bool batch =
-                hammersley_column || sobol || (index < batch_end && rows <= batch_end - index);
-            if (batch) fill_sequence_fixed32(spec, index, fractions);
-            for (uint64_t r = 0; r < rows; ++r)
-                chunk[r * dims + j] = batch && (sobol || fractions[r] >= (1u << 24))
-                                          ? to_unit_float(fractions[r])
-                                          : exact(first + r, j);
-        }
+        chunk.resize(rows * dims);
+        apps::fill_points(request, first, rows, chunk.data());
         data.write(first * dims, chunk.data(), chunk.size());
         meter.update(first + rows, count);
     }

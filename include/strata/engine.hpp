@@ -90,6 +90,18 @@ class engine {
     /// same plane layout.  `out` must hold columns * width * height * spp values.
     void fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) const;
 
+    /// Fill rows [first_row, first_row + rows) of the film into `out`, interleaved as (row, x,
+    /// sample, column): the memory of a C-ordered array of shape (rows, width, spp, columns), as
+    /// NumPy and strata's .npy files hold it.  Spread over `threads` workers (0: all cores), each
+    /// holding one buffer of at most 2^20 values; the values equal fill_tile's bit for bit.
+    /// @throws std::invalid_argument if the rows leave the film, rows is 0, or out.size() is not
+    ///         rows * width * spp * columns.
+    void fill_interleaved(uint32_t first_row, uint32_t rows, std::span<float> out,
+                          uint32_t threads = 0) const;
+    /// fill_interleaved with the 32-bit fractions before conversion (see convert.hpp).
+    void fill_interleaved_fixed(uint32_t first_row, uint32_t rows, std::span<uint32_t> out,
+                                uint32_t threads = 0) const;
+
     /// Stream the whole film tile by tile to `consumer`.  Memory is bounded by one tile buffer
     /// per worker thread.  Results never depend on tile size or thread count.
     /// @throws std::invalid_argument for a zero tile size, a zero max_tile_values or an empty

@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: MIT
+#include "common/points.hpp"
+
+#include "strata/strata.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <type_traits>
+
+namespace strata::apps {
+
+namespace {
+
+bool is_binary(std::string_view sequence) {
+    return sequence == "vdc" || sequence == "sobol02";
+}
+bool is_hammersley(std::string_view sequence) {
+    return sequence.rfind("hammersley", 0) == 0;
+}
+
+std::string join(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names)
+        out += (out.empty() ? "" : "|") + n;
+    return out;
+}
+
+void require(bool ok, const std::string& message) {
+    if (!ok) throw std::invalid_argument(message);
+}
+
+sobol_scramble sobol_scramble_of(std::string_view name) {
+    return name == "xor"         ? sobol_scramble::xor_shift
+           : name == "fast-owen" ? sobol_scramble::fast_owen
+           : name == "owen"      ? sobol_scramble::owen
+                                 : sobol_scramble::none;
+}
+
+/// What one coordinate needs: its batch spec and the exact scalar value of a row.
+struct coordinate_plan {
+    const points_request& request;
+    radical_inverse_spec radical;
+    bool binary, hammersley, scrambled;
+
+    explicit coordinate_plan(const points_request& r)
+        : request(r), binary(is_binary(r.sequence)), hammersley(is_hammersley(r.sequence)),
+          scrambled(r.scramble == "xor") {
+        radical.fold = r.sequence.find("zaremba") != std::string::npos ? digit_fold::zaremba
+                                                                       : digit_fold::none;
+        radical.scramble = r.scramble == "none"  ? digit_scramble::none
+                           : r.scramble == "xor" ? digit_scramble::shift
+                                                 : digit_scramble::permutation;
+        radical.seed = r.seed;
+    }
+
+    sequence_spec batch(uint64_t j) const {
+        sequence_spec spec;
+        if (request.sequence == "sobol") {
+            spec.kind = sequence_kind::sobol;
+            spec.dimension = static_cast<uint32_t>(j);
+            spec.sobol_mode = sobol_scramble_of(request.scramble);
+            spec.sobol_seed = request.scramble_seed
+                                  ? *request.scramble_seed
+                                  : xor_scramble(request.seed, static_cast<uint32_t>(j));
+        } else if (binary) {
+            spec.kind = j == 0 ? sequence_kind::van_der_corput : sequence_kind::sobol2;
+            spec.scramble = scrambled ? xor_scramble(request.seed, static_cast<uint32_t>(j)) : 0u;
+        } else if (hammersley && j == 0) {
+            spec.kind = sequence_kind::hammersley_first;
+            spec.total = request.count;
+        } else {
+            spec.kind = sequence_kind::radical_inverse;
+            spec.radical = radical;
+            spec.radical.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
+        }
+        return spec;
+    }
+
+    /// Row `row`'s coordinate j by the exact scalar functions, as T (float or double).
+    template <class T>
+    T exact(uint64_t row, uint64_t j) const {
+        constexpr bool single = std::is_same_v<T, float>;
+        const uint64_t index = request.start + row;
+        if (binary) {
+            const uint32_t mask =
+                scrambled ? xor_scramble(request.seed, static_cast<uint32_t>(j)) : 0u;
+            const uint64_t v = j == 0 ? van_der_corput64(index, mask) : sobol2_64(index, mask);
+            if constexpr (single)
+                return to_unit_float(v);
+            else
+                return to_unit_double(v);
+        }
+        if (hammersley && j == 0) {
+            if constexpr (single)
+                return hammersley_first_float(row, request.count);
+            else // i / N, correctly rounded: below 1 - 2^-40 < 1 for every N <= 2^40
+                return static_cast<double>(row) / static_cast<double>(request.count);
+        }
+        radical_inverse_spec spec = radical;
+        spec.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
+        if constexpr (single)
+            return radical_inverse_float(spec, index);
+        else
+            return radical_inverse_double(spec, index);
+    }
+};
+
+template <class T>
+void fill(const points_request& request, uint64_t first, uint64_t rows, T* out) {
+    const coordinate_plan plan(request);
+    const uint64_t dims = request.dims;
+    std::vector<uint32_t> fractions;
+    const uint64_t chunk_rows = uint64_t{1} << 16;
+    for (uint64_t done = 0; done < rows; done += chunk_rows) {
+        const uint64_t n = std::min(chunk_rows, rows - done), row0 = first + done;
+        fractions.resize(n);
+        for (uint64_t j = 0; j < dims; ++j) {
+            const sequence_spec spec = plan.batch(j);
+            const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
+            const uint64_t index = hammersley_column ? row0 : request.start + row0;
+            constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
+            // sobol's batch takes indices up to 2^52 (checked), and its 32-bit value is its
+            // definition: no small value needs the exact path.
+            const bool sobol = spec.kind == sequence_kind::sobol;
+            const bool batch =
+                hammersley_column || sobol || (index < batch_end && n <= batch_end - index);
+            if (batch) fill_sequence_fixed32(spec, index, fractions);
+            for (uint64_t r = 0; r < n; ++r) {
+                T& dst = out[(done + r) * dims + j];
+                if constexpr (std::is_same_v<T, float>) {
+                    if (batch && (sobol || fractions[r] >= (1u << 24))) {
+                        dst = to_unit_float(fractions[r]);
+                        continue;
+                    }
+                } else if (batch && (sobol || plan.binary)) {
+                    // 32 fractional bits are these sequences' whole value below index 2^32.
+                    dst = fractions[r] * 0x1p-32;
+                    continue;
+                }
+                { dst = plan.template exact<T>(row0 + r, j); }
+            }
+        }
+    }
+}
+
+} // namespace
+
+const std::vector<std::string>& point_sequences() {
+    static const std::vector<std::string> names = {
+        "vdc", "sobol02", "sobol", "halton", "hammersley", "halton-zaremba", "hammersley-zaremba"};
+    return names;
+}
+
+std::vector<std::string> point_scrambles(std::string_view sequence) {
+    if (sequence == "sobol") return {"none", "xor", "fast-owen", "owen"};
+    if (is_binary(sequence)) return {"none", "xor"};
+    return {"none", "xor", "digit-permutation"};
+}
+
+void check_points(const points_request& r, std::string_view prefix) {
+    const std::string p(prefix);
+    const auto& sequences = point_sequences();
+    require(std::find(sequences.begin(), sequences.end(), r.sequence) != sequences.end(),
+            p + "sequence must be one of " + join(sequences) + ", got '" +
+                r.sequence.substr(0, 100) + "'");
+    require(r.count >= 1 && r.count <= (uint64_t{1} << 40),
+            p + "count must be in [1, 2^40], got " + std::to_string(r.count));
+    require(r.start <= UINT64_MAX - (r.count - 1),
+            p + "start + count must stay below 2^64, got start " + std::to_string(r.start));
+    const auto scrambles = point_scrambles(r.sequence);
+    require(std::find(scrambles.begin(), scrambles.end(), r.scramble) != scrambles.end(),
+            p + "scramble must be one of " + join(scrambles) + " for sequence " + r.sequence +
+                ", got '" + r.scramble.substr(0, 100) + "'");
+    const bool sobol = r.sequence == "sobol";
+    const uint64_t fixed = r.sequence == "vdc" ? 1 : 2;
+    if (is_binary(r.sequence))
+        require(r.dims == fixed, p + "dims must be " + std::to_string(fixed) + " for sequence " +
+                                     r.sequence + ", got " + std::to_string(r.dims));
+    else {
+        const uint64_t most =
+            sobol ? sobol_dimensions : prime_count() + (is_hammersley(r.sequence) ? 1 : 0);
+        require(r.dims >= 1 && r.dims <= most, p + "dims must be in [1, " + std::to_string(most) +
+                                                   "] for sequence " + r.sequence + ", got " +
+                                                   std::to_string(r.dims));
+    }
+    require(!r.scramble_seed || sobol, p + "scramble-seed is for sequence sobol");
+    if (sobol)
+        require(r.start < sobol_index_limit && r.count <= sobol_index_limit - r.start,
+                p +
+                    "start + count must be at most 2^52 for sequence sobol (its generator "
+                    "matrices have 52 columns), got start " +
+                    std::to_string(r.start));
+}
+
+void fill_points(const points_request& request, uint64_t first, uint64_t rows, float* out) {
+    fill(request, first, rows, out);
+}
+
+void fill_points(const points_request& request, uint64_t first, uint64_t rows, double* out) {
+    fill(request, first, rows, out);
+}
+
+} // namespace strata::apps
