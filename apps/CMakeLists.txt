@@ -10,7 +10,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(strata_app_common STATIC common/staged_file.cpp common/points.cpp)
 target_compile_options(strata_app_common PRIVATE -Wall -Wextra)
 target_include_directories(strata_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_app_common PUBLIC strata nlohmann_json::nlohmann_json)
+target_link_libraries(strata_app_common PUBLIC strata TBB::tbb nlohmann_json::nlohmann_json)
 
 # Sample-quality measurements (discrepancy, test integrands, the `strata quality` report).
 add_library(strata_quality STATIC quality/discrepancy.cpp quality/integrands.cpp

@@ -119,6 +119,34 @@ void register_film_sizes() {
         }
 }
 
+/// interleaved/zero-two/<isa>/camera/spp:16/1024x1024/threads:<T>: a whole film into one array
+/// in NumPy's (H, W, spp, D) order (engine::fill_interleaved): the C++ side of the Python
+/// binding's speed ratio (bench/python_speed.py runs both in one go).
+void register_interleaved() {
+    strata::scene_request camera;
+    camera.lens = camera.time = true;
+    const std::string isa = strata::default_isa();
+    const auto all_threads = static_cast<uint32_t>(tbb::info::default_concurrency());
+    for (uint32_t threads : {1u, all_threads}) {
+        const std::string name = "interleaved/zero-two/" + isa +
+                                 "/camera/spp:16/1024x1024/threads:" + std::to_string(threads);
+        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+            strata::film_config film;
+            film.sampler = strata::sampler_kind::zero_two;
+            film.spp = 16;
+            film.width = film.height = 1024;
+            const strata::engine engine(film, camera, isa);
+            std::vector<float> out(uint64_t{1024} * 1024 * 16 * 5);
+            for (auto _ : state) {
+                engine.fill_interleaved(0, 1024, out, threads);
+                benchmark::DoNotOptimize(out.data());
+            }
+            state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(out.size()));
+        })->UseRealTime()->Unit(benchmark::kMillisecond);
+        if (all_threads == 1) break;
+    }
+}
+
 /// randomize/<sampler>/<isa>/<mode>/camera/spp:16/threads:1: what each randomization of
 /// zero-two, sobol and zsobol costs against zero-two's default, in one run (the same film and walk
 /// as film/...); the scalar reference of each mode runs too (<isa> "scalar") for the ratio.
@@ -164,6 +192,7 @@ int main(int argc, char** argv) {
     register_generate();
     register_film_sizes();
     register_randomize_modes();
+    register_interleaved();
     register_sequence_benchmarks();
     register_baseline_benchmarks();
     register_ceiling_benchmarks();

@@ -221,6 +221,40 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
 
 namespace {
 
+/// Planes -> (pixel, sample, column) for D columns known at compile time: each output row of D
+/// values is written whole, which the compiler turns into shuffles instead of D strided passes.
+template <uint64_t D, class T>
+void scatter_fixed(const T* planes, uint64_t plane, uint64_t values, T* dst) {
+    for (uint64_t k = 0; k < values; ++k, dst += D)
+        for (uint64_t c = 0; c < D; ++c)
+            dst[c] = planes[c * plane + k];
+}
+
+/// Planes of `pixels` pixels x `count` samples into their interleaved place: pixel p's samples
+/// start at dst + p * stride.
+template <class T>
+void scatter_planes(const T* planes, uint64_t plane, uint64_t columns, uint64_t pixels,
+                    uint64_t count, uint64_t stride, T* dst) {
+    if (stride == count * columns) { // whole pixels: one contiguous run of the segment
+        switch (columns) {
+        case 2:
+            return scatter_fixed<2>(planes, plane, plane, dst);
+        case 3:
+            return scatter_fixed<3>(planes, plane, plane, dst);
+        case 4:
+            return scatter_fixed<4>(planes, plane, plane, dst);
+        case 5:
+            return scatter_fixed<5>(planes, plane, plane, dst);
+        default:
+            break;
+        }
+    }
+    for (uint64_t p = 0; p < pixels; ++p, dst += stride)
+        for (uint64_t s = 0; s < count; ++s)
+            for (uint64_t c = 0; c < columns; ++c)
+                dst[s * columns + c] = planes[c * plane + p * count + s];
+}
+
 /// Row segments of a film, each filled into one worker's planes and scattered into the
 /// interleaved output: segments of at most `budget` values, a pixel above it in sample chunks.
 template <class T, class Fill>
@@ -261,12 +295,8 @@ void interleave(const film_config& film, const sample_layout& layout, uint32_t f
             fill(rect,
                  dispatch::sample_range{static_cast<uint32_t>(first), static_cast<uint32_t>(count)},
                  std::span<T>(buffer.data(), buffer.size()));
-            // Planes -> (x, sample, column): one pass over the segment, columns innermost.
             T* dst = out.data() + (row * width + x0) * per_pixel + first * columns;
-            for (uint64_t p = 0; p < rect.width; ++p, dst += per_pixel)
-                for (uint64_t s = 0; s < count; ++s)
-                    for (uint64_t c = 0; c < columns; ++c)
-                        dst[s * columns + c] = buffer[c * plane + p * count + s];
+            scatter_planes(buffer.data(), plane, columns, rect.width, count, per_pixel, dst);
         }
     };
     const int cores = tbb::info::default_concurrency();

@@ -68,10 +68,18 @@ add_subdirectory(fuzz)
 
 # The Python binding (pytest, Debian python3-pytest): films and points bit-identical to the CLI's
 # files, scipy's engine contract, errors, threads.
-if(STRATA_BUILD_PYTHON)
+if(TARGET strata_python)
   add_test(NAME python_binding
            COMMAND ${STRATA_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_binding PROPERTIES ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STRATA_CLI=$<TARGET_FILE:strata_cli>;STRATA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # cmake --install puts the package into the prefix's site-packages: import it from there.
+  set(strata_site ${PROJECT_BINARY_DIR}/_install/${STRATA_PYTHON_INSTALL_DIR})
+  add_test(NAME python_installed
+           COMMAND ${STRATA_PYTHON_EXECUTABLE} -c
+                   "import strata, sys; assert strata.__file__.startswith(sys.argv[1]), strata.__file__; a = strata.Film(sampler='sobol', width=4, height=2, spp=4, lens=True).generate(); assert a.shape == (2, 4, 4, 4) and a.max() < 1; print(strata.__file__)"
+                   ${strata_site})
+  set_tests_properties(python_installed PROPERTIES ENVIRONMENT "PYTHONPATH=${strata_site}"
+                       FIXTURES_REQUIRED strata_installed)
 endif()

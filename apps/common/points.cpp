@@ -3,6 +3,9 @@
 
 #include "strata/strata.hpp"
 
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/parallel_for.h>
+
 #include <algorithm>
 #include <stdexcept>
 #include <type_traits>
@@ -105,42 +108,59 @@ struct coordinate_plan {
     }
 };
 
+/// One chunk of rows [row0, row0 + n) into out (its first row).
+template <class T>
+void fill_chunk(const coordinate_plan& plan, uint64_t row0, uint64_t n, T* out,
+                std::vector<uint32_t>& fractions) {
+    constexpr bool single = std::is_same_v<T, float>;
+    const points_request& request = plan.request;
+    const uint64_t dims = request.dims;
+    fractions.resize(n);
+    for (uint64_t j = 0; j < dims; ++j) {
+        const sequence_spec spec = plan.batch(j);
+        const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
+        const uint64_t index = hammersley_column ? row0 : request.start + row0;
+        constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
+        // sobol's batch takes indices up to 2^52 (checked), and its 32-bit value is its
+        // definition: no small value needs the exact path.
+        const bool sobol = spec.kind == sequence_kind::sobol;
+        const bool batch =
+            hammersley_column || sobol || (index < batch_end && n <= batch_end - index);
+        if (batch) fill_sequence_fixed32(spec, index, fractions);
+        T* column = out + j;
+        // Where the 32-bit fractions are the value: one branch-free pass.
+        if (batch && (sobol || (!single && plan.binary))) {
+            for (uint64_t r = 0; r < n; ++r)
+                if constexpr (single)
+                    column[r * dims] = to_unit_float(fractions[r]);
+                else
+                    column[r * dims] = fractions[r] * 0x1p-32;
+            continue;
+        }
+        for (uint64_t r = 0; r < n; ++r) {
+            if constexpr (single) {
+                if (batch && fractions[r] >= (1u << 24)) {
+                    column[r * dims] = to_unit_float(fractions[r]);
+                    continue;
+                }
+            }
+            column[r * dims] = plan.template exact<T>(row0 + r, j);
+        }
+    }
+}
+
 template <class T>
 void fill(const points_request& request, uint64_t first, uint64_t rows, T* out) {
     const coordinate_plan plan(request);
     const uint64_t dims = request.dims;
-    std::vector<uint32_t> fractions;
-    const uint64_t chunk_rows = uint64_t{1} << 16;
-    for (uint64_t done = 0; done < rows; done += chunk_rows) {
-        const uint64_t n = std::min(chunk_rows, rows - done), row0 = first + done;
-        fractions.resize(n);
-        for (uint64_t j = 0; j < dims; ++j) {
-            const sequence_spec spec = plan.batch(j);
-            const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
-            const uint64_t index = hammersley_column ? row0 : request.start + row0;
-            constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
-            // sobol's batch takes indices up to 2^52 (checked), and its 32-bit value is its
-            // definition: no small value needs the exact path.
-            const bool sobol = spec.kind == sequence_kind::sobol;
-            const bool batch =
-                hammersley_column || sobol || (index < batch_end && n <= batch_end - index);
-            if (batch) fill_sequence_fixed32(spec, index, fractions);
-            for (uint64_t r = 0; r < n; ++r) {
-                T& dst = out[(done + r) * dims + j];
-                if constexpr (std::is_same_v<T, float>) {
-                    if (batch && (sobol || fractions[r] >= (1u << 24))) {
-                        dst = to_unit_float(fractions[r]);
-                        continue;
-                    }
-                } else if (batch && (sobol || plan.binary)) {
-                    // 32 fractional bits are these sequences' whole value below index 2^32.
-                    dst = fractions[r] * 0x1p-32;
-                    continue;
-                }
-                { dst = plan.template exact<T>(row0 + r, j); }
-            }
-        }
-    }
+    constexpr uint64_t chunk_rows = uint64_t{1} << 15;
+    const uint64_t chunks = (rows + chunk_rows - 1) / chunk_rows;
+    tbb::enumerable_thread_specific<std::vector<uint32_t>> scratch;
+    // Chunks in parallel (the output's pages are touched by the threads that fill them).
+    tbb::parallel_for(uint64_t{0}, chunks, [&](uint64_t c) {
+        const uint64_t done = c * chunk_rows, n = std::min(chunk_rows, rows - done);
+        fill_chunk(plan, first + done, n, out + done * dims, scratch.local());
+    });
 }
 
 } // namespace

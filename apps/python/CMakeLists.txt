@@ -7,8 +7,13 @@
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
-find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
-find_package(pybind11 2.6 CONFIG REQUIRED)
+find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(WARNING "The Python module is not built: it needs pybind11-dev and python3-dev "
+                  "(tools/quickstart installs them); -DSTRATA_BUILD_PYTHON=OFF silences this.")
+  return()
+endif()
 # The interpreter the module is built for: the tests run it.
 set(STRATA_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "")
 
