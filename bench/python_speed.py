@@ -5,7 +5,8 @@
 1. A 1024x1024 film at 16 spp with lens and time (zero-two, 5 columns) through strata.Film
    .generate(out=...) against the C++ engine's engine::fill_interleaved on the same film
    (benchmark interleaved/zero-two/<isa>/camera/spp:16/1024x1024/threads:<T> of strata_bench),
-   one thread and all cores: the target is >= 90 %.
+   one thread and all cores: the target is >= 90 %.  For scale, the same film generated as the
+   engine's structure-of-arrays tiles (film/zero-two/..., no interleaving into one array).
 2. strata.qmc.Sobol(d=2).random(2**20) against scipy.stats.qmc.Sobol(d=2).random(2**20), both
    scrambled (their defaults): the target is >= 10x.
 
@@ -50,12 +51,17 @@ def main():
               for t in (1, cores)}
 
     report = subprocess.run(
-        [args.bench, "--benchmark_filter=^interleaved/", "--benchmark_format=json",
-         "--benchmark_min_time=0.5"], check=True, stdout=subprocess.PIPE, text=True).stdout
-    cpp = {}
+        [args.bench, "--benchmark_filter=^(interleaved/|film/zero-two/.*/1024x1024/)", "--benchmark_format=json",
+         "--benchmark_min_time=0.2", f"--benchmark_repetitions={args.runs}"],
+        check=True, stdout=subprocess.PIPE, text=True).stdout
+    # The best repetition, as the Python side takes its best run: the machine is shared.
+    cpp, tiles = {}, {}
     for b in json.loads(report)["benchmarks"]:
+        if b.get("run_type") != "iteration":
+            continue
         threads = int(b["name"].split("threads:")[1].split("/")[0])
-        cpp[threads] = b["items_per_second"]
+        into = cpp if b["name"].startswith("interleaved/") else tiles
+        into[threads] = max(into.get(threads, 0), b["items_per_second"])
 
     n = 2**20
     scipy_seconds = best_of(args.runs, lambda: qmc.Sobol(d=2, seed=1).random(n))
@@ -71,6 +77,9 @@ def main():
         print(f"| Film 1024x1024, 16 spp, lens + time, {t} thread(s) | {python[t] / 1e9:.2f} G "
               f"values/s | {cpp[t] / 1e9:.2f} G values/s (C++ fill_interleaved) | "
               f"{100 * ratio:.1f} % | >= 90 %: {'yes' if ratio >= 0.9 else 'no'} |")
+        if t in tiles:
+            print(f"| (for scale: the same film as SoA tiles, engine::generate, {t} thread(s)) | "
+                  f"| {tiles[t] / 1e9:.2f} G values/s | {100 * python[t] / tiles[t]:.1f} % | |")
     ratio = scipy_seconds / strata_seconds
     print(f"| Sobol(d=2).random(2**20), scrambled | {1e3 * strata_seconds:.2f} ms | "
           f"{1e3 * scipy_seconds:.2f} ms (scipy) | {ratio:.1f}x | >= 10x: "
