@@ -5,6 +5,7 @@
 // per tile (so nothing is optimized away).  items_per_second counts float values written,
 // bytes_per_second their bytes.  The film is sized for about 2^20 values per iteration; its size
 // and the tile size are in the label.  Threaded cases use real time.
+#include "generate_loop.hpp"
 #include "strata/strata.hpp"
 
 #include <benchmark/benchmark.h>
@@ -50,15 +51,7 @@ void run_generate(benchmark::State& state, strata::sampler_kind kind, std::strin
     options.tile_width = options.tile_height = spp >= 256 ? 4 : 16;
     const uint64_t values =
         uint64_t{side} * side * engine.layout().spp * engine.layout().columns.size();
-    std::atomic<uint32_t> sink{0};
-    for (auto _ : state) {
-        engine.generate(options, [&](const strata::tile_buffer& tile) {
-            uint32_t bits;
-            std::memcpy(&bits, &tile.values[tile.values.size() / 2], 4);
-            sink.fetch_xor(bits, std::memory_order_relaxed);
-        });
-    }
-    benchmark::DoNotOptimize(sink.load());
+    strata::bench::generate_every_iteration(state, engine, options);
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * values));
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * values * sizeof(float)));
     state.SetLabel("film " + std::to_string(side) + "x" + std::to_string(side) + ", tile " +
@@ -106,13 +99,7 @@ void register_film_sizes() {
                 const strata::engine engine(film, camera, isa);
                 strata::generate_options options;
                 options.threads = threads;
-                std::atomic<uint32_t> sink{0};
-                for (auto _ : state)
-                    engine.generate(options, [&](const strata::tile_buffer& tile) {
-                        uint32_t bits;
-                        std::memcpy(&bits, tile.values.data(), 4);
-                        sink.fetch_xor(bits, std::memory_order_relaxed);
-                    });
+                strata::bench::generate_every_iteration(state, engine, options);
                 const int64_t values = int64_t{side} * side * 16 * 5;
                 state.SetItemsProcessed(state.iterations() * values);
             })->UseRealTime();
@@ -130,19 +117,23 @@ void register_interleaved() {
     for (uint32_t threads : {1u, all_threads}) {
         const std::string name = "interleaved/zero-two/" + isa +
                                  "/camera/spp:16/1024x1024/threads:" + std::to_string(threads);
-        benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
-            strata::film_config film;
-            film.sampler = strata::sampler_kind::zero_two;
-            film.spp = 16;
-            film.width = film.height = 1024;
-            const strata::engine engine(film, camera, isa);
-            std::vector<float> out(uint64_t{1024} * 1024 * 16 * 5);
-            for (auto _ : state) {
-                engine.fill_interleaved(0, 1024, out, threads);
-                benchmark::DoNotOptimize(out.data());
-            }
-            state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(out.size()));
-        })->UseRealTime()->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(name.c_str(),
+                                     [=](benchmark::State& state) {
+                                         strata::film_config film;
+                                         film.sampler = strata::sampler_kind::zero_two;
+                                         film.spp = 16;
+                                         film.width = film.height = 1024;
+                                         const strata::engine engine(film, camera, isa);
+                                         std::vector<float> out(uint64_t{1024} * 1024 * 16 * 5);
+                                         for (auto _ : state) {
+                                             engine.fill_interleaved(0, 1024, out, threads);
+                                             benchmark::DoNotOptimize(out.data());
+                                         }
+                                         state.SetItemsProcessed(state.iterations() *
+                                                                 static_cast<int64_t>(out.size()));
+                                     })
+            ->UseRealTime()
+            ->Unit(benchmark::kMillisecond);
         if (all_threads == 1) break;
     }
 }
@@ -169,13 +160,7 @@ void register_randomize_modes() {
                     const strata::engine engine(film, camera, isa);
                     strata::generate_options options;
                     options.threads = 1;
-                    std::atomic<uint32_t> sink{0};
-                    for (auto _ : state)
-                        engine.generate(options, [&](const strata::tile_buffer& tile) {
-                            uint32_t bits;
-                            std::memcpy(&bits, tile.values.data(), 4);
-                            sink.fetch_xor(bits, std::memory_order_relaxed);
-                        });
+                    strata::bench::generate_every_iteration(state, engine, options);
                     state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
                 })->UseRealTime();
             }

@@ -6,6 +6,7 @@
 // and ns_per_column (ns_per_pixel / columns / spp: the cost of one value).  If absent effects cost
 // nothing and each effect costs its columns, ns_per_column stays flat from scene to scene while
 // ns_per_pixel grows with the columns.
+#include "generate_loop.hpp"
 #include "render/scene.hpp"
 #include "strata/strata.hpp"
 
@@ -24,14 +25,7 @@ void run_scene(benchmark::State& state, std::string file, strata::sampler_kind k
     const strata::engine engine(s.film, sampling.request);
     strata::generate_options options;
     options.threads = 1;
-    std::atomic<uint32_t> sink{0};
-    for (auto _ : state)
-        engine.generate(options, [&](const strata::tile_buffer& tile) {
-            uint32_t bits;
-            std::memcpy(&bits, &tile.values[tile.values.size() / 2], 4);
-            sink.fetch_xor(bits, std::memory_order_relaxed);
-        });
-    benchmark::DoNotOptimize(sink.load());
+    strata::bench::generate_every_iteration(state, engine, options);
     const auto columns = static_cast<double>(engine.layout().columns.size());
     const double pixels = static_cast<double>(s.film.width) * s.film.height,
                  spp = engine.layout().spp;

@@ -116,6 +116,36 @@ void engine::fill_samples(const tile_rect& rect, uint32_t first_sample, uint32_t
     impl_->fill(rect, {first_sample, sample_count}, out);
 }
 
+namespace {
+
+/// Run body over items [0, items) on `threads` workers (0: all cores).  Small work must not pay
+/// for waking workers: one thread, one item, or fewer than `inline_values` values (about 50
+/// microseconds of generation) runs on the calling thread.  The calling thread's arena already
+/// has every core; a new arena (and its start-up) is only paid for when the caller caps the
+/// thread count below that.
+template <class Body>
+void run_items(uint64_t items, uint32_t threads, uint64_t values, const Body& body) {
+    constexpr uint64_t inline_values = uint64_t{1} << 16;
+    const int cores = tbb::info::default_concurrency();
+    const int workers = threads == 0 ? cores : static_cast<int>(std::min<uint32_t>(threads, 1024));
+    if (workers == 1 || items == 1 || values < inline_values) {
+        body(tbb::blocked_range<uint64_t>(0, items, 1));
+        return;
+    }
+    auto run = [&] {
+        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, items, 1), body,
+                          tbb::simple_partitioner{});
+    };
+    if (workers >= tbb::this_task_arena::max_concurrency()) {
+        run();
+        return;
+    }
+    tbb::task_arena arena(workers);
+    arena.execute(run);
+}
+
+} // namespace
+
 void engine::generate(const generate_options& options, const tile_consumer& consumer) const {
     if (!impl_) used_after_move();
     if (!consumer) throw std::invalid_argument("generate needs a tile consumer");
@@ -197,26 +227,7 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
             deliver(buffer);
         }
     };
-    // Small work must not pay for waking workers: one thread, one item, or less than about
-    // 50 microseconds of generation runs on the calling thread.
-    constexpr uint64_t inline_values = uint64_t{1} << 16;
-    const uint64_t values = impl_->values_in({0, 0, f.width, f.height});
-    if (threads == 1 || items == 1 || values < inline_values) {
-        body(tbb::blocked_range<uint64_t>(0, items, 1));
-        return;
-    }
-    auto run = [&] {
-        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, items, 1), body,
-                          tbb::simple_partitioner{});
-    };
-    // The calling thread's arena already has every core; a new arena (and its start-up) is only
-    // paid for when the caller caps the thread count below that.
-    if (threads >= tbb::this_task_arena::max_concurrency()) {
-        run();
-        return;
-    }
-    tbb::task_arena arena(threads);
-    arena.execute(run);
+    run_items(items, options.threads, impl_->values_in({0, 0, f.width, f.height}), body);
 }
 
 namespace {
@@ -299,22 +310,7 @@ void interleave(const film_config& film, const sample_layout& layout, uint32_t f
             scatter_planes(buffer.data(), plane, columns, rect.width, count, per_pixel, dst);
         }
     };
-    const int cores = tbb::info::default_concurrency();
-    const int workers = threads == 0 ? cores : static_cast<int>(std::min<uint32_t>(threads, 1024));
-    if (workers == 1 || items == 1 || needed < (uint64_t{1} << 16)) {
-        body(tbb::blocked_range<uint64_t>(0, items, 1));
-        return;
-    }
-    auto run = [&] {
-        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, items, 1), body,
-                          tbb::simple_partitioner{});
-    };
-    if (workers >= tbb::this_task_arena::max_concurrency()) {
-        run();
-        return;
-    }
-    tbb::task_arena arena(workers);
-    arena.execute(run);
+    run_items(items, threads, needed, body);
 }
 
 } // namespace
