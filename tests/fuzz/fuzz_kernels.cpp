@@ -68,6 +68,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const engine reference(film, request, "scalar"), vectorized(film, request, isa);
     const uint64_t values = uint64_t{rect.width} * rect.height * reference.layout().spp *
                             reference.layout().columns.size();
+    // The scalar reference of the slowest modes (full Owen, the Sobol' samplers) runs at a few
+    // million values a second under the sanitizers: bound one input's work well inside
+    // libFuzzer's -timeout of 10 s.  Larger tiles are the kernel tests' job.
+    constexpr uint64_t max_values = uint64_t{1} << 20;
+    if (values > max_values) return 0;
     std::vector<uint32_t> expected(values), got(values);
     reference.fill_tile_fixed(rect, expected);
     vectorized.fill_tile_fixed(rect, got);
