@@ -146,7 +146,7 @@ void register_randomize_modes() {
     camera.lens = camera.time = true;
     for (strata::sampler_kind kind : {strata::sampler_kind::zero_two, strata::sampler_kind::sobol,
                                       strata::sampler_kind::zsobol})
-        for (const std::string isa : {strata::default_isa(), std::string("scalar")})
+        for (const std::string& isa : {strata::default_isa(), std::string("scalar")})
             for (strata::randomize_mode mode : strata::randomize_modes(kind)) {
                 const std::string name =
                     "randomize/" + std::string(strata::sampler_name(kind)) + "/" + isa + "/" +

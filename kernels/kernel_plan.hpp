@@ -51,13 +51,14 @@ struct kernel_plan {
     kernel_sampler sampler;
     uint32_t seed_key;
     uint32_t spp;
-    uint32_t randomized;  ///< 0 for the raw pattern.
-    uint32_t shuffled;    ///< zero-two: 1 for the sample shuffle (randomized only).
-    uint32_t fast_owen;   ///< zero-two: 1 for the fast Owen scramble instead of the XOR.
-    uint32_t jitter;      ///< stratified / lhs jitter on.
-    uint32_t width;       ///< The film's width in pixels.
-    uint32_t height;      ///< The film's height in pixels.
-    uint32_t extent_bits; ///< sobol, zsobol: log2 of the film's power-of-two extent.
+    uint32_t randomized;    ///< 0 for the raw pattern.
+    uint32_t shuffled;      ///< zero-two: 1 for the sample shuffle (randomized only).
+    uint32_t shuffle_image; ///< zero-two: 1 to shuffle the image too (shuffle-all).
+    uint32_t fast_owen;     ///< zero-two: 1 for the fast Owen scramble instead of the XOR.
+    uint32_t jitter;        ///< stratified / lhs jitter on.
+    uint32_t width;         ///< The film's width in pixels.
+    uint32_t height;        ///< The film's height in pixels.
+    uint32_t extent_bits;   ///< sobol, zsobol: log2 of the film's power-of-two extent.
     uint32_t column_count;
     const kernel_column* columns;
 };

@@ -22,13 +22,14 @@ constexpr bool table_in_enum_order() {
 }
 static_assert(table_in_enum_order(), "sampler_table rows must follow sampler_kind's order");
 
-constexpr std::array<std::pair<randomize_mode, std::string_view>, 6> randomize_names{{
+constexpr std::array<std::pair<randomize_mode, std::string_view>, 7> randomize_names{{
     {randomize_mode::standard, "default"},
     {randomize_mode::none, "none"},
     {randomize_mode::scramble, "scramble"},
     {randomize_mode::fast_owen, "fast-owen"},
     {randomize_mode::owen, "owen"},
     {randomize_mode::xor_shift, "xor"},
+    {randomize_mode::shuffle_all, "shuffle-all"},
 }};
 
 /// The CLI name of `value` in a (value, name) table.

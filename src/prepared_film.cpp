@@ -184,6 +184,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
         film.randomize != randomize_mode::none && film.randomize != randomize_mode::scramble ? 1
                                                                                              : 0;
     kernel_.fast_owen = film.randomize == randomize_mode::fast_owen ? 1 : 0;
+    kernel_.shuffle_image = film.randomize == randomize_mode::shuffle_all ? 1 : 0;
     if (sobol_family) { // the default is the fast Owen scramble; there is no shuffle
         kernel_.fast_owen = reference_.scramble == sobol_scramble::fast_owen ? 1 : 0;
         kernel_.shuffled = 0;

@@ -311,6 +311,10 @@ TEST(Boundaries, EverySamplerHasOneTableRow) {
             row.shift.empty(),
             (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::xor_shift)) == 0)
             << row.name << ": an xor mode needs its description and the other way round";
+        EXPECT_EQ(
+            row.shuffle_all.empty(),
+            (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::shuffle_all)) == 0)
+            << row.name << ": a shuffle-all mode needs its description and the other way round";
         EXPECT_EQ(row.owen.empty(),
                   (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::owen)) == 0)
             << row.name << ": Owen modes need their description and the other way round";

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <set>
 #include <tuple>
@@ -264,6 +265,44 @@ TEST(ZeroTwo, RoundsSppAndArraysUpWithWarnings) {
     EXPECT_NE(e.layout().warnings[0].find("100 rounded up to 128"), std::string::npos);
 }
 
+TEST(ZeroTwo, ImagePrefixesAreNets) {
+    // The default keeps the image in sequence order: every prefix of 2^j of a pixel's image
+    // samples is a (0,j,2)-net (progressive and adaptive renderers stop at any power of two).
+    // shuffle-all (pbrt-v2's order) does not keep that, which the test shows it can detect.
+    auto prefixes_are_nets = [](const test::pixel_values& p) {
+        for (uint32_t n = 1; n <= p.spp; n *= 2) {
+            const uint32_t j = static_cast<uint32_t>(std::bit_width(n) - 1);
+            for (uint32_t a = 0; a <= j; ++a) {
+                std::set<std::pair<uint32_t, uint32_t>> cells;
+                for (uint32_t s = 0; s < n; ++s)
+                    cells.insert({a == 0 ? 0 : p.values[0][s] >> (32 - a),
+                                  j - a == 0 ? 0 : p.values[1][s] >> (32 - (j - a))});
+                if (cells.size() != n) return false;
+            }
+        }
+        return true;
+    };
+    for (randomize_mode mode :
+         {randomize_mode::standard, randomize_mode::fast_owen, randomize_mode::owen,
+          randomize_mode::scramble, randomize_mode::none}) {
+        film_config f = film_of(sampler_kind::zero_two, 64, 4, 4, 17);
+        f.randomize = mode;
+        const engine e(f, full_request());
+        for (uint32_t y = 0; y < 4; ++y)
+            for (uint32_t x = 0; x < 4; ++x)
+                ASSERT_TRUE(prefixes_are_nets(fetch_pixel(e, x, y)))
+                    << randomize_name(mode) << " pixel " << x << "," << y;
+    }
+    film_config all = film_of(sampler_kind::zero_two, 64, 4, 4, 17);
+    all.randomize = randomize_mode::shuffle_all;
+    const engine e(all, full_request());
+    int broken = 0;
+    for (uint32_t y = 0; y < 4; ++y)
+        for (uint32_t x = 0; x < 4; ++x)
+            broken += !prefixes_are_nets(fetch_pixel(e, x, y));
+    EXPECT_GT(broken, 12) << "shuffle-all keeps prefixes nets by chance in most pixels?";
+}
+
 TEST(ZeroTwo, ShuffleDecorrelatesDimensions) {
     // Without the per-dimension shuffle, image.x and lens.u of a pixel are the same van der
     // Corput points under different XOR masks, strongly correlated sample by sample.
@@ -290,7 +329,7 @@ TEST(ZeroTwo, ShuffleDecorrelatesDimensions) {
                 mean_abs_r += std::abs(cov / std::sqrt(va * vb)) / 256;
             }
         if (mode == randomize_mode::standard || mode == randomize_mode::fast_owen ||
-            mode == randomize_mode::owen)
+            mode == randomize_mode::owen || mode == randomize_mode::shuffle_all)
             EXPECT_LT(mean_abs_r, 0.35) << randomize_name(mode) << " keeps the shuffle";
         else if (mode == randomize_mode::none)
             EXPECT_GT(mean_abs_r, 0.9); // the raw pattern pairs identical values

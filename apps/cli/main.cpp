@@ -39,7 +39,8 @@ const command_usage usages[] = {
      R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
                    hammersley-zaremba|sobol|zsobol] [--width W] [--height H] [--spp N]
                   [--seed S] [--lens] [--time] [--array1d n]... [--array2d n]...
-                  [--randomize default|none|scramble|fast-owen|owen|xor] [--no-jitter]
+                  [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all]
+                  [--no-jitter]
                   [--threads T] [--tile WxH]
                   [--isa auto|scalar|...] [--scene FILE.json] --out FILE.npy|-
                   [--sidecar FILE.json]
@@ -48,7 +49,8 @@ const command_usage usages[] = {
                   # at most 2^18 columns; T in [0, 1024]
                   # sobol, zsobol: 2m + log2(N n) <= 52, 2^m = the film's power-of-two extent
                   # --randomize: scramble (zero-two, halton family), fast-owen and owen
-                  # (zero-two, sobol, zsobol), xor (sobol, zsobol; default is fast-owen)
+                  # (zero-two, sobol, zsobol), xor (sobol, zsobol; default is fast-owen),
+                  # shuffle-all (zero-two: pbrt-v2's order, the image shuffled too)
                   # --scene: the scene's film and only the dimensions its effects need
                   # --out -: the .npy on stdout; --sidecar writes its JSON description
                   # output: float32 (H, W, spp, D) and FILE.json beside it

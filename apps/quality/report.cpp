@@ -28,6 +28,7 @@ std::string describe(sampler_kind kind, randomize_mode mode, bool jitter) {
     if (mode == randomize_mode::none) return std::string(sampler.raw);
     if (mode == randomize_mode::scramble) return std::string(sampler.scramble);
     if (mode == randomize_mode::xor_shift) return std::string(sampler.shift);
+    if (mode == randomize_mode::shuffle_all) return std::string(sampler.shuffle_all);
     if (mode == randomize_mode::fast_owen) {
         std::string text(sampler.owen);
         return text.replace(text.find("Owen"), 4, "fast Owen");

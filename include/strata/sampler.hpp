@@ -52,6 +52,12 @@ enum class randomize_mode {
     /// sobol and zsobol only ("xor"): a random digital shift per dimension (pbrt-v4's
     /// BinaryPermuteScrambler), which keeps the nets but not Owen scrambling's variance.
     xor_shift,
+    /// zero-two only ("shuffle-all"): pbrt-v2's order, the XOR scrambles with every dimension
+    /// shuffled, the image too.  The default leaves the image in sequence order and shuffles the
+    /// other dimensions against it: the joint distribution is the same (only the dimensions'
+    /// relative order decorrelates them), every prefix of 2^j image samples is a (0,j,2)-net,
+    /// and one permutation per pixel is saved.
+    shuffle_all,
 };
 /// The CLI name of a randomize_mode ("default", "none", "scramble", "fast-owen", "owen", "xor").
 std::string_view randomize_name(randomize_mode mode) noexcept;
@@ -78,20 +84,21 @@ constexpr uint32_t randomize_bit(randomize_mode m) noexcept {
 /// One row of the sampler table: all that strata's code asks of a sampler.  Adding a sampler is
 /// a row here, its reference function, its kernel body and its tests.
 struct sampler_traits {
-    sampler_kind kind;         ///< The enum value (rows are in enum order).
-    std::string_view name;     ///< CLI and file name ("zero-two").
-    sampler_family family;     ///< Generator body.
-    bool latin;                ///< strata family: Latin hypercube (per-component permutations).
-    bool hammersley;           ///< radical_inverse family: column 0 is s / N.
-    bool folded;               ///< radical_inverse family: Zaremba's folded radical inverse.
-    bool power_of_two;         ///< spp and array sizes are rounded up to powers of two.
-    uint32_t randomize_modes;  ///< randomize_bit() of every mode it accepts.
-    std::string_view standard; ///< What randomize "default" does (report text).
-    std::string_view raw;      ///< What randomize "none" gives (report text).
-    std::string_view scramble; ///< What randomize "scramble" does ("" when not accepted).
-    std::string_view owen;     ///< What "owen" does, "Owen" becoming "fast Owen" for "fast-owen"
-                               ///< ("" when not accepted).
-    std::string_view shift;    ///< What "xor" does ("" when not accepted).
+    sampler_kind kind;            ///< The enum value (rows are in enum order).
+    std::string_view name;        ///< CLI and file name ("zero-two").
+    sampler_family family;        ///< Generator body.
+    bool latin;                   ///< strata family: Latin hypercube (per-component permutations).
+    bool hammersley;              ///< radical_inverse family: column 0 is s / N.
+    bool folded;                  ///< radical_inverse family: Zaremba's folded radical inverse.
+    bool power_of_two;            ///< spp and array sizes are rounded up to powers of two.
+    uint32_t randomize_modes;     ///< randomize_bit() of every mode it accepts.
+    std::string_view standard;    ///< What randomize "default" does (report text).
+    std::string_view raw;         ///< What randomize "none" gives (report text).
+    std::string_view scramble;    ///< What randomize "scramble" does ("" when not accepted).
+    std::string_view owen;        ///< What "owen" does, "Owen" becoming "fast Owen" for "fast-owen"
+                                  ///< ("" when not accepted).
+    std::string_view shift;       ///< What "xor" does ("" when not accepted).
+    std::string_view shuffle_all; ///< What "shuffle-all" does ("" when not accepted).
 };
 
 namespace detail {
@@ -101,8 +108,9 @@ inline constexpr uint32_t all_modes = randomize_bit(randomize_mode::standard) |
 inline constexpr uint32_t raw_or_standard =
     randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none);
 inline constexpr std::string_view raw_pattern = "none: the raw pattern in every pixel";
-inline constexpr uint32_t owen_modes =
-    all_modes | randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen);
+inline constexpr uint32_t owen_modes = all_modes | randomize_bit(randomize_mode::fast_owen) |
+                                       randomize_bit(randomize_mode::owen) |
+                                       randomize_bit(randomize_mode::shuffle_all);
 inline constexpr uint32_t sobol_modes = raw_or_standard | randomize_bit(randomize_mode::xor_shift) |
                                         randomize_bit(randomize_mode::fast_owen) |
                                         randomize_bit(randomize_mode::owen);
@@ -112,34 +120,35 @@ inline constexpr uint32_t sobol_modes = raw_or_standard | randomize_bit(randomiz
 /// layout rules, reference and kernel dispatch, reports, option lists) iterates over it.
 inline constexpr sampler_traits sampler_table[] = {
     {sampler_kind::random, "random", sampler_family::independent, false, false, false, false,
-     randomize_bit(randomize_mode::standard), "independent hashed values", "", "", "", ""},
+     randomize_bit(randomize_mode::standard), "independent hashed values", "", "", "", "", ""},
     {sampler_kind::stratified, "stratified", sampler_family::strata, false, false, false, false,
      detail::raw_or_standard, "shuffled strata + jitter", "none: row-major stratum centres", "", "",
-     ""},
+     "", ""},
     {sampler_kind::lhs, "lhs", sampler_family::strata, true, false, false, false,
-     detail::raw_or_standard, "permuted rows + jitter", "none: centred diagonal", "", "", ""},
+     detail::raw_or_standard, "permuted rows + jitter", "none: centred diagonal", "", "", "", ""},
     {sampler_kind::zero_two, "zero-two", sampler_family::zero_two, false, false, false, true,
-     detail::owen_modes, "XOR scramble + sample shuffle", detail::raw_pattern,
-     "XOR scramble, unshuffled", "Owen scramble + sample shuffle", ""},
+     detail::owen_modes, "XOR scramble + shuffle against the image", detail::raw_pattern,
+     "XOR scramble, unshuffled", "Owen scramble + shuffle against the image", "",
+     "XOR scramble + every dimension shuffled (pbrt-v2)"},
     {sampler_kind::halton, "halton", sampler_family::radical_inverse, false, false, false, false,
      detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", "", ""},
+     "random digit permutations", "", "", ""},
     {sampler_kind::hammersley, "hammersley", sampler_family::radical_inverse, false, true, false,
      false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", "", ""},
+     "random digit permutations", "", "", ""},
     {sampler_kind::halton_zaremba, "halton-zaremba", sampler_family::radical_inverse, false, false,
      true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", "", ""},
+     "random digit permutations", "", "", ""},
     {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse, false,
      true, true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", "", ""},
+     "random digit permutations", "", "", ""},
     {sampler_kind::sobol, "sobol", sampler_family::sobol, false, false, false, true,
      detail::sobol_modes, "fast Owen scramble per dimension", "none: the unscrambled sequence", "",
-     "Owen scramble per dimension", "XOR (digital shift) per dimension"},
+     "Owen scramble per dimension", "XOR (digital shift) per dimension", ""},
     {sampler_kind::zsobol, "zsobol", sampler_family::zsobol, false, false, false, true,
      detail::sobol_modes, "digit-permuted Morton order + fast Owen scramble",
      "none: plain Morton order, unscrambled", "", "digit-permuted Morton order + Owen scramble",
-     "digit-permuted Morton order + XOR per dimension"},
+     "digit-permuted Morton order + XOR per dimension", ""},
 };
 
 /// Whether a sampler splits the strata of 2D dimensions into nx x ny (stratified; Latin

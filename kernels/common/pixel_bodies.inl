@@ -98,26 +98,31 @@ struct zero_two_body {
     STRATA_INLINE static vec scramble(vec point, vec key) {
         return owen ? fast_owen(point, key) : point ^ key;
     }
-    STRATA_INLINE static vec shared_keys(const kernel_column& col, vec pixel_key, column_keys& k) {
+    /// Whether this column's samples are shuffled: the image's only with shuffle-all.
+    STRATA_INLINE static bool shuffles(const kernel_plan& plan, const kernel_column& col) {
+        return shuffled && (col.dimension_id != 0 /* dimension_id_image */ || plan.shuffle_image);
+    }
+    STRATA_INLINE static vec shared_keys(const kernel_plan& plan, const kernel_column& col,
+                                         vec pixel_key, column_keys& k) {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
-        if (!shuffled) return dim_key;
+        if (!shuffles(plan, col)) return dim_key;
         set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
         if (col.array_size > 1) k.v[6] = absorb(dim_key, purpose_shuffle_block); // arrays only
         return dim_key;
     }
-    STRATA_INLINE void keys(const kernel_plan&, const kernel_column& col, const pixel_lanes& pixel,
-                            column_keys& k) const {
+    STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col,
+                            const pixel_lanes& pixel, column_keys& k) const {
         if (!scrambled) return;
-        const vec dim_key = shared_keys(col, pixel.key, k);
+        const vec dim_key = shared_keys(plan, col, pixel.key, k);
         k.v[5] = absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
     }
     /// Keys of both components of a 2D dimension for pair(): the components share the dimension
     /// key and the shuffle, so only the scrambles are derived twice (pair() reads only slot 5 of
     /// ky; the reference derives the same values per component).
-    STRATA_INLINE void pair_keys(const kernel_plan&, const kernel_column& cx,
+    STRATA_INLINE void pair_keys(const kernel_plan& plan, const kernel_column& cx,
                                  const pixel_lanes& pixel, column_keys& kx, column_keys& ky) const {
         if (!scrambled) return;
-        const vec dim_key = shared_keys(cx, pixel.key, kx);
+        const vec dim_key = shared_keys(plan, cx, pixel.key, kx);
         kx.v[5] = absorb(dim_key, purpose_scramble_x);
         ky.v[5] = absorb(dim_key, purpose_scramble_y);
     }
@@ -125,7 +130,7 @@ struct zero_two_body {
     template <class K>
     STRATA_INLINE static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k,
                                       vec s) {
-        if (!shuffled) return s * vec(col.array_size) + vec(col.element);
+        if (!shuffles(plan, col)) return s * vec(col.array_size) + vec(col.element);
         const vec block = permute(s, plan.spp, keys_at(k, 0));
         if (col.array_size == 1) return block; // camera dimensions: no array block
         vec index = block * vec(col.array_size);

@@ -39,11 +39,17 @@ uint32_t zero_two_index(uint32_t dim_key, uint32_t spp, uint32_t n, uint32_t sam
 /// The randomizations of zero-two: the per-(pixel, dimension, component) key scrambles each
 /// point, by an XOR (Kollig and Keller 2002) or by Owen's nested uniform scrambling (fast: the
 /// hash of Laine and Karras 2011; full: one hash per bit), all of which keep every (0,m,2)-net a
-/// net; every mode but "scramble" also shuffles the samples, which decorrelates the dimensions.
+/// net; every mode but "scramble" also shuffles the samples of every dimension but the image
+/// ("shuffle-all": the image too), which decorrelates the dimensions.
 uint32_t zero_two(const column& col, uint32_t dim_key, uint32_t spp, uint32_t sample,
                   randomize_mode mode) {
     const bool scrambled = mode != randomize_mode::none;
-    const bool shuffled = scrambled && mode != randomize_mode::scramble;
+    // The image stays in sequence order unless every dimension is shuffled (pbrt-v2): shuffling
+    // the others against it decorrelates them just as well, and keeps every prefix of 2^j image
+    // samples a (0,j,2)-net.
+    const bool shuffled =
+        scrambled && mode != randomize_mode::scramble &&
+        (col.kind != dimension_kind::image || mode == randomize_mode::shuffle_all);
     const uint32_t index =
         zero_two_index(dim_key, spp, col.array_size, sample, col.element, shuffled);
     const bool two_d = is_two_d(col);
