@@ -6,26 +6,35 @@ namespace {
 /// Sobol' second dimension.  Column k has bit 31 - j set iff binomial(k, j) is odd iff j is a
 /// submask of k (Lucas), so the bit-reversed result is the superset-XOR (zeta) transform of the
 /// index: five shift/mask/xor stages and one bit reversal replace the 32-step column loop.
-STRATA_INLINE vec sobol2(vec index) {
+STRATA_INLINE vec superset_xor(vec index) {
     vec z = index;
     z ^= (z >> 1) & vec(0x55555555u);
     z ^= (z >> 2) & vec(0x33333333u);
     z ^= (z >> 4) & vec(0x0f0f0f0fu);
     z ^= (z >> 8) & vec(0x00ff00ffu);
     z ^= (z >> 16) & vec(0x0000ffffu);
-    return reverse_bits(z, tag{});
+    return z;
 }
 
-/// The fast Owen scramble of a Sobol' value (reference: fast_owen in src/reference/sobol.hpp):
-/// 32-bit multiplies wrap the same way in every lane.
-STRATA_INLINE vec fast_owen(vec v, vec seed) {
-    v = reverse_bits(v, tag{});
+STRATA_INLINE vec sobol2(vec index) {
+    return reverse_bits(superset_xor(index), tag{});
+}
+
+/// The hash of the fast Owen scramble on the bit-reversed value: callers that hold a value
+/// reversed already (van der Corput is the reversed index) skip one reversal.
+STRATA_INLINE vec fast_owen_reversed(vec v, vec seed) {
     v ^= v * vec(0x3d20adeau);
     v += seed;
     v *= (seed >> 16) | vec(1u);
     v ^= v * vec(0x05526c56u);
     v ^= v * vec(0x53a22864u);
-    return reverse_bits(v, tag{});
+    return v;
+}
+
+/// The fast Owen scramble of a Sobol' value (reference: fast_owen in src/reference/sobol.hpp):
+/// 32-bit multiplies wrap the same way in every lane.
+STRATA_INLINE vec fast_owen(vec v, vec seed) {
+    return reverse_bits(fast_owen_reversed(reverse_bits(v, tag{}), seed), tag{});
 }
 
 } // namespace

@@ -352,8 +352,13 @@ struct zsobol_body {
         }
         const vec high = prefix << col.sample_bits;
         k.v[0] = key;
-        k.v[1] = reverse_bits(high, tag{});
-        k.v[2] = sobol2(high);
+        if constexpr (R == sobol_randomizer::fast_owen) { // the bit-reversed values (see value)
+            k.v[1] = high;
+            k.v[2] = superset_xor(high);
+        } else {
+            k.v[1] = reverse_bits(high, tag{});
+            k.v[2] = sobol2(high);
+        }
         if (!permuted || col.sample_bits > 4) return;
         switch (col.sample_bits) {
         case 1:
@@ -424,19 +429,32 @@ struct zsobol_body {
             return lookup(first_points.sobol, 16, index, tag{});
         return sobol2(index);
     }
+    /// The fast Owen scramble hashes the bit-reversed value, and dimension 0 reversed is the
+    /// index itself, dimension 1 reversed its superset XOR: both come reversed for free.
+    template <class K>
+    STRATA_INLINE static vec point_x(const kernel_column& col, const K& k, vec index) {
+        if constexpr (R == sobol_randomizer::fast_owen)
+            return reverse_bits(fast_owen_reversed(k[1] ^ index, vec(col.scramble_seed)), tag{});
+        return sobol_randomize<R>(k[1] ^ first(col, index), col);
+    }
+    template <class K>
+    STRATA_INLINE static vec point_y(const kernel_column& col, const K& k, vec index) {
+        if constexpr (R == sobol_randomizer::fast_owen)
+            return reverse_bits(
+                fast_owen_reversed(k[2] ^ superset_xor(index), vec(col.scramble_seed)), tag{});
+        return sobol_randomize<R>(k[2] ^ second(col, index), col);
+    }
     template <class K>
     STRATA_INLINE vec value(const kernel_plan&, const kernel_column& col, const K& k, vec s) const {
         const vec index = sample_index(col, k, s);
-        const vec point = (col.two_d && col.component == 1) ? k[2] ^ second(col, index)
-                                                            : k[1] ^ first(col, index);
-        return sobol_randomize<R>(point, col);
+        return (col.two_d && col.component == 1) ? point_y(col, k, index) : point_x(col, k, index);
     }
     template <class K>
     STRATA_INLINE void pair(const kernel_plan&, const kernel_column& cx, const kernel_column& cy,
                             const K& kx, const K&, vec s, vec& x, vec& y) const {
         const vec index = sample_index(cx, kx, s);
-        x = sobol_randomize<R>(kx[1] ^ first(cx, index), cx);
-        y = sobol_randomize<R>(kx[2] ^ second(cy, index), cy);
+        x = point_x(cx, kx, index);
+        y = point_y(cy, kx, index);
     }
 };
 
