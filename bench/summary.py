@@ -171,6 +171,27 @@ def main():
     for sampler, mode in paths:
         v, sc = randomize(sampler, mode), randomize(sampler, mode, "scalar")
         target("%s %s ≥ 30× its scalar reference" % (sampler, mode), v and sc and v / sc, 30)
+
+    # Issue 15's targets against the fastest store ceiling whose buffer fits in L2 (<= 1 MiB).
+    small = [v for k, v in m.items() if k.startswith("ceiling/store/%s/" % best)
+             and int(k.rsplit("/", 1)[1]) <= (1 << 20)]
+    roof = max(small) if small else None
+    print("\nTargets (issue 15, against the fastest store ceiling <= 1 MiB: %s):\n"
+          % ("%.1f G values/s" % (roof / 1e9) if roof else "n/a"))
+    print("| target | measured | met |\n|---|---:|:---:|")
+    for layout, bar in (("camera", 25), ("pinhole", 50)):
+        v = rows.get(("zero-two", layout), {}).get("v1")
+        target("zero-two %s 16 spp ≥ %d %% of that ceiling" % (layout, bar),
+               v and roof and 100 * v / roof, bar, "%")
+    # "Today's" is the figure when the issue was filed (README summary of 2026-12-13).
+    for sampler, before in (("stratified", 2959e6), ("lhs", 2674e6)):
+        v = rows.get((sampler, "camera"), {}).get("v1")
+        target("%s camera ≥ 1.5× %.0f M values/s" % (sampler, before / 1e6), v and v / before,
+               1.5)
+    a = m.get("film/zero-two/%s/camera/spp:16/1024x1024/threads:1" % best)
+    b = m.get("film/zero-two/%s/camera/spp:16/1024x1024/threads:2" % best)
+    target("2 threads ≥ 1.9× one thread, 1024x1024", a and b and b / a, 1.9)
+    print("| halton --randomize scramble ≥ 100× (no benchmark yet) | n/a | ? |")
     if args.json:
         write_text(args.json, json.dumps({"context": context, "medians": m}, indent=1))
 
