@@ -82,7 +82,7 @@ def main():
                      % args.bench)
         context, m = run(args.bench, "^(generate/.*/spp:16/|baseline/textbook/|ceiling/store/|"
                          "sequence/(vdc|sobol02|halton|halton-zaremba)/|film/|"
-                         "randomize/(zero-two|sobol|zsobol)/)",
+                         "randomize/(zero-two|sobol|zsobol|halton)/)",
                          args.repetitions, args.min_time)
     best = context.get("strata_default_isa", "scalar")
     threads_all = max(int(k.rsplit(":", 1)[1]) for k in m if k.startswith("generate/"))
@@ -191,7 +191,10 @@ def main():
     a = m.get("film/zero-two/%s/camera/spp:16/1024x1024/threads:1" % best)
     b = m.get("film/zero-two/%s/camera/spp:16/1024x1024/threads:2" % best)
     target("2 threads ≥ 1.9× one thread, 1024x1024", a and b and b / a, 1.9)
-    print("| halton --randomize scramble ≥ 100× (no benchmark yet) | n/a | ? |")
+    # The figure for halton's digit permutations: about 700 ns per value.
+    v = m.get("randomize/halton/%s/scramble/camera/spp:16/threads:1" % best)
+    target("halton --randomize scramble ≥ 100× 1.43 M values/s (700 ns/value)",
+           v and v / 1.43e6, 100)
     if args.json:
         write_text(args.json, json.dumps({"context": context, "medians": m}, indent=1))
 
