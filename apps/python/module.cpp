@@ -34,7 +34,7 @@ std::string names_of(const std::vector<std::string>& names) {
 /// The element type an output asks for: numpy.float32 (floats) or numpy.uint32 (fractions).
 bool wants_fixed(const py::object& dtype) {
     const py::dtype d = py::dtype::from_args(dtype);
-    if (d.is(py::dtype::of<float>()) || d.equal(py::dtype::of<float>())) return false;
+    if (d.equal(py::dtype::of<float>())) return false;
     if (d.equal(py::dtype::of<uint32_t>())) return true;
     throw py::type_error("dtype must be numpy.float32 or numpy.uint32, got " +
                          std::string(py::str(py::handle(d))));
