@@ -35,6 +35,7 @@ add_library(strata
   src/prepared_film.cpp
   src/sequence_batch.cpp
   src/reference/sequences.cpp
+  src/reference/affine_digit_scramble.cpp
   src/reference/pixel_samplers.cpp
   src/reference/sobol_samplers.cpp
   src/layout.cpp

@@ -7,6 +7,16 @@
 
 namespace strata::kernels {
 
+/// Exact division of 32-bit lanes by a base 2 <= b < 2^16, and the split 2^32 = q b + r that
+/// keeps a radical inverse's digit steps inside 32 bits (built by make_divisor, src/divisor.hpp).
+struct divisor {
+    uint32_t base;      ///< b (0: none, the column is not digit-scrambled).
+    uint32_t magic;     ///< multiplier (Granlund and Montgomery 1994, figure 4.1)
+    uint32_t shift;     ///< post-shift
+    uint32_t quotient;  ///< floor(2^32 / b)
+    uint32_t remainder; ///< 2^32 mod b
+};
+
 /// Sampler selector (mirrors strata::sampler_kind; the halton family shares one body).
 enum class kernel_sampler : uint32_t {
     random,
@@ -44,6 +54,15 @@ struct kernel_column {
     uint32_t scramble_seed;  ///< sobol, zsobol: the column's scramble seed.
     uint32_t digit_key;      ///< zsobol: the key of the dimension's top digit.
     uint32_t sample_bits;    ///< sobol, zsobol: log2 of spp x n, the dimension's samples.
+
+    /// halton family, scramble: the column's base (radix.base 0 for Hammersley's i / N column,
+    /// which is rotated instead), the digit positions the scramble keeps (D(b), see
+    /// src/reference/affine_digit_scramble.hpp), those that vary with the sample (the base-b
+    /// digits of spp - 1; 0 for base 2, whose scramble is an XOR), and the Zaremba fold.
+    divisor radix;
+    uint32_t scramble_digits;
+    uint32_t sample_digits;
+    uint32_t folded;
 };
 
 /// The per-film constants.
@@ -56,9 +75,11 @@ struct kernel_plan {
     uint32_t shuffle_image; ///< zero-two: 1 to shuffle the image too (shuffle-all).
     uint32_t fast_owen;     ///< zero-two: 1 for the fast Owen scramble instead of the XOR.
     uint32_t jitter;        ///< stratified / lhs jitter on.
-    uint32_t width;         ///< The film's width in pixels.
-    uint32_t height;        ///< The film's height in pixels.
-    uint32_t extent_bits;   ///< sobol, zsobol: log2 of the film's power-of-two extent.
+    uint32_t
+        digit_scramble;   ///< halton family: 1 for the affine digit scramble (randomize scramble).
+    uint32_t width;       ///< The film's width in pixels.
+    uint32_t height;      ///< The film's height in pixels.
+    uint32_t extent_bits; ///< sobol, zsobol: log2 of the film's power-of-two extent.
     uint32_t column_count;
     const kernel_column* columns;
 };
@@ -88,16 +109,12 @@ enum class sequence_kind : uint32_t {
 /// Per-sequence constants (built by src/sequence_batch.cpp).
 struct sequence_plan {
     sequence_kind kind;
-    uint32_t scramble;  ///< van der Corput / Sobol': XOR mask.
-    uint32_t base;      ///< radical inverse: prime base, 3 <= base < 65536.
-    uint32_t folded;    ///< radical inverse: 1 for the Zaremba fold.
-    uint32_t digits;    ///< radical inverse: base-b digits of the largest 32-bit index.
-    uint32_t tail;      ///< folded: floor(2^32 * the fold's tail after `digits` digits).
-    uint32_t magic;     ///< division by base: multiplier (Granlund and Montgomery 1994, fig. 4.1)
-    uint32_t shift;     ///< division by base: post-shift.
-    uint32_t quotient;  ///< floor(2^32 / base).
-    uint32_t remainder; ///< 2^32 mod base.
-    uint64_t total;     ///< hammersley_first: N (the first coordinate is i / N), <= 2^32.
+    uint32_t scramble; ///< van der Corput / Sobol': XOR mask.
+    divisor radix;     ///< radical inverse: the prime base, 3 <= base < 65536.
+    uint32_t folded;   ///< radical inverse: 1 for the Zaremba fold.
+    uint32_t digits;   ///< radical inverse: base-b digits of the largest 32-bit index.
+    uint32_t tail;     ///< folded: floor(2^32 * the fold's tail after `digits` digits).
+    uint64_t total;    ///< hammersley_first: N (the first coordinate is i / N), <= 2^32.
     const uint32_t* sobol_columns; ///< sobol: the 52 generator-matrix columns of the dimension.
     uint32_t sobol_fast_owen;      ///< sobol: 1 to apply the fast Owen scramble after the XOR.
 };

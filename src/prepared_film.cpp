@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "prepared_film.hpp"
 
+#include "divisor.hpp"
+#include "reference/affine_digit_scramble.hpp"
 #include "reference/hash.hpp"
 #include "reference/purposes.hpp"
 #include "reference/sobol.hpp"
@@ -124,9 +126,11 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     raw_film.randomize = randomize_mode::none;
     const reference::film_plan raw_plan(raw_film, layout);
 
-    // The halton family's digit permutations differ per pixel at every digit: no per-film table
-    // serves them, so the scalar reference computes them on every ISA.
-    if (radical && film.randomize == randomize_mode::scramble) vectorized_ = false;
+    // The halton family's digit scramble: the kernels' digit steps need b^2 + b < 2^32.
+    const bool digit_scramble = radical && film.randomize == randomize_mode::scramble;
+    if (digit_scramble)
+        for (uint32_t base : reference_.column_base)
+            if (base >= 65536) vectorized_ = false;
     // Full Owen scrambling (31 64-bit hashes per value) is computed by the reference too.
     if (film.randomize == randomize_mode::owen) vectorized_ = false;
     const bool sobol_family =
@@ -174,6 +178,14 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
             k.raw = store(std::move(raw));
         }
         if (sobol_family) prepare_sobol_column(col, k);
+        if (digit_scramble && vectorized_ && reference_.column_base[c] != 0) {
+            const uint32_t base = reference_.column_base[c];
+            k.radix = make_divisor(base);
+            k.scramble_digits = reference::affine_scramble_digits(base);
+            for (uint32_t n = spp - 1; base != 2 && n != 0; n /= base)
+                ++k.sample_digits;
+            k.folded = sampler.folded ? 1 : 0;
+        }
         columns_.push_back(k);
     }
     kernel_.sampler = kernel_sampler_of(sampler);
@@ -197,6 +209,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
         shared_.clear();
     }
     kernel_.jitter = film.jitter ? 1 : 0;
+    kernel_.digit_scramble = digit_scramble ? 1 : 0;
     kernel_.column_count = static_cast<uint32_t>(columns_.size());
     kernel_.columns = columns_.data();
 }

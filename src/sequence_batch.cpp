@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Batch evaluation of the 1D sequences through the dispatch registry.
 #include "dispatch.hpp"
+#include "divisor.hpp"
 #include "reference/exact_fraction.hpp"
 #include "reference/radical_inverse.hpp"
 #include "reference/sobol.hpp"
@@ -48,17 +49,10 @@ bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
     }
     if (r.base >= 65536) return false; // the kernel's digit steps need b^2 < 2^32
     plan.kind = kernels::sequence_kind::radical_inverse;
-    plan.base = r.base;
+    plan.radix = make_divisor(r.base);
     plan.folded = r.fold == digit_fold::zaremba ? 1 : 0;
     for (uint64_t n = 0xFFFFFFFFull; n != 0; n /= r.base)
         ++plan.digits;
-    // Division by the base: Granlund and Montgomery (1994), figure 4.1.
-    const uint32_t l = 32 - static_cast<uint32_t>(__builtin_clz(r.base - 1)); // ceil(log2 b)
-    plan.magic =
-        static_cast<uint32_t>(((uint64_t{1} << 32) * ((uint64_t{1} << l) - r.base)) / r.base + 1);
-    plan.shift = l - 1;
-    plan.quotient = static_cast<uint32_t>((uint64_t{1} << 32) / r.base);
-    plan.remainder = static_cast<uint32_t>((uint64_t{1} << 32) % r.base);
     if (plan.folded) {
         // The fold's digits past the index: (k mod b) for k >= digits, an infinite tail whose
         // exact 32-bit floor the kernel starts from.

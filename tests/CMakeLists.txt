@@ -11,6 +11,7 @@ add_executable(strata_tests
   test_convert.cpp
   test_sequences.cpp
   test_radical_inverse.cpp
+  test_digit_scramble.cpp
   test_hash.cpp
   test_samplers.cpp
   test_engine.cpp

@@ -115,6 +115,30 @@ TEST_P(IsaMatchesReference, NoJitterLargeSppAndFarPixels) {
     }
 }
 
+TEST_P(IsaMatchesReference, HaltonScrambleEveryDigitCountAndBase) {
+    // The digit scramble's kernel keeps the maps of the first sample digits in key slots and
+    // hashes the rest per value: spp up to 3^7 crosses that line in base 3.  Its digit steps
+    // hold for bases below 2^16 (6542 columns); past that the film runs the reference.
+    scene_request camera;
+    camera.lens = camera.time = true;
+    for (sampler_kind kind : {sampler_kind::halton, sampler_kind::halton_zaremba,
+                              sampler_kind::hammersley, sampler_kind::hammersley_zaremba})
+        for (uint32_t spp : {2u, 9u, 81u, 244u, 729u, 2187u}) {
+            film_config f = film_of(kind, spp, 3, 2, 0xfeedull + spp);
+            f.randomize = randomize_mode::scramble;
+            compare(f, camera, 2, 2);
+            if (HasFatalFailure()) return;
+        }
+    for (uint32_t arrays : {102u, 103u}) { // 6530 and 6594 columns: bases past 65521
+        scene_request wide;
+        wide.arrays_1d = std::vector<uint32_t>(arrays, 64);
+        film_config f = film_of(sampler_kind::halton, 16, 2, 1, 9);
+        f.randomize = randomize_mode::scramble;
+        compare(f, wide, 2, 1);
+        if (HasFatalFailure()) return;
+    }
+}
+
 TEST_P(IsaMatchesReference, SampleRangesEqualTheWholePixelsSamples) {
     // fill_samples (a pixel too large for one buffer, delivered in pieces) must give exactly the
     // values of the whole-pixel fill, for every sampler and mode, ranges starting anywhere and of

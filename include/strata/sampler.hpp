@@ -37,9 +37,10 @@ enum class randomize_mode {
     /// The digit-level alternative ("scramble" on the CLI), for zero-two and the halton family
     /// only.  zero-two: the per-pixel XOR scrambles without the sample shuffle, so samples keep
     /// their sequence order and dimensions stay correlated (pbrt-v2 before its shuffle).  Halton
-    /// family: an independent random permutation of the digits at every digit position, per pixel
-    /// and column (Faure and Tezuka 2002), instead of the rotation; Hammersley's s/N column keeps
-    /// its rotation.  The halton-family form is computed by the scalar reference on every ISA.
+    /// family: an independent random affine permutation e -> (a e + c) mod b of the digits at
+    /// every digit position, per pixel and column, instead of the rotation; it gives the same
+    /// variance as uniform random digit permutations (src/reference/affine_digit_scramble.hpp)
+    /// and keeps the digits of weight down to 2^-32.  Hammersley's s/N column keeps its rotation.
     scramble,
     /// zero-two ("fast-owen"): nested uniform scrambling of every dimension's (0,2) points per
     /// pixel by the hash-based Owen scramble (Laine and Karras 2011; pbrt-v4's FastOwenScrambler)
@@ -132,16 +133,16 @@ inline constexpr sampler_traits sampler_table[] = {
      "XOR scramble + every dimension shuffled (pbrt-v2)"},
     {sampler_kind::halton, "halton", sampler_family::radical_inverse, false, false, false, false,
      detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", "", "", ""},
+     "random affine digit permutations", "", "", ""},
     {sampler_kind::hammersley, "hammersley", sampler_family::radical_inverse, false, true, false,
      false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", "", "", ""},
+     "random affine digit permutations", "", "", ""},
     {sampler_kind::halton_zaremba, "halton-zaremba", sampler_family::radical_inverse, false, false,
      true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", "", "", ""},
+     "random affine digit permutations", "", "", ""},
     {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse, false,
      true, true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random digit permutations", "", "", ""},
+     "random affine digit permutations", "", "", ""},
     {sampler_kind::sobol, "sobol", sampler_family::sobol, false, false, false, true,
      detail::sobol_modes, "fast Owen scramble per dimension", "none: the unscrambled sequence", "",
      "Owen scramble per dimension", "XOR (digital shift) per dimension", ""},

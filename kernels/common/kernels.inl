@@ -5,6 +5,7 @@
 // The order is the dependency order.
 // clang-format off
 #include "kernels/common/hash.inl"
+#include "kernels/common/radix.inl"
 #include "kernels/common/base2_sequences.inl"
 #include "kernels/common/pixel_bodies.inl"
 #include "kernels/common/tile_walks.inl"

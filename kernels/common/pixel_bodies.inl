@@ -246,17 +246,76 @@ struct strata_body {
     }
 };
 
-/// The radical-inverse family: the film's pattern plus one rotation per (pixel, column).
+/// The halton family's digit map at position k of a column's key (reference:
+/// affine_digit_map_of), packed as multiplier | offset << 16 (b < 2^16).
+STRATA_INLINE vec packed_digit_map(vec key, uint32_t k, const kernel_column& col) {
+    const vec a = vec(1u) + mulhi32(absorb(key, 2 * k + 1), vec(col.radix.base - 1), tag{});
+    const vec c = mulhi32(absorb(key, 2 * k), vec(col.radix.base), tag{});
+    return a | (c << 16);
+}
+
+/// pi_k(e) = (a e + c) mod b for a packed map; a e + c < b^2 + b < 2^32.
+STRATA_INLINE vec apply_digit_map(vec packed, vec e, const radix_lanes& r) {
+    return modulo((packed & vec(0xffffu)) * e + (packed >> 16), r);
+}
+
+/// The radical-inverse family.  Without `scrambled`: the film's pattern plus one rotation per
+/// (pixel, column).  With it (randomize scramble), the affine digit scramble
+/// (reference::affine_scrambled_fixed32): the digits past the sample's, where the index digit is
+/// 0, are the same for all of a pixel's samples, so keys() folds them into one exact partial
+/// floor (slot 0) and value() finishes the sample's few digits.  Slot 1 keeps the column's key,
+/// slots 2.. the maps of the first sample digits.  Hammersley's i / N column is rotated.
+template <bool scrambled>
 struct radical_inverse_body {
+    static constexpr int stored_maps = column_keys::count - 2;
+
     STRATA_INLINE void keys(const kernel_plan& plan, const kernel_column& col,
                             const pixel_lanes& pixel, column_keys& k) const {
-        k.v[0] = plan.randomized ? absorb(absorb(pixel.key, purpose_rotation), col.column_index)
-                                 : vec(0u);
+        if (!scrambled || col.radix.base == 0) {
+            k.v[0] = plan.randomized ? absorb(absorb(pixel.key, purpose_rotation), col.column_index)
+                                     : vec(0u);
+            return;
+        }
+        const vec key = absorb(absorb(pixel.key, purpose_digits), col.column_index);
+        const radix_lanes radix(col.radix);
+        vec f(0u);
+        for (uint32_t d = col.scramble_digits; d-- > col.sample_digits;) {
+            // The index digit is 0 here; folded, it reads d mod b.
+            const vec e(col.folded ? d % col.radix.base : 0u);
+            f = digit_step(apply_digit_map(packed_digit_map(key, d, col), e, radix), f, radix);
+        }
+        k.v[0] = f;
+        k.v[1] = key;
+        for (uint32_t d = 0; d < col.sample_digits && d < stored_maps; ++d)
+            k.v[2 + d] = packed_digit_map(key, d, col);
     }
+
     template <class K>
     STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
                             vec s) const {
-        return lookup(col.raw, plan.spp, s, tag{}) + k[0];
+        if (!scrambled || col.radix.base == 0) return lookup(col.raw, plan.spp, s, tag{}) + k[0];
+        // Base 2: every map is e -> e xor c, so the value is the XOR of the reversed index with
+        // the permuted zeros' bits, all of which keys() folded into slot 0.
+        if (col.radix.base == 2) return reverse_bits(s, tag{}) ^ k[0];
+        const radix_lanes radix(col.radix);
+        vec digit[32];
+        for (uint32_t d = 0; d < col.sample_digits; ++d) {
+            const vec q = divide(s, radix);
+            digit[d] = s - q * radix.base;
+            s = q;
+        }
+        vec f = k[0];
+        for (uint32_t d = col.sample_digits; d-- > 0;) {
+            vec e = digit[d];
+            if (col.folded) {
+                e += vec(d % col.radix.base);
+                e = xsimd::select(e >= radix.base, e - radix.base, e);
+            }
+            const vec map = d < stored_maps ? k[2 + static_cast<int>(d)]
+                                            : packed_digit_map(k[1], d, col);
+            f = digit_step(apply_digit_map(map, e, radix), f, radix);
+        }
+        return f;
     }
 };
 

@@ -104,12 +104,7 @@ void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uin
         step_q = static_cast<uint32_t>(step / plan.total);
         step_r = static_cast<uint32_t>(step % plan.total);
     }
-    const vec base(plan.base), magic(plan.magic), quotient(plan.quotient),
-        remainder(plan.remainder);
-    auto divide = [&](vec n) { // floor(n / base), exact for every 32-bit n
-        const vec t = mulhi32(magic, n, tag{});
-        return (t + ((n - t) >> 1)) >> static_cast<int>(plan.shift);
-    };
+    const radix_lanes radix(plan.radix);
     for (uint64_t done = 0; done < count;
          done += lanes, index += vec(static_cast<uint32_t>(lanes))) {
         vec v;
@@ -125,27 +120,23 @@ void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uin
             v = ham_value;
             break;
         case sequence_kind::radical_inverse: {
-            // Digits of the index, least significant first, then the exact nested floor
-            // F_k = floor((e_k 2^32 + F_{k+1}) / b) from the deepest digit up (reference: the
-            // identity floor((a + floor(y)) / b) = floor((a + y) / b)).  The product e_k 2^32 is
-            // split as e_k (Q b + R) so every step stays in 32 bits: b < 2^16.
+            // Digits of the index, least significant first, then the exact floor from the
+            // deepest digit up (digit_step).
             vec digit[32];
             vec n = index;
             for (uint32_t k = 0; k < plan.digits; ++k) {
-                const vec q = divide(n);
-                digit[k] = n - q * base;
+                const vec q = divide(n, radix);
+                digit[k] = n - q * radix.base;
                 n = q;
             }
             vec f(plan.folded ? plan.tail : 0u);
             for (uint32_t k = plan.digits; k-- > 0;) {
                 vec e = digit[k];
                 if (plan.folded) {
-                    e += vec(k % plan.base);
-                    e = xsimd::select(e >= base, e - base, e);
+                    e += vec(k % plan.radix.base);
+                    e = xsimd::select(e >= radix.base, e - radix.base, e);
                 }
-                const vec f_div = divide(f);
-                const vec f_mod = f - f_div * base;
-                f = e * quotient + f_div + divide(e * remainder + f_mod);
+                f = digit_step(e, f, radix);
             }
             v = f;
             break;

@@ -232,7 +232,10 @@ void fill(const kernel_plan& plan, const kernel_tile& tile) {
             walk<to_float>(plan, tile, zero_two_body<false, false>{});
         break;
     case kernel_sampler::radical_inverse:
-        walk<to_float>(plan, tile, radical_inverse_body{});
+        if (plan.digit_scramble)
+            walk<to_float>(plan, tile, radical_inverse_body<true>{});
+        else
+            walk<to_float>(plan, tile, radical_inverse_body<false>{});
         break;
     case kernel_sampler::sobol:
         if (!plan.randomized)

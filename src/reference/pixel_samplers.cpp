@@ -6,6 +6,7 @@
 // (sample, element).  Nothing is sequential, so any value can be computed alone.
 #include "pixel_samplers.hpp"
 
+#include "affine_digit_scramble.hpp"
 #include "hash.hpp"
 #include "purposes.hpp"
 #include "radical_inverse.hpp"
@@ -211,11 +212,11 @@ uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t 
         const uint32_t base = plan.column_base[column_index];
         const digit_fold fold = sampler.folded ? digit_fold::zaremba : digit_fold::none;
         if (base != 0 && film.randomize == randomize_mode::scramble) {
-            // Random digit permutations (Faure and Tezuka 2002): they keep the radical inverse's
-            // stratification of every b^k prefix, unlike the rotation, which only shifts it.
-            const uint64_t seed = absorb(absorb(pixel_key, purpose_digits), column_index);
-            return reference::radical_inverse_fixed32(
-                {base, fold, digit_scramble::permutation, seed}, sample);
+            // Random digit permutations keep the radical inverse's stratification of every b^k
+            // prefix, unlike the rotation, which only shifts it; affine ones give the same
+            // variance at a SIMD lane's cost (affine_digit_scramble.hpp says why).
+            return affine_scrambled_fixed32(base, fold, digit_scramble_key(pixel_key, column_index),
+                                            sample);
         }
         const uint32_t raw =
             base == 0
