@@ -5,8 +5,10 @@
 #include "reference/affine_digit_scramble.hpp"
 #include "reference/hash.hpp"
 #include "reference/purposes.hpp"
+#include "reference/small_shuffle.hpp"
 #include "reference/sobol.hpp"
 
+#include <bit>
 #include <set>
 
 namespace strata {
@@ -79,6 +81,23 @@ const uint32_t* prepared_film::along_table(uint32_t set_size, uint32_t component
     return shared_[key] = store(std::move(table));
 }
 
+const uint32_t* prepared_film::small_shuffle_table(uint32_t n, shuffle_content content) {
+    const uint64_t key = (uint64_t{10u + static_cast<uint32_t>(content)} << 40) | n;
+    if (auto it = shared_.find(key); it != shared_.end()) return it->second;
+    const uint64_t size = uint64_t{reference::small_shuffle_rows} * n;
+    if (!room_for(size)) return nullptr;
+    std::vector<uint32_t> table(size);
+    const uint32_t level = static_cast<uint32_t>(std::bit_width(n) - 1);
+    for (uint32_t row = 0; row < reference::small_shuffle_rows; ++row)
+        for (uint32_t i = 0; i < n; ++i) {
+            const uint32_t slot = reference::small_shuffles.slot[level][row][i];
+            table[row * n + i] = content == shuffle_content::slots          ? slot
+                                 : content == shuffle_content::first_points ? van_der_corput32(slot)
+                                                                            : sobol2_32(slot);
+        }
+    return shared_[key] = store(std::move(table));
+}
+
 void prepared_film::prepare_sobol_column(const column& col, kernels::kernel_column& k) {
     const reference::film_plan& plan = reference_;
     k.scramble_seed = reference::sobol_scramble_seed(plan, col);
@@ -135,6 +154,10 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     if (film.randomize == randomize_mode::owen) vectorized_ = false;
     const bool sobol_family =
         sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol;
+    // zero-two's shuffled modes: every mode that is randomized but "scramble".
+    const bool zero_two_shuffled = sampler.family == sampler_family::zero_two &&
+                                   film.randomize != randomize_mode::none &&
+                                   film.randomize != randomize_mode::scramble;
     // The tables' size, bounded before any is built: the radical family keeps spp entries per
     // column; stratified and lhs at most 4 per stratum of each distinct set size (bounds, spans,
     // the 2D split's two index tables).
@@ -178,6 +201,14 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
             k.raw = store(std::move(raw));
         }
         if (sobol_family) prepare_sobol_column(col, k);
+        if (zero_two_shuffled && reference::is_small_shuffle(spp)) {
+            const bool second = k.two_d && col.component == 1;
+            k.shuffled_points = small_shuffle_table(spp, second ? shuffle_content::second_points
+                                                                : shuffle_content::first_points);
+            k.block_slots = small_shuffle_table(spp, shuffle_content::slots);
+        }
+        if (zero_two_shuffled && reference::is_small_shuffle(col.array_size))
+            k.within_slots = small_shuffle_table(col.array_size, shuffle_content::slots);
         if (digit_scramble && vectorized_ && reference_.column_base[c] != 0) {
             const uint32_t base = reference_.column_base[c];
             k.radix = make_divisor(base);

@@ -34,6 +34,10 @@ class prepared_film {
     const uint32_t* bounds_table(uint32_t strata, bool spans);
     const uint32_t* along_table(uint32_t set_size, uint32_t component);
     void prepare_sobol_column(const column& col, kernels::kernel_column& k);
+    /// zero-two: 256 rows of n entries, the slots of small_shuffle's rows or (points) the
+    /// unscrambled van der Corput or Sobol' second-dimension point each slot takes.
+    enum class shuffle_content { slots, first_points, second_points };
+    const uint32_t* small_shuffle_table(uint32_t n, shuffle_content content);
     const uint32_t* store(std::vector<uint32_t> table);
     bool room_for(uint64_t entries);
 

@@ -115,6 +115,23 @@ TEST_P(IsaMatchesReference, NoJitterLargeSppAndFarPixels) {
     }
 }
 
+TEST_P(IsaMatchesReference, ZeroTwoOneVectorPerPixel) {
+    // zero-two's walk for spp equal to the lane count (4, 8 or 16, by ISA): keys per chunk of
+    // 256 pixels, so tiles of more than 256 pixels and tiles narrower than a vector, every mode,
+    // with and without arrays.
+    scene_request camera;
+    camera.lens = camera.time = true;
+    for (randomize_mode mode : randomize_modes(sampler_kind::zero_two))
+        for (uint32_t spp : {4u, 8u, 16u})
+            for (const scene_request& r : {camera, full_request()})
+                for (auto [tw, th] : {std::pair{3u, 2u}, {33u, 9u}, {40u, 1u}}) {
+                    film_config f = film_of(sampler_kind::zero_two, spp, 40, 9, 0x5151ull + spp);
+                    f.randomize = mode;
+                    compare(f, r, tw, th);
+                    if (HasFatalFailure()) return;
+                }
+}
+
 TEST_P(IsaMatchesReference, HaltonScrambleEveryDigitCountAndBase) {
     // The digit scramble's kernel keeps the maps of the first sample digits in key slots and
     // hashes the rest per value: spp up to 3^7 crosses that line in base 3.  Its digit steps

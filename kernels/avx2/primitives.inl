@@ -10,6 +10,10 @@ STRATA_INLINE vec mulhi32(vec a, vec b, avx2_tag) {
     return _mm256_blend_epi32(even, odd, 0xAA);
 }
 
+STRATA_INLINE vec mullo16(vec a, vec b, avx2_tag) {
+    return _mm256_mullo_epi16(a, b);
+}
+
 constexpr uint32_t register_table_entries(avx2_tag) {
     return 8;
 }

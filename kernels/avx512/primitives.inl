@@ -12,6 +12,10 @@ STRATA_INLINE vec mulhi32(vec a, vec b, avx512_tag) {
     return _mm512_mask_blend_epi32(0xAAAA, even, odd);
 }
 
+STRATA_INLINE vec mullo16(vec a, vec b, avx512_tag) {
+    return _mm512_mullo_epi16(a, b);
+}
+
 constexpr uint32_t register_table_entries(avx512_tag) {
     return 16;
 }

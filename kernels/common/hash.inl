@@ -36,13 +36,27 @@ STRATA_INLINE permutation_keys permutation_keys_of(vec key) {
 /// One pass of the keyed w-bit bijection.  The reference masks after every step; here only the
 /// xorshifts need a clean value, because the low w bits of a xor, add or multiply depend only on
 /// the low w bits of its operands, so the results are identical.
+/// With `narrow` (w <= 16) the products are 16-bit multiplies: the mask keeps only bits their low
+/// 16 bits hold (mullo16).
+template <bool narrow = false>
 STRATA_INLINE vec permutation_round(vec x, vec m, int half, const permutation_keys& k) {
-    vec y = ((x ^ k.k0) * k.odd1) & m;
+    auto product = [](vec a, vec b) { return narrow ? mullo16(a, b, tag{}) : a * b; };
+    vec y = product(x ^ k.k0, k.odd1) & m;
     y ^= y >> half;
-    y = ((y + k.k2) * vec(permute_multiplier)) & m;
+    y = product(y + k.k2, vec(permute_multiplier)) & m;
     y ^= y >> half;
-    y = ((y ^ k.k1s) * k.odd0) & m;
+    y = product(y ^ k.k1s, k.odd0) & m;
     return y ^ (y >> half);
+}
+
+template <bool narrow>
+STRATA_INLINE vec permute_walk(vec index, uint32_t n, vec m, int half, const permutation_keys& k) {
+    vec x = permutation_round<narrow>(index, m, half, k);
+    if ((n & (n - 1)) == 0) return x; // a power of two: already a bijection of [0, n)
+    const vec limit(n);
+    for (mask walking = x >= limit; xsimd::any(walking); walking = walking & (x >= limit))
+        x = xsimd::select(walking, permutation_round<narrow>(x, m, half, k), x);
+    return x;
 }
 
 STRATA_INLINE vec permute(vec index, uint32_t n, const permutation_keys& k) {
@@ -50,12 +64,8 @@ STRATA_INLINE vec permute(vec index, uint32_t n, const permutation_keys& k) {
     const int width = 32 - __builtin_clz(n - 1);
     const vec m(width == 32 ? ~0u : (1u << width) - 1u);
     const int half = (width + 1) / 2;
-    vec x = permutation_round(index, m, half, k);
-    if ((n & (n - 1)) == 0) return x; // a power of two: already a bijection of [0, n)
-    const vec limit(n);
-    for (mask walking = x >= limit; xsimd::any(walking); walking = walking & (x >= limit))
-        x = xsimd::select(walking, permutation_round(x, m, half, k), x);
-    return x;
+    return width <= 16 ? permute_walk<true>(index, n, m, half, k)
+                       : permute_walk<false>(index, n, m, half, k);
 }
 
 STRATA_INLINE vec permute(vec index, uint32_t n, vec key) {

@@ -25,9 +25,20 @@ struct column_keys {
 /// Keys of lane `lane` of a stored column_keys, broadcast on use (one load-broadcast each, which
 /// AVX-512 folds into the instruction that uses it).
 struct broadcast_keys {
-    const uint32_t* table; ///< column_keys::count rows of `lanes` values
+    const uint32_t* table; ///< column_keys::count rows of `row` values
     uint32_t lane;
-    STRATA_INLINE vec operator[](int i) const { return vec(table[i * lanes + lane]); }
+    uint32_t row = lanes;
+    STRATA_INLINE vec operator[](int i) const { return vec(table[i * row + lane]); }
+    /// The key itself, for addressing.
+    STRATA_INLINE uint32_t scalar(int i) const { return table[i * row + lane]; }
+};
+
+/// The samples first, first + 1, ..., first + lanes - 1 of one pixel (walk_pixels): bodies that
+/// can load a run of table entries take it as is, the others as the vector of sample indices.
+struct sample_run {
+    uint32_t first;
+    vec iota;
+    STRATA_INLINE operator vec() const { return vec(first) + iota; }
 };
 
 template <class K>
@@ -102,11 +113,20 @@ struct zero_two_body {
     STRATA_INLINE static bool shuffles(const kernel_plan& plan, const kernel_column& col) {
         return shuffled && (col.dimension_id != 0 /* dimension_id_image */ || plan.shuffle_image);
     }
+    /// Whether the sample shuffle is a table row (reference: is_small_shuffle).  Slot 0 then holds
+    /// the row's offset in the column's tables.
+    STRATA_INLINE static bool small_blocks(const kernel_plan& plan) {
+        return plan.spp <= small_shuffle_limit;
+    }
     STRATA_INLINE static vec shared_keys(const kernel_plan& plan, const kernel_column& col,
                                          vec pixel_key, column_keys& k) {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         if (!shuffles(plan, col)) return dim_key;
-        set_permutation_keys(k, 0, absorb(dim_key, purpose_shuffle));
+        const vec shuffle_key = absorb(dim_key, purpose_shuffle);
+        if (small_blocks(plan))
+            k.v[0] = (shuffle_key >> 24) * vec(plan.spp);
+        else
+            set_permutation_keys(k, 0, shuffle_key);
         if (col.array_size > 1) k.v[6] = absorb(dim_key, purpose_shuffle_block); // arrays only
         return dim_key;
     }
@@ -130,13 +150,24 @@ struct zero_two_body {
     template <class K>
     STRATA_INLINE static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k,
                                       vec s) {
-        if (!shuffles(plan, col)) return s * vec(col.array_size) + vec(col.element);
-        const vec block = permute(s, plan.spp, keys_at(k, 0));
+        if (!shuffles(plan, col))
+            return col.array_size == 1 ? s : s * vec(col.array_size) + vec(col.element);
+        const vec block =
+            small_blocks(plan)
+                ? lookup(col.block_slots, small_shuffle_rows * plan.spp, k[0] + s, tag{})
+                : permute(s, plan.spp, keys_at(k, 0));
         if (col.array_size == 1) return block; // camera dimensions: no array block
-        vec index = block * vec(col.array_size);
-        if (col.array_size > 1)
-            index += permute(vec(col.element), col.array_size, absorb(k[6], block));
-        return index;
+        const vec within_key = absorb(k[6], block);
+        const vec within =
+            col.array_size <= small_shuffle_limit
+                ? lookup(col.within_slots, small_shuffle_rows * col.array_size,
+                         (within_key >> 24) * vec(col.array_size) + vec(col.element), tag{})
+                : permute(vec(col.element), col.array_size, within_key);
+        return block * vec(col.array_size) + within;
+    }
+    /// Camera dimensions shuffled by a table row read their points from the row's entries.
+    STRATA_INLINE static bool tabulated(const kernel_plan& plan, const kernel_column& col) {
+        return shuffles(plan, col) && small_blocks(plan) && col.array_size == 1;
     }
     STRATA_INLINE static vec first(const kernel_plan& plan, const kernel_column& col, vec index) {
         if (small_index_space(plan, col)) return lookup(first_points.vdc, 16, index, tag{});
@@ -146,23 +177,49 @@ struct zero_two_body {
         if (small_index_space(plan, col)) return lookup(first_points.sobol, 16, index, tag{});
         return sobol2(index);
     }
+    /// The unscrambled point of a column's samples s.
     template <class K>
-    STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
-                            vec s) const {
+    STRATA_INLINE static vec point_of(const kernel_plan& plan, const kernel_column& col, const K& k,
+                                      vec s) {
+        if (tabulated(plan, col))
+            return lookup(col.shuffled_points, small_shuffle_rows * plan.spp, k[0] + s, tag{});
         const vec index = index_of(plan, col, k, s);
-        const vec point =
-            (col.two_d && col.component == 1) ? second(plan, col, index) : first(plan, col, index);
+        return (col.two_d && col.component == 1) ? second(plan, col, index)
+                                                 : first(plan, col, index);
+    }
+    /// The same for a run of one pixel's samples: a tabulated row, or the unshuffled points of a
+    /// small index space, is one load.
+    STRATA_INLINE static vec point_of(const kernel_plan& plan, const kernel_column& col,
+                                      const broadcast_keys& k, sample_run s) {
+        if (tabulated(plan, col))
+            return vec::load_unaligned(col.shuffled_points + k.scalar(0) + s.first);
+        if (!shuffles(plan, col) && col.array_size == 1 && plan.spp <= 16)
+            return vec::load_unaligned(
+                ((col.two_d && col.component == 1) ? first_points.sobol : first_points.vdc) +
+                s.first);
+        return point_of(plan, col, k, vec(s));
+    }
+    template <class K, class S>
+    STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
+                            S s) const {
+        const vec point = point_of(plan, col, k, s);
         return scrambled ? scramble(point, k[5]) : point;
     }
     /// Both components of a 2D dimension: one permuted index serves both (their keys differ only
     /// in the scramble).
-    template <class K>
+    template <class K, class S>
     STRATA_INLINE void pair(const kernel_plan& plan, const kernel_column& cx,
-                            const kernel_column& cy, const K& kx, const K& ky, vec s, vec& x,
+                            const kernel_column& cy, const K& kx, const K& ky, S s, vec& x,
                             vec& y) const {
-        const vec index = index_of(plan, cx, kx, s);
-        x = first(plan, cx, index);
-        y = second(plan, cy, index);
+        if (tabulated(plan, cx) || (!shuffles(plan, cx) && cx.array_size == 1)) {
+            // Tables or in-register points: each component reads its own, by the same row.
+            x = point_of(plan, cx, kx, s);
+            y = point_of(plan, cy, kx, s);
+        } else {
+            const vec index = index_of(plan, cx, kx, vec(s));
+            x = first(plan, cx, index);
+            y = second(plan, cy, index);
+        }
         if (scrambled) {
             x = scramble(x, kx[5]);
             y = scramble(y, ky[5]);
@@ -311,8 +368,8 @@ struct radical_inverse_body {
                 e += vec(d % col.radix.base);
                 e = xsimd::select(e >= radix.base, e - radix.base, e);
             }
-            const vec map = d < stored_maps ? k[2 + static_cast<int>(d)]
-                                            : packed_digit_map(k[1], d, col);
+            const vec map =
+                d < stored_maps ? k[2 + static_cast<int>(d)] : packed_digit_map(k[1], d, col);
             f = digit_step(apply_digit_map(map, e, radix), f, radix);
         }
         return f;

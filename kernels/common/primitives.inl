@@ -24,6 +24,13 @@ STRATA_INLINE vec mulhi32(vec a, vec b, generic_tag) {
     return hh + (lh >> 16) + (hl >> 16) + (middle >> 16);
 }
 
+/// The low 16 bits of a * b in every 32-bit lane (the high 16 bits are unspecified: callers mask
+/// them off).  The low bits of a product depend only on the low bits of its factors, so a 16-bit
+/// multiply gives them where the ISA has one (one uop against vpmulld's two).
+STRATA_INLINE vec mullo16(vec a, vec b, generic_tag) {
+    return a * b;
+}
+
 /// How many entries a table may have to be read by one in-register permutation (0: none).
 constexpr uint32_t register_table_entries(generic_tag) {
     return 0;

@@ -118,8 +118,8 @@ STRATA_INLINE void walk_pair(const kernel_plan& plan, const kernel_tile& tile, c
             const broadcast_keys ax{store_x, q}, ay{store_y, q}, bx{store_x, q + 1},
                 by{store_y, q + 1};
             vec x0, y0, x1, y1;
-            body.pair(plan, cx, cy, ax, ay, iota, x0, y0);
-            body.pair(plan, cx, cy, bx, by, iota, x1, y1);
+            body.pair(plan, cx, cy, ax, ay, sample_run{0, iota}, x0, y0);
+            body.pair(plan, cx, cy, bx, by, sample_run{0, iota}, x1, y1);
             store<to_float>(tile.out, c * tile.plane_size + offset, x0, lanes);
             store<to_float>(tile.out, (c + 1) * tile.plane_size + offset, y0, lanes);
             store<to_float>(tile.out, c * tile.plane_size + offset + lanes, x1, lanes);
@@ -130,7 +130,7 @@ STRATA_INLINE void walk_pair(const kernel_plan& plan, const kernel_tile& tile, c
         const broadcast_keys mx{store_x, q}, my{store_y, q};
         for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
             vec x, y;
-            body.pair(plan, cx, cy, mx, my, vec(j * lanes) + iota, x, y);
+            body.pair(plan, cx, cy, mx, my, sample_run{j * lanes, iota}, x, y);
             store<to_float>(tile.out, c * tile.plane_size + offset, x, lanes);
             store<to_float>(tile.out, (c + 1) * tile.plane_size + offset, y, lanes);
         }
@@ -186,8 +186,10 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
             uint32_t q = 0;
             if (vectors_per_pixel == 1) // two pixels per step, as in walk_pair
                 for (; q + 2 <= batch; q += 2, offset += 2 * lanes) {
-                    const vec a = body.value(plan, col, broadcast_keys{key_store, q}, iota);
-                    const vec b = body.value(plan, col, broadcast_keys{key_store, q + 1}, iota);
+                    const vec a =
+                        body.value(plan, col, broadcast_keys{key_store, q}, sample_run{0, iota});
+                    const vec b = body.value(plan, col, broadcast_keys{key_store, q + 1},
+                                             sample_run{0, iota});
                     store<to_float>(tile.out, offset, a, lanes);
                     store<to_float>(tile.out, offset + lanes, b, lanes);
                 }
@@ -195,7 +197,8 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
                 const broadcast_keys mine{key_store, q};
                 for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes)
                     store<to_float>(tile.out, offset,
-                                    body.value(plan, col, mine, vec(j * lanes) + iota), lanes);
+                                    body.value(plan, col, mine, sample_run{j * lanes, iota}),
+                                    lanes);
             }
         }
     }
@@ -207,6 +210,128 @@ void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
         walk_pixels<to_float>(plan, tile, body);
     else
         walk_lanes<to_float>(plan, tile, body);
+}
+
+/// zero-two with one vector per pixel (spp == lanes), the common 16-sample film on AVX-512: the
+/// keys of `lanes` pixels at once as in walk_pixels, then one loop per column whose kind is
+/// settled before it.  A camera dimension's sample vector is then one load or one in-register
+/// table (its points shuffled by a table row, or unshuffled) and its scramble.
+template <bool to_float, bool scrambled, bool shuffled, bool owen>
+void walk_zero_two_vectors(const kernel_plan& shared_plan, const kernel_tile& shared_tile) {
+    using body_type = zero_two_body<scrambled, shuffled, owen>;
+    const body_type body{};
+    const kernel_plan plan = shared_plan;
+    const kernel_tile tile = shared_tile;
+    const uint32_t pixels = tile.width * tile.height;
+    const vec iota = lane_indices(), seed(plan.seed_key);
+    const vec first_x = vec::load_unaligned(first_points.vdc);
+    const vec first_y = vec::load_unaligned(first_points.sobol);
+    // A chunk of pixels at a time: first every pixel's keys, one column after the other, then the
+    // column's values.  A key is a chain of dependent multiplies; derived for `chunk` pixels in a
+    // row, the chains of different lanes-wide batches overlap instead of stalling each column's
+    // stores.  Pixel coordinates advance in registers (one conditional wrap per batch), and only
+    // the key slots a loop reads are stored.
+    constexpr uint32_t chunk = 256, batches = chunk / lanes;
+    const uint32_t step_x = static_cast<uint32_t>(lanes) % tile.width,
+                   step_y = static_cast<uint32_t>(lanes) / tile.width;
+    alignas(64) uint32_t px0[lanes], py0[lanes];
+    for (int i = 0; i < lanes; ++i) {
+        px0[i] = static_cast<uint32_t>(i) % tile.width;
+        py0[i] = static_cast<uint32_t>(i) / tile.width;
+    }
+    vec local_x = vec::load_aligned(px0), local_y = vec::load_aligned(py0);
+    const vec width_v(tile.width), x0(tile.x0), y0(tile.y0);
+    pixel_lanes pixel[batches];
+    alignas(64) uint32_t keys_x[column_keys::count][chunk], keys_y[column_keys::count][chunk];
+    for (uint32_t chunk_first = 0; chunk_first < pixels; chunk_first += chunk) {
+        const uint32_t count = pixels - chunk_first < chunk ? pixels - chunk_first : chunk;
+        const uint32_t used_batches = (count + lanes - 1) / lanes;
+        for (uint32_t b = 0; b < used_batches; ++b) { // lanes past the tile: never stored
+            const vec px = x0 + local_x, py = y0 + local_y;
+            pixel[b] = {absorb(absorb(seed, px), py), px, py};
+            local_x += vec(step_x);
+            local_y += vec(step_y);
+            const mask wrap = local_x >= width_v;
+            local_x = xsimd::select(wrap, local_x - width_v, local_x);
+            local_y = xsimd::select(wrap, local_y + vec(1u), local_y);
+        }
+        for (uint32_t c = 0; c < plan.column_count; ++c) {
+            const bool pair = pairs_with_next(plan, c);
+            const kernel_column cx = plan.columns[c], cy = plan.columns[pair ? c + 1 : c];
+            const bool table_row = body_type::tabulated(plan, cx);
+            const bool in_register = !body_type::shuffles(plan, cx) && cx.array_size == 1;
+            for (uint32_t b = 0; b < used_batches; ++b) {
+                column_keys kx, ky;
+                for (int i = 0; i < column_keys::count; ++i)
+                    kx.v[i] = ky.v[i] = vec(0u);
+                if (pair)
+                    body.pair_keys(plan, cx, pixel[b], kx, ky);
+                else
+                    body.keys(plan, cx, pixel[b], kx);
+                for (int i = 0; i < column_keys::count; ++i) {
+                    const bool needed =
+                        i == 5 || (i == 0 && table_row) || !(table_row || in_register);
+                    if (!needed) continue;
+                    kx.v[i].store_aligned(&keys_x[i][b * lanes]);
+                    ky.v[i].store_aligned(&keys_y[i][b * lanes]);
+                }
+            }
+            const uint64_t plane_x = c * tile.plane_size;
+            const uint64_t plane_y = (pair ? c + 1 : c) * tile.plane_size;
+            uint64_t offset = uint64_t{chunk_first} * lanes;
+            const uint32_t* scramble_x = keys_x[5];
+            const uint32_t* scramble_y = keys_y[5];
+            if (table_row) {
+                const uint32_t* rows = keys_x[0];
+                for (uint32_t q = 0; q < count; ++q, offset += lanes) {
+                    const vec x = vec::load_unaligned(cx.shuffled_points + rows[q]);
+                    store<to_float>(tile.out, plane_x + offset,
+                                    scrambled ? body_type::scramble(x, vec(scramble_x[q])) : x,
+                                    lanes);
+                    if (!pair) continue;
+                    const vec y = vec::load_unaligned(cy.shuffled_points + rows[q]);
+                    store<to_float>(tile.out, plane_y + offset,
+                                    scrambled ? body_type::scramble(y, vec(scramble_y[q])) : y,
+                                    lanes);
+                }
+            } else if (in_register) {
+                const vec x = cx.two_d && cx.component == 1 ? first_y : first_x;
+                for (uint32_t q = 0; q < count; ++q, offset += lanes) {
+                    store<to_float>(tile.out, plane_x + offset,
+                                    scrambled ? body_type::scramble(x, vec(scramble_x[q])) : x,
+                                    lanes);
+                    if (!pair) continue;
+                    store<to_float>(tile.out, plane_y + offset,
+                                    scrambled ? body_type::scramble(first_y, vec(scramble_y[q]))
+                                              : first_y,
+                                    lanes);
+                }
+            } else {
+                for (uint32_t q = 0; q < count; ++q, offset += lanes) {
+                    const broadcast_keys mx{&keys_x[0][0], q, chunk}, my{&keys_y[0][0], q, chunk};
+                    if (pair) {
+                        vec x, y;
+                        body.pair(plan, cx, cy, mx, my, sample_run{0, iota}, x, y);
+                        store<to_float>(tile.out, plane_x + offset, x, lanes);
+                        store<to_float>(tile.out, plane_y + offset, y, lanes);
+                    } else {
+                        store<to_float>(tile.out, plane_x + offset,
+                                        body.value(plan, cx, mx, sample_run{0, iota}), lanes);
+                    }
+                }
+            }
+            if (pair) ++c;
+        }
+    }
+}
+
+template <bool to_float, bool scrambled, bool shuffled, bool owen = false>
+void walk_zero_two(const kernel_plan& plan, const kernel_tile& tile) {
+    // Every in-register point table holds 16 entries: spp == lanes <= 16.
+    if (tile.sample_count == plan.spp && plan.spp == static_cast<uint32_t>(lanes))
+        walk_zero_two_vectors<to_float, scrambled, shuffled, owen>(plan, tile);
+    else
+        walk<to_float>(plan, tile, zero_two_body<scrambled, shuffled, owen>{});
 }
 
 template <bool to_float>
@@ -223,13 +348,13 @@ void fill(const kernel_plan& plan, const kernel_tile& tile) {
         break;
     case kernel_sampler::zero_two:
         if (plan.shuffled && plan.fast_owen)
-            walk<to_float>(plan, tile, zero_two_body<true, true, true>{});
+            walk_zero_two<to_float, true, true, true>(plan, tile);
         else if (plan.shuffled)
-            walk<to_float>(plan, tile, zero_two_body<true, true>{});
+            walk_zero_two<to_float, true, true>(plan, tile);
         else if (plan.randomized)
-            walk<to_float>(plan, tile, zero_two_body<true, false>{});
+            walk_zero_two<to_float, true, false>(plan, tile);
         else
-            walk<to_float>(plan, tile, zero_two_body<false, false>{});
+            walk_zero_two<to_float, false, false>(plan, tile);
         break;
     case kernel_sampler::radical_inverse:
         if (plan.digit_scramble)

@@ -10,6 +10,7 @@
 #include "hash.hpp"
 #include "purposes.hpp"
 #include "radical_inverse.hpp"
+#include "small_shuffle.hpp"
 #include "sobol.hpp"
 #include "sobol_samplers.hpp"
 #include "strata/sequences.hpp"
@@ -31,9 +32,9 @@ bool is_two_d(const column& col) {
 uint32_t zero_two_index(uint32_t dim_key, uint32_t spp, uint32_t n, uint32_t sample,
                         uint32_t element, bool shuffled) {
     if (!shuffled) return sample * n + element;
-    const uint32_t block = permute(sample, spp, absorb(dim_key, purpose_shuffle));
+    const uint32_t block = shuffle(sample, spp, absorb(dim_key, purpose_shuffle));
     const uint32_t within =
-        n > 1 ? permute(element, n, absorb(absorb(dim_key, purpose_shuffle_block), block)) : 0u;
+        n > 1 ? shuffle(element, n, absorb(absorb(dim_key, purpose_shuffle_block), block)) : 0u;
     return block * n + within;
 }
 

@@ -18,7 +18,8 @@ enum purpose : uint32_t {
     purpose_random = 0x100a,    ///< random: the value (+ component)
     purpose_rotation = 0x100c,  ///< halton family: Cranley-Patterson shift of a column
     purpose_digits = 0x100d,    ///< halton family: digit permutations of a column (scramble)
-    purpose_zsobol_digits = 0x100e, ///< zsobol: the digit permutations of a dimension's index
+    purpose_zsobol_digits = 0x100e,  ///< zsobol: the digit permutations of a dimension's index
+    purpose_small_shuffles = 0x100f, ///< the table of small shuffles (small_shuffle.hpp)
 };
 
 /// Constants of the hash permutation's round keys and multiplier (see hash.hpp: permute).
@@ -26,5 +27,10 @@ inline constexpr uint32_t permute_round_0 = 0x51ed270bu;
 inline constexpr uint32_t permute_round_1 = 0xa3d4b2f1u;
 inline constexpr uint32_t permute_round_2 = 0x6c8e9cf5u;
 inline constexpr uint32_t permute_multiplier = 0x2c1b3c6du;
+
+/// Shuffles of at most this many elements are rows of a table of this many rows
+/// (small_shuffle.hpp).
+inline constexpr uint32_t small_shuffle_limit = 16;
+inline constexpr uint32_t small_shuffle_rows = 256;
 
 } // namespace strata::reference
