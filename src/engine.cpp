@@ -132,8 +132,14 @@ void run_items(uint64_t items, uint32_t threads, uint64_t values, const Body& bo
         body(tbb::blocked_range<uint64_t>(0, items, 1));
         return;
     }
+    // Tasks of at least task_values values (tens of microseconds): one tile can take about a
+    // microsecond, less than a task's scheduling and the cache-line traffic of its bookkeeping.
+    constexpr uint64_t task_values = uint64_t{1} << 18;
+    const uint64_t per_item = std::max<uint64_t>(1, values / items);
+    const uint64_t grain = std::clamp<uint64_t>(task_values / per_item, 1,
+                                                std::max<uint64_t>(1, items / (4 * workers)));
     auto run = [&] {
-        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, items, 1), body,
+        tbb::parallel_for(tbb::blocked_range<uint64_t>(0, items, grain), body,
                           tbb::simple_partitioner{});
     };
     if (workers >= tbb::this_task_arena::max_concurrency()) {
@@ -191,8 +197,9 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
     };
     auto deliver = [&](const tile_buffer& buffer) {
         consumer(buffer);
-        const uint64_t finished = done.fetch_add(1) + 1;
-        if (options.progress) options.progress(finished, items);
+        // Counted only for a progress report: a shared counter costs a cache line's round trip
+        // between cores per tile.
+        if (options.progress) options.progress(done.fetch_add(1) + 1, items);
     };
     const int cores = tbb::info::default_concurrency();
     const int threads = options.threads == 0 ? cores : static_cast<int>(options.threads);
