@@ -105,6 +105,7 @@ template <bool scrambled, bool shuffled, bool owen = false>
 struct zero_two_body {
     static_assert(scrambled || !shuffled, "the shuffle comes with the scrambles");
     static_assert(!owen || scrambled, "the Owen scramble replaces the XOR");
+    static constexpr bool randomizes = scrambled;
     /// The scramble of one point by its key: an XOR, or the fast Owen scramble.
     STRATA_INLINE static vec scramble(vec point, vec key) {
         return owen ? fast_owen(point, key) : point ^ key;

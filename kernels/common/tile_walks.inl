@@ -92,54 +92,19 @@ STRATA_INLINE bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
            x.element == y.element;
 }
 
-/// walk_pixels for a pair of columns: both components of each sample from one pair() call.
-template <bool to_float, class Body>
-STRATA_INLINE void walk_pair(const kernel_plan& plan, const kernel_tile& tile, const Body& body,
-                             uint32_t c, const pixel_lanes& pixel, uint32_t first_pixel,
-                             uint32_t batch) {
-    const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
-    // Local copies: the output stores cannot alias them, so per-column work leaves the loop.
-    const kernel_column cx = plan.columns[c], cy = plan.columns[c + 1];
-    column_keys kx, ky;
-    for (int i = 0; i < column_keys::count; ++i)
-        kx.v[i] = ky.v[i] = vec(0u);
-    body.pair_keys(plan, cx, pixel, kx, ky);
-    alignas(64) uint32_t store_x[column_keys::count * lanes], store_y[column_keys::count * lanes];
-    for (int i = 0; i < column_keys::count; ++i) {
-        kx.v[i].store_aligned(store_x + i * lanes);
-        ky.v[i].store_aligned(store_y + i * lanes);
-    }
-    const vec iota = lane_indices();
-    uint64_t offset = uint64_t{first_pixel} * spp;
-    uint32_t q = 0;
-    if (vectors_per_pixel == 1) {
-        // Two pixels per step: two independent permutation chains in flight.
-        for (; q + 2 <= batch; q += 2, offset += 2 * lanes) {
-            const broadcast_keys ax{store_x, q}, ay{store_y, q}, bx{store_x, q + 1},
-                by{store_y, q + 1};
-            vec x0, y0, x1, y1;
-            body.pair(plan, cx, cy, ax, ay, sample_run{0, iota}, x0, y0);
-            body.pair(plan, cx, cy, bx, by, sample_run{0, iota}, x1, y1);
-            store<to_float>(tile.out, c * tile.plane_size + offset, x0, lanes);
-            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset, y0, lanes);
-            store<to_float>(tile.out, c * tile.plane_size + offset + lanes, x1, lanes);
-            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset + lanes, y1, lanes);
-        }
-    }
-    for (; q < batch; ++q) {
-        const broadcast_keys mx{store_x, q}, my{store_y, q};
-        for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
-            vec x, y;
-            body.pair(plan, cx, cy, mx, my, sample_run{j * lanes, iota}, x, y);
-            store<to_float>(tile.out, c * tile.plane_size + offset, x, lanes);
-            store<to_float>(tile.out, (c + 1) * tile.plane_size + offset, y, lanes);
-        }
-    }
-}
+template <class Body>
+struct is_zero_two : std::false_type {};
+template <bool scrambled, bool shuffled, bool owen>
+struct is_zero_two<zero_two_body<scrambled, shuffled, owen>> : std::true_type {};
 
-/// spp a multiple of the lane count: every sample vector lies inside one pixel.  Keys are
-/// derived for `lanes` pixels at once (one pixel per lane), then broadcast to each pixel's
-/// sample vectors, so their cost is shared by all of a pixel's samples.
+/// spp a multiple of the lane count: every sample vector lies inside one pixel.  A chunk of 256
+/// pixels at a time: first the chunk's keys, lanes pixels per vector (one pixel per lane), one
+/// column (or 2D pair) after the other; then that column's values, the keys broadcast to each
+/// pixel's sample vectors.  A key is a chain of dependent multiplies: derived for 256 pixels in
+/// a row, the chains of different vectors overlap instead of stalling the column's stores.
+/// Pixel coordinates advance in registers, and only the key slots a loop reads are stored.
+/// zero-two's camera dimensions with at most 16 samples take one load (a table row of shuffled
+/// points) or in-register points per sample vector, and their scramble.
 template <bool to_float, class Body>
 void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
     // Local copies: intrinsic stores may alias anything, so fields read through references would
@@ -149,89 +114,9 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
     const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
     const uint32_t pixels = tile.width * tile.height;
     const vec iota = lane_indices(), seed(plan.seed_key);
-    alignas(64) uint32_t px_store[lanes], py_store[lanes];
-    alignas(64) uint32_t key_store[column_keys::count * lanes];
-    uint32_t cursor_x = 0, cursor_y = 0; // tile-local coordinates of the batch's next pixel
-    for (uint32_t first_pixel = 0; first_pixel < pixels; first_pixel += lanes) {
-        const uint32_t batch = pixels - first_pixel < static_cast<uint32_t>(lanes)
-                                   ? pixels - first_pixel
-                                   : static_cast<uint32_t>(lanes);
-        // Walk the pixels' coordinates with a cursor: no division per pixel.
-        for (int i = 0; i < lanes; ++i) { // lanes past the tile's end: never stored
-            px_store[i] = tile.x0 + cursor_x;
-            py_store[i] = tile.y0 + cursor_y;
-            if (++cursor_x == tile.width) {
-                cursor_x = 0;
-                ++cursor_y;
-            }
-        }
-        const vec px = vec::load_aligned(px_store), py = vec::load_aligned(py_store);
-        const pixel_lanes pixel{absorb(absorb(seed, px), py), px, py};
-        for (uint32_t c = 0; c < plan.column_count; ++c) {
-            if constexpr (has_pair<Body>) {
-                if (pairs_with_next(plan, c)) {
-                    walk_pair<to_float>(plan, tile, body, c, pixel, first_pixel, batch);
-                    ++c;
-                    continue;
-                }
-            }
-            const kernel_column col = plan.columns[c];
-            column_keys k;
-            for (vec& v : k.v)
-                v = vec(0u);
-            body.keys(plan, col, pixel, k);
-            for (int i = 0; i < column_keys::count; ++i)
-                k.v[i].store_aligned(key_store + i * lanes);
-            uint64_t offset = c * tile.plane_size + uint64_t{first_pixel} * spp;
-            uint32_t q = 0;
-            if (vectors_per_pixel == 1) // two pixels per step, as in walk_pair
-                for (; q + 2 <= batch; q += 2, offset += 2 * lanes) {
-                    const vec a =
-                        body.value(plan, col, broadcast_keys{key_store, q}, sample_run{0, iota});
-                    const vec b = body.value(plan, col, broadcast_keys{key_store, q + 1},
-                                             sample_run{0, iota});
-                    store<to_float>(tile.out, offset, a, lanes);
-                    store<to_float>(tile.out, offset + lanes, b, lanes);
-                }
-            for (; q < batch; ++q) {
-                const broadcast_keys mine{key_store, q};
-                for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes)
-                    store<to_float>(tile.out, offset,
-                                    body.value(plan, col, mine, sample_run{j * lanes, iota}),
-                                    lanes);
-            }
-        }
-    }
-}
-
-template <bool to_float, class Body>
-void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
-    if (tile.sample_count == plan.spp && plan.spp % lanes == 0)
-        walk_pixels<to_float>(plan, tile, body);
-    else
-        walk_lanes<to_float>(plan, tile, body);
-}
-
-/// zero-two with one vector per pixel (spp == lanes), the common 16-sample film on AVX-512: the
-/// keys of `lanes` pixels at once as in walk_pixels, then one loop per column whose kind is
-/// settled before it.  A camera dimension's sample vector is then one load or one in-register
-/// table (its points shuffled by a table row, or unshuffled) and its scramble.
-template <bool to_float, bool scrambled, bool shuffled, bool owen>
-void walk_zero_two_vectors(const kernel_plan& shared_plan, const kernel_tile& shared_tile) {
-    using body_type = zero_two_body<scrambled, shuffled, owen>;
-    const body_type body{};
-    const kernel_plan plan = shared_plan;
-    const kernel_tile tile = shared_tile;
-    const uint32_t pixels = tile.width * tile.height;
-    const vec iota = lane_indices(), seed(plan.seed_key);
-    const vec first_x = vec::load_unaligned(first_points.vdc);
-    const vec first_y = vec::load_unaligned(first_points.sobol);
-    // A chunk of pixels at a time: first every pixel's keys, one column after the other, then the
-    // column's values.  A key is a chain of dependent multiplies; derived for `chunk` pixels in a
-    // row, the chains of different lanes-wide batches overlap instead of stalling each column's
-    // stores.  Pixel coordinates advance in registers (one conditional wrap per batch), and only
-    // the key slots a loop reads are stored.
     constexpr uint32_t chunk = 256, batches = chunk / lanes;
+    // lanes pixels on: x advances by lanes mod width with one conditional wrap (the step is
+    // below the width), y by lanes / width plus the wrap.
     const uint32_t step_x = static_cast<uint32_t>(lanes) % tile.width,
                    step_y = static_cast<uint32_t>(lanes) / tile.width;
     alignas(64) uint32_t px0[lanes], py0[lanes];
@@ -256,68 +141,79 @@ void walk_zero_two_vectors(const kernel_plan& shared_plan, const kernel_tile& sh
             local_y = xsimd::select(wrap, local_y + vec(1u), local_y);
         }
         for (uint32_t c = 0; c < plan.column_count; ++c) {
-            const bool pair = pairs_with_next(plan, c);
+            bool pair = false;
+            if constexpr (has_pair<Body>) pair = pairs_with_next(plan, c);
             const kernel_column cx = plan.columns[c], cy = plan.columns[pair ? c + 1 : c];
-            const bool table_row = body_type::tabulated(plan, cx);
-            const bool in_register = !body_type::shuffles(plan, cx) && cx.array_size == 1;
+            bool table_row = false, in_register = false;
+            if constexpr (is_zero_two<Body>::value) {
+                table_row = Body::tabulated(plan, cx);
+                in_register = !Body::shuffles(plan, cx) && cx.array_size == 1 && spp <= 16;
+            }
             for (uint32_t b = 0; b < used_batches; ++b) {
                 column_keys kx, ky;
                 for (int i = 0; i < column_keys::count; ++i)
                     kx.v[i] = ky.v[i] = vec(0u);
-                if (pair)
-                    body.pair_keys(plan, cx, pixel[b], kx, ky);
-                else
+                if constexpr (has_pair<Body>) {
+                    if (pair)
+                        body.pair_keys(plan, cx, pixel[b], kx, ky);
+                    else
+                        body.keys(plan, cx, pixel[b], kx);
+                } else {
                     body.keys(plan, cx, pixel[b], kx);
+                }
                 for (int i = 0; i < column_keys::count; ++i) {
                     const bool needed =
-                        i == 5 || (i == 0 && table_row) || !(table_row || in_register);
+                        !(table_row || in_register) || i == 5 || (i == 0 && table_row);
                     if (!needed) continue;
                     kx.v[i].store_aligned(&keys_x[i][b * lanes]);
-                    ky.v[i].store_aligned(&keys_y[i][b * lanes]);
+                    if (pair) ky.v[i].store_aligned(&keys_y[i][b * lanes]);
                 }
             }
             const uint64_t plane_x = c * tile.plane_size;
             const uint64_t plane_y = (pair ? c + 1 : c) * tile.plane_size;
-            uint64_t offset = uint64_t{chunk_first} * lanes;
-            const uint32_t* scramble_x = keys_x[5];
-            const uint32_t* scramble_y = keys_y[5];
-            if (table_row) {
-                const uint32_t* rows = keys_x[0];
-                for (uint32_t q = 0; q < count; ++q, offset += lanes) {
-                    const vec x = vec::load_unaligned(cx.shuffled_points + rows[q]);
-                    store<to_float>(tile.out, plane_x + offset,
-                                    scrambled ? body_type::scramble(x, vec(scramble_x[q])) : x,
-                                    lanes);
-                    if (!pair) continue;
-                    const vec y = vec::load_unaligned(cy.shuffled_points + rows[q]);
-                    store<to_float>(tile.out, plane_y + offset,
-                                    scrambled ? body_type::scramble(y, vec(scramble_y[q])) : y,
-                                    lanes);
-                }
-            } else if (in_register) {
-                const vec x = cx.two_d && cx.component == 1 ? first_y : first_x;
-                for (uint32_t q = 0; q < count; ++q, offset += lanes) {
-                    store<to_float>(tile.out, plane_x + offset,
-                                    scrambled ? body_type::scramble(x, vec(scramble_x[q])) : x,
-                                    lanes);
-                    if (!pair) continue;
-                    store<to_float>(tile.out, plane_y + offset,
-                                    scrambled ? body_type::scramble(first_y, vec(scramble_y[q]))
-                                              : first_y,
-                                    lanes);
-                }
-            } else {
-                for (uint32_t q = 0; q < count; ++q, offset += lanes) {
-                    const broadcast_keys mx{&keys_x[0][0], q, chunk}, my{&keys_y[0][0], q, chunk};
-                    if (pair) {
-                        vec x, y;
-                        body.pair(plan, cx, cy, mx, my, sample_run{0, iota}, x, y);
-                        store<to_float>(tile.out, plane_x + offset, x, lanes);
-                        store<to_float>(tile.out, plane_y + offset, y, lanes);
-                    } else {
-                        store<to_float>(tile.out, plane_x + offset,
-                                        body.value(plan, cx, mx, sample_run{0, iota}), lanes);
+            uint64_t offset = uint64_t{chunk_first} * spp;
+            if constexpr (is_zero_two<Body>::value) {
+                if (table_row || in_register) {
+                    const uint32_t* rows = keys_x[0];
+                    const uint32_t* first_x =
+                        cx.two_d && cx.component == 1 ? first_points.sobol : first_points.vdc;
+                    for (uint32_t q = 0; q < count; ++q) {
+                        const vec scramble_x(keys_x[5][q]), scramble_y(keys_y[5][q]);
+                        const uint32_t* points_x =
+                            table_row ? cx.shuffled_points + rows[q] : first_x;
+                        const uint32_t* points_y =
+                            table_row ? cy.shuffled_points + rows[q] : first_points.sobol;
+                        for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
+                            const vec x = vec::load_unaligned(points_x + j * lanes);
+                            store<to_float>(tile.out, plane_x + offset,
+                                            Body::randomizes ? Body::scramble(x, scramble_x) : x,
+                                            lanes);
+                            if (!pair) continue;
+                            const vec y = vec::load_unaligned(points_y + j * lanes);
+                            store<to_float>(tile.out, plane_y + offset,
+                                            Body::randomizes ? Body::scramble(y, scramble_y) : y,
+                                            lanes);
+                        }
                     }
+                    if (pair) ++c;
+                    continue;
+                }
+            }
+            for (uint32_t q = 0; q < count; ++q) {
+                const broadcast_keys mx{&keys_x[0][0], q, chunk}, my{&keys_y[0][0], q, chunk};
+                for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
+                    const sample_run samples{j * lanes, iota};
+                    if constexpr (has_pair<Body>) {
+                        if (pair) {
+                            vec x, y;
+                            body.pair(plan, cx, cy, mx, my, samples, x, y);
+                            store<to_float>(tile.out, plane_x + offset, x, lanes);
+                            store<to_float>(tile.out, plane_y + offset, y, lanes);
+                            continue;
+                        }
+                    }
+                    store<to_float>(tile.out, plane_x + offset, body.value(plan, cx, mx, samples),
+                                    lanes);
                 }
             }
             if (pair) ++c;
@@ -325,13 +221,12 @@ void walk_zero_two_vectors(const kernel_plan& shared_plan, const kernel_tile& sh
     }
 }
 
-template <bool to_float, bool scrambled, bool shuffled, bool owen = false>
-void walk_zero_two(const kernel_plan& plan, const kernel_tile& tile) {
-    // Every in-register point table holds 16 entries: spp == lanes <= 16.
-    if (tile.sample_count == plan.spp && plan.spp == static_cast<uint32_t>(lanes))
-        walk_zero_two_vectors<to_float, scrambled, shuffled, owen>(plan, tile);
+template <bool to_float, class Body>
+void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
+    if (tile.sample_count == plan.spp && plan.spp % lanes == 0)
+        walk_pixels<to_float>(plan, tile, body);
     else
-        walk<to_float>(plan, tile, zero_two_body<scrambled, shuffled, owen>{});
+        walk_lanes<to_float>(plan, tile, body);
 }
 
 template <bool to_float>
@@ -348,13 +243,13 @@ void fill(const kernel_plan& plan, const kernel_tile& tile) {
         break;
     case kernel_sampler::zero_two:
         if (plan.shuffled && plan.fast_owen)
-            walk_zero_two<to_float, true, true, true>(plan, tile);
+            walk<to_float>(plan, tile, zero_two_body<true, true, true>{});
         else if (plan.shuffled)
-            walk_zero_two<to_float, true, true>(plan, tile);
+            walk<to_float>(plan, tile, zero_two_body<true, true>{});
         else if (plan.randomized)
-            walk_zero_two<to_float, true, false>(plan, tile);
+            walk<to_float>(plan, tile, zero_two_body<true, false>{});
         else
-            walk_zero_two<to_float, false, false>(plan, tile);
+            walk<to_float>(plan, tile, zero_two_body<false, false>{});
         break;
     case kernel_sampler::radical_inverse:
         if (plan.digit_scramble)

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 /// Every helper of the hot loops is forced inline: an out-of-line call passes each 64-byte vector
 /// through the stack.
