@@ -43,13 +43,15 @@ struct kernel_column {
     const uint32_t* span;        ///< stratified / lhs: stratum spans, `strata` entries.
     const uint32_t* index_along; ///< stratified 2D: t % nx (x) or t / nx (y), set_size entries.
     const uint32_t* raw;         ///< radical inverse family: the unrotated value of each sample.
-    /// zero-two with shuffles of at most 16 elements (reference: small_shuffle.hpp), each
-    /// 256 rows of spp (or n) entries.  shuffled_points: camera dimensions, the unscrambled
-    /// point of the column's component at each row's slot; block_slots and within_slots: arrays,
-    /// the element each slot of a row takes, for the sample blocks and inside a block.
+    /// Shuffles of at most 16 elements (reference: small_shuffle.hpp), each 256 rows of spp (or
+    /// n) entries.  shuffled_points: zero-two camera dimensions, the unscrambled point of the
+    /// column's component at each row's slot.  sample_slots: the element each slot of a row
+    /// takes in a shuffle of a pixel's spp samples (zero-two's blocks, stratified and lhs camera
+    /// strata); element_slots: the same for n array elements (inside a zero-two block, the
+    /// strata of one sample's array).
     const uint32_t* shuffled_points;
-    const uint32_t* block_slots;  ///< zero-two arrays: see shuffled_points.
-    const uint32_t* within_slots; ///< zero-two arrays: see shuffled_points.
+    const uint32_t* sample_slots;  ///< See shuffled_points.
+    const uint32_t* element_slots; ///< See shuffled_points.
     uint32_t column_index;        ///< Position of the column in the layout.
 
     /// sobol: the column's unscrambled value is sobol_x[px] ^ sobol_y[py] ^ sobol_f[f] (the

@@ -8,7 +8,6 @@
 #include "reference/small_shuffle.hpp"
 #include "reference/sobol.hpp"
 
-#include <bit>
 #include <set>
 
 namespace strata {
@@ -87,10 +86,9 @@ const uint32_t* prepared_film::small_shuffle_table(uint32_t n, shuffle_content c
     const uint64_t size = uint64_t{reference::small_shuffle_rows} * n;
     if (!room_for(size)) return nullptr;
     std::vector<uint32_t> table(size);
-    const uint32_t level = static_cast<uint32_t>(std::bit_width(n) - 1);
     for (uint32_t row = 0; row < reference::small_shuffle_rows; ++row)
         for (uint32_t i = 0; i < n; ++i) {
-            const uint32_t slot = reference::small_shuffles.slot[level][row][i];
+            const uint32_t slot = reference::small_shuffles.slot[n][row][i];
             table[row * n + i] = content == shuffle_content::slots          ? slot
                                  : content == shuffle_content::first_points ? van_der_corput32(slot)
                                                                             : sobol2_32(slot);
@@ -205,10 +203,16 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
             const bool second = k.two_d && col.component == 1;
             k.shuffled_points = small_shuffle_table(spp, second ? shuffle_content::second_points
                                                                 : shuffle_content::first_points);
-            k.block_slots = small_shuffle_table(spp, shuffle_content::slots);
+            k.sample_slots = small_shuffle_table(spp, shuffle_content::slots);
         }
         if (zero_two_shuffled && reference::is_small_shuffle(col.array_size))
-            k.within_slots = small_shuffle_table(col.array_size, shuffle_content::slots);
+            k.element_slots = small_shuffle_table(col.array_size, shuffle_content::slots);
+        // stratified and lhs: a camera column shuffles the pixel's spp strata, an array column
+        // the n strata of each sample.
+        if (strata_sampler && film.randomize != randomize_mode::none &&
+            reference::is_small_shuffle(k.set_size))
+            (k.is_array ? k.element_slots : k.sample_slots) =
+                small_shuffle_table(k.set_size, shuffle_content::slots);
         if (digit_scramble && vectorized_ && reference_.column_base[c] != 0) {
             const uint32_t base = reference_.column_base[c];
             k.radix = make_divisor(base);

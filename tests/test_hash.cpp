@@ -71,7 +71,7 @@ TEST(Permute, SingleElement) {
 
 TEST(SmallShuffle, RowsArePermutations) {
     using strata::reference::shuffle;
-    for (uint32_t n : {1u, 2u, 4u, 8u, 16u})
+    for (uint32_t n = 1; n <= 16; ++n)
         for (uint32_t row = 0; row < 256; ++row) {
             std::vector<int> hits(n, 0);
             for (uint32_t i = 0; i < n; ++i) {
@@ -80,8 +80,8 @@ TEST(SmallShuffle, RowsArePermutations) {
                 ASSERT_EQ(++hits[p], 1) << "n=" << n << " row=" << row;
             }
         }
-    // Past 16 elements (and for sizes that are not powers of two) the hash permutation serves.
-    for (uint32_t n : {3u, 32u, 100u})
+    // Past 16 elements the hash permutation serves.
+    for (uint32_t n : {17u, 32u, 100u})
         for (uint32_t i = 0; i < n; ++i)
             EXPECT_EQ(shuffle(i, n, 0x1234u), permute(i, n, 0x1234u));
 }
@@ -89,7 +89,7 @@ TEST(SmallShuffle, RowsArePermutations) {
 TEST(SmallShuffle, EverySlotGoesEverywhereEquallyOften) {
     // Over the 256 rows, slot i takes element j about 256 / n times: a chi-square test of the
     // n x n table (n - 1)^2 degrees of freedom, bounded at k + 6 sqrt(2k).
-    for (uint32_t n : {4u, 8u, 16u}) {
+    for (uint32_t n : {3u, 4u, 7u, 8u, 12u, 16u}) {
         std::vector<uint32_t> count(n * n, 0);
         for (uint32_t row = 0; row < 256; ++row)
             for (uint32_t i = 0; i < n; ++i)

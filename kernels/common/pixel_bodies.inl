@@ -155,13 +155,13 @@ struct zero_two_body {
             return col.array_size == 1 ? s : s * vec(col.array_size) + vec(col.element);
         const vec block =
             small_blocks(plan)
-                ? lookup(col.block_slots, small_shuffle_rows * plan.spp, k[0] + s, tag{})
+                ? lookup(col.sample_slots, small_shuffle_rows * plan.spp, k[0] + s, tag{})
                 : permute(s, plan.spp, keys_at(k, 0));
         if (col.array_size == 1) return block; // camera dimensions: no array block
         const vec within_key = absorb(k[6], block);
         const vec within =
             col.array_size <= small_shuffle_limit
-                ? lookup(col.within_slots, small_shuffle_rows * col.array_size,
+                ? lookup(col.element_slots, small_shuffle_rows * col.array_size,
                          (within_key >> 24) * vec(col.array_size) + vec(col.element), tag{})
                 : permute(vec(col.element), col.array_size, within_key);
         return block * vec(col.array_size) + within;
@@ -242,7 +242,11 @@ struct strata_body {
             k.v[6] = absorb(dim_key, purpose_array_set);
             return;
         }
-        set_permutation_keys(k, 0, absorb(dim_key, permutation_tag(col)));
+        const vec shuffle_key = absorb(dim_key, permutation_tag(col));
+        if (col.sample_slots != nullptr) // a table row: slot 0 holds its offset
+            k.v[0] = (shuffle_key >> 24) * vec(col.set_size);
+        else
+            set_permutation_keys(k, 0, shuffle_key);
         k.v[5] = absorb(dim_key, purpose_jitter + col.component);
     }
     /// Keys for pair(): the components share the stratum permutation (and an array's set key),
@@ -265,14 +269,28 @@ struct strata_body {
         slot_state st{s, vec(0u), s};
         if (col.is_array) {
             st.set_key = absorb(k[6], s);
-            st.slot = vec(col.element);
-            st.stratum = plan.randomized ? permute(st.slot, col.set_size,
-                                                   absorb(st.set_key, permutation_tag(col)))
-                                         : st.slot;
+            st.slot = st.stratum = vec(col.element);
+            if (!plan.randomized) return st;
+            const vec key = absorb(st.set_key, permutation_tag(col));
+            st.stratum = col.element_slots != nullptr
+                             ? lookup(col.element_slots, small_shuffle_rows * col.set_size,
+                                      (key >> 24) * vec(col.set_size) + st.slot, tag{})
+                             : permute(st.slot, col.set_size, key);
         } else if (plan.randomized) {
-            st.stratum = permute(s, col.set_size, keys_at(k, 0));
+            st.stratum =
+                col.sample_slots != nullptr
+                    ? lookup(col.sample_slots, small_shuffle_rows * col.set_size, k[0] + s, tag{})
+                    : permute(s, col.set_size, keys_at(k, 0));
         }
         return st;
+    }
+    /// A run of one pixel's samples of a camera column shuffled by a table row: one load.
+    STRATA_INLINE static slot_state stratum_of(const kernel_plan& plan, const kernel_column& col,
+                                               const broadcast_keys& k, sample_run s) {
+        if (col.is_array || !plan.randomized || col.sample_slots == nullptr)
+            return stratum_of(plan, col, k, vec(s));
+        const vec slot(s);
+        return {vec::load_unaligned(col.sample_slots + k.scalar(0) + s.first), vec(0u), slot};
     }
     template <class K>
     STRATA_INLINE static vec jitter_of(const kernel_plan& plan, const kernel_column& col,
@@ -281,9 +299,9 @@ struct strata_body {
         return col.is_array ? absorb(absorb(st.set_key, purpose_jitter + col.component), st.slot)
                             : absorb(k[5], st.slot);
     }
-    template <class K>
+    template <class K, class S>
     STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
-                            vec s) const {
+                            S s) const {
         const slot_state st = stratum_of(plan, col, k, s);
         const vec along = (!latin && col.index_along != nullptr)
                               ? lookup(col.index_along, col.set_size, st.stratum, tag{})
@@ -292,9 +310,9 @@ struct strata_body {
     }
     /// stratified 2D: both components share the stratum (lhs permutes them independently, so it
     /// has no pair form).
-    template <class K>
+    template <class K, class S>
     STRATA_INLINE void pair(const kernel_plan& plan, const kernel_column& cx,
-                            const kernel_column& cy, const K& kx, const K& ky, vec s, vec& x,
+                            const kernel_column& cy, const K& kx, const K& ky, S s, vec& x,
                             vec& y) const requires(!latin) {
         const slot_state st = stratum_of(plan, cx, kx, s);
         x = stratum_value(cx, lookup(cx.index_along, cx.set_size, st.stratum, tag{}),

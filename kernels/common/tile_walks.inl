@@ -105,13 +105,14 @@ struct is_zero_two<zero_two_body<scrambled, shuffled, owen>> : std::true_type {}
 /// Pixel coordinates advance in registers, and only the key slots a loop reads are stored.
 /// zero-two's camera dimensions with at most 16 samples take one load (a table row of shuffled
 /// points) or in-register points per sample vector, and their scramble.
-template <bool to_float, class Body>
+template <bool to_float, bool one_vector, class Body>
 void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
     // Local copies: intrinsic stores may alias anything, so fields read through references would
     // be reloaded after every store; locals whose address stays here cannot be hit by them.
     const kernel_plan plan = shared_plan;
     const kernel_tile tile = shared_tile;
-    const uint32_t spp = plan.spp, vectors_per_pixel = spp / lanes;
+    // one_vector (spp == lanes, the common case) fixes the inner loops' trip count at 1.
+    const uint32_t spp = plan.spp, vectors_per_pixel = one_vector ? 1 : spp / lanes;
     const uint32_t pixels = tile.width * tile.height;
     const vec iota = lane_indices(), seed(plan.seed_key);
     constexpr uint32_t chunk = 256, batches = chunk / lanes;
@@ -174,27 +175,36 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
             uint64_t offset = uint64_t{chunk_first} * spp;
             if constexpr (is_zero_two<Body>::value) {
                 if (table_row || in_register) {
+                    // Four loops, each with its row source and pairing fixed at compile time.
                     const uint32_t* rows = keys_x[0];
                     const uint32_t* first_x =
                         cx.two_d && cx.component == 1 ? first_points.sobol : first_points.vdc;
-                    for (uint32_t q = 0; q < count; ++q) {
-                        const vec scramble_x(keys_x[5][q]), scramble_y(keys_y[5][q]);
-                        const uint32_t* points_x =
-                            table_row ? cx.shuffled_points + rows[q] : first_x;
-                        const uint32_t* points_y =
-                            table_row ? cy.shuffled_points + rows[q] : first_points.sobol;
-                        for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
-                            const vec x = vec::load_unaligned(points_x + j * lanes);
-                            store<to_float>(tile.out, plane_x + offset,
-                                            Body::randomizes ? Body::scramble(x, scramble_x) : x,
-                                            lanes);
-                            if (!pair) continue;
-                            const vec y = vec::load_unaligned(points_y + j * lanes);
-                            store<to_float>(tile.out, plane_y + offset,
-                                            Body::randomizes ? Body::scramble(y, scramble_y) : y,
-                                            lanes);
+                    auto loop = [&](auto tabled, auto paired) {
+                        for (uint32_t q = 0; q < count; ++q) {
+                            const vec scramble_x(keys_x[5][q]), scramble_y(keys_y[5][q]);
+                            const uint32_t* points_x =
+                                tabled ? cx.shuffled_points + rows[q] : first_x;
+                            const uint32_t* points_y =
+                                tabled ? cy.shuffled_points + rows[q] : first_points.sobol;
+                            for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
+                                const vec x = vec::load_unaligned(points_x + j * lanes);
+                                store<to_float>(
+                                    tile.out, plane_x + offset,
+                                    Body::randomizes ? Body::scramble(x, scramble_x) : x, lanes);
+                                if constexpr (!decltype(paired)::value) continue;
+                                const vec y = vec::load_unaligned(points_y + j * lanes);
+                                store<to_float>(
+                                    tile.out, plane_y + offset,
+                                    Body::randomizes ? Body::scramble(y, scramble_y) : y, lanes);
+                            }
                         }
-                    }
+                    };
+                    using yes = std::true_type;
+                    using no = std::false_type;
+                    if (table_row)
+                        pair ? loop(yes{}, yes{}) : loop(yes{}, no{});
+                    else
+                        pair ? loop(no{}, yes{}) : loop(no{}, no{});
                     if (pair) ++c;
                     continue;
                 }
@@ -223,8 +233,10 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
 
 template <bool to_float, class Body>
 void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
-    if (tile.sample_count == plan.spp && plan.spp % lanes == 0)
-        walk_pixels<to_float>(plan, tile, body);
+    if (tile.sample_count == plan.spp && plan.spp == static_cast<uint32_t>(lanes))
+        walk_pixels<to_float, true>(plan, tile, body);
+    else if (tile.sample_count == plan.spp && plan.spp % lanes == 0)
+        walk_pixels<to_float, false>(plan, tile, body);
     else
         walk_lanes<to_float>(plan, tile, body);
 }

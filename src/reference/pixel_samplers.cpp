@@ -93,7 +93,7 @@ uint32_t strata_sample(const column& col, uint32_t dim_key, uint32_t spp, uint32
     const stratification_set set = set_of(col, dim_key, spp, sample);
     const uint32_t tag = latin ? purpose_strata + col.component : purpose_strata;
     const uint32_t stratum =
-        randomized ? permute(set.slot, set.size, absorb(set.key, tag)) : set.slot;
+        randomized ? shuffle(set.slot, set.size, absorb(set.key, tag)) : set.slot;
     const uint32_t u = (randomized && jitter)
                            ? absorb(absorb(set.key, purpose_jitter + col.component), set.slot)
                            : 0x80000000u;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Shuffles of at most 16 elements: a row of a fixed table of uniform random permutations, picked
-// by the key's top byte (the specification the kernels reproduce).
+// by the key's top byte (the specification the kernels reproduce).  zero-two shuffles its
+// samples and array blocks with them, stratified and lhs their strata.
 //
 // Why a table.  A pixel shuffles its 16 samples once per dimension; the hash permutation
 // (hash.hpp: permute) costs about 15 vector operations per evaluation, more than the rest of the
@@ -17,22 +18,20 @@
 #include "hash.hpp"
 #include "purposes.hpp"
 
-#include <bit>
 #include <cstdint>
 
 namespace strata::reference {
 
-/// slot[log2 n][row][i]: the element that slot i of row `row` takes, for n = 1, 2, 4, 8, 16.
+/// slot[n][row][i]: the element that slot i of row `row` takes, for 1 <= n <= 16.
 struct small_shuffle_table {
-    uint8_t slot[5][small_shuffle_rows][small_shuffle_limit];
+    uint8_t slot[small_shuffle_limit + 1][small_shuffle_rows][small_shuffle_limit];
 };
 
 constexpr small_shuffle_table make_small_shuffle_table() {
     small_shuffle_table t{};
-    for (uint32_t level = 0; level < 5; ++level) {
-        const uint32_t n = 1u << level;
+    for (uint32_t n = 1; n <= small_shuffle_limit; ++n) {
         for (uint32_t row = 0; row < small_shuffle_rows; ++row) {
-            uint8_t* p = t.slot[level][row];
+            uint8_t* p = t.slot[n][row];
             for (uint32_t i = 0; i < n; ++i)
                 p[i] = static_cast<uint8_t>(i);
             const uint32_t key = absorb(absorb(purpose_small_shuffles, n), row);
@@ -49,9 +48,9 @@ constexpr small_shuffle_table make_small_shuffle_table() {
 
 inline constexpr small_shuffle_table small_shuffles = make_small_shuffle_table();
 
-/// Whether shuffles of n elements use the table: n a power of two up to 16.
+/// Whether shuffles of n elements use the table: 1 <= n <= 16.
 constexpr bool is_small_shuffle(uint32_t n) noexcept {
-    return n >= 1 && n <= small_shuffle_limit && std::has_single_bit(n);
+    return n >= 1 && n <= small_shuffle_limit;
 }
 
 /// The table row a shuffle's key picks: its top byte.
@@ -62,8 +61,7 @@ constexpr uint32_t small_shuffle_row(uint32_t key) noexcept {
 /// Element `index` of the shuffle of n elements chosen by `key`: a table row for small n, the
 /// hash permutation otherwise.  @pre index < n.
 constexpr uint32_t shuffle(uint32_t index, uint32_t n, uint32_t key) noexcept {
-    if (is_small_shuffle(n))
-        return small_shuffles.slot[std::bit_width(n) - 1][small_shuffle_row(key)][index];
+    if (is_small_shuffle(n)) return small_shuffles.slot[n][small_shuffle_row(key)][index];
     return permute(index, n, key);
 }
 
