@@ -147,16 +147,29 @@ struct zero_two_body {
         kx.v[5] = absorb(dim_key, purpose_scramble_x);
         ky.v[5] = absorb(dim_key, purpose_scramble_y);
     }
-    /// The sequence index a sample uses (the same for both components of a 2D dimension).
+    /// The block (sample) a shuffled slot takes: a table row's entry, or the hash permutation.
     template <class K>
-    STRATA_INLINE static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k,
+    STRATA_INLINE static vec block_of(const kernel_plan& plan, const kernel_column& col, const K& k,
                                       vec s) {
+        return small_blocks(plan)
+                   ? lookup(col.sample_slots, small_shuffle_rows * plan.spp, k[0] + s, tag{})
+                   : permute(s, plan.spp, keys_at(k, 0));
+    }
+    /// The same for a run of one pixel's samples: a table row's run is one load.
+    STRATA_INLINE static vec block_of(const kernel_plan& plan, const kernel_column& col,
+                                      const broadcast_keys& k, sample_run s) {
+        if (small_blocks(plan))
+            return vec::load_unaligned(col.sample_slots + k.scalar(0) + s.first);
+        return block_of(plan, col, k, vec(s));
+    }
+    /// The sequence index a sample uses (the same for both components of a 2D dimension).
+    template <class K, class S>
+    STRATA_INLINE static vec index_of(const kernel_plan& plan, const kernel_column& col, const K& k,
+                                      S samples) {
+        const vec s(samples);
         if (!shuffles(plan, col))
             return col.array_size == 1 ? s : s * vec(col.array_size) + vec(col.element);
-        const vec block =
-            small_blocks(plan)
-                ? lookup(col.sample_slots, small_shuffle_rows * plan.spp, k[0] + s, tag{})
-                : permute(s, plan.spp, keys_at(k, 0));
+        const vec block = block_of(plan, col, k, samples);
         if (col.array_size == 1) return block; // camera dimensions: no array block
         const vec within_key = absorb(k[6], block);
         const vec within =
@@ -198,7 +211,9 @@ struct zero_two_body {
             return vec::load_unaligned(
                 ((col.two_d && col.component == 1) ? first_points.sobol : first_points.vdc) +
                 s.first);
-        return point_of(plan, col, k, vec(s));
+        const vec index = index_of(plan, col, k, s);
+        return (col.two_d && col.component == 1) ? second(plan, col, index)
+                                                 : first(plan, col, index);
     }
     template <class K, class S>
     STRATA_INLINE vec value(const kernel_plan& plan, const kernel_column& col, const K& k,
@@ -217,7 +232,7 @@ struct zero_two_body {
             x = point_of(plan, cx, kx, s);
             y = point_of(plan, cy, kx, s);
         } else {
-            const vec index = index_of(plan, cx, kx, vec(s));
+            const vec index = index_of(plan, cx, kx, s);
             x = first(plan, cx, index);
             y = second(plan, cy, index);
         }
