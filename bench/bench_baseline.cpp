@@ -62,6 +62,22 @@ void run_ceiling(benchmark::State& state, strata::dispatch::store_fn store, uint
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
 }
 
+/// The conversion roof: 32-bit fractions (16 KiB, in L1) to floats in a 16 KiB buffer, the
+/// load + convert + store that every float value of every sampler ends with.
+void run_convert_ceiling(benchmark::State& state, strata::dispatch::convert_fn convert) {
+    constexpr uint64_t count = 4096;
+    std::vector<uint32_t> in(count);
+    for (uint64_t i = 0; i < count; ++i)
+        in[i] = static_cast<uint32_t>(i * 0x9e3779b9u);
+    std::vector<float> out(count);
+    for (auto _ : state) {
+        convert(in.data(), out.data(), count);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * count));
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * count * sizeof(float)));
+}
+
 } // namespace
 
 /// Registers baseline/textbook/<sampler>/<layout>.
@@ -83,9 +99,9 @@ void register_baseline_benchmarks() {
     }
 }
 
-/// Registers ceiling/store/<isa>/<bytes>: L1 (16 KiB), the sequence buffers (32 and 64 KiB), the
-/// 16x16-tile buffer sizes of the pinhole, camera and full layouts at 16 spp (32, 80 and 464 KiB,
-/// L2), L2 (512 KiB) and DRAM (1 GiB).
+/// Registers ceiling/convert/<isa> and ceiling/store/<isa>/<bytes>: L1 (16 KiB), the sequence
+/// buffers (32 and 64 KiB), the 16x16-tile buffer sizes of the pinhole, camera and full layouts at
+/// 16 spp (32, 80 and 464 KiB, L2), L2 (512 KiB) and DRAM (1 GiB).
 void register_ceiling_benchmarks() {
     const uint64_t sizes[] = {16u << 10,  32u << 10,  64u << 10,        80u << 10,
                               464u << 10, 512u << 10, uint64_t{1} << 30};
@@ -98,5 +114,7 @@ void register_ceiling_benchmarks() {
                 benchmark::RegisterBenchmark(name.c_str(), run_ceiling, impl.store_ceiling, bytes);
             if (bytes > (1u << 20)) b->Unit(benchmark::kMillisecond);
         }
+        benchmark::RegisterBenchmark(("ceiling/convert/" + std::string(impl.name)).c_str(),
+                                     run_convert_ceiling, impl.convert);
     }
 }

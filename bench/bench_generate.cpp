@@ -167,6 +167,31 @@ void register_randomize_modes() {
             }
 }
 
+/// jitter/<stratified|lhs>/<isa>/<on|off>/camera/spp:16/threads:1: what the per-value jitter
+/// hash costs, the same film with and without it, in one run.
+void register_jitter() {
+    strata::scene_request camera;
+    camera.lens = camera.time = true;
+    for (strata::sampler_kind kind : {strata::sampler_kind::stratified, strata::sampler_kind::lhs})
+        for (bool jitter : {true, false}) {
+            const std::string name = "jitter/" + std::string(strata::sampler_name(kind)) + "/" +
+                                     strata::default_isa() + (jitter ? "/on" : "/off") +
+                                     "/camera/spp:16/threads:1";
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+                strata::film_config film;
+                film.sampler = kind;
+                film.jitter = jitter;
+                film.spp = 16;
+                film.width = film.height = 114; // about 2^20 values, as generate/...
+                const strata::engine engine(film, camera);
+                strata::generate_options options;
+                options.threads = 1;
+                strata::bench::generate_every_iteration(state, engine, options);
+                state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
+            })->UseRealTime();
+        }
+}
+
 } // namespace
 
 void register_sequence_benchmarks(); // bench_sequence.cpp
@@ -178,6 +203,7 @@ int main(int argc, char** argv) {
     register_generate();
     register_film_sizes();
     register_randomize_modes();
+    register_jitter();
     register_interleaved();
     register_sequence_benchmarks();
     register_baseline_benchmarks();

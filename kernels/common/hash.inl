@@ -68,6 +68,15 @@ STRATA_INLINE vec permute(vec index, uint32_t n, const permutation_keys& k) {
                        : permute_walk<false>(index, n, m, half, k);
 }
 
+/// Shuffles of at most 16 elements (reference: small_shuffle.hpp): the offset of the row a key
+/// picks in a per-film table of n-entry rows, and entry `index` of the rows at `offset`.
+STRATA_INLINE vec small_shuffle_offset(vec key, uint32_t n) {
+    return (key >> 24) * vec(n);
+}
+STRATA_INLINE vec small_shuffle_entry(const uint32_t* table, uint32_t n, vec offset, vec index) {
+    return lookup(table, small_shuffle_rows * n, offset + index, tag{});
+}
+
 STRATA_INLINE vec permute(vec index, uint32_t n, vec key) {
     if (n <= 1) return vec(0u);
     return permute(index, n, permutation_keys_of(key));

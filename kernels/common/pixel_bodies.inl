@@ -125,7 +125,7 @@ struct zero_two_body {
         if (!shuffles(plan, col)) return dim_key;
         const vec shuffle_key = absorb(dim_key, purpose_shuffle);
         if (small_blocks(plan))
-            k.v[0] = (shuffle_key >> 24) * vec(plan.spp);
+            k.v[0] = small_shuffle_offset(shuffle_key, plan.spp);
         else
             set_permutation_keys(k, 0, shuffle_key);
         if (col.array_size > 1) k.v[6] = absorb(dim_key, purpose_shuffle_block); // arrays only
@@ -151,9 +151,8 @@ struct zero_two_body {
     template <class K>
     STRATA_INLINE static vec block_of(const kernel_plan& plan, const kernel_column& col, const K& k,
                                       vec s) {
-        return small_blocks(plan)
-                   ? lookup(col.sample_slots, small_shuffle_rows * plan.spp, k[0] + s, tag{})
-                   : permute(s, plan.spp, keys_at(k, 0));
+        return small_blocks(plan) ? small_shuffle_entry(col.sample_slots, plan.spp, k[0], s)
+                                  : permute(s, plan.spp, keys_at(k, 0));
     }
     /// The same for a run of one pixel's samples: a table row's run is one load.
     STRATA_INLINE static vec block_of(const kernel_plan& plan, const kernel_column& col,
@@ -174,8 +173,9 @@ struct zero_two_body {
         const vec within_key = absorb(k[6], block);
         const vec within =
             col.array_size <= small_shuffle_limit
-                ? lookup(col.element_slots, small_shuffle_rows * col.array_size,
-                         (within_key >> 24) * vec(col.array_size) + vec(col.element), tag{})
+                ? small_shuffle_entry(col.element_slots, col.array_size,
+                                      small_shuffle_offset(within_key, col.array_size),
+                                      vec(col.element))
                 : permute(vec(col.element), col.array_size, within_key);
         return block * vec(col.array_size) + within;
     }
@@ -196,7 +196,7 @@ struct zero_two_body {
     STRATA_INLINE static vec point_of(const kernel_plan& plan, const kernel_column& col, const K& k,
                                       vec s) {
         if (tabulated(plan, col))
-            return lookup(col.shuffled_points, small_shuffle_rows * plan.spp, k[0] + s, tag{});
+            return small_shuffle_entry(col.shuffled_points, plan.spp, k[0], s);
         const vec index = index_of(plan, col, k, s);
         return (col.two_d && col.component == 1) ? second(plan, col, index)
                                                  : first(plan, col, index);
@@ -259,7 +259,7 @@ struct strata_body {
         }
         const vec shuffle_key = absorb(dim_key, permutation_tag(col));
         if (col.sample_slots != nullptr) // a table row: slot 0 holds its offset
-            k.v[0] = (shuffle_key >> 24) * vec(col.set_size);
+            k.v[0] = small_shuffle_offset(shuffle_key, col.set_size);
         else
             set_permutation_keys(k, 0, shuffle_key);
         k.v[5] = absorb(dim_key, purpose_jitter + col.component);
@@ -288,14 +288,13 @@ struct strata_body {
             if (!plan.randomized) return st;
             const vec key = absorb(st.set_key, permutation_tag(col));
             st.stratum = col.element_slots != nullptr
-                             ? lookup(col.element_slots, small_shuffle_rows * col.set_size,
-                                      (key >> 24) * vec(col.set_size) + st.slot, tag{})
+                             ? small_shuffle_entry(col.element_slots, col.set_size,
+                                                   small_shuffle_offset(key, col.set_size), st.slot)
                              : permute(st.slot, col.set_size, key);
         } else if (plan.randomized) {
-            st.stratum =
-                col.sample_slots != nullptr
-                    ? lookup(col.sample_slots, small_shuffle_rows * col.set_size, k[0] + s, tag{})
-                    : permute(s, col.set_size, keys_at(k, 0));
+            st.stratum = col.sample_slots != nullptr
+                             ? small_shuffle_entry(col.sample_slots, col.set_size, k[0], s)
+                             : permute(s, col.set_size, keys_at(k, 0));
         }
         return st;
     }
