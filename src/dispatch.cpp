@@ -136,16 +136,32 @@ const implementation& select(isa_kind kind) {
     return select(implementations[static_cast<size_t>(kind)].name);
 }
 
+namespace {
+
+/// At most 100 bytes of a name for a message: a hostile value must not turn one into megabytes.
+std::string clipped(std::string_view text) {
+    if (text.size() <= 100) return std::string(text);
+    size_t cut = 100;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+        --cut; // not inside a UTF-8 character
+    return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) +
+           " characters)";
+}
+
+} // namespace
+
 const implementation& select(std::string_view name) {
     std::string wanted(name), source = "isa";
     if (wanted == "auto") {
         if (const char* env = std::getenv("STRATA_ISA"); env != nullptr && *env != '\0') {
             wanted = env;
             source = "STRATA_ISA";
-        } else
+        }
+        if (wanted == "auto") // no override, or STRATA_ISA=auto: the best this CPU runs
             for (const implementation& impl : implementations)
                 if (impl.supported()) return impl;
     }
+    wanted = clipped(wanted);
     std::string known;
     for (const implementation& impl : implementations) {
         if (impl.name == wanted) {

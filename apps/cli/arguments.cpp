@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "arguments.hpp"
 
+#include "common/json_text.hpp"
+
 #include "strata/engine.hpp"
 
 #include <oneapi/tbb/info.h>
@@ -19,7 +21,8 @@ arguments::arguments(std::vector<std::string> args, std::vector<std::string> all
     for (size_t i = 0; i < args.size(); ++i) {
         std::string word = args[i];
         if (word.rfind("--", 0) != 0)
-            throw usage_error("unexpected argument '" + word + "' (options start with --)");
+            throw usage_error("unexpected argument '" + apps::clip_for_message(word) +
+                              "' (options start with --)");
         std::string name = word, value;
         bool has_value = false;
         if (const auto eq = word.find('='); eq != std::string::npos) {
@@ -28,8 +31,8 @@ arguments::arguments(std::vector<std::string> args, std::vector<std::string> all
             has_value = true;
         }
         if (!known(name))
-            throw usage_error("unknown option '" + name + "' (allowed: " + join(allowed, " ") +
-                              ")");
+            throw usage_error("unknown option '" + apps::clip_for_message(name) +
+                              "' (allowed: " + join(allowed, " ") + ")");
         const bool is_flag = std::find(flags_.begin(), flags_.end(), name) != flags_.end();
         if (is_flag) {
             if (has_value) throw usage_error("option " + name + " takes no value");
@@ -86,9 +89,10 @@ uint64_t parse_unsigned(std::string_view option, const std::string& text, uint64
     const auto [end, ec] = std::from_chars(first, last, value, base);
     if (text.empty() || ec != std::errc{} || end != last)
         throw usage_error(std::string(option) + " must be an integer in " + range + ", got '" +
-                          text + "'");
+                          apps::clip_for_message(text) + "'");
     if (value < min || value > max)
-        throw usage_error(std::string(option) + " must be in " + range + ", got " + text);
+        throw usage_error(std::string(option) + " must be in " + range + ", got " +
+                          apps::clip_for_message(text));
     return value;
 }
 
@@ -96,7 +100,7 @@ std::string parse_choice(std::string_view option, const std::string& text,
                          const std::vector<std::string>& choices) {
     if (std::find(choices.begin(), choices.end(), text) == choices.end())
         throw usage_error(std::string(option) + " must be one of " + join(choices) + ", got '" +
-                          text + "'");
+                          apps::clip_for_message(text) + "'");
     return text;
 }
 
@@ -109,7 +113,8 @@ std::string join(const std::vector<std::string>& words, std::string_view separat
 
 std::pair<uint32_t, uint32_t> parse_tile(const std::string& text) {
     const auto x = text.find('x');
-    const std::string message = "--tile must be WxH with W and H in [1, 4096], got '" + text + "'";
+    const std::string message =
+        "--tile must be WxH with W and H in [1, 4096], got '" + apps::clip_for_message(text) + "'";
     if (x == std::string::npos) throw usage_error(message);
     try {
         return {static_cast<uint32_t>(parse_unsigned("--tile", text.substr(0, x), 1, 4096)),

@@ -3,6 +3,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "common/json_text.hpp"
+#include "common/staged_file.hpp"
 #include "npy.hpp"
 #include "progress.hpp"
 
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <unistd.h>
 
 namespace strata::cli {
@@ -56,8 +58,8 @@ uint64_t element_of(const tile_buffer& tile, uint32_t film_width, uint32_t spp, 
     return (pixel * spp + tile.first_sample) * tile.columns;
 }
 
-nlohmann::ordered_json sidecar(const generate_job& job, const engine& eng, uint64_t data_bytes,
-                               uint32_t crc) {
+nlohmann::ordered_json sidecar(const generate_job& job, const engine& eng,
+                               const file_checksum& sum) {
     const sample_layout& layout = eng.layout();
     nlohmann::ordered_json j;
     j["version"] = version_string;
@@ -79,15 +81,17 @@ nlohmann::ordered_json sidecar(const generate_job& job, const engine& eng, uint6
     for (const column& c : layout.columns)
         names.push_back(c.name);
     j["warnings"] = layout.warnings;
-    j["data_bytes"] = data_bytes;
-    j["data_crc32"] = crc_hex(crc);
+    j["data_bytes"] = sum.data_bytes;
+    j["data_crc32"] = crc_hex(sum.data_crc);
+    j["file_bytes"] = sum.file_bytes;
+    j["file_crc32"] = crc_hex(sum.file_crc);
     return j;
 }
 
 /// --out -: the .npy stream on stdout, in pixel order: engine::generate in film order over tiles
 /// that are pieces of one row (or sample ranges of one pixel too large for a piece), so memory is
-/// the window of buffers whatever the film.  Returns the data bytes and their CRC-32.
-std::pair<uint64_t, uint32_t> stream_film(const engine& eng, uint32_t threads) {
+/// the window of buffers whatever the film.  Returns the CRC-32s of what was written.
+file_checksum stream_film(const engine& eng, uint32_t threads) {
     const film_config& film = eng.film();
     const sample_layout& layout = eng.layout();
     const uint64_t spp = layout.spp, columns = layout.columns.size();
@@ -117,17 +121,19 @@ std::pair<uint64_t, uint32_t> stream_film(const engine& eng, uint32_t threads) {
         1, buffer_budget_bytes / sizeof(float) / (2 * uint64_t{effective_workers(threads)} + 1));
     progress_meter meter("generate", "chunks");
     options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
-    uint32_t crc = 0;
-    uint64_t data_bytes = 0;
+    file_checksum sum;
     std::vector<float> row;
     eng.generate(options, [&](const tile_buffer& tile) {
         interleave_row(tile, 0, row);
         const size_t size = row.size() * sizeof(float);
-        crc = crc32_of(crc, row.data(), size);
+        sum.data_crc = crc32_of(sum.data_crc, row.data(), size);
         write_all(row.data(), size);
-        data_bytes += size;
+        sum.data_bytes += size;
     });
-    return {data_bytes, crc};
+    sum.file_bytes = header.size() + sum.data_bytes;
+    sum.file_crc =
+        crc32_after(crc32_of(0, header.data(), header.size()), sum.data_crc, sum.data_bytes);
+    return sum;
 }
 
 void check_disk(const std::string& path, uint64_t bytes) {
@@ -185,7 +191,19 @@ generate_job parse_generate(const std::vector<std::string>& words) {
     } else {
         ends_with_or_fail(job.out, ".npy", "--out");
         job.sidecar = job.out.substr(0, job.out.size() - 4) + ".json";
+        if (apps::is_input(job.out))
+            throw usage_error("--out '" + apps::clip_for_message(job.out) +
+                              "' is an input of this run (the scene); an output never replaces "
+                              "an input");
     }
+    // Compared by identity (device and inode), so a hard link or another spelling is caught.
+    if (!job.sidecar.empty() && apps::is_input(job.sidecar))
+        throw usage_error(std::string(to_stdout ? "--sidecar '" : "the sidecar '") +
+                          apps::clip_for_message(job.sidecar) +
+                          "' is an input of this run (the scene); an output never replaces an "
+                          "input" +
+                          (to_stdout ? "" : ": the sidecar of --out X.npy is X.json, so name "
+                                            "the output differently"));
     try {
         const sample_layout layout = resolve_layout(job.film, job.request);
         checked_bytes(static_cast<unsigned __int128>(job.film.width) * job.film.height *
@@ -215,10 +233,16 @@ int run_generate(const generate_job& job) {
         std::fprintf(stderr, "strata: warning: %s\n", w.c_str());
 
     if (to_stdout) {
-        const auto [data_bytes, crc] = stream_film(eng, job.threads);
-        if (!job.sidecar.empty())
-            apps::write_file_atomically(job.sidecar,
-                                        apps::json_document(sidecar(job, eng, data_bytes, crc)));
+        // The sidecar's temporary first: a directory that is missing or not writable fails the
+        // run before the first byte reaches stdout.
+        std::optional<apps::staged_file> json;
+        if (!job.sidecar.empty()) json.emplace(job.sidecar);
+        const file_checksum sum = stream_film(eng, job.threads);
+        if (json) {
+            const std::string text = apps::json_document(sidecar(job, eng, sum));
+            json->write(text.data(), text.size());
+            apps::publish({&*json});
+        }
         return 0;
     }
     check_disk(job.out, checked_bytes(static_cast<unsigned __int128>(job.film.width) *
@@ -251,8 +275,7 @@ int run_generate(const generate_job& job) {
                            row.data() + x * pixel_values, pixel_values);
         }
     });
-    const auto [data_bytes, crc] = data.checksum();
-    const std::string text = apps::json_document(sidecar(job, eng, data_bytes, crc));
+    const std::string text = apps::json_document(sidecar(job, eng, data.checksum()));
     json.write(text.data(), text.size());
     apps::publish({&data.file(), &json});
     return 0;

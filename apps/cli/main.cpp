@@ -11,7 +11,10 @@
 #include "strata/strata.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -66,7 +69,8 @@ const command_usage usages[] = {
                   [--randomize R] [--no-jitter] [--width W] [--height H] [--threads T]
                   [--isa I] [--reference-spp N] [--reference-cache DIR]
                   # the example renderer; prints time and RMSE against a converged reference
-                  # as one JSON line; images of at most 16384x16384 pixels
+                  # as one JSON line; images of at most 2^28 pixels (16384x16384),
+                  # each side at most 1000000 (libpng's limit)
 )"},
     {"info", R"(  strata info     # the ISAs compiled in and the one dispatch picks
 )"},
@@ -129,7 +133,10 @@ void parse_command_line(const std::vector<std::string>& words) {
     }
 }
 
-int run(int argc, char** argv) {
+namespace {
+
+/// The command itself; run() wraps it with the descriptor and stdout checks.
+int run_command(int argc, char** argv) {
     if (argc < 2) {
         std::fputs(usage("").c_str(), stderr);
         return 2;
@@ -171,6 +178,27 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "strata: error: %s\n", e.what());
         return 1;
     }
+}
+
+/// Whatever went to stdout must have reached it: a full disk (/dev/full) or a closed stdout
+/// turns a successful run into exit status 1, with the reason.
+int check_stdout(int status) {
+    errno = 0;
+    const bool flushed = std::fflush(stdout) == 0;
+    const int error = errno;
+    if (flushed && !std::ferror(stdout) && std::cout.good()) return status;
+    std::fprintf(stderr, "strata: error: cannot write to stdout: %s\n",
+                 error != 0 ? std::strerror(error) : "the output was not written");
+    return status == 0 ? 1 : status;
+}
+
+} // namespace
+
+int run(int argc, char** argv) {
+    // Before any file is opened: a closed fd 0-2 would otherwise be the first output file's
+    // descriptor, and every message meant for stderr would land in it.
+    if (!apps::reserve_standard_descriptors()) return 1;
+    return check_stdout(run_command(argc, argv));
 }
 
 } // namespace strata::cli

@@ -16,6 +16,14 @@ namespace strata::cli {
 /// data starts on a 64-byte boundary.
 std::string npy_header(const std::vector<uint64_t>& shape);
 
+/// What a sidecar certifies of its .npy: the data after the header, and the whole file.
+struct file_checksum {
+    uint64_t data_bytes = 0; ///< Bytes after the header.
+    uint32_t data_crc = 0;   ///< Their zlib CRC-32 (the one of PNG and gzip).
+    uint64_t file_bytes = 0; ///< Bytes of the whole file, header included.
+    uint32_t file_crc = 0;   ///< The CRC-32 of the whole file.
+};
+
 /// A float32 .npy file being written: header first, then values at any element offset, from any
 /// thread.  Published by apps::publish (with its sidecar) through file().
 class npy_output {
@@ -26,20 +34,26 @@ class npy_output {
     /// Write `count` floats at element offset `element` of the array (thread-safe: pwrite).
     void write(uint64_t element, const float* values, uint64_t count);
 
-    /// Data bytes and their zlib CRC-32 (the one of PNG and gzip), computed by reading the
-    /// written file back: what reached the file, not what was meant to.  After the last write().
-    std::pair<uint64_t, uint32_t> checksum() const;
+    /// The CRC-32s of the data and of the whole file, computed by reading the written file back:
+    /// what reached the file, not what was meant to.  After the last write().
+    /// @throws std::runtime_error if the header read back is not the one written (something
+    ///         else wrote into the file).
+    file_checksum checksum() const;
 
     /// The staged file, for publish().
     apps::staged_file& file() noexcept { return file_; }
 
   private:
     apps::staged_file file_;
-    uint64_t data_offset_ = 0, data_bytes_ = 0;
+    std::string header_;
+    uint64_t data_bytes_ = 0;
 };
 
 /// CRC-32 (zlib) of `size` bytes continuing `crc` (start with 0).
 uint32_t crc32_of(uint32_t crc, const void* data, uint64_t size);
+
+/// The CRC-32 of A followed by B from their CRC-32s and B's length (zlib's crc32_combine).
+uint32_t crc32_after(uint32_t crc_a, uint32_t crc_b, uint64_t bytes_b);
 
 /// The CRC-32 as the sidecar writes it: eight lower-case hex digits.
 std::string crc_hex(uint32_t crc);

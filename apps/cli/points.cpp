@@ -97,7 +97,7 @@ int run_points(const points_job& job) {
         data.write(first * dims, chunk.data(), chunk.size());
         meter.update(first + rows, count);
     }
-    const auto [data_bytes, crc] = data.checksum();
+    const file_checksum sum = data.checksum();
     nlohmann::ordered_json j;
     j["version"] = version_string;
     j["sequence"] = job.sequence;
@@ -109,8 +109,10 @@ int run_points(const points_job& job) {
     if (job.scramble_seed) j["scramble_seed"] = *job.scramble_seed;
     j["dtype"] = "float32";
     j["shape"] = {count, dims};
-    j["data_bytes"] = data_bytes;
-    j["data_crc32"] = crc_hex(crc);
+    j["data_bytes"] = sum.data_bytes;
+    j["data_crc32"] = crc_hex(sum.data_crc);
+    j["file_bytes"] = sum.file_bytes;
+    j["file_crc32"] = crc_hex(sum.file_crc);
     const std::string text = apps::json_document(j);
     json.write(text.data(), text.size());
     apps::publish({&data.file(), &json});

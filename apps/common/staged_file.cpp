@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "staged_file.hpp"
 
+#include "json_text.hpp"
+
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <climits>
 #include <cstring>
 #include <fcntl.h>
 #include <pthread.h>
@@ -17,6 +20,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -38,6 +42,35 @@ void on_interrupt(int signal_number) {
     _exit(128 + signal_number);
 }
 
+/// The signals whose default action ends the process and that can be caught: the cleanup
+/// handler's set, and the set publish() holds while it renames.  SIGXFSZ is not among them: it is
+/// ignored instead, so that a write past `ulimit -f` fails with EFBIG and is reported.
+sigset_t terminating_signals() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int s : {SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF,
+                  SIGPIPE, SIGXCPU, SIGIO, SIGPWR, SIGSTKFLT})
+        sigaddset(&set, s);
+    for (int s = SIGRTMIN; s <= SIGRTMAX; ++s)
+        sigaddset(&set, s);
+    return set;
+}
+
+/// Files this run reads, by identity (device, inode): no output may replace one of them, whatever
+/// name (a hard link, a path with "..") leads to it.
+std::mutex inputs_mutex;
+std::set<std::pair<uint64_t, uint64_t>> input_files;
+
+/// Whether the directory entry `path` (not a symlink's target: a rename replaces the link) is
+/// one of the inputs.
+bool names_an_input(const std::string& path) {
+    struct stat st {};
+    if (lstat(path.c_str(), &st) != 0) return false;
+    std::lock_guard lock(inputs_mutex);
+    return input_files.count({static_cast<uint64_t>(st.st_dev), static_cast<uint64_t>(st.st_ino)}) !=
+           0;
+}
+
 int claim_slot(const std::string& path) {
     if (path.size() >= max_path) return -1;
     std::lock_guard lock(slots_mutex);
@@ -57,7 +90,8 @@ void release_slot(int slot) {
 }
 
 [[noreturn]] void fail(const std::string& what, const std::string& path, int error = errno) {
-    throw std::runtime_error(what + " '" + path + "': " + std::strerror(error));
+    throw std::runtime_error(what + " '" + clip_for_message(path, 300) +
+                             "': " + std::strerror(error));
 }
 
 std::string base_name_of(const std::string& path) {
@@ -86,21 +120,23 @@ std::string random_suffix() {
     return out;
 }
 
-void refuse_directory(const std::string& path) {
+/// What a destination name may not be: a directory, or one of this run's inputs.
+void refuse_destination(const std::string& path) {
     struct stat st {};
     if (lstat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-        throw std::runtime_error("cannot write '" + path + "': it is a directory");
+        throw std::runtime_error("cannot write '" + clip_for_message(path, 300) +
+                                 "': it is a directory");
+    if (names_an_input(path))
+        throw std::runtime_error("cannot write '" + clip_for_message(path, 300) +
+                                 "': it is an input of this run, which an output may never "
+                                 "replace; name the output differently");
 }
 
-/// Holds SIGINT, SIGTERM and SIGHUP for its lifetime (on this thread).
+/// Holds the terminating signals for its lifetime (on this thread).
 class signals_held {
   public:
     signals_held() {
-        sigset_t set;
-        sigemptyset(&set);
-        sigaddset(&set, SIGINT);
-        sigaddset(&set, SIGTERM);
-        sigaddset(&set, SIGHUP);
+        const sigset_t set = terminating_signals();
         pthread_sigmask(SIG_BLOCK, &set, &previous_);
     }
     ~signals_held() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
@@ -150,9 +186,26 @@ staged_file::staged_file(std::string final_path) : final_path_(std::move(final_p
     const std::string name = base_name_of(final_path_);
     if (name.empty() || name == "." || name == "..")
         throw std::runtime_error("cannot write '" + final_path_ + "': not a file name");
-    refuse_directory(final_path_);
+    refuse_destination(final_path_);
     const std::string directory = directory_of(final_path_);
-    const std::string prefix = (directory == "/" ? "/" : directory + "/") + "." + name + ".";
+    // The temporary adds 22 bytes to the name (".", ".", 16 random, ".tmp"): a legal final name
+    // close to NAME_MAX keeps only its start in the temporary's name.
+    const long limit = pathconf(directory.c_str(), _PC_NAME_MAX);
+    const size_t name_max = limit > 0 ? static_cast<size_t>(limit) : NAME_MAX;
+    if (name.size() > name_max)
+        throw std::runtime_error("cannot write '" + clip_for_message(final_path_, 300) +
+                                 "': its name has " + std::to_string(name.size()) +
+                                 " bytes, this filesystem allows at most " +
+                                 std::to_string(name_max));
+    constexpr size_t temporary_overhead = 22;
+    std::string stem = name;
+    if (stem.size() + temporary_overhead > name_max) {
+        size_t keep = name_max > temporary_overhead ? name_max - temporary_overhead : 0;
+        while (keep > 0 && (static_cast<unsigned char>(stem[keep]) & 0xC0) == 0x80)
+            --keep; // not inside a UTF-8 character
+        stem.resize(keep);
+    }
+    const std::string prefix = (directory == "/" ? "/" : directory + "/") + "." + stem + ".";
     for (int attempt = 0; attempt < 100; ++attempt) {
         temporary_path_ = prefix + random_suffix() + ".tmp";
         // Register before the file exists: a signal between open() and the registration would
@@ -257,7 +310,7 @@ void publish(std::initializer_list<staged_file*> files) {
         const char* from = f->temporary_path_.c_str();
         const char* to = f->final_path_.c_str();
         try {
-            refuse_directory(f->final_path_);
+            refuse_destination(f->final_path_);
         } catch (...) {
             roll_back();
             throw;
@@ -297,9 +350,45 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
 void install_interrupt_cleanup() {
     struct sigaction action {};
     action.sa_handler = on_interrupt;
-    sigemptyset(&action.sa_mask);
-    for (int s : {SIGINT, SIGTERM, SIGHUP})
+    action.sa_mask = terminating_signals(); // one cleanup at a time
+    const sigset_t set = terminating_signals();
+    for (int s = 1; s <= SIGRTMAX; ++s) {
+        if (sigismember(&set, s) != 1) continue;
+        // A signal the caller chose to ignore (nohup's SIGHUP) stays ignored.
+        struct sigaction current {};
+        if (sigaction(s, nullptr, &current) != 0 || current.sa_handler == SIG_IGN) continue;
         sigaction(s, &action, nullptr);
+    }
+    // Past `ulimit -f` the write fails with EFBIG (reported, temporaries removed) instead of the
+    // process being killed by SIGXFSZ.
+    std::signal(SIGXFSZ, SIG_IGN);
+}
+
+void note_input(int fd) {
+    struct stat st {};
+    if (fstat(fd, &st) != 0) return;
+    std::lock_guard lock(inputs_mutex);
+    input_files.insert({static_cast<uint64_t>(st.st_dev), static_cast<uint64_t>(st.st_ino)});
+}
+
+bool is_input(const std::string& path) {
+    return names_an_input(path);
+}
+
+bool reserve_standard_descriptors() {
+    for (int fd = 0; fd <= 2; ++fd) {
+        if (fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+        // Read-only: writes to a closed stdout or stderr still fail (EBADF), as they would have,
+        // but no file the run creates can become fd 1 or 2 and receive its messages.
+        const int null_fd = open("/dev/null", O_RDONLY | O_NOCTTY);
+        if (null_fd < 0) return false;
+        if (null_fd != fd) { // a lower descriptor was closed too and got it: move it up
+            const int moved = dup2(null_fd, fd);
+            close(null_fd);
+            if (moved != fd) return false;
+        }
+    }
+    return true;
 }
 
 std::optional<std::string> read_own_file(const std::string& path, uint64_t max_bytes) {

@@ -22,9 +22,11 @@ namespace strata::apps {
 /// unless published.  Not copyable; one thread writes it (write_at may be called concurrently).
 class staged_file {
   public:
-    /// Create the temporary `<dir>/.<name>.<random>.tmp` exclusively.
-    /// @throws std::runtime_error naming the path and the OS reason: the directory is missing or
-    ///         not writable, or the final name is a directory.
+    /// Create the temporary `<dir>/.<name>.<random>.tmp` exclusively (`<name>` cut short when the
+    /// whole would pass the filesystem's NAME_MAX).
+    /// @throws std::runtime_error naming the path and the reason: the directory is missing or not
+    ///         writable, the final name is a directory, an input of this run (note_input) or
+    ///         longer than NAME_MAX.
     explicit staged_file(std::string final_path);
     ~staged_file();
     staged_file(const staged_file&) = delete;
@@ -60,17 +62,35 @@ class staged_file {
 /// lock on that directory (flock, waited for at most 60 s) serialises concurrent publishers, so
 /// the last publisher's set wins whole.  Should a rename fail, the names already renamed get
 /// their previous files back (renameat2 RENAME_EXCHANGE) or are removed if they were new, and
-/// the temporaries are removed: a failed run changes no output that existed before it.  SIGINT,
-/// SIGTERM and SIGHUP are held while the set is renamed.
+/// the temporaries are removed: a failed run changes no output that existed before it.  Each
+/// final name is checked again under the lock, just before its rename: never a directory, never
+/// an input of this run (note_input).  The terminating signals are held while the set is renamed.
 /// @throws std::runtime_error naming the path and the OS reason.
 void publish(std::initializer_list<staged_file*> files);
 
 /// Write `bytes` to `path` through a staged file and publish it.
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
-/// On SIGINT, SIGTERM and SIGHUP, remove the temporaries of every live staged_file, then exit with
-/// status 128 + signal.  Call once, early, from the main thread.
+/// On every catchable signal whose default action ends the process (SIGINT, SIGTERM, SIGHUP,
+/// SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE, SIGXCPU, the real-time signals, ...), remove the
+/// temporaries of every live staged_file, then exit with status 128 + signal.  Signals the caller
+/// ignores stay ignored (nohup).  SIGXFSZ is ignored, so that a write past `ulimit -f` fails with
+/// EFBIG and is reported like any full disk.  Call once, early, from the main thread.
 void install_interrupt_cleanup();
+
+/// Record the file open on `fd` as an input of this run: from then on no staged_file may be
+/// created over it or published over it, compared by device and inode (so a hard link or another
+/// spelling of the name is caught too).  For every file a run reads.
+void note_input(int fd);
+
+/// Whether the directory entry `path` is a recorded input (see note_input).
+bool is_input(const std::string& path);
+
+/// Make sure descriptors 0, 1 and 2 are open, opening /dev/null read-only on any that is closed
+/// (`2>&-` under a daemon or cron): otherwise the first file the run creates becomes fd 2 and
+/// receives every message written to stderr.  A write to a closed stdout or stderr still fails.
+/// Call first, before any file is opened.  Returns false if /dev/null cannot be opened.
+bool reserve_standard_descriptors();
 
 /// Bytes free for unprivileged writes on the filesystem holding `path`'s directory, if known.
 bool free_bytes_near(const std::string& path, uint64_t& bytes);

@@ -459,7 +459,24 @@ constexpr size_t image_header = sizeof image_magic + 2 * sizeof(uint32_t);
 
 } // namespace
 
+uint32_t max_png_side() {
+    static const uint32_t side = [] {
+        png_structp png =
+            png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+        if (png == nullptr) return uint32_t{0};
+        const uint32_t limit = static_cast<uint32_t>(
+            std::min(png_get_user_width_max(png), png_get_user_height_max(png)));
+        png_destroy_write_struct(&png, nullptr);
+        return limit;
+    }();
+    return side;
+}
+
 std::string encode_png(const image& img) {
+    if (img.width > max_png_side() || img.height > max_png_side())
+        throw std::invalid_argument("a PNG side may be at most " + std::to_string(max_png_side()) +
+                                    " pixels (libpng's limit), this image is " +
+                                    std::to_string(img.width) + "x" + std::to_string(img.height));
     std::string bytes;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;

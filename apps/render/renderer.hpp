@@ -41,8 +41,13 @@ double rmse(const image& a, const image& b);
 
 /// The bytes of an 8-bit grey PNG (libpng): radiance clamped to [0, 1] and gamma 2.2 encoded.
 /// The renderer writes no files; its callers write these bytes (apps/common/staged_file.hpp).
-/// @throws std::runtime_error when libpng fails.
+/// @throws std::invalid_argument for a side above max_png_side(); std::runtime_error when libpng
+///         fails.
 std::string encode_png(const image& img);
+
+/// The longest side libpng writes (its user limit, 1000000 unless libpng was built otherwise),
+/// asked of libpng itself so that a render can be refused before it starts.
+uint32_t max_png_side();
 
 /// An image as raw floats with a small header (the reference cache's format).
 std::string encode_image(const image& img);

@@ -3,6 +3,7 @@
 #include "render/scene.hpp"
 
 #include "common/json_text.hpp"
+#include "common/staged_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -175,7 +176,8 @@ class reader {
         return v.get<std::string>();
     }
 
-    vec3 vector(const char* key, vec3 fallback, bool required = false) const {
+    /// A point or a displacement: three finite numbers, each in [-bound, bound].
+    vec3 vector(const char* key, vec3 fallback, bool required, double bound) const {
         if (!has(key)) {
             if (required) fail(at(key), "missing; expected [x, y, z]");
             return fallback;
@@ -187,7 +189,24 @@ class reader {
         const vec3 out{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
         if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.z))
             fail(at(key), "expected finite numbers");
+        for (double c : {out.x, out.y, out.z})
+            if (std::fabs(c) > bound)
+                fail(at(key), "expected numbers in [-" + format(bound) + ", " + format(bound) +
+                                  "], got " + excerpt(v));
         return out;
+    }
+
+    /// A direction (a normal, the camera's up): any finite non-zero vector, stored scaled by a
+    /// power of two so that its largest component is in [1, 2).  The scaling is exact, so the
+    /// direction is the one written, and whatever its magnitude (1e308, 1e-300, subnormals) its
+    /// length and its normalisation neither overflow nor underflow later.
+    vec3 direction(const char* key, vec3 fallback) const {
+        const vec3 v = vector(key, fallback, false, std::numeric_limits<double>::max());
+        const double largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+        if (largest == 0) fail(at(key), "must not be zero");
+        const int exponent = std::ilogb(largest);
+        return {std::ldexp(v.x, -exponent), std::ldexp(v.y, -exponent),
+                std::ldexp(v.z, -exponent)};
     }
 
     [[noreturn]] static void fail(const std::string& path, const std::string& message) {
@@ -233,9 +252,9 @@ void read_camera(const reader& r, camera_desc& c) {
     c.kind = r.choice("type", "pinhole", {"pinhole", "thin-lens"}) == "pinhole"
                  ? camera_kind::pinhole
                  : camera_kind::thin_lens;
-    c.position = r.vector("position", c.position);
-    c.look_at = r.vector("look_at", c.look_at);
-    c.up = r.vector("up", c.up);
+    c.position = r.vector("position", c.position, false, big);
+    c.look_at = r.vector("look_at", c.look_at, false, big);
+    c.up = r.direction("up", c.up);
     c.fov_degrees = r.number("fov", c.fov_degrees, 1, 170);
     const vec3 view{c.look_at.x - c.position.x, c.look_at.y - c.position.y,
                     c.look_at.z - c.position.z};
@@ -255,15 +274,15 @@ void read_light(const reader& r, light_desc& l) {
     if (point) {
         r.expect_object({"type", "position", "intensity"});
         l.kind = light_kind::point;
-        l.position = r.vector("position", {}, true);
+        l.position = r.vector("position", {}, true, big);
         l.intensity = r.number("intensity", 1, 0, big);
         return;
     }
     r.expect_object({"type", "center", "edge_u", "edge_v", "radiance"});
     l.kind = light_kind::area;
-    l.position = r.vector("center", {}, true);
-    l.edge_u = r.vector("edge_u", l.edge_u);
-    l.edge_v = r.vector("edge_v", l.edge_v);
+    l.position = r.vector("center", {}, true, big);
+    l.edge_u = r.vector("edge_u", l.edge_u, false, big);
+    l.edge_v = r.vector("edge_v", l.edge_v, false, big);
     l.intensity = r.number("radiance", 1, 0, big);
     if (length(cross(l.edge_u, l.edge_v)) <= 0)
         reader::fail(r.path() + ".edge_v", "must not be parallel to edge_u (zero area)");
@@ -284,13 +303,12 @@ void read_surface(const reader& r, surface_desc& s) {
         s.shape = shape_kind::disk;
     }
     r.expect_object(keys);
-    s.point = r.vector(s.shape == shape_kind::plane ? "point" : "center", {}, true);
+    s.point = r.vector(s.shape == shape_kind::plane ? "point" : "center", {}, true, big);
     if (s.shape != shape_kind::sphere) {
-        s.normal = r.vector("normal", s.normal);
-        if (length(s.normal) == 0) reader::fail(r.path() + ".normal", "must not be zero");
+        s.normal = r.direction("normal", s.normal);
     }
     if (s.shape != shape_kind::plane) s.radius = r.number("radius", 1, 1e-9, big);
-    s.velocity = r.vector("velocity", {});
+    s.velocity = r.vector("velocity", {}, false, big);
     s.material = r.choice("material", "diffuse", {"diffuse", "glossy"}) == "diffuse"
                      ? material_kind::diffuse
                      : material_kind::glossy;
@@ -313,6 +331,11 @@ scene parse_scene(std::string_view json_text) {
     if (json_text.size() > max_scene_bytes)
         throw scene_error("", "a scene has at most " + std::to_string(max_scene_bytes) +
                                   " bytes, this one " + std::to_string(json_text.size()));
+    // nlohmann's parser stops at a NUL byte and ignores the rest: garbage after one would be
+    // accepted where the same garbage without it is refused.
+    if (const size_t nul = json_text.find('\0'); nul != std::string_view::npos)
+        throw scene_error("", "a scene is JSON text, but this one holds a NUL byte at offset " +
+                                  std::to_string(nul));
     json root;
     try {
         structure_check check;
@@ -374,6 +397,7 @@ std::string read_scene_file(const std::string& file) {
         close(fd);
         throw refuse(S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file");
     }
+    apps::note_input(fd); // no output of this run may replace the scene (staged_file.hpp)
     if (static_cast<uint64_t>(st.st_size) > max_scene_bytes) {
         close(fd);
         throw refuse("a scene file has at most " + std::to_string(max_scene_bytes) +
