@@ -3,6 +3,7 @@
 // walk.
 #include "strata/engine.hpp"
 
+#include "checked_size.hpp"
 #include "dispatch.hpp"
 #include "strata/convert.hpp"
 
@@ -39,8 +40,10 @@ struct engine::impl {
                 std::to_string(film.width) + "x" + std::to_string(film.height) + " film");
     }
 
+    /// The values of `samples` samples of every pixel of `rect`, overflow-checked.
     uint64_t values_in(const tile_rect& rect, uint64_t samples) const {
-        return uint64_t{rect.width} * rect.height * samples * layout.columns.size();
+        return detail::checked_product({rect.width, rect.height, samples, layout.columns.size()},
+                                       "the tile's values (width x height x samples x columns)");
     }
     uint64_t values_in(const tile_rect& rect) const { return values_in(rect, layout.spp); }
 
@@ -50,6 +53,9 @@ struct engine::impl {
         out.first_sample = samples.first;
         out.columns = static_cast<uint32_t>(layout.columns.size());
         const uint64_t count = values_in(rect, samples.count);
+        if (count > out.values.max_size())
+            throw std::invalid_argument("the tile's " + std::to_string(count) +
+                                        " values exceed what one buffer can hold");
         // Integers first, floats last: kernels convert each fraction once, right before its store.
         out.values.resize(count);
         implementation->fill_float(prepared, rect, samples, std::span(out.values.data(), count));
@@ -123,11 +129,17 @@ namespace {
 /// microseconds of generation) runs on the calling thread.  The calling thread's arena already
 /// has every core; a new arena (and its start-up) is only paid for when the caller caps the
 /// thread count below that.
+/// The workers a request for `threads` (0: all) really gets: never more than the cores, so
+/// that buffers and windows sized by it stay bounded whatever is asked.
+int workers_for(uint32_t threads) {
+    const int cores = std::max(1, tbb::info::default_concurrency());
+    return threads == 0 ? cores : static_cast<int>(std::min<uint64_t>(threads, cores));
+}
+
 template <class Body>
 void run_items(uint64_t items, uint32_t threads, uint64_t values, const Body& body) {
     constexpr uint64_t inline_values = uint64_t{1} << 16;
-    const int cores = tbb::info::default_concurrency();
-    const int workers = threads == 0 ? cores : static_cast<int>(std::min<uint32_t>(threads, 1024));
+    const int workers = workers_for(threads);
     if (workers == 1 || items == 1 || values < inline_values) {
         body(tbb::blocked_range<uint64_t>(0, items, 1));
         return;
@@ -165,21 +177,23 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
     // side until one fits the buffer bound; a single pixel above it goes in sample chunks.
     uint64_t tile_w = std::min<uint64_t>(options.tile_width, f.width);
     uint64_t tile_h = std::min<uint64_t>(options.tile_height, f.height);
-    while (tile_w * tile_h > 1 && tile_w * tile_h * spp * columns > options.max_tile_values) {
+    auto tile_values = [&] { return detail::saturated_product({tile_w, tile_h, spp, columns}); };
+    while (tile_w * tile_h > 1 && tile_values() > options.max_tile_values) {
         if (tile_w >= tile_h)
             tile_w = (tile_w + 1) / 2;
         else
             tile_h = (tile_h + 1) / 2;
     }
     uint64_t chunk_samples = spp;
-    if (tile_w * tile_h * spp * columns > options.max_tile_values) {
+    if (tile_values() > options.max_tile_values) {
         chunk_samples = std::max<uint64_t>(1, options.max_tile_values / columns);
         if (chunk_samples >= 64) chunk_samples &= ~uint64_t{63}; // whole vectors per chunk
     }
     const uint64_t chunks = (spp + chunk_samples - 1) / chunk_samples;
     const uint64_t tiles_x = (f.width + tile_w - 1) / tile_w;
     const uint64_t tiles_y = (f.height + tile_h - 1) / tile_h;
-    const uint64_t items = tiles_x * tiles_y * chunks;
+    const uint64_t items =
+        detail::checked_product({tiles_x, tiles_y, chunks}, "the film's tiles x sample chunks");
     std::atomic<uint64_t> done{0};
     // Work item -> (tile, sample range): items in order are the film in order.
     auto fill_item = [&](uint64_t item, tile_buffer& buffer) {
@@ -201,12 +215,9 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
         // between cores per tile.
         if (options.progress) options.progress(done.fetch_add(1) + 1, items);
     };
-    const int cores = tbb::info::default_concurrency();
-    const int threads = options.threads == 0 ? cores : static_cast<int>(options.threads);
-
     if (options.in_order) {
         // A window of 2 items per worker is generated in parallel, then handed over in order.
-        const uint64_t workers = static_cast<uint64_t>(std::min(threads, cores));
+        const auto workers = static_cast<uint64_t>(workers_for(options.threads));
         const uint64_t window = std::min<uint64_t>(2 * workers, items);
         std::vector<tile_buffer> slots(window);
         tbb::task_arena arena(static_cast<int>(workers));
@@ -234,7 +245,8 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
             deliver(buffer);
         }
     };
-    run_items(items, options.threads, impl_->values_in({0, 0, f.width, f.height}), body);
+    run_items(items, options.threads,
+              detail::saturated_product({f.width, f.height, spp, columns}), body);
 }
 
 namespace {
@@ -284,7 +296,8 @@ void interleave(const film_config& film, const sample_layout& layout, uint32_t f
                                     std::to_string(uint64_t{first_row} + rows) +
                                     ") must be non-empty and inside the film's " +
                                     std::to_string(film.height) + " rows");
-    const uint64_t needed = uint64_t{rows} * width * spp * columns;
+    const uint64_t needed = detail::checked_product(
+        {rows, width, spp, columns}, "the rows' values (rows x width x spp x columns)");
     if (out.size() != needed)
         throw std::invalid_argument("the output holds " + std::to_string(out.size()) +
                                     " values, rows " + std::to_string(first_row) + "+" +

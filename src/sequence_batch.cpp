@@ -14,6 +14,12 @@ namespace strata {
 
 namespace {
 
+/// Whether indices first .. first + count - 1 are all below `limit`, without forming first + count
+/// (which wraps for the last 64-bit index).
+constexpr bool indices_below(uint64_t first, uint64_t count, uint64_t limit) {
+    return count == 0 || (first < limit && count - 1 < limit - first);
+}
+
 /// The kernel plan, or false when the request needs the scalar reference.
 bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
                kernels::sequence_plan& plan) {
@@ -42,7 +48,8 @@ bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
         break;
     }
     const radical_inverse_spec& r = spec.radical;
-    if (r.scramble != digit_scramble::none || first + count > (uint64_t{1} << 32)) return false;
+    if (r.scramble != digit_scramble::none || !indices_below(first, count, uint64_t{1} << 32))
+        return false;
     if (r.base == 2 && r.fold == digit_fold::none) { // base 2 is van der Corput
         plan.kind = kernels::sequence_kind::van_der_corput;
         return true;
@@ -70,16 +77,18 @@ bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
 void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<uint32_t> out,
                            std::string_view isa) {
     const uint64_t count = out.size();
-    if (first + count < first) throw std::invalid_argument("first + count overflows 64 bits");
+    // The last index is first + count - 1, which may be 2^64 - 1 itself.
+    if (count > 0 && count - 1 > UINT64_MAX - first)
+        throw std::invalid_argument("first + count - 1, the last index, must be at most 2^64 - 1");
     switch (spec.kind) {
     case sequence_kind::van_der_corput:
     case sequence_kind::sobol2:
-        if (first + count > (uint64_t{1} << 32))
+        if (!indices_below(first, count, uint64_t{1} << 32))
             throw std::invalid_argument("32-bit van der Corput and Sobol' indices must be below "
                                         "2^32 (use the 64-bit scalar functions beyond)");
         break;
     case sequence_kind::hammersley_first:
-        if (spec.total == 0 || first + count > spec.total)
+        if (spec.total == 0 || !indices_below(first, count, spec.total))
             throw std::invalid_argument(
                 "hammersley_first needs first + count <= total, total >= 1");
         break;

@@ -11,7 +11,11 @@
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
+#include <oneapi/tbb/info.h>
+
 #include <atomic>
+#include <climits>
+#include <functional>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -326,3 +330,168 @@ TEST(Boundaries, EverySamplerHasOneTableRow) {
 }
 
 } // namespace
+
+namespace size_products {
+
+/// The films at the documented maximum (2^20 x 2^20 pixels, 2^24 spp) of every sampler that
+/// accepts one, with 2 and 5 columns: whole films of 2^65 and more values.
+std::vector<engine> films_at_the_maximum() {
+    std::vector<engine> out;
+    scene_request camera;
+    camera.lens = camera.time = true;
+    for (sampler_kind kind : all_samplers())
+        for (const scene_request& request : {scene_request{}, camera}) {
+            film_config f = film_of(kind, max_spp, max_film_side, max_film_side);
+            try {
+                out.emplace_back(f, request);
+            } catch (const std::invalid_argument&) {
+                // sobol and zsobol bound their index bits (2m + log2 spp <= 52)
+            }
+        }
+    return out;
+}
+
+} // namespace size_products
+
+TEST(Boundaries, SizeProductsAtTheDocumentedMaximumAreRefusedNotWrapped) {
+    // Guard: every product of rows, width, spp and columns is overflow-checked
+    // (src/checked_size.hpp).  rows x width x spp x columns wrapped to 0 in 64 bits, so
+    // fill_interleaved(0, 2^20, empty span) wrote through an empty span (SIGSEGV), fill_tile_fixed
+    // of the whole film into an empty span returned, and generate() with huge tiles delivered one
+    // whole-film tile of 0 values.
+    const std::vector<engine> films = size_products::films_at_the_maximum();
+    ASSERT_GE(films.size(), 8u) << "too few samplers accept the maximum film to test the class";
+    const tile_rect whole{0, 0, max_film_side, max_film_side};
+    for (const engine& e : films) {
+        SCOPED_TRACE(std::string(sampler_name(e.film().sampler)) + " with " +
+                     std::to_string(e.layout().columns.size()) + " columns");
+        const uint64_t columns = e.layout().columns.size();
+        EXPECT_THROW(e.fill_interleaved(0, max_film_side, std::span<float>()),
+                     std::invalid_argument);
+        EXPECT_THROW(e.fill_interleaved_fixed(0, max_film_side, std::span<uint32_t>()),
+                     std::invalid_argument);
+        EXPECT_THROW(e.fill_interleaved(0, 1, std::span<float>()), std::invalid_argument);
+        EXPECT_THROW(e.fill_tile_fixed(whole, std::span<uint32_t>()), std::invalid_argument);
+        tile_buffer t;
+        EXPECT_THROW(e.fill_tile(whole, t), std::invalid_argument);
+        EXPECT_THROW(e.fill_samples(whole, 0, max_spp, t), std::invalid_argument);
+        // One pixel of the film: representable, and exactly that many values.
+        e.fill_samples({max_film_side - 1, max_film_side - 1, 1, 1}, max_spp - 64, 64, t);
+        EXPECT_EQ(t.values.size(), 64 * columns);
+        // Huge tiles are split until one fits the buffer bound: the first tile delivered holds
+        // what its rectangle and sample range say, never a wrapped count.
+        for (uint32_t side : {UINT32_MAX, max_film_side}) {
+            generate_options o;
+            o.tile_width = o.tile_height = side;
+            o.threads = 1;
+            o.max_tile_values = 4096; // small first tiles: the test is the split, not the speed
+            struct stop {};
+            try {
+                e.generate(o, [&](const tile_buffer& tile) {
+                    const uint64_t expected =
+                        uint64_t{tile.rect.width} * tile.rect.height * tile.spp * tile.columns;
+                    EXPECT_GT(tile.values.size(), 0u);
+                    EXPECT_EQ(tile.values.size(), expected);
+                    EXPECT_LE(tile.values.size(), o.max_tile_values);
+                    throw stop{};
+                });
+                ADD_FAILURE() << "generate delivered no tile";
+            } catch (const stop&) {
+            }
+        }
+        // A work list longer than 2^64 items (one value per buffer) cannot be represented.
+        generate_options tiny;
+        tiny.max_tile_values = 1;
+        if (columns > 1)
+            EXPECT_THROW(e.generate(tiny, [](const tile_buffer&) {}), std::invalid_argument);
+    }
+}
+
+TEST(Boundaries, BuffersAreBoundedByTheCoresWhateverThreadsAsks) {
+    // Guard: the worker count is min(threads, cores) in 64 bits.  threads above INT_MAX became
+    // negative as an int, and the in-order window held the whole film (530 MB for 2048^2 x 16 spp).
+    const engine e(film_of(sampler_kind::halton, 4, 64, 64), {});
+    const uint64_t cores = std::max(1, tbb::info::default_concurrency());
+    for (uint32_t threads : {0u, 1u, 2u, static_cast<uint32_t>(cores) + 1, 1024u,
+                             uint32_t{INT32_MAX}, uint32_t{INT32_MAX} + 1, UINT32_MAX})
+        for (bool in_order : {true, false}) {
+            generate_options o;
+            o.threads = threads;
+            o.in_order = in_order;
+            o.tile_width = 64;
+            o.tile_height = 1;
+            std::mutex m;
+            std::set<const tile_buffer*> buffers;
+            uint64_t tiles = 0;
+            e.generate(o, [&](const tile_buffer& t) {
+                std::lock_guard lock(m);
+                buffers.insert(&t);
+                ++tiles;
+            });
+            EXPECT_EQ(tiles, 64u);
+            // in order: a window of two buffers per worker; otherwise one per worker.
+            EXPECT_LE(buffers.size(), (in_order ? 2 : 1) * cores)
+                << "threads " << threads << (in_order ? " in order" : "");
+        }
+}
+
+TEST(Boundaries, SequenceBatchesReachTheLastIndexOfTheirDomain) {
+    // Guard: the domain checks never form first + count.  fill_sequence_fixed32(first = 2^64 - 1,
+    // count = 1), a radical inverse's valid last index, was refused as an overflow.
+    struct domain {
+        sequence_spec spec;
+        uint64_t end; // one past the last index; 0 for 2^64
+        std::function<uint32_t(uint64_t)> scalar;
+    };
+    std::vector<domain> domains;
+    sequence_spec vdc;
+    vdc.kind = sequence_kind::van_der_corput;
+    domains.push_back({vdc, uint64_t{1} << 32, [](uint64_t i) {
+                           return van_der_corput32(static_cast<uint32_t>(i));
+                       }});
+    sequence_spec s2;
+    s2.kind = sequence_kind::sobol2;
+    domains.push_back(
+        {s2, uint64_t{1} << 32, [](uint64_t i) { return sobol2_32(static_cast<uint32_t>(i)); }});
+    sequence_spec hf;
+    hf.kind = sequence_kind::hammersley_first;
+    hf.total = 1000;
+    domains.push_back({hf, 1000, [](uint64_t i) { return hammersley_first_fixed32(i, 1000); }});
+    sequence_spec sob;
+    sob.kind = sequence_kind::sobol;
+    sob.dimension = 3;
+    domains.push_back({sob, sobol_index_limit, [](uint64_t i) { return sobol32(i, 3); }});
+    for (uint32_t base : {2u, 3u, 7u, 65521u, 131071u})
+        for (digit_fold fold : {digit_fold::none, digit_fold::zaremba}) {
+            sequence_spec r;
+            r.kind = sequence_kind::radical_inverse;
+            r.radical.base = base;
+            r.radical.fold = fold;
+            domains.push_back(
+                {r, 0, [r](uint64_t i) { return radical_inverse_fixed32(r.radical, i); }});
+        }
+    for (const domain& d : domains) {
+        SCOPED_TRACE("kind " + std::to_string(static_cast<int>(d.spec.kind)) + " base " +
+                     std::to_string(d.spec.radical.base));
+        const uint64_t last = d.end - 1; // 2^64 - 1 for end 0
+        for (const std::string& isa : {std::string("scalar"), default_isa()}) {
+            std::vector<uint32_t> out(3);
+            ASSERT_NO_THROW(fill_sequence_fixed32(d.spec, last, std::span(out).first(1), isa));
+            EXPECT_EQ(out[0], d.scalar(last)) << isa;
+            ASSERT_NO_THROW(fill_sequence_fixed32(d.spec, last - 2, out, isa));
+            for (uint64_t k = 0; k < 3; ++k)
+                EXPECT_EQ(out[k], d.scalar(last - 2 + k)) << isa;
+            EXPECT_THROW(fill_sequence_fixed32(d.spec, last, std::span(out).first(2), isa),
+                         std::invalid_argument);
+            EXPECT_THROW(fill_sequence_fixed32(d.spec, last - 1, out, isa), std::invalid_argument);
+            EXPECT_NO_THROW(fill_sequence_fixed32(d.spec, UINT64_MAX, std::span<uint32_t>(), isa));
+        }
+    }
+    // First principles: base 2 reverses the bits, so index 2^64 - 1 is 0.111...1 (32 ones).
+    sequence_spec base2;
+    base2.kind = sequence_kind::radical_inverse;
+    base2.radical.base = 2;
+    uint32_t v = 0;
+    fill_sequence_fixed32(base2, UINT64_MAX, std::span(&v, 1));
+    EXPECT_EQ(v, 0xFFFFFFFFu);
+}

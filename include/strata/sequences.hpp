@@ -161,7 +161,9 @@ struct sequence_spec {
 /// @param isa "auto" or an implementation name.
 /// @throws std::invalid_argument when an index leaves the sequence's domain (van der Corput and
 ///         Sobol': first + count <= 2^32; hammersley_first: first + count <= total; sobol:
-///         first + count <= 2^52, dimension < 1024) or the base is not a prime below 131072.
+///         first + count <= 2^52, dimension < 1024; radical inverses: any 64-bit index, the last
+///         one, first + count - 1, up to 2^64 - 1 included) or the base is not a prime below
+///         131072.  An empty `out` is valid at any `first`.
 void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<uint32_t> out,
                            std::string_view isa = "auto");
 
