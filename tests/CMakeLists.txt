@@ -21,6 +21,7 @@ add_executable(strata_tests
   test_scene.cpp
   test_boundaries.cpp
   test_hostile_cli.cpp
+  test_nothing_lost.cpp
   test_sobol.cpp
   test_sobol_samplers.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)

@@ -191,4 +191,106 @@ TEST(Renderer, ImagesRoundTripAndPngsAreEncoded) {
     EXPECT_THROW(render::rmse(img, render::image{1, 1, {0}}), std::invalid_argument);
 }
 
+TEST(Scenes, TextAfterANulByteIsNotIgnored) {
+    // Guard: parse_scene refuses any NUL byte.  nlohmann's parser stopped at the first one, so
+    // garbage after it was accepted where the same garbage without it is refused.
+    const std::string valid = R"({"lights": [{"type": "point", "position": [0, 1, 0]}],
+                                  "surfaces": []})";
+    ASSERT_NO_THROW(parse_scene(valid));
+    for (const std::string& tail : {std::string("garbage"), std::string("}"), std::string()}) {
+        const std::string text = valid + std::string(1, '\0') + tail;
+        try {
+            parse_scene(text);
+            ADD_FAILURE() << "accepted a NUL byte followed by '" << tail << "'";
+        } catch (const scene_error& e) {
+            EXPECT_NE(std::string(e.what()).find("NUL byte at offset " +
+                                                 std::to_string(valid.size())),
+                      std::string::npos)
+                << e.what();
+        }
+        if (!tail.empty()) {
+            EXPECT_THROW(parse_scene(valid + tail), scene_error);
+        }
+    }
+    // Inside a string too: a NUL there is no JSON text either.
+    EXPECT_THROW(parse_scene(std::string("{\"film\": {\"sampler\": \"zero-two\0\"}}", 36)),
+                 scene_error);
+}
+
+TEST(Scenes, DirectionsOfAnyFiniteMagnitudeRenderTheSameImage) {
+    // Guard: directions (camera.up, plane and disk normals) are scaled by an exact power of two at
+    // parse time.  A normal of [0, 1e200, 0] overflowed in its length (an all-black image), and
+    // one of [0, 1e-200, 0] underflowed to "must not be zero".
+    const std::string base = R"({
+        "film": {"width": 12, "height": 8, "spp": 2, "sampler": "stratified"},
+        "camera": {"position": [0, 1, -4], "look_at": [0, 0.6, 10], "up": [0, UP, 0]},
+        "lights": [{"type": "point", "position": [0, 10, 4], "intensity": 220}],
+        "surfaces": [
+            {"type": "plane", "point": [0, 0, 0], "normal": [0, PLANE, 0], "texture": "checker"},
+            {"type": "disk", "center": [0, 0.5, 3], "normal": [0, 0, -DISK], "radius": 0.5}
+        ]
+    })";
+    auto scene_with = [&](const std::string& key, const std::string& value) {
+        std::string text = base;
+        for (const std::string k : {"UP", "PLANE", "DISK"})
+            text.replace(text.find(k), k.size(), k == key ? value : "1");
+        return parse_scene(text);
+    };
+    render::render_options one;
+    one.threads = 1;
+    const render::image expected = render::render_scene(scene_with("", ""), one);
+    ASSERT_GT(render::rmse(expected, render::image{12, 8, std::vector<float>(96, 0.0f)}), 0.01);
+    for (const std::string key : {"UP", "PLANE", "DISK"})
+        for (const std::string value :
+             {"1e200", "1e308", "1.7976931348623157e308", "1e-200", "4.9e-324", "3"}) {
+            SCOPED_TRACE(key + " = " + value);
+            scene s;
+            ASSERT_NO_THROW(s = scene_with(key, value));
+            EXPECT_EQ(render::render_scene(s, one).pixels, expected.pixels);
+        }
+    // Zero is still refused, with the key named.
+    try {
+        scene_with("PLANE", "0");
+        ADD_FAILURE() << "a zero normal was accepted";
+    } catch (const scene_error& e) {
+        EXPECT_NE(std::string(e.what()).find("surfaces[0].normal: must not be zero"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(Scenes, PointsAndDisplacementsOutsideTheBoundAreRefusedByKey) {
+    // Guard: positions, centres, edges and velocities are bounded like every other coordinate
+    // (1e6): a point of 1e200 made the products of the renderer overflow.
+    const std::string light = R"({"type": "point", "position": [0, 5, 0]})";
+    const std::string plane = R"({"type": "plane", "point": [0, 0, 0]})";
+    const std::pair<std::string, std::string> cases[] = {
+        {R"({"camera": {"position": [0, 1e200, 0]}, "lights": [)" + light +
+             "], \"surfaces\": [" + plane + "]}",
+         "camera.position: expected numbers in [-1e+06, 1e+06]"},
+        {R"({"camera": {"look_at": [1e7, 0, 0]}, "lights": [)" + light + "], \"surfaces\": [" +
+             plane + "]}",
+         "camera.look_at: expected numbers in"},
+        {R"({"lights": [{"type": "point", "position": [0, -1e300, 0]}], "surfaces": [)" + plane +
+             "]}",
+         "lights[0].position: expected numbers in"},
+        {R"({"lights": [{"type": "area", "center": [0, 2, 0], "edge_u": [1e200, 0, 0]}],
+             "surfaces": [)" +
+             plane + "]}",
+         "lights[0].edge_u: expected numbers in"},
+        {R"({"lights": [)" + light +
+             R"(], "surfaces": [{"type": "sphere", "center": [0, 0, 0], "velocity": [0, 0, 1e9]}]})",
+         "surfaces[0].velocity: expected numbers in"},
+    };
+    for (const auto& [text, needle] : cases) {
+        try {
+            parse_scene(text);
+            ADD_FAILURE() << "accepted: " << text;
+        } catch (const scene_error& e) {
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+                << "message: " << e.what() << "\nexpected: " << needle;
+        }
+    }
+}
+
 } // namespace

@@ -217,7 +217,7 @@ staged_file::staged_file(std::string final_path) : final_path_(std::move(final_p
         const int error = errno;
         release_slot(slot_);
         slot_ = -1;
-        if (error != EEXIST) fail("cannot create a file in", directory, error);
+        if (error != EEXIST) fail("cannot write", final_path_, error);
     }
     throw std::runtime_error("cannot create a temporary file in '" + directory +
                              "': 100 random names were taken");
