@@ -209,6 +209,7 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
                      static_cast<uint32_t>(std::min(chunk_samples, spp - first))},
                     buffer);
     };
+    const std::stop_token& stop = options.stop;
     auto deliver = [&](const tile_buffer& buffer) {
         consumer(buffer);
         // Counted only for a progress report: a shared counter costs a cache line's round trip
@@ -222,6 +223,7 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
         std::vector<tile_buffer> slots(window);
         tbb::task_arena arena(static_cast<int>(workers));
         for (uint64_t first = 0; first < items; first += window) {
+            if (stop.stop_requested()) throw cancelled();
             const uint64_t count = std::min(window, items - first);
             if (workers == 1 || count == 1)
                 for (uint64_t i = 0; i < count; ++i)
@@ -231,22 +233,31 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
                     tbb::parallel_for(uint64_t{0}, count,
                                       [&](uint64_t i) { fill_item(first + i, slots[i]); });
                 });
-            for (uint64_t i = 0; i < count; ++i)
+            for (uint64_t i = 0; i < count; ++i) {
+                if (stop.stop_requested()) throw cancelled();
                 deliver(slots[i]);
+            }
         }
         return;
     }
 
     tbb::enumerable_thread_specific<tile_buffer> buffers;
+    std::atomic<bool> abandoned{false};
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
         tile_buffer& buffer = buffers.local();
         for (uint64_t item = range.begin(); item != range.end(); ++item) {
+            if (stop.stop_requested()) {
+                abandoned.store(true, std::memory_order_relaxed);
+                return;
+            }
             fill_item(item, buffer);
             deliver(buffer);
         }
     };
+    if (stop.stop_requested()) throw cancelled();
     run_items(items, options.threads,
               detail::saturated_product({f.width, f.height, spp, columns}), body);
+    if (abandoned.load()) throw cancelled();
 }
 
 namespace {
@@ -289,7 +300,8 @@ void scatter_planes(const T* planes, uint64_t plane, uint64_t columns, uint64_t 
 /// interleaved output: segments of at most `budget` values, a pixel above it in sample chunks.
 template <class T, class Fill>
 void interleave(const film_config& film, const sample_layout& layout, uint32_t first_row,
-                uint32_t rows, std::span<T> out, uint32_t threads, Fill fill) {
+                uint32_t rows, std::span<T> out, uint32_t threads, const std::stop_token& stop,
+                Fill fill) {
     const uint64_t spp = layout.spp, columns = layout.columns.size(), width = film.width;
     if (rows == 0 || uint64_t{first_row} + rows > film.height)
         throw std::invalid_argument("rows [" + std::to_string(first_row) + ", " +
@@ -313,9 +325,14 @@ void interleave(const film_config& film, const sample_layout& layout, uint32_t f
     const uint64_t segments = (width + segment - 1) / segment, chunks = (spp + chunk - 1) / chunk;
     const uint64_t items = uint64_t{rows} * segments * chunks;
     tbb::enumerable_thread_specific<std::vector<T>> planes;
+    std::atomic<bool> abandoned{false};
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
         std::vector<T>& buffer = planes.local();
         for (uint64_t item = range.begin(); item != range.end(); ++item) {
+            if (stop.stop_requested()) {
+                abandoned.store(true, std::memory_order_relaxed);
+                return;
+            }
             const uint64_t row = item / (segments * chunks), rest = item % (segments * chunks);
             const uint64_t x0 = (rest / chunks) * segment, first = (rest % chunks) * chunk;
             const tile_rect rect{static_cast<uint32_t>(x0), static_cast<uint32_t>(first_row + row),
@@ -330,27 +347,29 @@ void interleave(const film_config& film, const sample_layout& layout, uint32_t f
             scatter_planes(buffer.data(), plane, columns, rect.width, count, per_pixel, dst);
         }
     };
+    if (stop.stop_requested()) throw cancelled();
     run_items(items, threads, needed, body);
+    if (abandoned.load()) throw cancelled();
 }
 
 } // namespace
 
 void engine::fill_interleaved(uint32_t first_row, uint32_t rows, std::span<float> out,
-                              uint32_t threads) const {
+                              uint32_t threads, std::stop_token stop) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
-    interleave(self.film, self.layout, first_row, rows, out, threads,
+    interleave(self.film, self.layout, first_row, rows, out, threads, stop,
                [&](const tile_rect& rect, dispatch::sample_range samples, std::span<float> planes) {
                    self.implementation->fill_float(self.prepared, rect, samples, planes);
                });
 }
 
 void engine::fill_interleaved_fixed(uint32_t first_row, uint32_t rows, std::span<uint32_t> out,
-                                    uint32_t threads) const {
+                                    uint32_t threads, std::stop_token stop) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
     interleave(
-        self.film, self.layout, first_row, rows, out, threads,
+        self.film, self.layout, first_row, rows, out, threads, stop,
         [&](const tile_rect& rect, dispatch::sample_range samples, std::span<uint32_t> planes) {
             self.implementation->fill_fixed(self.prepared, rect, samples, planes);
         });

@@ -158,7 +158,8 @@ TEST_F(Cli, HugeRequestsAreRefusedUpFront) {
 TEST_F(Cli, RuntimeFailureLeavesNoFiles) {
     const result r = run("generate --out " + path("missing/dir/film.npy"));
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("cannot create"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cannot write '" + path("missing/dir/film.npy") + "'"), std::string::npos)
+        << r.err;
     EXPECT_TRUE(outputs().empty());
 }
 

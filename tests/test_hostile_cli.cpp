@@ -185,7 +185,7 @@ TEST_F(HostileCli, EveryDocumentedLimitWorksAtTheLimitAndIsRefusedOnePast) {
     // The renderer: images up to 2^28 pixels (its own bound, beside the film's).
     const std::string scene = std::string(STRATA_SOURCE_DIR) + "/examples/scenes/soft-shadows.json";
     result r =
-        run("render --scene " + scene + " --width 1048576 --height 257 --out " + path("r.png"));
+        run("render --scene " + scene + " --width 1000000 --height 269 --out " + path("r.png"));
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("at most 2^28 pixels"), std::string::npos) << r.err;
     r = run("render --scene " + scene +

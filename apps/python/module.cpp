@@ -10,8 +10,15 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
+#include <mutex>
 #include <optional>
+#include <stop_token>
+#include <thread>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,20 +47,99 @@ bool wants_fixed(const py::object& dtype) {
                          std::string(py::str(py::handle(d))));
 }
 
+/// One array size: any Python integer or integer-like (numpy.int64: __index__), in
+/// [1, max_array_size].  Compared as Python integers, so 2**70 is out of range, not an overflow.
+uint32_t array_size(py::handle item, const char* name) {
+    if (!PyIndex_Check(item.ptr()) || PyBool_Check(item.ptr()))
+        throw py::type_error(std::string(name) + " must hold integers, got " +
+                             std::string(py::str(py::type::of(item))));
+    const py::int_ n = py::reinterpret_steal<py::int_>(PyNumber_Index(item.ptr()));
+    if (!n) throw py::error_already_set();
+    const py::int_ low(1), high(strata::max_array_size);
+    if (n < low || n > high)
+        throw py::value_error(std::string(name) + " sizes must be in [1, " +
+                              std::to_string(strata::max_array_size) + "], got " +
+                              std::string(py::str(py::handle(n))).substr(0, 100));
+    return n.cast<uint32_t>();
+}
+
 std::vector<uint32_t> array_sizes(const py::object& sizes, const char* name) {
+    if (!py::isinstance<py::iterable>(sizes) || py::isinstance<py::str>(sizes))
+        throw py::type_error(std::string(name) + " must be a sequence of integers, got " +
+                             std::string(py::str(py::type::of(sizes))));
     std::vector<uint32_t> out;
     for (const py::handle item : sizes) {
-        if (!py::isinstance<py::int_>(item))
-            throw py::type_error(std::string(name) + " must hold integers, got " +
-                                 std::string(py::str(py::type::of(item))));
-        const long long n = item.cast<long long>();
-        if (n < 1 || n > strata::max_array_size)
-            throw py::value_error(std::string(name) + " sizes must be in [1, " +
-                                  std::to_string(strata::max_array_size) + "], got " +
-                                  std::to_string(n));
-        out.push_back(static_cast<uint32_t>(n));
+        out.push_back(array_size(item, name));
+        if (out.size() > strata::max_arrays)
+            throw py::value_error(std::string(name) + " may hold at most " +
+                                  std::to_string(strata::max_arrays) + " sizes");
     }
     return out;
+}
+
+/// Run `work(stop_token)` with the GIL released so that Ctrl-C is honoured while it runs: the
+/// work goes to a thread of its own, and this thread wakes every 10 ms to let Python run its
+/// signal handlers (PyErr_CheckSignals).  When one raises (KeyboardInterrupt), the work is
+/// stopped through its token, waited for, and the exception re-raised with a note when an
+/// output given by the caller was left partly filled.  Small work runs inline: a thread costs
+/// tens of microseconds.
+template <class Work>
+void run_interruptibly(uint64_t values, bool caller_output, Work work) {
+    constexpr uint64_t inline_values = uint64_t{1} << 20;
+    if (values <= inline_values) {
+        py::gil_scoped_release unlocked;
+        work(std::stop_token{});
+        return;
+    }
+    std::stop_source stop;
+    std::exception_ptr failure;
+    std::mutex m;
+    std::condition_variable done_signal;
+    bool done = false, interrupted = false;
+    {
+        py::gil_scoped_release unlocked;
+        std::thread worker([&] {
+            try {
+                work(stop.get_token());
+            } catch (...) {
+                failure = std::current_exception();
+            }
+            std::lock_guard lock(m);
+            done = true;
+            done_signal.notify_all();
+        });
+        for (;;) {
+            {
+                std::unique_lock lock(m);
+                if (done_signal.wait_for(lock, std::chrono::milliseconds(10), [&] { return done; }))
+                    break;
+            }
+            py::gil_scoped_acquire locked;
+            if (PyErr_CheckSignals() != 0) { // a handler raised; the error stays set
+                interrupted = true;
+                stop.request_stop();
+                break;
+            }
+        }
+        worker.join();
+    }
+    if (interrupted) {
+        if (caller_output) {
+            PyObject *type = nullptr, *value = nullptr, *trace = nullptr;
+            PyErr_Fetch(&type, &value, &trace);
+            PyErr_NormalizeException(&type, &value, &trace);
+            if (value != nullptr && PyObject_HasAttrString(value, "add_note")) {
+                PyObject* note = PyObject_CallMethod(
+                    value, "add_note", "s",
+                    "strata: the call was interrupted; out= is partly filled and must not be used");
+                Py_XDECREF(note);
+                PyErr_Clear();
+            }
+            PyErr_Restore(type, value, trace);
+        }
+        throw py::error_already_set();
+    }
+    if (failure) std::rethrow_exception(failure);
 }
 
 /// A film and its engine (a strata.Film).
@@ -164,15 +250,14 @@ class film {
         }
         const size_t values = static_cast<size_t>(target.size());
         void* data = target.mutable_data();
-        {
-            py::gil_scoped_release unlocked;
+        run_interruptibly(values, !out.is_none(), [&](std::stop_token stop) {
             if (fixed)
                 engine_.fill_interleaved_fixed(
-                    first, count, std::span(static_cast<uint32_t*>(data), values), threads);
+                    first, count, std::span(static_cast<uint32_t*>(data), values), threads, stop);
             else
                 engine_.fill_interleaved(first, count, std::span(static_cast<float*>(data), values),
-                                         threads);
-        }
+                                         threads, stop);
+        });
         return target;
     }
 
@@ -206,14 +291,51 @@ py::array points(const std::string& sequence, uint64_t count, uint64_t start, ui
     py::array out = single ? py::array(py::dtype::of<float>(), shape)
                            : py::array(py::dtype::of<double>(), shape);
     void* data = out.mutable_data();
-    {
-        py::gil_scoped_release unlocked;
-        if (single)
-            strata::apps::fill_points(r, 0, count, static_cast<float*>(data));
-        else
-            strata::apps::fill_points(r, 0, count, static_cast<double*>(data));
-    }
+    // Blocks of about 2^20 values, so that a stop is seen within milliseconds.
+    const uint64_t block = std::max<uint64_t>(1, (uint64_t{1} << 20) / std::max<uint64_t>(dims, 1));
+    run_interruptibly(count * dims, false, [&](std::stop_token stop) {
+        for (uint64_t first = 0; first < count && !stop.stop_requested(); first += block) {
+            const uint64_t rows = std::min(block, count - first);
+            if (single)
+                strata::apps::fill_points(r, first, rows, static_cast<float*>(data) + first * dims);
+            else
+                strata::apps::fill_points(r, first, rows, static_cast<double*>(data) + first * dims);
+        }
+    });
     return out;
+}
+
+/// The strata.Film behind `self`, or TypeError.  pybind11 gives an object made by Film.__new__
+/// alone (no __init__) raw, unconstructed memory for its C++ value, so every method and property
+/// of Film goes through here (on_film) instead of trusting its `self`.
+bool initialised(py::handle self) {
+    auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
+    const auto v_h =
+        instance->get_value_and_holder(py::detail::get_type_info(typeid(film)), false);
+    return v_h && v_h.holder_constructed();
+}
+
+const film& live(py::handle self) {
+    if (!py::isinstance<film>(self))
+        throw py::type_error("expected a strata.Film, got " +
+                             std::string(py::str(py::type::of(self))));
+    if (!initialised(self))
+        throw py::type_error("this strata.Film is not initialised (made by Film.__new__ without "
+                             "__init__): create it with strata.Film(...) or "
+                             "strata.Film.from_scene(path)");
+    return self.cast<const film&>();
+}
+
+/// A function of a film as a method that checks its `self` first (see live()).
+template <class R, class... A>
+auto on_film(R (*fn)(const film&, A...)) {
+    return [fn](py::handle self, A... a) -> R { return fn(live(self), std::forward<A>(a)...); };
+}
+template <class R, class... A>
+auto on_film(R (film::*fn)(A...) const) {
+    return [fn](py::handle self, A... a) -> R {
+        return (live(self).*fn)(std::forward<A>(a)...);
+    };
 }
 
 } // namespace
@@ -234,7 +356,7 @@ PYBIND11_MODULE(_strata, m) {
         },
         "The implementations this CPU runs (\"scalar\" is the reference).");
 
-    py::class_<film>(m, "Film", R"(A film and its sampler: pixels x samples x dimensions.
+    auto film_class = py::class_<film>(m, "Film", R"(A film and its sampler: pixels x samples x dimensions.
 
 Only the dimensions the scene calls for become columns: image.x, image.y, then lens.u, lens.v
 (lens=True), time (time=True), then the integrator arrays in request order.)")
@@ -245,53 +367,75 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
              py::arg("randomize") = "default", py::arg("jitter") = true, py::arg("isa") = "auto")
         .def_static("from_scene", &film::from_scene, py::arg("path"), py::arg("isa") = "auto",
                     "The film and the dimensions a scene file calls for.")
-        .def_property_readonly("columns", &film::columns, "Column names, in output order.")
+        .def_property_readonly("columns", on_film(&film::columns), "Column names, in output order.")
         .def(
             "column",
-            [](const film& f, const std::string& name) { return f.get().layout().index_of(name); },
+            on_film(+[](const film& f, const std::string& name) {
+                try {
+                    return f.get().layout().index_of(name);
+                } catch (const std::out_of_range& e) {
+                    throw py::value_error(e.what());
+                }
+            }),
             py::arg("name"), "The index of a column (KeyError-free: ValueError when absent).")
         .def_property_readonly(
-            "spp", [](const film& f) { return f.get().layout().spp; },
+            "spp", on_film(+[](const film& f) { return f.get().layout().spp; }),
             "Effective samples per pixel (rounded up where a sampler needs).")
         .def_property_readonly(
             "strata",
-            [](const film& f) {
+            on_film(+[](const film& f) {
                 return py::make_tuple(f.get().layout().strata_x, f.get().layout().strata_y);
-            },
+            }),
             "stratified: the (nx, ny) strata of 2D camera dimensions.")
         .def_property_readonly(
-            "warnings", [](const film& f) { return f.get().layout().warnings; },
+            "warnings", on_film(+[](const film& f) { return f.get().layout().warnings; }),
             "Roundings applied to the request.")
         .def_property_readonly(
-            "isa", [](const film& f) { return std::string(f.get().isa()); },
+            "isa", on_film(+[](const film& f) { return std::string(f.get().isa()); }),
             "The implementation in use.")
-        .def_property_readonly("width", [](const film& f) { return f.get().film().width; })
-        .def_property_readonly("height", [](const film& f) { return f.get().film().height; })
+        .def_property_readonly("width", on_film(+[](const film& f) { return f.get().film().width; }))
+        .def_property_readonly("height", on_film(+[](const film& f) { return f.get().film().height; }))
         .def_property_readonly(
             "sampler",
-            [](const film& f) { return std::string(strata::sampler_name(f.get().film().sampler)); })
+            on_film(+[](const film& f) { return std::string(strata::sampler_name(f.get().film().sampler)); }))
         .def_property_readonly("randomize",
-                               [](const film& f) {
+                               on_film(+[](const film& f) {
                                    return std::string(
                                        strata::randomize_name(f.get().film().randomize));
-                               })
-        .def_property_readonly("seed", [](const film& f) { return f.get().film().seed; })
+                               }))
+        .def_property_readonly("seed", on_film(+[](const film& f) { return f.get().film().seed; }))
         .def_property_readonly(
             "shape",
-            [](const film& f) {
+            on_film(+[](const film& f) {
                 const auto& l = f.get().layout();
                 return py::make_tuple(f.get().film().height, f.get().film().width, l.spp,
                                       l.columns.size());
-            },
+            }),
             "(height, width, spp, columns): the shape generate() returns.")
-        .def("generate", &film::generate, py::kw_only(), py::arg("threads") = 0,
+        .def("generate", on_film(&film::generate), py::kw_only(), py::arg("threads") = 0,
              py::arg("dtype") = py::module_::import("numpy").attr("float32"),
              py::arg("rows") = py::none(), py::arg("out") = py::none(),
              R"(Fill the film (or rows=slice(a, b) of it) into an array of shape (rows, W, spp, D).
 
 dtype numpy.float32 (the library's floats, never 1.0) or numpy.uint32 (the 32-bit fractions).
 out: an array of that shape and dtype, C-contiguous and writeable, filled in place.  The GIL is
-released while the engine runs on `threads` workers (0: all cores).)");
+released while the engine runs on `threads` workers (0: all cores); Ctrl-C stops it within
+milliseconds (KeyboardInterrupt).)");
+
+    // pybind11 ignores a second __init__ on a live object without a word: say so instead.
+    const py::object native_init = film_class.attr("__init__");
+    const std::string init_doc = py::str(native_init.attr("__doc__"));
+    film_class.attr("__init__") = py::cpp_function(
+        [native_init](py::handle self, py::args args, py::kwargs kwargs) {
+            if (py::isinstance<film>(self) && initialised(self))
+                throw py::type_error("strata.Film.__init__ was called on a Film that is already "
+                                     "initialised: make a new strata.Film instead");
+            native_init(self, *args, **kwargs);
+        },
+        // Not named "__init__": pybind11 gives functions of that name its constructor dispatch,
+        // which returns before the body on an object already initialised.
+        py::is_method(film_class), py::name("init_once"),
+        py::doc(init_doc.c_str()));
 
     m.def("points", &points, py::arg("sequence"), py::arg("count"), py::arg("start") = 0,
           py::arg("dims") = 1, py::arg("scramble") = "none", py::arg("seed") = 0,

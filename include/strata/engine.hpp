@@ -12,6 +12,8 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +43,16 @@ struct generate_options {
     /// window of two per worker (so up to 2 x workers buffers of max_tile_values are held).  With
     /// tile_height 1 and tile_width the film's width, film order is the order of the .npy file.
     bool in_order = false;
+    /// Cancels the walk: once a stop is requested, no further tile is started or delivered and
+    /// generate() throws strata::cancelled after the tiles in flight finish (within one tile
+    /// per worker).  A default token never stops.
+    std::stop_token stop;
+};
+
+/// Thrown by generate() and fill_interleaved() when their stop token was triggered: the work was
+/// abandoned part way, so an output filled in place holds some values and not others.
+struct cancelled : std::runtime_error {
+    cancelled() : std::runtime_error("strata: the fill was cancelled (its output is partly written)") {}
 };
 
 /// A configured sampler for one film and scene request.  Immutable and thread-safe: any number of
@@ -94,18 +106,21 @@ class engine {
     /// sample, column): the memory of a C-ordered array of shape (rows, width, spp, columns), as
     /// NumPy and strata's .npy files hold it.  Spread over `threads` workers (0: all cores), each
     /// holding one buffer of at most 2^20 values; the values equal fill_tile's bit for bit.
+    /// `stop` cancels it between segments of at most 2^20 values (so within a millisecond or so
+    /// of the request): the call then throws strata::cancelled with `out` partly written.
     /// @throws std::invalid_argument if the rows leave the film, rows is 0, or out.size() is not
-    ///         rows * width * spp * columns.
+    ///         rows * width * spp * columns (a product that cannot be represented is refused too).
     void fill_interleaved(uint32_t first_row, uint32_t rows, std::span<float> out,
-                          uint32_t threads = 0) const;
+                          uint32_t threads = 0, std::stop_token stop = {}) const;
     /// fill_interleaved with the 32-bit fractions before conversion (see convert.hpp).
     void fill_interleaved_fixed(uint32_t first_row, uint32_t rows, std::span<uint32_t> out,
-                                uint32_t threads = 0) const;
+                                uint32_t threads = 0, std::stop_token stop = {}) const;
 
     /// Stream the whole film tile by tile to `consumer`.  Memory is bounded by one tile buffer
     /// per worker thread.  Results never depend on tile size or thread count.
-    /// @throws std::invalid_argument for a zero tile size, a zero max_tile_values or an empty
-    ///         consumer.
+    /// @throws std::invalid_argument for a zero tile size, a zero max_tile_values, an empty
+    ///         consumer or a film whose work list cannot be represented; strata::cancelled when
+    ///         options.stop was triggered.
     void generate(const generate_options& options, const tile_consumer& consumer) const;
 
   private:

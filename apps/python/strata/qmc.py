@@ -40,6 +40,16 @@ class _StrataEngine(_scipy_qmc.QMCEngine):
         # Generator passed in, as scipy's engines do): reset() keeps the same sequence.
         self._strata_seed = int(self.rng.integers(0, 2**63, dtype=np.int64)) if scramble else 0
 
+    def __getattr__(self, name):
+        # Reached only for a missing attribute.  On an object made by __new__ alone (no
+        # __init__) every engine attribute is missing: say so rather than name one of them.
+        if "_strata_seed" not in self.__dict__:
+            raise AttributeError(f"this {type(self).__name__} is not initialised (made by "
+                                 f"__new__ without __init__): no attribute {name!r}",
+                                 name=name, obj=self)
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}",
+                             name=name, obj=self)
+
     def _points(self, n):
         return _strata.points(self._sequence, n, start=self.num_generated, dims=self.d,
                               scramble=self._scramble_name if self.scramble else "none",
