@@ -495,3 +495,41 @@ TEST(Boundaries, SequenceBatchesReachTheLastIndexOfTheirDomain) {
     fill_sequence_fixed32(base2, UINT64_MAX, std::span(&v, 1));
     EXPECT_EQ(v, 0xFFFFFFFFu);
 }
+
+TEST(Boundaries, AStopTokenCancelsWithinATilePerWorker) {
+    // Guard: generate() and fill_interleaved() check their stop token before every tile or
+    // segment (what Python's Ctrl-C uses).  Before, nothing could stop a long call.
+    const engine e(film_of(sampler_kind::stratified, 4, 64, 64), {});
+    for (bool in_order : {false, true})
+        for (uint32_t threads : {1u, 2u}) {
+            std::stop_source stop;
+            generate_options o;
+            o.in_order = in_order;
+            o.threads = threads;
+            o.tile_width = o.tile_height = 4; // 256 tiles
+            o.stop = stop.get_token();
+            std::atomic<uint64_t> delivered{0};
+            EXPECT_THROW(e.generate(o,
+                                    [&](const tile_buffer&) {
+                                        if (++delivered == 3) stop.request_stop();
+                                    }),
+                         cancelled);
+            // The tiles already in flight may still arrive, no more.
+            EXPECT_LE(delivered.load(), 3u + 2 * threads) << in_order << threads;
+            // An untriggered token changes nothing.
+            generate_options plain = o;
+            plain.stop = std::stop_source().get_token();
+            delivered = 0;
+            e.generate(plain, [&](const tile_buffer&) { ++delivered; });
+            EXPECT_EQ(delivered.load(), 256u);
+        }
+    std::vector<float> out(uint64_t{64} * 64 * 4 * 2, -1.0f);
+    std::stop_source stopped;
+    stopped.request_stop();
+    EXPECT_THROW(e.fill_interleaved(0, 64, out, 1, stopped.get_token()), cancelled);
+    EXPECT_EQ(out.front(), -1.0f) << "a stop requested before the call writes nothing";
+    std::vector<uint32_t> fixed(out.size());
+    EXPECT_THROW(e.fill_interleaved_fixed(0, 64, fixed, 2, stopped.get_token()), cancelled);
+    EXPECT_NO_THROW(e.fill_interleaved(0, 64, out, 2, std::stop_source().get_token()));
+    EXPECT_GE(out.front(), 0.0f);
+}

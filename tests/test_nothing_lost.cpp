@@ -166,6 +166,16 @@ TEST_F(NothingLost, SignalsThatEndTheProcessLeaveNoTemporary) {
         EXPECT_EQ(WEXITSTATUS(status), 128 + signal_number);
         EXPECT_TRUE(outputs().empty()) << outputs().front();
     }
+    // Faults sent by kill: the temporaries go, then the default action (the process dies of
+    // the signal).  SIGSEGV, SIGBUS and SIGFPE are left out: under AddressSanitizer its own
+    // handlers take them, as they should.
+    for (int signal_number : {SIGABRT, SIGILL, SIGTRAP, SIGSYS}) {
+        SCOPED_TRACE(strsignal(signal_number));
+        const int status = signal_long_run(path("fault.npy"), signal_number);
+        ASSERT_TRUE(WIFSIGNALED(status));
+        EXPECT_EQ(WTERMSIG(status), signal_number);
+        EXPECT_TRUE(outputs().empty()) << outputs().front();
+    }
     // ulimit -f: killed by SIGXFSZ (exit 153, no message) with a temporary left behind.
     for (const std::string& command :
          {std::string("generate --width 256 --height 256 --spp 16 --out big.npy"),

@@ -42,6 +42,19 @@ void on_interrupt(int signal_number) {
     _exit(128 + signal_number);
 }
 
+/// A fault (or its signal sent by kill): the temporaries go, then the signal's default action
+/// (a core dump, the status a debugger and the shell expect) runs as it would have.
+void on_fault(int signal_number) {
+    for (int i = 0; i < max_live; ++i)
+        if (live[i]) unlink(live_path[i]);
+    signal(signal_number, SIG_DFL);
+    raise(signal_number); // pending until the handler returns, then the default action
+}
+
+/// The faults: their default action dumps core.  Handled only where nothing else (a sanitizer's
+/// runtime) already handles them.
+constexpr int fault_signals[] = {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGSYS};
+
 /// The signals whose default action ends the process and that can be caught: the cleanup
 /// handler's set, and the set publish() holds while it renames.  SIGXFSZ is not among them: it is
 /// ignored instead, so that a write past `ulimit -f` fails with EFBIG and is reported.
@@ -358,6 +371,16 @@ void install_interrupt_cleanup() {
         struct sigaction current {};
         if (sigaction(s, nullptr, &current) != 0 || current.sa_handler == SIG_IGN) continue;
         sigaction(s, &action, nullptr);
+    }
+    struct sigaction fault {};
+    fault.sa_handler = on_fault;
+    fault.sa_mask = terminating_signals();
+    for (int s : fault_signals) {
+        struct sigaction current {};
+        if (sigaction(s, nullptr, &current) != 0 || current.sa_handler != SIG_DFL ||
+            (current.sa_flags & SA_SIGINFO) != 0)
+            continue; // ignored, or a sanitizer's handler: theirs
+        sigaction(s, &fault, nullptr);
     }
     // Past `ulimit -f` the write fails with EFBIG (reported, temporaries removed) instead of the
     // process being killed by SIGXFSZ.

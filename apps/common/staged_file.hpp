@@ -73,9 +73,12 @@ void write_file_atomically(const std::string& path, std::string_view bytes);
 
 /// On every catchable signal whose default action ends the process (SIGINT, SIGTERM, SIGHUP,
 /// SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGPIPE, SIGXCPU, the real-time signals, ...), remove the
-/// temporaries of every live staged_file, then exit with status 128 + signal.  Signals the caller
-/// ignores stay ignored (nohup).  SIGXFSZ is ignored, so that a write past `ulimit -f` fails with
-/// EFBIG and is reported like any full disk.  Call once, early, from the main thread.
+/// temporaries of every live staged_file, then exit with status 128 + signal.  The faults
+/// (SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGTRAP, SIGSYS) remove them too and then take their
+/// default action (a core dump), unless something else (a sanitizer) handles them already.
+/// Signals the caller ignores stay ignored (nohup).  SIGXFSZ is ignored, so that a write past
+/// `ulimit -f` fails with EFBIG and is reported like any full disk.  Call once, early, from the
+/// main thread.
 void install_interrupt_cleanup();
 
 /// Record the file open on `fd` as an input of this run: from then on no staged_file may be
