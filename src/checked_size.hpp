@@ -22,10 +22,10 @@ inline uint64_t checked_product(std::initializer_list<uint64_t> factors, std::st
     for (uint64_t f : factors)
         overflow = __builtin_mul_overflow(product, f, &product) || overflow;
     if (overflow || product > limit)
-        throw std::invalid_argument(std::string(what) + " exceeds " +
-                                    (limit == UINT64_MAX ? std::string("2^64 - 1")
-                                                         : std::to_string(limit)) +
-                                    ": the request's size cannot be represented");
+        throw std::invalid_argument(
+            std::string(what) + " exceeds " +
+            (limit == UINT64_MAX ? std::string("2^64 - 1") : std::to_string(limit)) +
+            ": the request's size cannot be represented");
     return product;
 }
 

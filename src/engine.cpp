@@ -255,8 +255,8 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
         }
     };
     if (stop.stop_requested()) throw cancelled();
-    run_items(items, options.threads,
-              detail::saturated_product({f.width, f.height, spp, columns}), body);
+    run_items(items, options.threads, detail::saturated_product({f.width, f.height, spp, columns}),
+              body);
     if (abandoned.load()) throw cancelled();
 }
 
@@ -314,7 +314,10 @@ void interleave(const film_config& film, const sample_layout& layout, uint32_t f
         throw std::invalid_argument("the output holds " + std::to_string(out.size()) +
                                     " values, rows " + std::to_string(first_row) + "+" +
                                     std::to_string(rows) + " need " + std::to_string(needed));
-    constexpr uint64_t budget = uint64_t{1} << 20;
+    // 2^17 values a segment: a stop is seen within one segment per worker (under 50 ms even for
+    // full Owen scrambling on the scalar reference; 2^20 took 0.4 s there), at no cost that the
+    // interleaved benchmark can tell from noise.
+    constexpr uint64_t budget = uint64_t{1} << 17;
     const uint64_t per_pixel = spp * columns;
     const uint64_t segment = std::clamp<uint64_t>(budget / per_pixel, 1, width);
     uint64_t chunk = spp;

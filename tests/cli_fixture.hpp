@@ -113,7 +113,7 @@ class Cli : public ::testing::Test {
         if (child == 0) {
             const int null_fd = open("/dev/null", O_WRONLY);
             dup2(null_fd, 2);
-            const struct rlimit no_core {0, 0}; // a fault signal's core dump would land here
+            const struct rlimit no_core { 0, 0 }; // a fault signal's core dump would land here
             setrlimit(RLIMIT_CORE, &no_core);
             execl(STRATA_CLI_PATH, "strata", "generate", "--sampler", "halton-zaremba", "--width",
                   "2048", "--height", "2048", "--spp", "64", "--threads", "1", "--out", out.c_str(),

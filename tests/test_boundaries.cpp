@@ -15,8 +15,8 @@
 
 #include <atomic>
 #include <climits>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -446,9 +446,8 @@ TEST(Boundaries, SequenceBatchesReachTheLastIndexOfTheirDomain) {
     std::vector<domain> domains;
     sequence_spec vdc;
     vdc.kind = sequence_kind::van_der_corput;
-    domains.push_back({vdc, uint64_t{1} << 32, [](uint64_t i) {
-                           return van_der_corput32(static_cast<uint32_t>(i));
-                       }});
+    domains.push_back({vdc, uint64_t{1} << 32,
+                       [](uint64_t i) { return van_der_corput32(static_cast<uint32_t>(i)); }});
     sequence_spec s2;
     s2.kind = sequence_kind::sobol2;
     domains.push_back(

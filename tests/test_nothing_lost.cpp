@@ -21,8 +21,8 @@ class NothingLost : public Cli {
     /// Run `command` under /bin/sh in the test's directory, the strata binary as $S; stdout and
     /// stderr are the command's own (redirect them in `command`).  The exit status, or -1.
     int shell(const std::string& command) const {
-        const std::string full = "cd '" + dir_.string() + "' && S='" + STRATA_CLI_PATH + "' && " +
-                                 command;
+        const std::string full =
+            "cd '" + dir_.string() + "' && S='" + STRATA_CLI_PATH + "' && " + command;
         const int raw = std::system(full.c_str());
         return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     }
@@ -48,8 +48,8 @@ class NothingLost : public Cli {
         const std::string bytes = slurp(npy);
         ASSERT_GE(bytes.size(), 10u);
         ASSERT_EQ(bytes.substr(0, 6), "\x93NUMPY") << "the header is not an .npy header";
-        const size_t header =
-            10 + (static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8));
+        const size_t header = 10 + (static_cast<unsigned char>(bytes[8]) |
+                                    (static_cast<unsigned char>(bytes[9]) << 8));
         ASSERT_LE(header, bytes.size());
         EXPECT_EQ(bytes.substr(10, 10), "{'descr': ");
         const auto j = nlohmann::json::parse(slurp(json_path));
@@ -61,7 +61,8 @@ class NothingLost : public Cli {
         const auto* p = reinterpret_cast<const Bytef*>(bytes.data());
         EXPECT_EQ(j.at("file_crc32"), hex(crc32(0L, p, static_cast<uInt>(bytes.size()))));
         EXPECT_EQ(j.at("file_bytes"), bytes.size());
-        EXPECT_EQ(j.at("data_crc32"), hex(crc32(0L, p + header, static_cast<uInt>(bytes.size() - header))));
+        EXPECT_EQ(j.at("data_crc32"),
+                  hex(crc32(0L, p + header, static_cast<uInt>(bytes.size() - header))));
         EXPECT_EQ(j.at("data_bytes"), bytes.size() - header);
     }
 };
@@ -74,12 +75,12 @@ TEST_F(NothingLost, OutputsNeverReplaceAnInput) {
         std::string scene, command;
     };
     const std::vector<attempt> attempts = {
-        {"scene.json", "generate --scene scene.json --out scene.npy"},       // the sidecar
-        {"data.npy", "generate --scene data.npy --out data.npy"},            // the data
+        {"scene.json", "generate --scene scene.json --out scene.npy"},          // the sidecar
+        {"data.npy", "generate --scene data.npy --out data.npy"},               // the data
         {"scene.json", "generate --scene scene.json --out ./sub/../scene.npy"}, // another spelling
         {"scene.json", "generate --scene scene.json --out - --sidecar scene.json"},
         {"scene.json", "generate --scene scene.json --out - --sidecar ./scene.json"},
-        {"scene.json", "generate --scene scene.json --out link.npy"},        // a hard link
+        {"scene.json", "generate --scene scene.json --out link.npy"}, // a hard link
         {"image.png", "render --scene image.png --out image.png --reference-spp 0"},
         {"scene.json", "render --scene scene.json --out link.png --reference-spp 0"},
     };
@@ -89,9 +90,9 @@ TEST_F(NothingLost, OutputsNeverReplaceAnInput) {
         for (const std::string& n : outputs())
             if (n != "sub") fs::remove(path(n));
         const std::string scene = scene_named(a.scene);
-        fs::create_hard_link(scene, path(a.command.find("link.png") != std::string::npos
-                                              ? "link.png"
-                                              : "link.json"));
+        fs::create_hard_link(
+            scene,
+            path(a.command.find("link.png") != std::string::npos ? "link.png" : "link.json"));
         const std::string before = slurp(scene);
         const int status = shell("$S " + a.command + " >out.bin 2>err.txt");
         EXPECT_EQ(status, 2) << slurp(path("err.txt"));
@@ -133,12 +134,15 @@ TEST_F(NothingLost, StdoutWriteErrorsFailTheRun) {
     // CMD --help, verify --quick and render's JSON line exited 0 into /dev/full or a closed
     // stdout.
     const std::string scene = scene_named("scene.json");
-    std::vector<std::string> commands = {"info", "help", "--version", "verify --quick",
+    std::vector<std::string> commands = {"info",
+                                         "help",
+                                         "--version",
+                                         "verify --quick",
                                          "render --scene scene.json --width 8 --height 6 --spp 1 "
                                          "--reference-spp 0 --out r.png",
                                          "generate --width 4 --height 4 --out -"};
-    for (const std::string command : {"generate", "points", "verify", "quality", "render", "info",
-                                      "help"})
+    for (const std::string command :
+         {"generate", "points", "verify", "quality", "render", "info", "help"})
         commands.push_back(command + " --help");
     for (const std::string& command : commands)
         for (const std::string& sink : {std::string(">/dev/full"), std::string(">&-")}) {
@@ -157,9 +161,9 @@ TEST_F(NothingLost, SignalsThatEndTheProcessLeaveNoTemporary) {
     // Guard: the cleanup handler covers every catchable signal whose default action ends the
     // process, and SIGXFSZ is ignored so that a write past `ulimit -f` fails with EFBIG.
     // SIGUSR1, SIGALRM and the rest killed the run and left its hidden temporaries.
-    for (int signal_number : {SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGALRM,
-                              SIGVTALRM, SIGPROF, SIGXCPU, SIGPIPE, SIGIO, SIGPWR, SIGRTMIN,
-                              SIGRTMAX}) {
+    for (int signal_number :
+         {SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGPROF, SIGXCPU,
+          SIGPIPE, SIGIO, SIGPWR, SIGRTMIN, SIGRTMAX}) {
         SCOPED_TRACE(strsignal(signal_number));
         const int status = signal_long_run(path("sig.npy"), signal_number);
         ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal, not handled";
@@ -209,9 +213,9 @@ TEST_F(NothingLost, NamesUpToNameMaxAreWritten) {
                 << g.err;
         }
         const std::string png(static_cast<size_t>(length - 4), 'r');
-        const result r = run("render --scene " + scene_named("s.json") +
-                             " --width 4 --height 4 --spp 1 --reference-spp 0 --out " +
-                             path(png + ".png"));
+        const result r =
+            run("render --scene " + scene_named("s.json") +
+                " --width 4 --height 4 --spp 1 --reference-spp 0 --out " + path(png + ".png"));
         EXPECT_EQ(r.status, 0) << r.err;
         EXPECT_TRUE(fs::exists(path(png + ".png")));
         for (const std::string& n : outputs())
@@ -221,7 +225,8 @@ TEST_F(NothingLost, NamesUpToNameMaxAreWritten) {
     std::string utf8;
     for (int i = 0; i < 124; ++i)
         utf8 += "\xc3\xa9";
-    const result u = run("generate --width 2 --height 2 --spp 1 --out '" + path(utf8 + ".npy") + "'");
+    const result u =
+        run("generate --width 2 --height 2 --spp 1 --out '" + path(utf8 + ".npy") + "'");
     EXPECT_EQ(u.status, 0) << u.err;
     EXPECT_TRUE(fs::exists(path(utf8 + ".npy")));
     EXPECT_TRUE(temporaries().empty());
@@ -272,8 +277,8 @@ TEST_F(NothingLost, IsaAutoInTheEnvironmentMeansTheBest) {
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(slurp(path("a.json")));
     EXPECT_EQ(j.at("isa").get<std::string>() + "\n", picks);
-    EXPECT_EQ(run("generate --width 2 --height 2 --out " + path("b.npy"), "STRATA_ISA=bogus").status,
-              2);
+    EXPECT_EQ(
+        run("generate --width 2 --height 2 --out " + path("b.npy"), "STRATA_ISA=bogus").status, 2);
 }
 
 TEST_F(NothingLost, OverlongValuesAreClippedInEveryMessage) {
@@ -302,9 +307,11 @@ TEST_F(NothingLost, OverlongValuesAreClippedInEveryMessage) {
         options.insert("--" + std::string(50, 'u')); // and an unknown one
         for (const std::string& name : options) {
             SCOPED_TRACE(command + " " + name);
-            for (const std::string& form : {name + " \"$(cat long.txt)\"", name + "=\"$(cat long.txt)\""}) {
+            for (const std::string& form :
+                 {name + " \"$(cat long.txt)\"", name + "=\"$(cat long.txt)\""}) {
                 shell("$S " + command + " " + base + " " + form + " >out.txt 2>err.txt");
-                EXPECT_LT(fs::file_size(path("err.txt")), 2000u) << slurp(path("err.txt")).substr(0, 300);
+                EXPECT_LT(fs::file_size(path("err.txt")), 2000u)
+                    << slurp(path("err.txt")).substr(0, 300);
             }
             ++options_tried;
         }

@@ -20,6 +20,17 @@ std::string example(const std::string& name) {
     return std::string(STRATA_SOURCE_DIR) + "/examples/scenes/" + name + ".json";
 }
 
+/// parse_scene refuses `text` with a message that holds `needle`.
+void expect_refused(const std::string& text, const std::string& needle) {
+    try {
+        parse_scene(text);
+        ADD_FAILURE() << "accepted: " << text;
+    } catch (const scene_error& e) {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+            << "message: " << e.what() << "\nexpected: " << needle;
+    }
+}
+
 bool has_column(const scene& s, dimension_kind kind) {
     const sample_layout l = resolve_layout(s.film, sampling_for(s).request);
     for (const column& c : l.columns)
@@ -104,15 +115,8 @@ TEST(Scenes, InvalidScenesNameTheJsonPathAndTheRange) {
         {"{" + light + R"(, "surfaces": [{"type": "plane", "point": [0, 0, 0], "exponent": 3}]})",
          "surfaces[0].exponent: only glossy surfaces"},
     };
-    for (const auto& [text, needle] : cases) {
-        try {
-            parse_scene(text);
-            ADD_FAILURE() << "accepted: " << text;
-        } catch (const scene_error& e) {
-            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-                << "message: " << e.what() << "\nexpected: " << needle;
-        }
-    }
+    for (const auto& [text, needle] : cases)
+        expect_refused(text, needle);
     EXPECT_THROW(load_scene("/nonexistent/scene.json"), scene_error);
 }
 
@@ -203,9 +207,9 @@ TEST(Scenes, TextAfterANulByteIsNotIgnored) {
             parse_scene(text);
             ADD_FAILURE() << "accepted a NUL byte followed by '" << tail << "'";
         } catch (const scene_error& e) {
-            EXPECT_NE(std::string(e.what()).find("NUL byte at offset " +
-                                                 std::to_string(valid.size())),
-                      std::string::npos)
+            EXPECT_NE(
+                std::string(e.what()).find("NUL byte at offset " + std::to_string(valid.size())),
+                std::string::npos)
                 << e.what();
         }
         if (!tail.empty()) {
@@ -265,8 +269,8 @@ TEST(Scenes, PointsAndDisplacementsOutsideTheBoundAreRefusedByKey) {
     const std::string light = R"({"type": "point", "position": [0, 5, 0]})";
     const std::string plane = R"({"type": "plane", "point": [0, 0, 0]})";
     const std::pair<std::string, std::string> cases[] = {
-        {R"({"camera": {"position": [0, 1e200, 0]}, "lights": [)" + light +
-             "], \"surfaces\": [" + plane + "]}",
+        {R"({"camera": {"position": [0, 1e200, 0]}, "lights": [)" + light + "], \"surfaces\": [" +
+             plane + "]}",
          "camera.position: expected numbers in [-1e+06, 1e+06]"},
         {R"({"camera": {"look_at": [1e7, 0, 0]}, "lights": [)" + light + "], \"surfaces\": [" +
              plane + "]}",
@@ -282,15 +286,8 @@ TEST(Scenes, PointsAndDisplacementsOutsideTheBoundAreRefusedByKey) {
              R"(], "surfaces": [{"type": "sphere", "center": [0, 0, 0], "velocity": [0, 0, 1e9]}]})",
          "surfaces[0].velocity: expected numbers in"},
     };
-    for (const auto& [text, needle] : cases) {
-        try {
-            parse_scene(text);
-            ADD_FAILURE() << "accepted: " << text;
-        } catch (const scene_error& e) {
-            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-                << "message: " << e.what() << "\nexpected: " << needle;
-        }
-    }
+    for (const auto& [text, needle] : cases)
+        expect_refused(text, needle);
 }
 
 } // namespace

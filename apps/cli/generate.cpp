@@ -202,8 +202,9 @@ generate_job parse_generate(const std::vector<std::string>& words) {
                           apps::clip_for_message(job.sidecar) +
                           "' is an input of this run (the scene); an output never replaces an "
                           "input" +
-                          (to_stdout ? "" : ": the sidecar of --out X.npy is X.json, so name "
-                                            "the output differently"));
+                          (to_stdout ? ""
+                                     : ": the sidecar of --out X.npy is X.json, so name "
+                                       "the output differently"));
     try {
         const sample_layout layout = resolve_layout(job.film, job.request);
         checked_bytes(static_cast<unsigned __int128>(job.film.width) * job.film.height *

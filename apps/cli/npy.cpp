@@ -32,7 +32,8 @@ npy_output::npy_output(const std::string& path, const std::vector<uint64_t>& sha
     // The callers bound the shape (2^62 bytes); checked again here, where the product is formed.
     unsigned __int128 elements = 1;
     for (uint64_t d : shape)
-        elements = std::min<unsigned __int128>(elements * d, static_cast<unsigned __int128>(1) << 64);
+        elements =
+            std::min<unsigned __int128>(elements * d, static_cast<unsigned __int128>(1) << 64);
     if (elements * sizeof(float) + header_.size() > (static_cast<unsigned __int128>(1) << 62))
         throw std::invalid_argument("an .npy of more than 2^62 bytes is beyond 64-bit offsets");
     data_bytes_ = static_cast<uint64_t>(elements) * sizeof(float);
@@ -64,7 +65,8 @@ file_checksum npy_output::checksum() const {
     std::string header(header_.size(), '\0');
     file_.read_at(0, header.data(), header.size());
     if (header != header_)
-        throw std::runtime_error("the header of '" + apps::clip_for_message(file_.final_path(), 300) +
+        throw std::runtime_error("the header of '" +
+                                 apps::clip_for_message(file_.final_path(), 300) +
                                  "' changed while it was written: something else wrote into it");
     file_checksum sum;
     std::vector<unsigned char> chunk(std::size_t{1} << 20);
@@ -76,7 +78,8 @@ file_checksum npy_output::checksum() const {
     }
     sum.data_bytes = data_bytes_;
     sum.file_bytes = header_.size() + data_bytes_;
-    sum.file_crc = crc32_after(crc32_of(0, header.data(), header.size()), sum.data_crc, data_bytes_);
+    sum.file_crc =
+        crc32_after(crc32_of(0, header.data(), header.size()), sum.data_crc, data_bytes_);
     return sum;
 }
 

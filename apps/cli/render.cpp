@@ -86,8 +86,8 @@ render_job parse_render(const std::vector<std::string>& words) {
                           "' is an input of this run (the scene); an output never replaces an "
                           "input");
     // What the encoder accepts, checked before the minutes of rendering.
-    for (const auto& [option, side] : {std::pair{"--width", s.film.width},
-                                       std::pair{"--height", s.film.height}})
+    for (const auto& [option, side] :
+         {std::pair{"--width", s.film.width}, std::pair{"--height", s.film.height}})
         if (side > render::max_png_side())
             throw usage_error(std::string("render: ") + option + " must be at most " +
                               std::to_string(render::max_png_side()) +

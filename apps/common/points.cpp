@@ -111,12 +111,13 @@ struct coordinate_plan {
 /// One chunk of rows [row0, row0 + n) into out (its first row).
 template <class T>
 void fill_chunk(const coordinate_plan& plan, uint64_t row0, uint64_t n, T* out,
-                std::vector<uint32_t>& fractions) {
+                std::vector<uint32_t>& fractions, const std::stop_token& stop) {
     constexpr bool single = std::is_same_v<T, float>;
     const points_request& request = plan.request;
     const uint64_t dims = request.dims;
     fractions.resize(n);
     for (uint64_t j = 0; j < dims; ++j) {
+        if (stop.stop_requested()) return; // a column is at most 2^15 values: milliseconds
         const sequence_spec spec = plan.batch(j);
         const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
         const uint64_t index = hammersley_column ? row0 : request.start + row0;
@@ -150,7 +151,8 @@ void fill_chunk(const coordinate_plan& plan, uint64_t row0, uint64_t n, T* out,
 }
 
 template <class T>
-void fill(const points_request& request, uint64_t first, uint64_t rows, T* out) {
+void fill(const points_request& request, uint64_t first, uint64_t rows, T* out,
+          const std::stop_token& stop) {
     const coordinate_plan plan(request);
     const uint64_t dims = request.dims;
     constexpr uint64_t chunk_rows = uint64_t{1} << 15;
@@ -159,7 +161,8 @@ void fill(const points_request& request, uint64_t first, uint64_t rows, T* out) 
     // Chunks in parallel (the output's pages are touched by the threads that fill them).
     tbb::parallel_for(uint64_t{0}, chunks, [&](uint64_t c) {
         const uint64_t done = c * chunk_rows, n = std::min(chunk_rows, rows - done);
-        fill_chunk(plan, first + done, n, out + done * dims, scratch.local());
+        if (stop.stop_requested()) return;
+        fill_chunk(plan, first + done, n, out + done * dims, scratch.local(), stop);
     });
 }
 
@@ -212,12 +215,14 @@ void check_points(const points_request& r, std::string_view prefix) {
                     std::to_string(r.start));
 }
 
-void fill_points(const points_request& request, uint64_t first, uint64_t rows, float* out) {
-    fill(request, first, rows, out);
+void fill_points(const points_request& request, uint64_t first, uint64_t rows, float* out,
+                 std::stop_token stop) {
+    fill(request, first, rows, out, stop);
 }
 
-void fill_points(const points_request& request, uint64_t first, uint64_t rows, double* out) {
-    fill(request, first, rows, out);
+void fill_points(const points_request& request, uint64_t first, uint64_t rows, double* out,
+                 std::stop_token stop) {
+    fill(request, first, rows, out, stop);
 }
 
 } // namespace strata::apps

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,12 +35,16 @@ void check_points(const points_request& request, std::string_view prefix);
 /// Points [first, first + rows) of the request (row r is index start + first + r) as float32,
 /// rows x dims row-major: the dispatched batch path, and the exact scalar functions past 32-bit
 /// indices and below 2^-8.  @pre check_points passed, first + rows <= count.
-void fill_points(const points_request& request, uint64_t first, uint64_t rows, float* out);
+/// `stop` abandons the fill between columns of at most 2^15 values (milliseconds even on full
+/// Owen scrambling's scalar reference), leaving `out` partly written; the caller knows it asked.
+void fill_points(const points_request& request, uint64_t first, uint64_t rows, float* out,
+                 std::stop_token stop = {});
 
 /// The same as float64: Sobol' values and van der Corput / sobol02 of indices below 2^32 are
 /// their 32-bit fractions exactly (u / 2^32: all the bits they have); the Halton family is the
 /// exact radical inverse rounded toward zero to double (the scalar functions); Hammersley's
 /// i / N is correctly rounded (below 1 for N <= 2^40).
-void fill_points(const points_request& request, uint64_t first, uint64_t rows, double* out);
+void fill_points(const points_request& request, uint64_t first, uint64_t rows, double* out,
+                 std::stop_token stop = {});
 
 } // namespace strata::apps

@@ -4,10 +4,10 @@
 #include "json_text.hpp"
 
 #include <cerrno>
+#include <climits>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <climits>
 #include <cstring>
 #include <fcntl.h>
 #include <pthread.h>
@@ -80,8 +80,8 @@ bool names_an_input(const std::string& path) {
     struct stat st {};
     if (lstat(path.c_str(), &st) != 0) return false;
     std::lock_guard lock(inputs_mutex);
-    return input_files.count({static_cast<uint64_t>(st.st_dev), static_cast<uint64_t>(st.st_ino)}) !=
-           0;
+    return input_files.count(
+               {static_cast<uint64_t>(st.st_dev), static_cast<uint64_t>(st.st_ino)}) != 0;
 }
 
 int claim_slot(const std::string& path) {

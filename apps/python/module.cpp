@@ -17,10 +17,10 @@
 #include <exception>
 #include <mutex>
 #include <optional>
-#include <stop_token>
-#include <thread>
 #include <stdexcept>
+#include <stop_token>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace py = pybind11;
@@ -291,16 +291,11 @@ py::array points(const std::string& sequence, uint64_t count, uint64_t start, ui
     py::array out = single ? py::array(py::dtype::of<float>(), shape)
                            : py::array(py::dtype::of<double>(), shape);
     void* data = out.mutable_data();
-    // Blocks of about 2^20 values, so that a stop is seen within milliseconds.
-    const uint64_t block = std::max<uint64_t>(1, (uint64_t{1} << 20) / std::max<uint64_t>(dims, 1));
     run_interruptibly(count * dims, false, [&](std::stop_token stop) {
-        for (uint64_t first = 0; first < count && !stop.stop_requested(); first += block) {
-            const uint64_t rows = std::min(block, count - first);
-            if (single)
-                strata::apps::fill_points(r, first, rows, static_cast<float*>(data) + first * dims);
-            else
-                strata::apps::fill_points(r, first, rows, static_cast<double*>(data) + first * dims);
-        }
+        if (single)
+            strata::apps::fill_points(r, 0, count, static_cast<float*>(data), stop);
+        else
+            strata::apps::fill_points(r, 0, count, static_cast<double*>(data), stop);
     });
     return out;
 }
@@ -310,8 +305,7 @@ py::array points(const std::string& sequence, uint64_t count, uint64_t start, ui
 /// of Film goes through here (on_film) instead of trusting its `self`.
 bool initialised(py::handle self) {
     auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
-    const auto v_h =
-        instance->get_value_and_holder(py::detail::get_type_info(typeid(film)), false);
+    const auto v_h = instance->get_value_and_holder(py::detail::get_type_info(typeid(film)), false);
     return v_h && v_h.holder_constructed();
 }
 
@@ -333,9 +327,7 @@ auto on_film(R (*fn)(const film&, A...)) {
 }
 template <class R, class... A>
 auto on_film(R (film::*fn)(A...) const) {
-    return [fn](py::handle self, A... a) -> R {
-        return (live(self).*fn)(std::forward<A>(a)...);
-    };
+    return [fn](py::handle self, A... a) -> R { return (live(self).*fn)(std::forward<A>(a)...); };
 }
 
 } // namespace
@@ -356,66 +348,69 @@ PYBIND11_MODULE(_strata, m) {
         },
         "The implementations this CPU runs (\"scalar\" is the reference).");
 
-    auto film_class = py::class_<film>(m, "Film", R"(A film and its sampler: pixels x samples x dimensions.
+    auto film_class =
+        py::class_<film>(m, "Film", R"(A film and its sampler: pixels x samples x dimensions.
 
 Only the dimensions the scene calls for become columns: image.x, image.y, then lens.u, lens.v
 (lens=True), time (time=True), then the integrator arrays in request order.)")
-        .def(py::init(&film::make), py::kw_only(), py::arg("sampler") = "zero-two",
-             py::arg("width") = 64, py::arg("height") = 64, py::arg("spp") = 16,
-             py::arg("seed") = 0, py::arg("lens") = false, py::arg("time") = false,
-             py::arg("arrays_1d") = py::tuple(), py::arg("arrays_2d") = py::tuple(),
-             py::arg("randomize") = "default", py::arg("jitter") = true, py::arg("isa") = "auto")
-        .def_static("from_scene", &film::from_scene, py::arg("path"), py::arg("isa") = "auto",
-                    "The film and the dimensions a scene file calls for.")
-        .def_property_readonly("columns", on_film(&film::columns), "Column names, in output order.")
-        .def(
-            "column",
-            on_film(+[](const film& f, const std::string& name) {
-                try {
-                    return f.get().layout().index_of(name);
-                } catch (const std::out_of_range& e) {
-                    throw py::value_error(e.what());
-                }
-            }),
-            py::arg("name"), "The index of a column (KeyError-free: ValueError when absent).")
-        .def_property_readonly(
-            "spp", on_film(+[](const film& f) { return f.get().layout().spp; }),
-            "Effective samples per pixel (rounded up where a sampler needs).")
-        .def_property_readonly(
-            "strata",
-            on_film(+[](const film& f) {
-                return py::make_tuple(f.get().layout().strata_x, f.get().layout().strata_y);
-            }),
-            "stratified: the (nx, ny) strata of 2D camera dimensions.")
-        .def_property_readonly(
-            "warnings", on_film(+[](const film& f) { return f.get().layout().warnings; }),
-            "Roundings applied to the request.")
-        .def_property_readonly(
-            "isa", on_film(+[](const film& f) { return std::string(f.get().isa()); }),
-            "The implementation in use.")
-        .def_property_readonly("width", on_film(+[](const film& f) { return f.get().film().width; }))
-        .def_property_readonly("height", on_film(+[](const film& f) { return f.get().film().height; }))
-        .def_property_readonly(
-            "sampler",
-            on_film(+[](const film& f) { return std::string(strata::sampler_name(f.get().film().sampler)); }))
-        .def_property_readonly("randomize",
-                               on_film(+[](const film& f) {
-                                   return std::string(
-                                       strata::randomize_name(f.get().film().randomize));
-                               }))
-        .def_property_readonly("seed", on_film(+[](const film& f) { return f.get().film().seed; }))
-        .def_property_readonly(
-            "shape",
-            on_film(+[](const film& f) {
-                const auto& l = f.get().layout();
-                return py::make_tuple(f.get().film().height, f.get().film().width, l.spp,
-                                      l.columns.size());
-            }),
-            "(height, width, spp, columns): the shape generate() returns.")
-        .def("generate", on_film(&film::generate), py::kw_only(), py::arg("threads") = 0,
-             py::arg("dtype") = py::module_::import("numpy").attr("float32"),
-             py::arg("rows") = py::none(), py::arg("out") = py::none(),
-             R"(Fill the film (or rows=slice(a, b) of it) into an array of shape (rows, W, spp, D).
+            .def(py::init(&film::make), py::kw_only(), py::arg("sampler") = "zero-two",
+                 py::arg("width") = 64, py::arg("height") = 64, py::arg("spp") = 16,
+                 py::arg("seed") = 0, py::arg("lens") = false, py::arg("time") = false,
+                 py::arg("arrays_1d") = py::tuple(), py::arg("arrays_2d") = py::tuple(),
+                 py::arg("randomize") = "default", py::arg("jitter") = true,
+                 py::arg("isa") = "auto")
+            .def_static("from_scene", &film::from_scene, py::arg("path"), py::arg("isa") = "auto",
+                        "The film and the dimensions a scene file calls for.")
+            .def_property_readonly("columns", on_film(&film::columns),
+                                   "Column names, in output order.")
+            .def("column", on_film(+[](const film& f, const std::string& name) {
+                     try {
+                         return f.get().layout().index_of(name);
+                     } catch (const std::out_of_range& e) {
+                         throw py::value_error(e.what());
+                     }
+                 }),
+                 py::arg("name"), "The index of a column (KeyError-free: ValueError when absent).")
+            .def_property_readonly(
+                "spp", on_film(+[](const film& f) { return f.get().layout().spp; }),
+                "Effective samples per pixel (rounded up where a sampler needs).")
+            .def_property_readonly("strata", on_film(+[](const film& f) {
+                                       return py::make_tuple(f.get().layout().strata_x,
+                                                             f.get().layout().strata_y);
+                                   }),
+                                   "stratified: the (nx, ny) strata of 2D camera dimensions.")
+            .def_property_readonly(
+                "warnings", on_film(+[](const film& f) { return f.get().layout().warnings; }),
+                "Roundings applied to the request.")
+            .def_property_readonly(
+                "isa", on_film(+[](const film& f) { return std::string(f.get().isa()); }),
+                "The implementation in use.")
+            .def_property_readonly("width",
+                                   on_film(+[](const film& f) { return f.get().film().width; }))
+            .def_property_readonly("height",
+                                   on_film(+[](const film& f) { return f.get().film().height; }))
+            .def_property_readonly("sampler", on_film(+[](const film& f) {
+                                       return std::string(
+                                           strata::sampler_name(f.get().film().sampler));
+                                   }))
+            .def_property_readonly("randomize", on_film(+[](const film& f) {
+                                       return std::string(
+                                           strata::randomize_name(f.get().film().randomize));
+                                   }))
+            .def_property_readonly("seed",
+                                   on_film(+[](const film& f) { return f.get().film().seed; }))
+            .def_property_readonly("shape", on_film(+[](const film& f) {
+                                       const auto& l = f.get().layout();
+                                       return py::make_tuple(f.get().film().height,
+                                                             f.get().film().width, l.spp,
+                                                             l.columns.size());
+                                   }),
+                                   "(height, width, spp, columns): the shape generate() returns.")
+            .def(
+                "generate", on_film(&film::generate), py::kw_only(), py::arg("threads") = 0,
+                py::arg("dtype") = py::module_::import("numpy").attr("float32"),
+                py::arg("rows") = py::none(), py::arg("out") = py::none(),
+                R"(Fill the film (or rows=slice(a, b) of it) into an array of shape (rows, W, spp, D).
 
 dtype numpy.float32 (the library's floats, never 1.0) or numpy.uint32 (the 32-bit fractions).
 out: an array of that shape and dtype, C-contiguous and writeable, filled in place.  The GIL is
@@ -434,8 +429,7 @@ milliseconds (KeyboardInterrupt).)");
         },
         // Not named "__init__": pybind11 gives functions of that name its constructor dispatch,
         // which returns before the body on an object already initialised.
-        py::is_method(film_class), py::name("init_once"),
-        py::doc(init_doc.c_str()));
+        py::is_method(film_class), py::name("init_once"), py::doc(init_doc.c_str()));
 
     m.def("points", &points, py::arg("sequence"), py::arg("count"), py::arg("start") = 0,
           py::arg("dims") = 1, py::arg("scramble") = "none", py::arg("seed") = 0,

@@ -461,8 +461,7 @@ constexpr size_t image_header = sizeof image_magic + 2 * sizeof(uint32_t);
 
 uint32_t max_png_side() {
     static const uint32_t side = [] {
-        png_structp png =
-            png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+        png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
         if (png == nullptr) return uint32_t{0};
         const uint32_t limit = static_cast<uint32_t>(
             std::min(png_get_user_width_max(png), png_get_user_height_max(png)));

@@ -205,8 +205,7 @@ class reader {
         const double largest = std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
         if (largest == 0) fail(at(key), "must not be zero");
         const int exponent = std::ilogb(largest);
-        return {std::ldexp(v.x, -exponent), std::ldexp(v.y, -exponent),
-                std::ldexp(v.z, -exponent)};
+        return {std::ldexp(v.x, -exponent), std::ldexp(v.y, -exponent), std::ldexp(v.z, -exponent)};
     }
 
     [[noreturn]] static void fail(const std::string& path, const std::string& message) {

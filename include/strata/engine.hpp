@@ -52,7 +52,8 @@ struct generate_options {
 /// Thrown by generate() and fill_interleaved() when their stop token was triggered: the work was
 /// abandoned part way, so an output filled in place holds some values and not others.
 struct cancelled : std::runtime_error {
-    cancelled() : std::runtime_error("strata: the fill was cancelled (its output is partly written)") {}
+    cancelled()
+        : std::runtime_error("strata: the fill was cancelled (its output is partly written)") {}
 };
 
 /// A configured sampler for one film and scene request.  Immutable and thread-safe: any number of
@@ -105,9 +106,10 @@ class engine {
     /// Fill rows [first_row, first_row + rows) of the film into `out`, interleaved as (row, x,
     /// sample, column): the memory of a C-ordered array of shape (rows, width, spp, columns), as
     /// NumPy and strata's .npy files hold it.  Spread over `threads` workers (0: all cores), each
-    /// holding one buffer of at most 2^20 values; the values equal fill_tile's bit for bit.
-    /// `stop` cancels it between segments of at most 2^20 values (so within a millisecond or so
-    /// of the request): the call then throws strata::cancelled with `out` partly written.
+    /// holding one buffer of at most 2^17 values; the values equal fill_tile's bit for bit.
+    /// `stop` cancels it between segments of at most 2^17 values (within a millisecond of the
+    /// request on the vector kernels, under 50 ms on full Owen scrambling's scalar reference):
+    /// the call then throws strata::cancelled with `out` partly written.
     /// @throws std::invalid_argument if the rows leave the film, rows is 0, or out.size() is not
     ///         rows * width * spp * columns (a product that cannot be represented is refused too).
     void fill_interleaved(uint32_t first_row, uint32_t rows, std::span<float> out,
