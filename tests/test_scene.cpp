@@ -217,8 +217,8 @@ TEST(Scenes, TextAfterANulByteIsNotIgnored) {
         }
     }
     // Inside a string too: a NUL there is no JSON text either.
-    EXPECT_THROW(parse_scene(std::string("{\"film\": {\"sampler\": \"zero-two\0\"}}", 36)),
-                 scene_error);
+    using namespace std::string_literals; // ""s keeps the embedded NUL and knows its length
+    EXPECT_THROW(parse_scene("{\"film\": {\"sampler\": \"zero-two\0\"}}"s), scene_error);
 }
 
 TEST(Scenes, DirectionsOfAnyFiniteMagnitudeRenderTheSameImage) {

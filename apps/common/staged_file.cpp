@@ -198,7 +198,8 @@ std::string directory_of(const std::string& path) {
 staged_file::staged_file(std::string final_path) : final_path_(std::move(final_path)) {
     const std::string name = base_name_of(final_path_);
     if (name.empty() || name == "." || name == "..")
-        throw std::runtime_error("cannot write '" + final_path_ + "': not a file name");
+        throw std::runtime_error("cannot write '" + clip_for_message(final_path_, 300) +
+                                 "': not a file name");
     refuse_destination(final_path_);
     const std::string directory = directory_of(final_path_);
     // The temporary adds 22 bytes to the name (".", ".", 16 random, ".tmp"): a legal final name
