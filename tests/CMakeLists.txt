@@ -32,7 +32,8 @@ target_link_libraries(strata_tests PRIVATE strata strata_quality strata_render s
                       TBB::tbb ZLIB::ZLIB GTest::gtest_main
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(strata_tests PRIVATE
-  STRATA_CLI_PATH="$<TARGET_FILE:strata_cli>" STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  STRATA_CLI_PATH="$<TARGET_FILE:strata_cli>" STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STRATA_BINARY_DIR="${PROJECT_BINARY_DIR}" STRATA_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(strata_tests strata_cli)
 gtest_discover_tests(strata_tests DISCOVERY_MODE PRE_TEST)
 
@@ -56,6 +57,21 @@ add_test(NAME package_dependencies
          COMMAND ${CMAKE_COMMAND} -DPREFIX=${PROJECT_BINARY_DIR}/_install
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/package_dependencies.cmake)
 set_tests_properties(package_dependencies PROPERTIES FIXTURES_REQUIRED strata_installed)
+# pkg-config: the installed strata.pc compiles and links the same consumer (Debian pkg-config).
+add_test(NAME package_pkg_config
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${PROJECT_BINARY_DIR}/_install
+                 -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DCXX=${CMAKE_CXX_COMPILER}
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp
+                 -DOUT=${PROJECT_BINARY_DIR}/pkg_config_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package_pkg_config.cmake)
+set_tests_properties(package_pkg_config PROPERTIES FIXTURES_REQUIRED strata_installed)
+# The library alone: STRATA_BUILD_APPS=OFF configures with nlohmann-json, libpng and zlib made
+# unfindable, and defines no application target (the library's sources are the ones this build
+# compiles; configuring is the part that could reach for an application's dependency).
+add_test(NAME library_without_apps
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DBUILD=${PROJECT_BINARY_DIR}/library_only -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/library_without_apps.cmake)
 # Sobol' against scipy's own generator (the same direction numbers), when Debian's scipy is here.
 execute_process(COMMAND /usr/bin/python3 -c "import scipy.stats" RESULT_VARIABLE strata_no_scipy
                 OUTPUT_QUIET ERROR_QUIET)
@@ -75,7 +91,7 @@ if(TARGET strata_python)
            COMMAND ${STRATA_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_binding PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STRATA_CLI=$<TARGET_FILE:strata_cli>;STRATA_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STRATA_CLI=$<TARGET_FILE:strata_cli>;STRATA_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRATA_PROJECT_VERSION=${PROJECT_VERSION}")
   # cmake --install puts the package into the prefix's site-packages: import it from there.
   set(strata_site ${PROJECT_BINARY_DIR}/_install/${STRATA_PYTHON_INSTALL_DIR})
   add_test(NAME python_installed

@@ -7,6 +7,7 @@
 #include "quality/report.hpp"
 #include "strata/convert.hpp"
 #include "strata/sequences.hpp"
+#include "strata/version.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -475,6 +476,28 @@ TEST_F(Cli, InfoListsImplementations) {
     const result help = run("generate --help");
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("usage:"), std::string::npos);
+}
+
+} // namespace
+
+namespace {
+
+TEST_F(Cli, OneVersionEverywhere) {
+    // version.hpp's version_string is the only place the version is written: project() reads
+    // it, and everything else takes it from there.
+    const std::string version = STRATA_PROJECT_VERSION;
+    EXPECT_EQ(version, strata::version_string);
+    EXPECT_EQ(version, std::to_string(strata::version_major) + "." +
+                           std::to_string(strata::version_minor) + "." +
+                           std::to_string(strata::version_patch));
+    EXPECT_EQ(run("--version").out, "strata " + version + "\n");
+    EXPECT_NE(run("info").out.find("strata " + version + "\n"), std::string::npos);
+    const std::string binary = STRATA_BINARY_DIR;
+    EXPECT_NE(slurp(binary + "/strataConfigVersion.cmake").find("PACKAGE_VERSION \"" + version),
+              std::string::npos);
+    EXPECT_NE(slurp(binary + "/strata.pc").find("Version: " + version + "\n"), std::string::npos);
+    ASSERT_EQ(run("generate --width 2 --height 2 --out " + path("v.npy")).status, 0);
+    EXPECT_EQ(nlohmann::json::parse(slurp(path("v.json"))).at("version"), version);
 }
 
 } // namespace

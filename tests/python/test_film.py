@@ -139,3 +139,11 @@ def test_bad_outputs_are_refused():
         film.generate(rows=[0, 1])
     with pytest.raises(ValueError, match="threads must be in"):
         film.generate(threads=5000)
+
+
+def test_one_version_everywhere():
+    # The module's version is the library's (include/strata/version.hpp), which project() reads.
+    expected = os.environ.get("STRATA_PROJECT_VERSION")
+    if expected is None:
+        pytest.skip("STRATA_PROJECT_VERSION is set by ctest")
+    assert strata.__version__ == strata.version == expected
