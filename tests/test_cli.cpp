@@ -501,3 +501,29 @@ TEST_F(Cli, OneVersionEverywhere) {
 }
 
 } // namespace
+
+namespace {
+
+TEST_F(Cli, DocsCliReferenceIsTheHelpText) {
+    // docs/cli.md quotes `strata help` between two markers: the manual cannot drift from the
+    // binary (regenerate the block from `strata help` when the usage changes).
+    const std::string doc = slurp(std::string(STRATA_SOURCE_DIR) + "/docs/cli.md");
+    const std::string begin = "<!-- strata help: begin -->\n```\n",
+                      end = "```\n<!-- strata help: end -->";
+    const size_t from = doc.find(begin), to = doc.find(end);
+    ASSERT_NE(from, std::string::npos) << "docs/cli.md has no help block";
+    ASSERT_NE(to, std::string::npos);
+    const std::string quoted = doc.substr(from + begin.size(), to - from - begin.size());
+    const result r = run("help");
+    ASSERT_EQ(r.status, 0);
+    EXPECT_EQ(quoted, r.out) << "docs/cli.md's help block differs from `strata help`";
+    // And every command's own --help is its part of that text.
+    for (const std::string& command :
+         {"points", "generate", "verify", "quality", "render", "info"}) {
+        const std::string own = run(command + " --help").out;
+        ASSERT_EQ(own.rfind("usage:\n", 0), 0u) << command;
+        EXPECT_NE(r.out.find(own.substr(7)), std::string::npos) << command;
+    }
+}
+
+} // namespace
