@@ -92,6 +92,14 @@ isa_kind engine::isa_id() const {
     if (!impl_) used_after_move();
     return impl_->implementation->id;
 }
+bool engine::vectorized() const {
+    return reference_reason().empty();
+}
+std::string_view engine::reference_reason() const {
+    if (!impl_) used_after_move();
+    if (impl_->implementation->id == isa_kind::scalar) return "the scalar ISA was selected";
+    return impl_->prepared.reference_reason();
+}
 
 void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) const {
     if (!impl_) used_after_move();

@@ -43,7 +43,7 @@ bool is_two_d(dimension_kind k) {
 
 bool prepared_film::room_for(uint64_t entries) {
     if (!vectorized_ || table_entries_ + entries > max_table_entries) {
-        vectorized_ = false;
+        run_reference("its kernel tables would pass 64 MiB (max_table_entries)");
         return false;
     }
     table_entries_ += entries;
@@ -104,7 +104,8 @@ void prepared_film::prepare_sobol_column(const column& col, kernels::kernel_colu
     k.sample_bits = reference::sobol_slot(plan, col, 0).bits;
     if (plan.sampler->family == sampler_family::zsobol) {
         // The kernel keeps the whole index in 32 bits.
-        if (2 * plan.extent_bits + k.sample_bits > 32) vectorized_ = false;
+        if (2 * plan.extent_bits + k.sample_bits > 32)
+            run_reference("zsobol's Morton index needs more than the kernel's 32 bits");
         return;
     }
     // sobol: three tables per Sobol' dimension, from the reference's own index (it is linear:
@@ -147,9 +148,11 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     const bool digit_scramble = radical && film.randomize == randomize_mode::scramble;
     if (digit_scramble)
         for (uint32_t base : reference_.column_base)
-            if (base >= 65536) vectorized_ = false;
+            if (base >= 65536)
+                run_reference("the digit scramble in a base >= 65536 (more than 6542 columns)");
     // Full Owen scrambling (31 64-bit hashes per value) is computed by the reference too.
-    if (film.randomize == randomize_mode::owen) vectorized_ = false;
+    if ((sampler.reference_modes & randomize_bit(film.randomize)) != 0)
+        run_reference("full Owen scrambling is computed by the scalar reference on every ISA");
     const bool sobol_family =
         sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol;
     // zero-two's shuffled modes: every mode that is randomized but "scramble".
@@ -167,7 +170,8 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
         for (uint32_t size : sizes)
             needed += 4 * uint64_t{size};
     }
-    if (needed > max_table_entries) vectorized_ = false;
+    if (needed > max_table_entries)
+        run_reference("its kernel tables would pass 64 MiB (max_table_entries)");
     columns_.reserve(layout.columns.size());
     for (uint32_t c = 0; c < layout.columns.size(); ++c) {
         const column& col = layout.columns[c];

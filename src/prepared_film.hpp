@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <string_view>
 #include <vector>
 
 namespace strata {
@@ -23,6 +24,8 @@ class prepared_film {
     const kernels::kernel_plan& kernel() const noexcept { return kernel_; }
     /// Whether the vectorized kernels implement this film (else every ISA runs the reference).
     bool vectorized() const noexcept { return vectorized_; }
+    /// Why not, when not vectorized(); "" otherwise.
+    std::string_view reference_reason() const noexcept { return reason_; }
 
     /// Most table entries one film may hold (64 MiB).  A film whose kernel tables would exceed it
     /// (spp in the millions: one entry per sample and column for the halton family, per stratum
@@ -47,6 +50,12 @@ class prepared_film {
     std::vector<kernels::kernel_column> columns_;
     kernels::kernel_plan kernel_{};
     bool vectorized_ = true;
+    std::string_view reason_;
+    /// Record that the kernels cannot run this film, and why (the first reason is kept).
+    void run_reference(std::string_view reason) noexcept {
+        if (vectorized_) reason_ = reason;
+        vectorized_ = false;
+    }
     uint64_t table_entries_ = 0;
 };
 

@@ -532,3 +532,38 @@ TEST(Boundaries, AStopTokenCancelsWithinATilePerWorker) {
     EXPECT_NO_THROW(e.fill_interleaved(0, 64, out, 2, std::stop_source().get_token()));
     EXPECT_GE(out.front(), 0.0f);
 }
+
+TEST(Boundaries, FilmsTheTableCallsVectorizedRunOnTheKernels) {
+    // Guard: engine::vectorized() and reference_reason() make the kernels' fallback visible.  A
+    // film the kernels could not run used to run the reference silently while isa() still named
+    // the vector ISA.  The table's reference_modes are the only modes on the reference.
+    const std::string best = default_isa();
+    if (best == "scalar") GTEST_SKIP() << "no vector ISA on this CPU";
+    for (sampler_kind kind : all_samplers())
+        for (randomize_mode mode : randomize_modes(kind))
+            for (uint32_t spp : {1u, 16u, 33u}) {
+                film_config f = film_of(kind, spp, 9, 7);
+                f.randomize = mode;
+                const engine vector(f, test::full_request(), best);
+                const bool on_reference = (traits(kind).reference_modes & randomize_bit(mode)) != 0;
+                SCOPED_TRACE(std::string(sampler_name(kind)) + " " +
+                             std::string(randomize_name(mode)) + " spp " + std::to_string(spp));
+                EXPECT_EQ(vector.vectorized(), !on_reference) << vector.reference_reason();
+                EXPECT_EQ(vector.reference_reason().empty(), vector.vectorized());
+                EXPECT_EQ(vector.isa(), best);
+                const engine scalar(f, test::full_request(), "scalar");
+                EXPECT_FALSE(scalar.vectorized());
+                EXPECT_EQ(scalar.reference_reason(), "the scalar ISA was selected");
+            }
+    // The size limits are reported with their reason.
+    film_config wide = film_of(sampler_kind::halton, 4, 2, 2);
+    wide.randomize = randomize_mode::scramble;
+    scene_request many;
+    many.arrays_1d.assign(7, 1024); // 2 + 7168 columns: bases past 65536
+    const engine past_bases(wide, many, best);
+    EXPECT_FALSE(past_bases.vectorized());
+    EXPECT_NE(past_bases.reference_reason().find("base >= 65536"), std::string::npos);
+    const engine big_tables(film_of(sampler_kind::stratified, 1u << 23, 1, 1), {}, best);
+    EXPECT_FALSE(big_tables.vectorized());
+    EXPECT_NE(big_tables.reference_reason().find("64 MiB"), std::string::npos);
+}

@@ -338,7 +338,9 @@ TEST_F(Cli, PointsMatchTheSequences) {
 TEST_F(Cli, VerifyComparesEveryIsaAndCanFail) {
     result r = run("verify --quick");
     EXPECT_EQ(r.status, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("| sampler | isa | values compared | mismatches |"), std::string::npos);
+    EXPECT_NE(
+        r.out.find("| sampler | isa | values compared | mismatches | of them on the reference |"),
+        std::string::npos);
     EXPECT_NE(r.out.find("OK: "), std::string::npos) << r.out;
     for (const strata::isa_info& isa : strata::list_isas()) {
         if (isa.supported && isa.name != "scalar") {

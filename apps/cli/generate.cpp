@@ -75,6 +75,8 @@ nlohmann::ordered_json sidecar(const generate_job& job, const engine& eng,
     if (splits_2d_strata(traits(job.film.sampler)))
         j["strata"] = {layout.strata_x, layout.strata_y};
     j["isa"] = eng.isa();
+    j["vectorized"] = eng.vectorized();
+    if (!eng.vectorized()) j["reference_reason"] = eng.reference_reason();
     j["dtype"] = "float32";
     j["shape"] = {job.film.height, job.film.width, layout.spp, layout.columns.size()};
     auto& names = j["columns"] = nlohmann::ordered_json::array();

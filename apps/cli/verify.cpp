@@ -89,6 +89,7 @@ int command_verify(const std::vector<std::string>& words) {
 
     struct tally {
         uint64_t values = 0, mismatches = 0;
+        uint64_t on_reference = 0; // values of films the kernels do not implement
         std::string first;
     };
     std::map<std::pair<std::string, std::string>, tally> table;
@@ -125,6 +126,7 @@ int command_verify(const std::vector<std::string>& words) {
                     if (corrupt) got[n / 2] ^= 1u;
                     tally& t = table[{std::string(sampler_name(c.film.sampler)), isa}];
                     t.values += 2 * n + m;
+                    if (!vector.vectorized()) t.on_reference += 2 * n + m;
                     for (uint64_t i = 0; i < 2 * n + m; ++i) {
                         uint32_t a, b;
                         if (i < n) {
@@ -159,11 +161,15 @@ int command_verify(const std::vector<std::string>& words) {
     if (tty) std::fputc('\n', stderr);
 
     uint64_t total_mismatches = 0;
-    std::printf("| sampler | isa | values compared | mismatches |\n|---|---|---:|---:|\n");
+    // The last column says how much of the comparison was the reference against itself: films
+    // the kernels do not implement (full Owen scrambling, the size limits; engine::vectorized).
+    std::printf("| sampler | isa | values compared | mismatches | of them on the reference |\n"
+                "|---|---|---:|---:|---:|\n");
     for (const auto& [key, t] : table) {
-        std::printf("| %s | %s | %llu | %llu |\n", key.first.c_str(), key.second.c_str(),
+        std::printf("| %s | %s | %llu | %llu | %llu |\n", key.first.c_str(), key.second.c_str(),
                     static_cast<unsigned long long>(t.values),
-                    static_cast<unsigned long long>(t.mismatches));
+                    static_cast<unsigned long long>(t.mismatches),
+                    static_cast<unsigned long long>(t.on_reference));
         total_mismatches += t.mismatches;
     }
     for (const auto& [key, t] : table)

@@ -385,6 +385,14 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
             .def_property_readonly(
                 "isa", on_film(+[](const film& f) { return std::string(f.get().isa()); }),
                 "The implementation in use.")
+            .def_property_readonly(
+                "vectorized", on_film(+[](const film& f) { return f.get().vectorized(); }),
+                "Whether the film runs on vector kernels (else on the scalar reference: the same "
+                "values).")
+            .def_property_readonly(
+                "reference_reason",
+                on_film(+[](const film& f) { return std::string(f.get().reference_reason()); }),
+                "Why the film runs on the scalar reference (\"\" when vectorized).")
             .def_property_readonly("width",
                                    on_film(+[](const film& f) { return f.get().film().width; }))
             .def_property_readonly("height",

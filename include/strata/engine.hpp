@@ -86,6 +86,15 @@ class engine {
     std::string_view isa() const;
     /// The implementation in use.  @throws std::logic_error on a moved-from engine.
     isa_kind isa_id() const;
+    /// Whether this film runs on vector kernels.  False when isa() is "scalar", and when the film
+    /// is one the kernels do not implement (then every ISA runs the scalar reference: the values
+    /// are the same, the speed is not); reference_reason() says which.  Never a silent fallback:
+    /// the CLI's sidecar, `strata verify` and strata.Film report it.
+    /// @throws std::logic_error on a moved-from engine.
+    bool vectorized() const;
+    /// Why the film runs on the scalar reference; "" when vectorized().
+    /// @throws std::logic_error on a moved-from engine.
+    std::string_view reference_reason() const;
 
     /// Fill `out` with the samples of `rect` (resized as needed).
     /// @throws std::invalid_argument if the rectangle is empty or leaves the film.

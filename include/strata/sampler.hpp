@@ -100,6 +100,10 @@ struct sampler_traits {
                                   ///< ("" when not accepted).
     std::string_view shift;       ///< What "xor" does ("" when not accepted).
     std::string_view shuffle_all; ///< What "shuffle-all" does ("" when not accepted).
+    /// randomize_bit() of the modes the scalar reference computes on every ISA (full Owen
+    /// scrambling: 31 hashes per value).  Every other mode runs on the vector kernels, except
+    /// for the size limits engine::reference_reason() names.  A test holds the engine to it.
+    uint32_t reference_modes = 0;
 };
 
 namespace detail {
@@ -130,7 +134,7 @@ inline constexpr sampler_traits sampler_table[] = {
     {sampler_kind::zero_two, "zero-two", sampler_family::zero_two, false, false, false, true,
      detail::owen_modes, "XOR scramble + shuffle against the image", detail::raw_pattern,
      "XOR scramble, unshuffled", "Owen scramble + shuffle against the image", "",
-     "XOR scramble + every dimension shuffled (pbrt-v2)"},
+     "XOR scramble + every dimension shuffled (pbrt-v2)", randomize_bit(randomize_mode::owen)},
     {sampler_kind::halton, "halton", sampler_family::radical_inverse, false, false, false, false,
      detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
      "random affine digit permutations", "", "", ""},
@@ -145,11 +149,12 @@ inline constexpr sampler_traits sampler_table[] = {
      "random affine digit permutations", "", "", ""},
     {sampler_kind::sobol, "sobol", sampler_family::sobol, false, false, false, true,
      detail::sobol_modes, "fast Owen scramble per dimension", "none: the unscrambled sequence", "",
-     "Owen scramble per dimension", "XOR (digital shift) per dimension", ""},
+     "Owen scramble per dimension", "XOR (digital shift) per dimension", "",
+     randomize_bit(randomize_mode::owen)},
     {sampler_kind::zsobol, "zsobol", sampler_family::zsobol, false, false, false, true,
      detail::sobol_modes, "digit-permuted Morton order + fast Owen scramble",
      "none: plain Morton order, unscrambled", "", "digit-permuted Morton order + Owen scramble",
-     "digit-permuted Morton order + XOR per dimension", ""},
+     "digit-permuted Morton order + XOR per dimension", "", randomize_bit(randomize_mode::owen)},
 };
 
 /// Whether a sampler splits the strata of 2D dimensions into nx x ny (stratified; Latin
