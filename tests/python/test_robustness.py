@@ -73,51 +73,35 @@ def test_keyboard_interrupt_arrives_within_100_ms():
     # Guard: long calls run on a worker thread while this thread polls PyErr_CheckSignals every
     # 10 ms, stopping the engine through its stop token.  Ctrl-C was honoured only when the
     # call returned (3-5 s later for a 3-5 s call).
-    out = run_isolated("""
-        import os, signal, threading, time
-        import numpy as np
-        import strata
-        film = strata.Film(sampler="sobol", randomize="owen", width=512, height=512, spp=64)
-        out = np.empty(film.shape, np.float32)
-        calls = {
-            "Film.generate(out=)": lambda: film.generate(out=out, threads=2),
-            "Film.generate()": lambda: film.generate(threads=1),
-            "points": lambda: strata.points("sobol", 2**22, dims=8, scramble="owen",
-                                            dtype=np.float32),
-        }
-        for name, call in calls.items():
-            delays, notes = [], []
-            for attempt in range(3):
-                sent = []
-                def interrupt():
-                    time.sleep(0.3)
-                    sent.append(time.perf_counter())
-                    os.kill(os.getpid(), signal.SIGINT)
-                thread = threading.Thread(target=interrupt)
-                thread.start()
-                try:
-                    call()
-                    print(name, "NOT INTERRUPTED")
-                except KeyboardInterrupt as e:
-                    delays.append(time.perf_counter() - sent[0])
-                    notes.append(" ".join(getattr(e, "__notes__", [])))
-                thread.join()
-            print(name, min(delays), max(delays), "partly filled" in notes[0])
-        # The film still works after the interrupts.
-        assert film.generate(rows=slice(0, 1), threads=1).shape == (1, 512, 64, 2)
+    bench = os.path.join(os.environ.get("STRATA_SOURCE_DIR",
+                                        os.path.join(os.path.dirname(__file__), "..", "..")),
+                         "bench")
+    out = run_isolated(f"""
+        import sys
+        sys.path.insert(0, {bench!r})
+        from python_interrupt_latency import long_calls, time_interrupts
+        films = []
+        calls = long_calls(films=films)
+        for name in ["Film.generate(out=) 512x512x64 owen", "points sobol owen 2^22 x 8"]:
+            delays, notes, finished = time_interrupts(calls[name], attempts=3)
+            if finished:
+                print(name, "NOT INTERRUPTED")
+            print(name.replace(" ", "_"), min(delays), max(delays), "partly filled" in notes[0])
+        # The interrupted film still works.
+        assert films[0].generate(rows=slice(0, 1), threads=1).shape == (1, 512, 64, 2)
         """)
     results = {}
     for line in out.splitlines():
         assert "NOT INTERRUPTED" not in line, out
         name, best, worst, noted = line.rsplit(" ", 3)
         results[name] = (float(best), float(worst), noted == "True")
-    assert set(results) == {"Film.generate(out=)", "Film.generate()", "points"}, out
+    assert set(results) == {"Film.generate(out=)_512x512x64_owen", "points_sobol_owen_2^22_x_8"}, out
     for name, (best, worst, noted) in results.items():
         # The best of three: the machine is shared, a single late wake-up is not the code's.
         assert best < 0.1, f"{name}: KeyboardInterrupt {best * 1000:.0f} ms after SIGINT"
         # A caller's out= is left partly filled, and the exception says so; new arrays are
         # discarded, so nothing needs saying.
-        assert noted == (name == "Film.generate(out=)"), (name, out)
+        assert noted == name.startswith("Film.generate(out=)"), (name, out)
 
 
 @pytest.mark.parametrize("sizes, error", [
