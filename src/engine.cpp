@@ -132,11 +132,6 @@ void engine::fill_samples(const tile_rect& rect, uint32_t first_sample, uint32_t
 
 namespace {
 
-/// Run body over items [0, items) on `threads` workers (0: all cores).  Small work must not pay
-/// for waking workers: one thread, one item, or fewer than `inline_values` values (about 50
-/// microseconds of generation) runs on the calling thread.  The calling thread's arena already
-/// has every core; a new arena (and its start-up) is only paid for when the caller caps the
-/// thread count below that.
 /// The workers a request for `threads` (0: all) really gets: never more than the cores, so
 /// that buffers and windows sized by it stay bounded whatever is asked.
 int workers_for(uint32_t threads) {
@@ -144,6 +139,32 @@ int workers_for(uint32_t threads) {
     return threads == 0 ? cores : static_cast<int>(std::min<uint64_t>(threads, cores));
 }
 
+/// A stop token as a walk checks it: stopped() before each work item (recording that work was
+/// abandoned), finish() after the walk throws strata::cancelled if any was.
+class stop_check {
+  public:
+    explicit stop_check(const std::stop_token& stop) : stop_(stop) {
+        if (stop_.stop_requested()) throw cancelled();
+    }
+    bool stopped() {
+        if (!stop_.stop_requested()) return false;
+        abandoned_.store(true, std::memory_order_relaxed);
+        return true;
+    }
+    void finish() const {
+        if (abandoned_.load()) throw cancelled();
+    }
+
+  private:
+    const std::stop_token& stop_;
+    std::atomic<bool> abandoned_{false};
+};
+
+/// Run body over items [0, items) on `threads` workers (0: all cores).  Small work must not pay
+/// for waking workers: one thread, one item, or fewer than `inline_values` values (about 50
+/// microseconds of generation) runs on the calling thread.  The calling thread's arena already
+/// has every core; a new arena (and its start-up) is only paid for when the caller caps the
+/// thread count below that.
 template <class Body>
 void run_items(uint64_t items, uint32_t threads, uint64_t values, const Body& body) {
     constexpr uint64_t inline_values = uint64_t{1} << 16;
@@ -250,22 +271,18 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
     }
 
     tbb::enumerable_thread_specific<tile_buffer> buffers;
-    std::atomic<bool> abandoned{false};
+    stop_check check(stop);
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
         tile_buffer& buffer = buffers.local();
         for (uint64_t item = range.begin(); item != range.end(); ++item) {
-            if (stop.stop_requested()) {
-                abandoned.store(true, std::memory_order_relaxed);
-                return;
-            }
+            if (check.stopped()) return;
             fill_item(item, buffer);
             deliver(buffer);
         }
     };
-    if (stop.stop_requested()) throw cancelled();
     run_items(items, options.threads, detail::saturated_product({f.width, f.height, spp, columns}),
               body);
-    if (abandoned.load()) throw cancelled();
+    check.finish();
 }
 
 namespace {
@@ -336,14 +353,11 @@ void interleave(const film_config& film, const sample_layout& layout, uint32_t f
     const uint64_t segments = (width + segment - 1) / segment, chunks = (spp + chunk - 1) / chunk;
     const uint64_t items = uint64_t{rows} * segments * chunks;
     tbb::enumerable_thread_specific<std::vector<T>> planes;
-    std::atomic<bool> abandoned{false};
+    stop_check check(stop);
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
         std::vector<T>& buffer = planes.local();
         for (uint64_t item = range.begin(); item != range.end(); ++item) {
-            if (stop.stop_requested()) {
-                abandoned.store(true, std::memory_order_relaxed);
-                return;
-            }
+            if (check.stopped()) return;
             const uint64_t row = item / (segments * chunks), rest = item % (segments * chunks);
             const uint64_t x0 = (rest / chunks) * segment, first = (rest % chunks) * chunk;
             const tile_rect rect{static_cast<uint32_t>(x0), static_cast<uint32_t>(first_row + row),
@@ -358,9 +372,8 @@ void interleave(const film_config& film, const sample_layout& layout, uint32_t f
             scatter_planes(buffer.data(), plane, columns, rect.width, count, per_pixel, dst);
         }
     };
-    if (stop.stop_requested()) throw cancelled();
     run_items(items, threads, needed, body);
-    if (abandoned.load()) throw cancelled();
+    check.finish();
 }
 
 } // namespace

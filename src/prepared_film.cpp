@@ -42,7 +42,7 @@ bool is_two_d(dimension_kind k) {
 } // namespace
 
 bool prepared_film::room_for(uint64_t entries) {
-    if (!vectorized_ || table_entries_ + entries > max_table_entries) {
+    if (!vectorized() || table_entries_ + entries > max_table_entries) {
         run_reference("its kernel tables would pass 64 MiB (max_table_entries)");
         return false;
     }
@@ -152,7 +152,9 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
                 run_reference("the digit scramble in a base >= 65536 (more than 6542 columns)");
     // Full Owen scrambling (31 64-bit hashes per value) is computed by the reference too.
     if ((sampler.reference_modes & randomize_bit(film.randomize)) != 0)
-        run_reference("full Owen scrambling is computed by the scalar reference on every ISA");
+        run_reference("randomize " + std::string(randomize_name(film.randomize)) +
+                      " is computed by the scalar reference on every ISA (the sampler table's "
+                      "reference_modes)");
     const bool sobol_family =
         sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol;
     // zero-two's shuffled modes: every mode that is randomized but "scramble".
@@ -217,7 +219,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
             reference::is_small_shuffle(k.set_size))
             (k.is_array ? k.element_slots : k.sample_slots) =
                 small_shuffle_table(k.set_size, shuffle_content::slots);
-        if (digit_scramble && vectorized_ && reference_.column_base[c] != 0) {
+        if (digit_scramble && vectorized() && reference_.column_base[c] != 0) {
             const uint32_t base = reference_.column_base[c];
             k.radix = make_divisor(base);
             k.scramble_digits = reference::affine_scramble_digits(base);
@@ -243,7 +245,7 @@ prepared_film::prepared_film(const film_config& film, const sample_layout& layou
     kernel_.width = film.width;
     kernel_.height = film.height;
     kernel_.extent_bits = reference_.extent_bits;
-    if (!vectorized_) { // the reference needs none of the tables
+    if (!vectorized()) { // the reference needs none of the tables
         tables_.clear();
         shared_.clear();
     }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -23,7 +24,7 @@ class prepared_film {
     const reference::film_plan& reference() const noexcept { return reference_; }
     const kernels::kernel_plan& kernel() const noexcept { return kernel_; }
     /// Whether the vectorized kernels implement this film (else every ISA runs the reference).
-    bool vectorized() const noexcept { return vectorized_; }
+    bool vectorized() const noexcept { return reason_.empty(); }
     /// Why not, when not vectorized(); "" otherwise.
     std::string_view reference_reason() const noexcept { return reason_; }
 
@@ -49,12 +50,10 @@ class prepared_film {
     std::map<uint64_t, const uint32_t*> shared_;
     std::vector<kernels::kernel_column> columns_;
     kernels::kernel_plan kernel_{};
-    bool vectorized_ = true;
-    std::string_view reason_;
+    std::string reason_; // why the kernels cannot run this film; "" when they can
     /// Record that the kernels cannot run this film, and why (the first reason is kept).
-    void run_reference(std::string_view reason) noexcept {
-        if (vectorized_) reason_ = reason;
-        vectorized_ = false;
+    void run_reference(std::string reason) {
+        if (reason_.empty()) reason_ = std::move(reason);
     }
     uint64_t table_entries_ = 0;
 };

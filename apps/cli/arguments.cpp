@@ -2,6 +2,7 @@
 #include "arguments.hpp"
 
 #include "common/json_text.hpp"
+#include "common/staged_file.hpp"
 
 #include "strata/engine.hpp"
 
@@ -175,6 +176,13 @@ std::string parse_isa_option(const arguments& args) {
 uint32_t effective_workers(uint32_t threads) {
     const auto cores = static_cast<uint32_t>(std::max(1, tbb::info::default_concurrency()));
     return threads == 0 ? cores : std::min(threads, cores);
+}
+
+void refuse_input_as_output(std::string_view what, const std::string& path, std::string_view hint) {
+    if (!apps::is_input(path)) return;
+    throw usage_error(std::string(what) + " '" + apps::clip_for_message(path) +
+                      "' is an input of this run (the scene); an output never replaces an input" +
+                      (hint.empty() ? "" : ": " + std::string(hint)));
 }
 
 } // namespace strata::cli

@@ -74,6 +74,11 @@ uint32_t parse_threads(const arguments& args);
 /// checked when the engine is made.
 std::string parse_isa_option(const arguments& args);
 
+/// Refuse an output path that names an input of this run (apps::is_input: by device and inode),
+/// as a usage error naming `what` ("--out", "the sidecar") and, if given, how to avoid it.
+void refuse_input_as_output(std::string_view what, const std::string& path,
+                            std::string_view hint = "");
+
 /// The worker threads a run really has: `threads` (0: all) capped at the cores.  Buffers are
 /// sized by this, not by the request.
 uint32_t effective_workers(uint32_t threads);

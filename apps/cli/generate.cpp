@@ -193,20 +193,13 @@ generate_job parse_generate(const std::vector<std::string>& words) {
     } else {
         ends_with_or_fail(job.out, ".npy", "--out");
         job.sidecar = job.out.substr(0, job.out.size() - 4) + ".json";
-        if (apps::is_input(job.out))
-            throw usage_error("--out '" + apps::clip_for_message(job.out) +
-                              "' is an input of this run (the scene); an output never replaces "
-                              "an input");
+        refuse_input_as_output("--out", job.out);
     }
-    // Compared by identity (device and inode), so a hard link or another spelling is caught.
-    if (!job.sidecar.empty() && apps::is_input(job.sidecar))
-        throw usage_error(std::string(to_stdout ? "--sidecar '" : "the sidecar '") +
-                          apps::clip_for_message(job.sidecar) +
-                          "' is an input of this run (the scene); an output never replaces an "
-                          "input" +
-                          (to_stdout ? ""
-                                     : ": the sidecar of --out X.npy is X.json, so name "
-                                       "the output differently"));
+    if (!job.sidecar.empty())
+        refuse_input_as_output(to_stdout ? "--sidecar" : "the sidecar", job.sidecar,
+                               to_stdout ? ""
+                                         : "the sidecar of --out X.npy is X.json, so name "
+                                           "the output differently");
     try {
         const sample_layout layout = resolve_layout(job.film, job.request);
         checked_bytes(static_cast<unsigned __int128>(job.film.width) * job.film.height *

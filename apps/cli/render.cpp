@@ -81,10 +81,7 @@ render_job parse_render(const std::vector<std::string>& words) {
     job.reference_spp = static_cast<uint32_t>(parse_unsigned(
         "--reference-spp", args.value("--reference-spp").value_or("1024"), 0, 1u << 16));
     job.reference_cache = args.value("--reference-cache").value_or(default_cache_directory());
-    if (apps::is_input(job.out))
-        throw usage_error("--out '" + apps::clip_for_message(job.out) +
-                          "' is an input of this run (the scene); an output never replaces an "
-                          "input");
+    refuse_input_as_output("--out", job.out);
     // What the encoder accepts, checked before the minutes of rendering.
     for (const auto& [option, side] :
          {std::pair{"--width", s.film.width}, std::pair{"--height", s.film.height}})

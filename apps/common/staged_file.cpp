@@ -74,15 +74,18 @@ sigset_t terminating_signals() {
 std::mutex inputs_mutex;
 std::set<std::pair<uint64_t, uint64_t>> input_files;
 
-/// Whether the directory entry `path` (not a symlink's target: a rename replaces the link) is
-/// one of the inputs.
-bool names_an_input(const std::string& path) {
+} // namespace
+
+// The directory entry `path` is checked, not a symlink's target: a rename replaces the link.
+bool is_input(const std::string& path) {
     struct stat st {};
     if (lstat(path.c_str(), &st) != 0) return false;
     std::lock_guard lock(inputs_mutex);
     return input_files.count(
                {static_cast<uint64_t>(st.st_dev), static_cast<uint64_t>(st.st_ino)}) != 0;
 }
+
+namespace {
 
 int claim_slot(const std::string& path) {
     if (path.size() >= max_path) return -1;
@@ -139,7 +142,7 @@ void refuse_destination(const std::string& path) {
     if (lstat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
         throw std::runtime_error("cannot write '" + clip_for_message(path, 300) +
                                  "': it is a directory");
-    if (names_an_input(path))
+    if (is_input(path))
         throw std::runtime_error("cannot write '" + clip_for_message(path, 300) +
                                  "': it is an input of this run, which an output may never "
                                  "replace; name the output differently");
@@ -395,22 +398,14 @@ void note_input(int fd) {
     input_files.insert({static_cast<uint64_t>(st.st_dev), static_cast<uint64_t>(st.st_ino)});
 }
 
-bool is_input(const std::string& path) {
-    return names_an_input(path);
-}
-
 bool reserve_standard_descriptors() {
     for (int fd = 0; fd <= 2; ++fd) {
         if (fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
         // Read-only: writes to a closed stdout or stderr still fail (EBADF), as they would have,
         // but no file the run creates can become fd 1 or 2 and receive its messages.
+        // open() takes the lowest free descriptor, which is fd: the lower ones are open by now.
         const int null_fd = open("/dev/null", O_RDONLY | O_NOCTTY);
-        if (null_fd < 0) return false;
-        if (null_fd != fd) { // a lower descriptor was closed too and got it: move it up
-            const int moved = dup2(null_fd, fd);
-            close(null_fd);
-            if (moved != fd) return false;
-        }
+        if (null_fd != fd) return false;
     }
     return true;
 }

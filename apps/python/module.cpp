@@ -77,15 +77,20 @@ std::vector<uint32_t> array_sizes(const py::object& sizes, const char* name) {
     return out;
 }
 
+/// Inline bounds for run_interruptibly: about a millisecond on the vector kernels (2^20 values),
+/// and on the scalar reference of full Owen scrambling (2^14 values: 2^20 take 0.41 s on one
+/// thread here, 2.5 M values/s).
+constexpr uint64_t fast_values = uint64_t{1} << 20, slow_values = uint64_t{1} << 14;
+
 /// Run `work(stop_token)` with the GIL released so that Ctrl-C is honoured while it runs: the
 /// work goes to a thread of its own, and this thread wakes every 10 ms to let Python run its
 /// signal handlers (PyErr_CheckSignals).  When one raises (KeyboardInterrupt), the work is
 /// stopped through its token, waited for, and the exception re-raised with a note when an
-/// output given by the caller was left partly filled.  Small work runs inline: a thread costs
-/// tens of microseconds.
+/// output given by the caller was left partly filled.  Work of at most `inline_values` values
+/// runs inline: a thread costs tens of microseconds, and inline work cannot be interrupted, so
+/// callers pass a bound of a few milliseconds of their work (see fast_values, slow_values).
 template <class Work>
-void run_interruptibly(uint64_t values, bool caller_output, Work work) {
-    constexpr uint64_t inline_values = uint64_t{1} << 20;
+void run_interruptibly(uint64_t values, bool caller_output, uint64_t inline_values, Work work) {
     if (values <= inline_values) {
         py::gil_scoped_release unlocked;
         work(std::stop_token{});
@@ -250,14 +255,17 @@ class film {
         }
         const size_t values = static_cast<size_t>(target.size());
         void* data = target.mutable_data();
-        run_interruptibly(values, !out.is_none(), [&](std::stop_token stop) {
-            if (fixed)
-                engine_.fill_interleaved_fixed(
-                    first, count, std::span(static_cast<uint32_t*>(data), values), threads, stop);
-            else
-                engine_.fill_interleaved(first, count, std::span(static_cast<float*>(data), values),
-                                         threads, stop);
-        });
+        run_interruptibly(
+            values, !out.is_none(), engine_.vectorized() ? fast_values : slow_values,
+            [&](std::stop_token stop) {
+                if (fixed)
+                    engine_.fill_interleaved_fixed(first, count,
+                                                   std::span(static_cast<uint32_t*>(data), values),
+                                                   threads, stop);
+                else
+                    engine_.fill_interleaved(
+                        first, count, std::span(static_cast<float*>(data), values), threads, stop);
+            });
         return target;
     }
 
@@ -291,12 +299,15 @@ py::array points(const std::string& sequence, uint64_t count, uint64_t start, ui
     py::array out = single ? py::array(py::dtype::of<float>(), shape)
                            : py::array(py::dtype::of<double>(), shape);
     void* data = out.mutable_data();
-    run_interruptibly(count * dims, false, [&](std::stop_token stop) {
-        if (single)
-            strata::apps::fill_points(r, 0, count, static_cast<float*>(data), stop);
-        else
-            strata::apps::fill_points(r, 0, count, static_cast<double*>(data), stop);
-    });
+    // Full Owen scrambling is the one scramble whose points the scalar reference computes.
+    run_interruptibly(
+        count * dims, false, scramble == "owen" ? slow_values : fast_values,
+        [&](std::stop_token stop) {
+            if (single)
+                strata::apps::fill_points(r, 0, count, static_cast<float*>(data), stop);
+            else
+                strata::apps::fill_points(r, 0, count, static_cast<double*>(data), stop);
+        });
     return out;
 }
 

@@ -152,7 +152,7 @@ def test_one_version_everywhere():
 def test_vectorized_is_reported():
     # Full Owen scrambling runs on the scalar reference on every ISA, and the film says so.
     owen = strata.Film(sampler="zero-two", randomize="owen", width=4, height=4, spp=4)
-    assert owen.vectorized is False and "Owen" in owen.reference_reason
+    assert owen.vectorized is False and "randomize owen" in owen.reference_reason
     scalar = strata.Film(width=4, height=4, spp=4, isa="scalar")
     assert scalar.vectorized is False and scalar.reference_reason == "the scalar ISA was selected"
     best = strata.Film(width=4, height=4, spp=4)
