@@ -45,6 +45,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(TBB 2021 REQUIRED)
+include(cmake/strata_families.cmake)
 add_subdirectory(kernels)
 
 # The library: include/strata (the API) and src/ (reference, engine, dispatch, layout).  It needs
@@ -52,11 +53,14 @@ add_subdirectory(kernels)
 # apps/.
 add_library(strata
   ${STRATA_KERNEL_OBJECTS}
+  ${STRATA_FAMILY_SOURCES}
+  src/samplers/film_plan.cpp
+  src/samplers/kernel_builder.cpp
+  src/samplers/table.cpp
   src/prepared_film.cpp
   src/sequence_batch.cpp
   src/reference/sequences.cpp
   src/reference/affine_digit_scramble.cpp
-  src/reference/pixel_samplers.cpp
   src/reference/sobol_samplers.cpp
   src/layout.cpp
   src/dispatch.cpp
@@ -67,7 +71,7 @@ target_compile_options(strata PRIVATE -Wall -Wextra)
 target_include_directories(strata
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR} ${STRATA_GENERATED_DIR})
 target_link_libraries(strata PRIVATE TBB::tbb)
 set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)

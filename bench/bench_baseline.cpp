@@ -87,9 +87,7 @@ void register_baseline_benchmarks() {
     for (strata::sampler_kind kind : strata::all_samplers()) {
         // The Sobol' samplers have no pbrt-v2 textbook form: their baseline is the scalar
         // reference (generate/<sampler>/scalar/...).
-        const strata::sampler_family family = strata::traits(kind).family;
-        if (family == strata::sampler_family::sobol || family == strata::sampler_family::zsobol)
-            continue;
+        if (!strata::textbook::has_textbook_form(kind)) continue;
         for (const layout_request& l : layouts) {
             const std::string name =
                 "baseline/textbook/" + std::string(strata::sampler_name(kind)) + "/" + l.name;

@@ -6,6 +6,22 @@
 
 namespace strata::textbook {
 
+bool has_textbook_form(sampler_kind kind) noexcept {
+    switch (kind) {
+    case sampler_kind::random:
+    case sampler_kind::stratified:
+    case sampler_kind::lhs:
+    case sampler_kind::zero_two:
+    case sampler_kind::halton:
+    case sampler_kind::hammersley:
+    case sampler_kind::halton_zaremba:
+    case sampler_kind::hammersley_zaremba:
+        return true;
+    default:
+        return false;
+    }
+}
+
 namespace {
 
 uint32_t van_der_corput(uint32_t n, uint32_t scramble) {

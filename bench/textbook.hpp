@@ -15,6 +15,10 @@
 
 namespace strata::textbook {
 
+/// Whether the textbook has a form of this sampler (the lecture's samplers; the Sobol' samplers
+/// and later ones have none, and their baseline is the scalar reference).
+bool has_textbook_form(sampler_kind kind) noexcept;
+
 /// Fills one pixel's samples: spp rows of (5 camera values, then the arrays' values).
 class pixel_sampler {
   public:

@@ -27,7 +27,7 @@ foreach(isa sse4_2 avx2 avx512 avx512icl)
   target_compile_options(strata_kernels_${isa} PRIVATE ${STRATA_ISA_FLAGS_${isa}} ${STRATA_KERNEL_OPT} -Wall
                          -Wextra -Wno-maybe-uninitialized -Wno-uninitialized ${strata_kernel_extra})
   target_include_directories(strata_kernels_${isa} PRIVATE ${PROJECT_SOURCE_DIR}
-                             ${PROJECT_SOURCE_DIR}/src)
+                             ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include ${STRATA_GENERATED_DIR})
   target_link_libraries(strata_kernels_${isa} PRIVATE xsimd)
   set_target_properties(strata_kernels_${isa} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   list(APPEND STRATA_KERNEL_OBJECTS $<TARGET_OBJECTS:strata_kernels_${isa}>)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Scene request -> column layout, with the validation every entry point shares.
+#include "samplers/film_plan.hpp"
 #include "strata/sampler.hpp"
 #include "strata/sequences.hpp"
 
@@ -13,14 +14,6 @@
 namespace strata {
 
 namespace {
-
-// Rows in enum order: traits() indexes the table by the enum value.
-constexpr bool table_in_enum_order() {
-    for (size_t i = 0; i < std::size(sampler_table); ++i)
-        if (static_cast<size_t>(sampler_table[i].kind) != i) return false;
-    return true;
-}
-static_assert(table_in_enum_order(), "sampler_table rows must follow sampler_kind's order");
 
 constexpr std::array<std::pair<randomize_mode, std::string_view>, 7> randomize_names{{
     {randomize_mode::standard, "default"},
@@ -54,7 +47,7 @@ void require(bool ok, const std::string& message) {
 }
 
 bool in_table(sampler_kind kind) {
-    return static_cast<size_t>(kind) < std::size(sampler_table);
+    return static_cast<size_t>(kind) < sampler_table().size();
 }
 
 } // namespace
@@ -63,15 +56,15 @@ const sampler_traits& traits(sampler_kind kind) {
     if (!in_table(kind))
         throw std::invalid_argument("sampler must be a sampler_kind, got " +
                                     std::to_string(static_cast<long long>(kind)));
-    return sampler_table[static_cast<size_t>(kind)];
+    return sampler_table()[static_cast<size_t>(kind)];
 }
 
 std::string_view sampler_name(sampler_kind kind) noexcept {
-    return in_table(kind) ? sampler_table[static_cast<size_t>(kind)].name : "unknown";
+    return in_table(kind) ? sampler_table()[static_cast<size_t>(kind)].name : "unknown";
 }
 
 std::optional<sampler_kind> parse_sampler(std::string_view name) noexcept {
-    for (const sampler_traits& row : sampler_table)
+    for (const sampler_traits& row : sampler_table())
         if (row.name == name) return row.kind;
     return std::nullopt;
 }
@@ -95,7 +88,7 @@ std::vector<std::string> names_of(const Table& table) {
 
 std::vector<std::string> sampler_names_list() {
     std::vector<std::string> names;
-    for (const sampler_traits& row : sampler_table)
+    for (const sampler_traits& row : sampler_table())
         names.emplace_back(row.name);
     return names;
 }
@@ -115,7 +108,7 @@ std::vector<randomize_mode> randomize_modes(sampler_kind kind) {
 const std::vector<sampler_kind>& all_samplers() {
     static const std::vector<sampler_kind> all = [] {
         std::vector<sampler_kind> v;
-        for (const sampler_traits& row : sampler_table)
+        for (const sampler_traits& row : sampler_table())
             v.push_back(row.kind);
         return v;
     }();
@@ -256,29 +249,13 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
                 base + std::to_string(k) + "].y");
         }
     }
-    if (sampler.family == sampler_family::sobol || sampler.family == sampler_family::zsobol) {
-        uint64_t largest_array = 1;
-        for (const column& col : layout.columns)
-            largest_array = std::max<uint64_t>(largest_array, col.array_size);
-        const uint32_t extent_bits = static_cast<uint32_t>(
-            std::bit_width(std::bit_ceil(std::max(film.width, film.height))) - 1);
-        const uint32_t sample_bits =
-            static_cast<uint32_t>(std::bit_width(largest_array * layout.spp) - 1);
-        require(2 * extent_bits + sample_bits <= max_sobol_index_bits,
-                name + " needs 2m + log2(spp x n) <= " + std::to_string(max_sobol_index_bits) +
-                    " Sobol' index bits (2^m = " + std::to_string(1u << extent_bits) +
-                    ", the film's power-of-two extent; n the largest array size): width " +
-                    std::to_string(film.width) + ", height " + std::to_string(film.height) +
-                    ", spp " + std::to_string(layout.spp) + " and n " +
-                    std::to_string(largest_array) + " need " +
-                    std::to_string(2 * extent_bits + sample_bits));
-    }
-    if (sampler.family == sampler_family::radical_inverse) {
-        const uint64_t primes_needed = layout.columns.size() - (sampler.hammersley ? 1 : 0);
-        require(primes_needed <= prime_count(),
-                name + " supports at most " + std::to_string(prime_count()) +
-                    " prime-based columns, the request needs " + std::to_string(primes_needed));
-    }
+    // What the film's family restricts beyond these checks (prime counts, index bits).
+    for_each_type(samplers::registered_families{}, [&](auto family, auto index) {
+        using Family = decltype(family);
+        if constexpr (requires { Family::check_layout(sampler, film, layout); })
+            if (index == samplers::family_index(film.sampler))
+                Family::check_layout(sampler, film, layout);
+    });
     return layout;
 }
 

@@ -25,7 +25,7 @@ add_executable(strata_tests
   test_sobol.cpp
   test_sobol_samplers.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)
-target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}
+target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR} ${STRATA_GENERATED_DIR}
                            ${GMPXX_INCLUDE_DIR})
 find_package(ZLIB REQUIRED)
 target_link_libraries(strata_tests PRIVATE strata strata_quality strata_render strata_app_common

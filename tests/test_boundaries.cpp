@@ -299,34 +299,26 @@ TEST(Boundaries, LayoutFindsColumnsByName) {
 TEST(Boundaries, EverySamplerHasOneTableRow) {
     // The table is the single registration: names, enum order and mode lists come from it.
     std::set<std::string_view> names;
-    for (size_t i = 0; i < std::size(strata::sampler_table); ++i) {
-        const strata::sampler_traits& row = strata::sampler_table[i];
+    const auto table = strata::sampler_table();
+    for (size_t i = 0; i < table.size(); ++i) {
+        const strata::sampler_traits& row = table[i];
         EXPECT_EQ(static_cast<size_t>(row.kind), i);
         EXPECT_TRUE(names.insert(row.name).second) << row.name;
         EXPECT_EQ(strata::parse_sampler(row.name), row.kind);
         EXPECT_EQ(&strata::traits(row.kind), &row);
         EXPECT_NE(row.randomize_modes & strata::randomize_bit(strata::randomize_mode::standard), 0u)
             << "every sampler has a default randomization";
-        EXPECT_EQ(row.scramble.empty(),
-                  (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::scramble)) ==
-                      0)
-            << row.name << ": a scramble mode needs its description and the other way round";
-        EXPECT_EQ(
-            row.shift.empty(),
-            (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::xor_shift)) == 0)
-            << row.name << ": an xor mode needs its description and the other way round";
-        EXPECT_EQ(
-            row.shuffle_all.empty(),
-            (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::shuffle_all)) == 0)
-            << row.name << ": a shuffle-all mode needs its description and the other way round";
-        EXPECT_EQ(row.owen.empty(),
-                  (row.randomize_modes & strata::randomize_bit(strata::randomize_mode::owen)) == 0)
-            << row.name << ": Owen modes need their description and the other way round";
+        for (int m = 0; m <= static_cast<int>(strata::randomize_mode::shuffle_all); ++m) {
+            const auto mode = static_cast<strata::randomize_mode>(m);
+            EXPECT_EQ(strata::randomize_description(row.kind, mode).empty(),
+                      (row.randomize_modes & strata::randomize_bit(mode)) == 0)
+                << row.name << ": randomize " << strata::randomize_name(mode)
+                << " needs its description and the other way round";
+        }
     }
-    EXPECT_EQ(strata::all_samplers().size(), std::size(strata::sampler_table));
-    EXPECT_THROW(
-        strata::traits(static_cast<strata::sampler_kind>(std::size(strata::sampler_table))),
-        std::invalid_argument);
+    EXPECT_EQ(strata::all_samplers().size(), table.size());
+    EXPECT_THROW(strata::traits(static_cast<strata::sampler_kind>(table.size())),
+                 std::invalid_argument);
 }
 
 } // namespace

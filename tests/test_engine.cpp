@@ -3,7 +3,7 @@
 // validation messages.
 #include "sampler_test_util.hpp"
 
-#include "reference/pixel_samplers.hpp"
+#include "samplers/film_plan.hpp"
 #include "strata/convert.hpp"
 
 #include <gtest/gtest.h>

@@ -2,7 +2,8 @@
 // Properties of every pixel sampler, each stated so that a wrong implementation fails it.
 #include "sampler_test_util.hpp"
 
-#include "reference/pixel_samplers.hpp"
+#include "samplers/film_plan.hpp"
+#include "samplers/stratified/family.hpp"
 #include "strata/convert.hpp"
 #include "strata/sequences.hpp"
 
@@ -357,7 +358,7 @@ TEST(StratumPoint, StaysInsideItsStratumAfterConversion) {
         const uint32_t step = n > 4096 ? n / 4093 : 1;
         for (uint32_t i = 0; i < n; i += (i + 2 >= n ? 1 : step))
             for (uint32_t jitter : {0u, 1u, 0x80000000u, 0xFFFFFFFEu, 0xFFFFFFFFu}) {
-                const double f = to_unit_float(reference::stratum_point(i, n, jitter));
+                const double f = to_unit_float(samplers::stratified::stratum_point(i, n, jitter));
                 ASSERT_EQ(std::floor(f * n), i)
                     << "n=" << n << " stratum " << i << " jitter " << jitter;
             }

@@ -24,18 +24,9 @@ namespace strata::quality {
 namespace {
 
 std::string describe(sampler_kind kind, randomize_mode mode, bool jitter) {
-    const sampler_traits& sampler = traits(kind);
-    if (mode == randomize_mode::none) return std::string(sampler.raw);
-    if (mode == randomize_mode::scramble) return std::string(sampler.scramble);
-    if (mode == randomize_mode::xor_shift) return std::string(sampler.shift);
-    if (mode == randomize_mode::shuffle_all) return std::string(sampler.shuffle_all);
-    if (mode == randomize_mode::fast_owen) {
-        std::string text(sampler.owen);
-        return text.replace(text.find("Owen"), 4, "fast Owen");
-    }
-    if (mode == randomize_mode::owen) return std::string(sampler.owen);
-    if (!jitter) return "shuffled strata, centred (no jitter)"; // the film's option, not a row
-    return std::string(sampler.standard);
+    if (mode == randomize_mode::standard && !jitter)
+        return "shuffled strata, centred (no jitter)"; // the film's option, not a row
+    return std::string(randomize_description(kind, mode));
 }
 
 /// Seconds per call of f: the fastest of three trials, each repeating f for >= min_seconds.

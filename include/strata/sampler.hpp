@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -67,101 +68,45 @@ std::optional<randomize_mode> parse_randomize(std::string_view name) noexcept;
 /// The CLI names of all randomize modes, in declaration order.
 std::vector<std::string> randomize_names_list();
 
-/// Which generator body a sampler runs (in the reference and in the kernels).
-enum class sampler_family : uint32_t {
-    independent,     ///< Hashed values, no structure (random).
-    strata,          ///< One value per stratum of a permuted set (stratified, lhs).
-    zero_two,        ///< A scrambled, shuffled (0,2)-sequence per dimension.
-    radical_inverse, ///< One prime base per column, the pattern shared by all pixels.
-    sobol,           ///< One Sobol' sequence over the whole film, scrambled per dimension.
-    zsobol,          ///< Sobol' (0,2) points at a digit-permuted Morton index of (pixel, sample).
-};
-
 /// Bit `1 << m` for randomize_mode m, in sampler_traits::randomize_modes.
 constexpr uint32_t randomize_bit(randomize_mode m) noexcept {
     return 1u << static_cast<uint32_t>(m);
 }
 
-/// One row of the sampler table: all that strata's code asks of a sampler.  Adding a sampler is
-/// a row here, its reference function, its kernel body and its tests.
+/// Bit `1 << k` for sampler_kind k.
+constexpr uint32_t sampler_bit(sampler_kind k) noexcept {
+    return 1u << static_cast<uint32_t>(k);
+}
+
+/// What a linking program may ask of a sampler: one row of the sampler table.  The rows are
+/// defined by the sampler families that implement them (src/samplers/<family>/).
 struct sampler_traits {
-    sampler_kind kind;            ///< The enum value (rows are in enum order).
-    std::string_view name;        ///< CLI and file name ("zero-two").
-    sampler_family family;        ///< Generator body.
-    bool latin;                   ///< strata family: Latin hypercube (per-component permutations).
-    bool hammersley;              ///< radical_inverse family: column 0 is s / N.
-    bool folded;                  ///< radical_inverse family: Zaremba's folded radical inverse.
-    bool power_of_two;            ///< spp and array sizes are rounded up to powers of two.
-    uint32_t randomize_modes;     ///< randomize_bit() of every mode it accepts.
-    std::string_view standard;    ///< What randomize "default" does (report text).
-    std::string_view raw;         ///< What randomize "none" gives (report text).
-    std::string_view scramble;    ///< What randomize "scramble" does ("" when not accepted).
-    std::string_view owen;        ///< What "owen" does, "Owen" becoming "fast Owen" for "fast-owen"
-                                  ///< ("" when not accepted).
-    std::string_view shift;       ///< What "xor" does ("" when not accepted).
-    std::string_view shuffle_all; ///< What "shuffle-all" does ("" when not accepted).
+    sampler_kind kind;     ///< The enum value (the table is in enum order).
+    std::string_view name; ///< CLI and file name ("zero-two").
+    /// spp and array sizes are rounded up to powers of two (sample_layout::warnings says so).
+    bool power_of_two = false;
+    /// 2D camera dimensions split the pixel's spp strata into nx x ny
+    /// (sample_layout::strata_x and strata_y; stratified).
+    bool strata_2d = false;
+    uint32_t randomize_modes = 0; ///< randomize_bit() of every mode it accepts.
     /// randomize_bit() of the modes the scalar reference computes on every ISA (full Owen
     /// scrambling: 31 hashes per value).  Every other mode runs on the vector kernels, except
     /// for the size limits engine::reference_reason() names.  A test holds the engine to it.
     uint32_t reference_modes = 0;
 };
 
-namespace detail {
-inline constexpr uint32_t all_modes = randomize_bit(randomize_mode::standard) |
-                                      randomize_bit(randomize_mode::none) |
-                                      randomize_bit(randomize_mode::scramble);
-inline constexpr uint32_t raw_or_standard =
-    randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none);
-inline constexpr std::string_view raw_pattern = "none: the raw pattern in every pixel";
-inline constexpr uint32_t owen_modes = all_modes | randomize_bit(randomize_mode::fast_owen) |
-                                       randomize_bit(randomize_mode::owen) |
-                                       randomize_bit(randomize_mode::shuffle_all);
-inline constexpr uint32_t sobol_modes = raw_or_standard | randomize_bit(randomize_mode::xor_shift) |
-                                        randomize_bit(randomize_mode::fast_owen) |
-                                        randomize_bit(randomize_mode::owen);
-} // namespace detail
-
-/// The sampler table: the single place a sampler is registered.  Everything else (names, modes,
-/// layout rules, reference and kernel dispatch, reports, option lists) iterates over it.
-inline constexpr sampler_traits sampler_table[] = {
-    {sampler_kind::random, "random", sampler_family::independent, false, false, false, false,
-     randomize_bit(randomize_mode::standard), "independent hashed values", "", "", "", "", ""},
-    {sampler_kind::stratified, "stratified", sampler_family::strata, false, false, false, false,
-     detail::raw_or_standard, "shuffled strata + jitter", "none: row-major stratum centres", "", "",
-     "", ""},
-    {sampler_kind::lhs, "lhs", sampler_family::strata, true, false, false, false,
-     detail::raw_or_standard, "permuted rows + jitter", "none: centred diagonal", "", "", "", ""},
-    {sampler_kind::zero_two, "zero-two", sampler_family::zero_two, false, false, false, true,
-     detail::owen_modes, "XOR scramble + shuffle against the image", detail::raw_pattern,
-     "XOR scramble, unshuffled", "Owen scramble + shuffle against the image", "",
-     "XOR scramble + every dimension shuffled (pbrt-v2)", randomize_bit(randomize_mode::owen)},
-    {sampler_kind::halton, "halton", sampler_family::radical_inverse, false, false, false, false,
-     detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random affine digit permutations", "", "", ""},
-    {sampler_kind::hammersley, "hammersley", sampler_family::radical_inverse, false, true, false,
-     false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random affine digit permutations", "", "", ""},
-    {sampler_kind::halton_zaremba, "halton-zaremba", sampler_family::radical_inverse, false, false,
-     true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random affine digit permutations", "", "", ""},
-    {sampler_kind::hammersley_zaremba, "hammersley-zaremba", sampler_family::radical_inverse, false,
-     true, true, false, detail::all_modes, "Cranley-Patterson rotation", detail::raw_pattern,
-     "random affine digit permutations", "", "", ""},
-    {sampler_kind::sobol, "sobol", sampler_family::sobol, false, false, false, true,
-     detail::sobol_modes, "fast Owen scramble per dimension", "none: the unscrambled sequence", "",
-     "Owen scramble per dimension", "XOR (digital shift) per dimension", "",
-     randomize_bit(randomize_mode::owen)},
-    {sampler_kind::zsobol, "zsobol", sampler_family::zsobol, false, false, false, true,
-     detail::sobol_modes, "digit-permuted Morton order + fast Owen scramble",
-     "none: plain Morton order, unscrambled", "", "digit-permuted Morton order + Owen scramble",
-     "digit-permuted Morton order + XOR per dimension", "", randomize_bit(randomize_mode::owen)},
-};
+/// The sampler table: every sampler's row, in sampler_kind order.
+std::span<const sampler_traits> sampler_table() noexcept;
 
 /// Whether a sampler splits the strata of 2D dimensions into nx x ny (stratified; Latin
 /// hypercubes permute each component over N one-dimensional strata instead).
 constexpr bool splits_2d_strata(const sampler_traits& sampler) noexcept {
-    return sampler.family == sampler_family::strata && !sampler.latin;
+    return sampler.strata_2d;
 }
+
+/// What randomize mode `mode` does to sampler `kind`'s pattern, in a few words for reports
+/// ("XOR scramble + shuffle against the image"); "" when the sampler does not accept the mode.
+std::string_view randomize_description(sampler_kind kind, randomize_mode mode) noexcept;
 
 /// The table row of `kind`.  @throws std::invalid_argument for a value outside sampler_kind.
 const sampler_traits& traits(sampler_kind kind);

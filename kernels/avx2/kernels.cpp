@@ -4,10 +4,6 @@
 #define STRATA_KERNEL_NS avx2
 #define STRATA_KERNEL_ARCH xsimd::avx2
 #define STRATA_KERNEL_TAG strata::kernels::avx2_tag
-// The order is the dependency order.
-// clang-format off
-#include "kernels/common/vector_types.inl"
-#include "kernels/common/primitives.inl"
-#include "kernels/avx2/primitives.inl"
-#include "kernels/common/kernels.inl"
-// clang-format on
+#define STRATA_KERNEL_PRIMITIVES "kernels/avx2/primitives.hpp"
+#include "kernels/common/entry_points.hpp"
+#include "kernels/common/vector_types.hpp"

@@ -4,10 +4,6 @@
 #define STRATA_KERNEL_NS avx512
 #define STRATA_KERNEL_ARCH xsimd::avx512bw
 #define STRATA_KERNEL_TAG strata::kernels::avx512_tag
-// The order is the dependency order.
-// clang-format off
-#include "kernels/common/vector_types.inl"
-#include "kernels/common/primitives.inl"
-#include "kernels/avx512/primitives.inl"
-#include "kernels/common/kernels.inl"
-// clang-format on
+#define STRATA_KERNEL_PRIMITIVES "kernels/avx512/primitives.hpp"
+#include "kernels/common/entry_points.hpp"
+#include "kernels/common/vector_types.hpp"

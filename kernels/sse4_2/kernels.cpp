@@ -4,9 +4,6 @@
 #define STRATA_KERNEL_NS sse4_2
 #define STRATA_KERNEL_ARCH xsimd::sse4_2
 #define STRATA_KERNEL_TAG strata::kernels::sse4_2_tag
-// The order is the dependency order.
-// clang-format off
-#include "kernels/common/vector_types.inl"
-#include "kernels/common/primitives.inl"
-#include "kernels/common/kernels.inl"
-// clang-format on
+#define STRATA_KERNEL_PRIMITIVES "kernels/common/portable_primitives.hpp"
+#include "kernels/common/entry_points.hpp"
+#include "kernels/common/vector_types.hpp"

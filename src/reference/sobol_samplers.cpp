@@ -2,6 +2,12 @@
 #include "sobol_samplers.hpp"
 
 #include "hash.hpp"
+#include "purposes.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <stdexcept>
+#include <string>
 
 #include <utility>
 
@@ -63,6 +69,59 @@ uint64_t zsobol_index(uint32_t key, uint32_t m, uint32_t px, uint32_t py, uint64
     }
     if (lowest) out |= (index & 1u) ^ (key & 1u);
     return out;
+}
+
+sobol_scramble sobol_scramble_of(randomize_mode mode) noexcept {
+    switch (mode) {
+    case randomize_mode::none:
+        return sobol_scramble::none;
+    case randomize_mode::xor_shift:
+        return sobol_scramble::xor_shift;
+    case randomize_mode::owen:
+        return sobol_scramble::owen;
+    default:
+        return sobol_scramble::fast_owen;
+    }
+}
+
+uint32_t extent_bits_of(const film_config& film) noexcept {
+    return static_cast<uint32_t>(std::bit_width(std::bit_ceil(std::max(film.width, film.height))) -
+                                 1);
+}
+
+uint32_t sobol_dimension_key(const samplers::film_basics& film, const column& col) noexcept {
+    return absorb(film.seed_key, col.dimension_id);
+}
+
+uint32_t sobol_scramble_seed(const samplers::film_basics& film, const column& col) noexcept {
+    return absorb(sobol_dimension_key(film, col),
+                  col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
+}
+
+sobol_sample_slot sobol_slot(const samplers::film_basics& film, const column& col,
+                             uint32_t sample) noexcept {
+    const uint64_t count = uint64_t{film.layout.spp} * col.array_size; // a power of two
+    return {uint64_t{sample} * col.array_size + col.element,
+            static_cast<uint32_t>(std::bit_width(count) - 1)};
+}
+
+void check_sobol_index_bits(const sampler_traits& row, const film_config& film,
+                            const sample_layout& layout) {
+    uint64_t largest_array = 1;
+    for (const column& col : layout.columns)
+        largest_array = std::max<uint64_t>(largest_array, col.array_size);
+    const uint32_t extent_bits = extent_bits_of(film);
+    const uint32_t sample_bits =
+        static_cast<uint32_t>(std::bit_width(largest_array * layout.spp) - 1);
+    if (2 * extent_bits + sample_bits > max_sobol_index_bits)
+        throw std::invalid_argument(
+            std::string(row.name) +
+            " needs 2m + log2(spp x n) <= " + std::to_string(max_sobol_index_bits) +
+            " Sobol' index bits (2^m = " + std::to_string(1u << extent_bits) +
+            ", the film's power-of-two extent; n the largest array size): width " +
+            std::to_string(film.width) + ", height " + std::to_string(film.height) + ", spp " +
+            std::to_string(layout.spp) + " and n " + std::to_string(largest_array) + " need " +
+            std::to_string(2 * extent_bits + sample_bits));
 }
 
 } // namespace strata::reference

@@ -3,7 +3,10 @@
 // sequence (sobol: one global sequence over the film; zsobol: a digit-permuted Morton index).
 #pragma once
 
+#include "samplers/family.hpp"
 #include "sobol.hpp"
+
+#include "strata/sequences.hpp"
 
 #include <cstdint>
 
@@ -64,5 +67,33 @@ constexpr uint32_t permute_digit(uint32_t key, uint32_t digit) noexcept {
 /// @pre px, py < 2^m, f < 2^sample_bits, 2m + sample_bits <= 52.
 uint64_t zsobol_index(uint32_t key, uint32_t m, uint32_t px, uint32_t py, uint64_t f,
                       uint32_t sample_bits, bool permuted) noexcept;
+
+/// The scramble a randomize mode names (the default is fast Owen, as pbrt-v4's).
+sobol_scramble sobol_scramble_of(randomize_mode mode) noexcept;
+
+/// log2 of the film's power-of-two extent, bit_ceil(max(width, height)).
+uint32_t extent_bits_of(const film_config& film) noexcept;
+
+/// The per-film key of a column's dimension, which seeds its scramble (and zsobol's digit
+/// permutations): one key for the whole film, as pbrt-v4 seeds its Sobol' samplers.
+uint32_t sobol_dimension_key(const samplers::film_basics& film, const column& col) noexcept;
+
+/// The scramble seed of a column (a function of its dimension and component).
+uint32_t sobol_scramble_seed(const samplers::film_basics& film, const column& col) noexcept;
+
+/// Which of its dimension's samples a value is, and how many bits count them: camera
+/// dimensions count the pixel's spp samples; an array of n counts n x spp, sample s's element k
+/// being s n + k (pbrt-v3's global samplers).
+struct sobol_sample_slot {
+    uint64_t f;
+    uint32_t bits;
+};
+sobol_sample_slot sobol_slot(const samplers::film_basics& film, const column& col,
+                             uint32_t sample) noexcept;
+
+/// Both Sobol' samplers index one sequence by 2m + log2(spp x n) bits: refuse films that need
+/// more than max_sobol_index_bits.  @throws std::invalid_argument naming the sizes.
+void check_sobol_index_bits(const sampler_traits& row, const film_config& film,
+                            const sample_layout& layout);
 
 } // namespace strata::reference

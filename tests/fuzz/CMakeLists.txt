@@ -17,7 +17,7 @@ foreach(target ${STRATA_FUZZ_TARGETS})
                      ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
   endif()
   target_compile_options(fuzz_${target} PRIVATE -Wall -Wextra)
-  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src ${STRATA_GENERATED_DIR})
   target_link_libraries(fuzz_${target} PRIVATE strata strata_render TBB::tbb)
 endforeach()
 # The argument fuzzer drives the real command parsers (the CLI's own library).

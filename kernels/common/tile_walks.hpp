@@ -1,35 +1,16 @@
 // SPDX-License-Identifier: MIT
 // The tile walks: which (pixel, sample) pairs each vector holds, the keys per pixel or per lane,
-// and the stores (integers first, floats last, converted once).
+// and the stores (integers first, floats last, converted once).  They know bodies only through
+// the members kernels/common/body_support.hpp lists, and families only through the generated
+// list of kernel_families (src/samplers/families.txt).
+#pragma once
+
+#include "kernels/common/body_support.hpp"
+#include "kernels/common/stores.hpp"
+#include "strata_kernel_families.hpp" // generated: every family's body, and kernel_families
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
-
-/// Store the first `count` lanes of v at element `offset` of the tile's planes: as 32-bit
-/// fractions, or converted to float right here (integers first, floats last, converted once).
-template <bool to_float>
-STRATA_INLINE void store(void* out, uint64_t offset, vec v, uint32_t count) {
-    if constexpr (to_float) {
-        const fvec f = unit_float(v, tag{});
-        float* dst = static_cast<float*>(out) + offset;
-        if (count == static_cast<uint32_t>(lanes))
-            f.store_unaligned(dst);
-        else
-            store_tail(dst, f, count, tag{});
-    } else {
-        uint32_t* dst = static_cast<uint32_t*>(out) + offset;
-        if (count == static_cast<uint32_t>(lanes))
-            v.store_unaligned(dst);
-        else
-            store_tail(dst, v, count, tag{});
-    }
-}
-
-STRATA_INLINE vec lane_indices() {
-    alignas(64) uint32_t iota[lanes];
-    for (int i = 0; i < lanes; ++i)
-        iota[i] = static_cast<uint32_t>(i);
-    return vec::load_aligned(iota);
-}
 
 /// Any spp or sample range: walk the tile's (pixel, sample) pairs `lanes` at a time in output
 /// order, with keys per lane.  Pixel coordinates and sample positions advance by constant steps
@@ -37,8 +18,12 @@ STRATA_INLINE vec lane_indices() {
 /// position in the pixel's range plus the range's first sample.
 template <bool to_float, class Body>
 void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
+    using film_data = typename Body::film;
+    using column_data = typename Body::column;
     const kernel_plan plan = shared_plan; // local copies, as in walk_pixels
     const kernel_tile tile = shared_tile;
+    const film_data film = *static_cast<const film_data*>(plan.film);
+    const auto* columns = static_cast<const column_data*>(plan.columns);
     const uint32_t spp = tile.sample_count; // positions per pixel; plan.spp stays the film's
     const uint64_t total = tile.plane_size;
     const uint32_t ds = lanes % spp, dp = lanes / spp;
@@ -58,13 +43,13 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
         const pixel_lanes pixel{absorb(absorb(seed, x0 + px), y0 + py), x0 + px, y0 + py};
         for (uint32_t c = 0; c < plan.column_count; ++c) {
-            const kernel_column col = plan.columns[c];
-            column_keys k;
+            const column_data col = columns[c];
+            typename Body::pixel_keys k;
             for (vec& v : k.v)
                 v = vec(0u);
-            body.keys(plan, col, pixel, k);
+            body.keys(film, col, pixel, k);
             store<to_float>(tile.out, c * tile.plane_size + first,
-                            body.value(plan, col, k, s + first_sample), count);
+                            body.value(film, col, k, s + first_sample), count);
         }
         // Advance every lane by `lanes` positions: s += lanes mod spp, with carry into the pixel.
         s += vec(ds);
@@ -78,41 +63,50 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     }
 }
 
+/// Whether a body computes both components of a 2D dimension at once.
 template <class Body>
-constexpr bool has_pair = requires(const Body& b, const kernel_plan& p, const kernel_column& c,
-                                   const column_keys& k, vec s, vec& out) {
-    b.pair(p, c, c, k, k, s, out, out);
+constexpr bool has_pair = requires(const Body& b, const typename Body::film& f,
+                                   const typename Body::column& c,
+                                   const typename Body::pixel_keys& k, vec s, vec& out) {
+    b.pair(f, c, c, k, k, s, out, out);
+};
+
+/// Whether a body has a row form for some columns (see body_support.hpp).
+template <class Body>
+constexpr bool has_rows = requires(const typename Body::film& f, const typename Body::column& c) {
+    Body::rows(f, c);
 };
 
 /// Whether columns c and c + 1 are the two components of one 2D dimension (or array element).
-STRATA_INLINE bool pairs_with_next(const kernel_plan& plan, uint32_t c) {
-    if (c + 1 >= plan.column_count) return false;
-    const kernel_column &x = plan.columns[c], &y = plan.columns[c + 1];
+template <class Column>
+STRATA_INLINE bool pairs_with_next(const Column* columns, uint32_t count, uint32_t c) {
+    if (c + 1 >= count) return false;
+    const column_shape &x = columns[c], &y = columns[c + 1];
     return x.two_d && x.component == 0 && y.component == 1 && x.dimension_id == y.dimension_id &&
            x.element == y.element;
 }
-
-template <class Body>
-struct is_zero_two : std::false_type {};
-template <bool scrambled, bool shuffled, bool owen>
-struct is_zero_two<zero_two_body<scrambled, shuffled, owen>> : std::true_type {};
 
 /// spp a multiple of the lane count: every sample vector lies inside one pixel.  A chunk of 256
 /// pixels at a time: first the chunk's keys, lanes pixels per vector (one pixel per lane), one
 /// column (or 2D pair) after the other; then that column's values, the keys broadcast to each
 /// pixel's sample vectors.  A key is a chain of dependent multiplies: derived for 256 pixels in
 /// a row, the chains of different vectors overlap instead of stalling the column's stores.
-/// Pixel coordinates advance in registers, and only the key slots a loop reads are stored.
-/// zero-two's camera dimensions with at most 16 samples take one load (a table row of shuffled
-/// points) or in-register points per sample vector, and their scramble.
+/// Pixel coordinates advance in registers, and only the keys a loop reads are stored.  Columns
+/// in a body's row form take one load per sample vector (a table row, or a fixed run) and the
+/// body's finish.
 template <bool to_float, bool one_vector, class Body>
 void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile, Body body) {
+    using film_data = typename Body::film;
+    using column_data = typename Body::column;
+    using keys = typename Body::pixel_keys;
     // Local copies: intrinsic stores may alias anything, so fields read through references would
     // be reloaded after every store; locals whose address stays here cannot be hit by them.
     const kernel_plan plan = shared_plan;
     const kernel_tile tile = shared_tile;
+    const film_data film = *static_cast<const film_data*>(plan.film);
+    const auto* columns = static_cast<const column_data*>(plan.columns);
     // one_vector (spp == lanes, the common case) fixes the inner loops' trip count at 1.
-    const uint32_t spp = plan.spp, vectors_per_pixel = one_vector ? 1 : spp / lanes;
+    const uint32_t spp = film.spp, vectors_per_pixel = one_vector ? 1 : spp / lanes;
     const uint32_t pixels = tile.width * tile.height;
     const vec iota = lane_indices(), seed(plan.seed_key);
     constexpr uint32_t chunk = 256, batches = chunk / lanes;
@@ -128,7 +122,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
     vec local_x = vec::load_aligned(px0), local_y = vec::load_aligned(py0);
     const vec width_v(tile.width), x0(tile.x0), y0(tile.y0);
     pixel_lanes pixel[batches];
-    alignas(64) uint32_t keys_x[column_keys::count][chunk], keys_y[column_keys::count][chunk];
+    alignas(64) uint32_t keys_x[keys::count][chunk], keys_y[keys::count][chunk];
     for (uint32_t chunk_first = 0; chunk_first < pixels; chunk_first += chunk) {
         const uint32_t count = pixels - chunk_first < chunk ? pixels - chunk_first : chunk;
         const uint32_t used_batches = (count + lanes - 1) / lanes;
@@ -143,28 +137,34 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
         }
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             bool pair = false;
-            if constexpr (has_pair<Body>) pair = pairs_with_next(plan, c);
-            const kernel_column cx = plan.columns[c], cy = plan.columns[pair ? c + 1 : c];
-            bool table_row = false, in_register = false;
-            if constexpr (is_zero_two<Body>::value) {
-                table_row = Body::tabulated(plan, cx);
-                in_register = !Body::shuffles(plan, cx) && cx.array_size == 1 && spp <= 16;
+            if constexpr (has_pair<Body>) pair = pairs_with_next(columns, plan.column_count, c);
+            const column_data cx = columns[c], cy = columns[pair ? c + 1 : c];
+            const uint32_t *rows_x = nullptr, *rows_y = nullptr;
+            bool per_pixel_rows = false;
+            if constexpr (has_rows<Body>) {
+                const auto rx = Body::rows(film, cx), ry = Body::rows(film, cy);
+                rows_x = rx.points;
+                rows_y = ry.points;
+                per_pixel_rows = rx.per_pixel;
             }
+            const bool row_form = rows_x != nullptr;
             for (uint32_t b = 0; b < used_batches; ++b) {
-                column_keys kx, ky;
-                for (int i = 0; i < column_keys::count; ++i)
+                keys kx, ky;
+                for (int i = 0; i < keys::count; ++i)
                     kx.v[i] = ky.v[i] = vec(0u);
                 if constexpr (has_pair<Body>) {
                     if (pair)
-                        body.pair_keys(plan, cx, pixel[b], kx, ky);
+                        body.pair_keys(film, cx, pixel[b], kx, ky);
                     else
-                        body.keys(plan, cx, pixel[b], kx);
+                        body.keys(film, cx, pixel[b], kx);
                 } else {
-                    body.keys(plan, cx, pixel[b], kx);
+                    body.keys(film, cx, pixel[b], kx);
                 }
-                for (int i = 0; i < column_keys::count; ++i) {
-                    const bool needed =
-                        !(table_row || in_register) || i == 5 || (i == 0 && table_row);
+                for (int i = 0; i < keys::count; ++i) {
+                    bool needed = true;
+                    if constexpr (has_rows<Body>)
+                        needed = !row_form || i == Body::finish_key ||
+                                 (i == Body::row_key && per_pixel_rows);
                     if (!needed) continue;
                     kx.v[i].store_aligned(&keys_x[i][b * lanes]);
                     if (pair) ky.v[i].store_aligned(&keys_y[i][b * lanes]);
@@ -173,35 +173,32 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
             const uint64_t plane_x = c * tile.plane_size;
             const uint64_t plane_y = (pair ? c + 1 : c) * tile.plane_size;
             uint64_t offset = uint64_t{chunk_first} * spp;
-            if constexpr (is_zero_two<Body>::value) {
-                if (table_row || in_register) {
-                    // Four loops, each with its row source and pairing fixed at compile time.
-                    const uint32_t* rows = keys_x[0];
-                    const uint32_t* first_x =
-                        cx.two_d && cx.component == 1 ? first_points.sobol : first_points.vdc;
-                    auto loop = [&](auto tabled, auto paired) {
+            if constexpr (has_rows<Body>) {
+                if (row_form) {
+                    // Four loops, each with its row offsets and pairing fixed at compile time.
+                    const uint32_t* row_offsets = keys_x[Body::row_key];
+                    auto loop = [&](auto offset_rows, auto paired) {
                         for (uint32_t q = 0; q < count; ++q) {
-                            const vec scramble_x(keys_x[5][q]), scramble_y(keys_y[5][q]);
+                            const vec finish_x(keys_x[Body::finish_key][q]);
+                            const vec finish_y(keys_y[Body::finish_key][q]);
                             const uint32_t* points_x =
-                                tabled ? cx.shuffled_points + rows[q] : first_x;
+                                offset_rows ? rows_x + row_offsets[q] : rows_x;
                             const uint32_t* points_y =
-                                tabled ? cy.shuffled_points + rows[q] : first_points.sobol;
+                                offset_rows ? rows_y + row_offsets[q] : rows_y;
                             for (uint32_t j = 0; j < vectors_per_pixel; ++j, offset += lanes) {
                                 const vec x = vec::load_unaligned(points_x + j * lanes);
-                                store<to_float>(
-                                    tile.out, plane_x + offset,
-                                    Body::randomizes ? Body::scramble(x, scramble_x) : x, lanes);
+                                store<to_float>(tile.out, plane_x + offset,
+                                                Body::finish(x, finish_x), lanes);
                                 if constexpr (!decltype(paired)::value) continue;
                                 const vec y = vec::load_unaligned(points_y + j * lanes);
-                                store<to_float>(
-                                    tile.out, plane_y + offset,
-                                    Body::randomizes ? Body::scramble(y, scramble_y) : y, lanes);
+                                store<to_float>(tile.out, plane_y + offset,
+                                                Body::finish(y, finish_y), lanes);
                             }
                         }
                     };
                     using yes = std::true_type;
                     using no = std::false_type;
-                    if (table_row)
+                    if (per_pixel_rows)
                         pair ? loop(yes{}, yes{}) : loop(yes{}, no{});
                     else
                         pair ? loop(no{}, yes{}) : loop(no{}, no{});
@@ -216,13 +213,13 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
                     if constexpr (has_pair<Body>) {
                         if (pair) {
                             vec x, y;
-                            body.pair(plan, cx, cy, mx, my, samples, x, y);
+                            body.pair(film, cx, cy, mx, my, samples, x, y);
                             store<to_float>(tile.out, plane_x + offset, x, lanes);
                             store<to_float>(tile.out, plane_y + offset, y, lanes);
                             continue;
                         }
                     }
-                    store<to_float>(tile.out, plane_x + offset, body.value(plan, cx, mx, samples),
+                    store<to_float>(tile.out, plane_x + offset, body.value(film, cx, mx, samples),
                                     lanes);
                 }
             }
@@ -241,51 +238,16 @@ void walk(const kernel_plan& plan, const kernel_tile& tile, Body body) {
         walk_lanes<to_float>(plan, tile, body);
 }
 
+/// The film's family and policy, from the plan's indices, instantiated as one body.
 template <bool to_float>
 void fill(const kernel_plan& plan, const kernel_tile& tile) {
-    switch (plan.sampler) {
-    case kernel_sampler::random:
-        walk<to_float>(plan, tile, random_body{});
-        break;
-    case kernel_sampler::stratified:
-        walk<to_float>(plan, tile, strata_body<false>{});
-        break;
-    case kernel_sampler::lhs:
-        walk<to_float>(plan, tile, strata_body<true>{});
-        break;
-    case kernel_sampler::zero_two:
-        if (plan.shuffled && plan.fast_owen)
-            walk<to_float>(plan, tile, zero_two_body<true, true, true>{});
-        else if (plan.shuffled)
-            walk<to_float>(plan, tile, zero_two_body<true, true>{});
-        else if (plan.randomized)
-            walk<to_float>(plan, tile, zero_two_body<true, false>{});
-        else
-            walk<to_float>(plan, tile, zero_two_body<false, false>{});
-        break;
-    case kernel_sampler::radical_inverse:
-        if (plan.digit_scramble)
-            walk<to_float>(plan, tile, radical_inverse_body<true>{});
-        else
-            walk<to_float>(plan, tile, radical_inverse_body<false>{});
-        break;
-    case kernel_sampler::sobol:
-        if (!plan.randomized)
-            walk<to_float>(plan, tile, sobol_body<sobol_randomizer::none>{});
-        else if (plan.fast_owen)
-            walk<to_float>(plan, tile, sobol_body<sobol_randomizer::fast_owen>{});
-        else
-            walk<to_float>(plan, tile, sobol_body<sobol_randomizer::xor_shift>{});
-        break;
-    case kernel_sampler::zsobol:
-        if (!plan.randomized)
-            walk<to_float>(plan, tile, zsobol_body<false, sobol_randomizer::none>{});
-        else if (plan.fast_owen)
-            walk<to_float>(plan, tile, zsobol_body<true, sobol_randomizer::fast_owen>{});
-        else
-            walk<to_float>(plan, tile, zsobol_body<true, sobol_randomizer::xor_shift>{});
-        break;
-    }
+    visit_type(kernel_families{}, plan.family, [&](auto family) {
+        using family_kernel = decltype(family);
+        visit_type(typename family_kernel::policies{}, plan.policy, [&](auto policy) {
+            using body = typename family_kernel::template body<decltype(policy)>;
+            walk<to_float>(plan, tile, body{});
+        });
+    });
 }
 
 } // namespace

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 // AVX-512 primitives (avx512_tag): masked tail stores, vpermd over 16 entries, gathers, products
 // of even and odd lanes, and the conversion with an embedded rounding mode.
+#pragma once
+
+#include "kernels/common/portable_primitives.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 

@@ -11,6 +11,12 @@
 //
 // Each function mirrors one function of src/reference/ lane by lane; the reference is the
 // specification and tests/test_kernels.cpp compares every bit.
+#pragma once
+
+#if !defined(STRATA_KERNEL_NS) || !defined(STRATA_KERNEL_ARCH) || !defined(STRATA_KERNEL_TAG)
+#error "a kernel translation unit names its ISA first (kernels/CMakeLists.txt generates it)"
+#endif
+
 #include "kernels/common/tags.hpp"
 #include "kernels/kernel_plan.hpp"
 #include "reference/purposes.hpp"
@@ -38,6 +44,14 @@ using mask = xsimd::batch_bool<uint32_t, arch>;
 constexpr int lanes = static_cast<int>(vec::size);
 
 using namespace strata::reference; // purpose tags and permutation constants only
+
+/// The vector 0, 1, ..., lanes - 1.
+inline vec lane_indices() {
+    alignas(64) uint32_t iota[lanes];
+    for (int i = 0; i < lanes; ++i)
+        iota[i] = static_cast<uint32_t>(i);
+    return vec::load_aligned(iota);
+}
 
 } // namespace
 } // namespace strata::kernels::STRATA_KERNEL_NS

@@ -1,5 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Hashing and hash permutations, lane by lane (reference: src/reference/hash.hpp).
+#pragma once
+
+#include "kernels/common/primitives.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 

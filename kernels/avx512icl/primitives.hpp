@@ -1,5 +1,9 @@
 // SPDX-License-Identifier: MIT
 // AVX-512 + GFNI + VBMI primitives (avx512icl_tag): the bit reversal of the base-2 sequences.
+#pragma once
+
+#include "kernels/avx512/primitives.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 

@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Batches of the 1D sequences (reference: src/reference/sequences.cpp; planned by
 // src/sequence_batch.cpp).
+#pragma once
+
+#include "kernels/common/base2_sequences.hpp"
+#include "kernels/common/radix.hpp"
+#include "kernels/common/stores.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 
 /// out[i] = the sequence's 32-bit fraction at index first + i, for i < count.

@@ -1,5 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The base-2 sequences, lane by lane (reference: src/reference/sequences.cpp).
+#pragma once
+
+#include "kernels/common/hash.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 

@@ -2,6 +2,10 @@
 // The portable primitives (generic_tag): plain xsimd code that every ISA can run.  The ISA
 // folders overload some of them with raw intrinsics (kernels/<isa>/primitives.inl); the
 // overload for the nearest tag wins.  Bit for bit the same results on every ISA.
+#pragma once
+
+#include "kernels/common/vector_types.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Base-b digit arithmetic in 32-bit lanes, exact for every 32-bit input and 2 <= b < 2^16: the
 // radical-inverse sequences and the halton family's digit scramble share it.
+#pragma once
+
+#include "kernels/common/primitives.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 // AVX2 primitives (avx2_tag; also what AVX-512 builds on where it has nothing better): hardware
 // gathers, vpermd tables and vpmuludq products.
+#pragma once
+
+#include "kernels/common/portable_primitives.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 

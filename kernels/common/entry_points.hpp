@@ -1,16 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The kernels of one ISA, after kernels/common/vector_types.inl and the ISA's primitives: the
-// hashing, the base-2 sequences, the pixel bodies, the tile walks, the sequence batches, and
-// the entry points declared in kernels/kernels.hpp.
-// The order is the dependency order.
-// clang-format off
-#include "kernels/common/hash.inl"
-#include "kernels/common/radix.inl"
-#include "kernels/common/base2_sequences.inl"
-#include "kernels/common/pixel_bodies.inl"
-#include "kernels/common/tile_walks.inl"
-#include "kernels/common/sequence_fill.inl"
-// clang-format on
+// The entry points of one ISA, declared in kernels/kernels.hpp: included once, by the ISA's
+// translation unit, after it has named the ISA (kernels/common/vector_types.hpp).
+#pragma once
+
+#include "kernels/common/sequence_fill.hpp"
+#include "kernels/common/tile_walks.hpp"
 
 namespace strata::kernels::STRATA_KERNEL_NS {
 

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+// What every kernel body (kernels/samplers/<family>/body.hpp) builds on: the pixels of a vector,
+// the keys a body derives per (pixel, column) and how the walks hand them back, runs of samples,
+// and the small tables and randomizers several bodies share.
+//
+// A body answers the walks (kernels/common/tile_walks.hpp) through named members:
+//   using film, column;             its family's plain data (kernels/samplers/<family>/plan.hpp)
+//   using keys = key_slots<N>;      what it derives per (pixel, column), slots named by an enum
+//   keys(film, column, pixel, k)    per (pixel, column): from the pixel's key and coordinates
+//   value(film, column, k, s)       per sample: the 32-bit fraction of samples s
+// and optionally
+//   pair_keys / pair                both components of a 2D dimension at once
+//   rows(film, column), row_key, finish_key, finish(point, key)
+//                                   a column whose pixel values are one run of a table row,
+//                                   finished by one key (the walk then loads instead of computing)
+// The film walk calls keys() per pixel (or per lane) and value() per sample vector; a walk over a
+// list of (pixel, sample) pairs calls keys() per lane with that lane's pixel and value() with
+// that lane's sample, so one body serves both.
+#pragma once
+
+#include "kernels/common/base2_sequences.hpp"
+#include "kernels/common/hash.hpp"
+
+namespace strata::kernels::STRATA_KERNEL_NS {
+namespace {
+
+/// The pixels of a vector's lanes: their key, absorb(absorb(seed key, x), y), and film
+/// coordinates (the Sobol' samplers place samples by coordinates).
+struct pixel_lanes {
+    vec key, x, y;
+};
+
+/// What a body derives per (pixel, column): `count` keys, which the body names (an enum of its
+/// own), derived once per pixel and read by every sample.
+template <int N>
+struct key_slots {
+    static constexpr int count = N;
+    vec v[N];
+    STRATA_INLINE vec operator[](int i) const { return v[i]; }
+};
+
+/// Keys of lane `lane` of stored key_slots, broadcast on use (one load-broadcast each, which
+/// AVX-512 folds into the instruction that uses it).
+struct broadcast_keys {
+    const uint32_t* table; ///< key_slots::count rows of `row` values
+    uint32_t lane;
+    uint32_t row = lanes;
+    STRATA_INLINE vec operator[](int i) const { return vec(table[i * row + lane]); }
+    /// The key itself, for addressing.
+    STRATA_INLINE uint32_t scalar(int i) const { return table[i * row + lane]; }
+};
+
+/// The samples first, first + 1, ..., first + lanes - 1 of one pixel (walk_pixels): bodies that
+/// can load a run of table entries take it as is, the others as the vector of sample indices.
+struct sample_run {
+    uint32_t first;
+    vec iota;
+    STRATA_INLINE operator vec() const { return vec(first) + iota; }
+};
+
+template <class K>
+STRATA_INLINE permutation_keys keys_at(const K& k, int first) {
+    return {k[first], k[first + 1], k[first + 2], k[first + 3], k[first + 4]};
+}
+
+template <int N>
+STRATA_INLINE void set_permutation_keys(key_slots<N>& k, int first, vec key) {
+    const permutation_keys p = permutation_keys_of(key);
+    k.v[first] = p.k0;
+    k.v[first + 1] = p.odd1;
+    k.v[first + 2] = p.k2;
+    k.v[first + 3] = p.k1s;
+    k.v[first + 4] = p.odd0;
+}
+
+/// Van der Corput and Sobol' of indices below 16, as tables (the first 16 points of each).
+struct small_tables {
+    alignas(64) uint32_t vdc[16];
+    alignas(64) uint32_t sobol[16];
+};
+
+constexpr small_tables make_small_tables() {
+    small_tables t{};
+    for (uint32_t i = 0; i < 16; ++i) {
+        uint32_t r = 0, y = 0, column = 0x80000000u;
+        for (uint32_t b = 0; b < 4; ++b, column ^= column >> 1)
+            if (i & (1u << b)) {
+                r |= 1u << (31 - b);
+                y ^= column;
+            }
+        t.vdc[i] = r;
+        t.sobol[i] = y;
+    }
+    return t;
+}
+
+constexpr small_tables first_points = make_small_tables();
+
+/// How the Sobol' samplers randomize a dimension (reference: scrambled_value).
+template <sobol_randomizer R, class Column>
+STRATA_INLINE vec sobol_randomize(vec v, const Column& col) {
+    if constexpr (R == sobol_randomizer::xor_shift) return v ^ vec(col.scramble_seed);
+    if constexpr (R == sobol_randomizer::fast_owen) return fast_owen(v, vec(col.scramble_seed));
+    return v;
+}
+
+/// Which of its dimension's samples a lane's value is: s, or s n + k for element k of an array
+/// (reference: sobol_slot).
+STRATA_INLINE vec sobol_sample_of(const column_shape& col, vec s) {
+    return col.array_size == 1 ? s : s * vec(col.array_size) + vec(col.element);
+}
+
+} // namespace
+} // namespace strata::kernels::STRATA_KERNEL_NS

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// The halton family, lane by lane (reference: src/samplers/radical_inverse/reference.cpp).
+#pragma once
+
+#include "kernels/common/body_support.hpp"
+#include "kernels/common/radix.hpp"
+#include "kernels/samplers/radical_inverse/plan.hpp"
+
+namespace strata::kernels::STRATA_KERNEL_NS {
+namespace {
+
+/// The halton family's digit map at position k of a column's key (reference:
+/// affine_digit_map_of), packed as multiplier | offset << 16 (b < 2^16).
+STRATA_INLINE vec packed_digit_map(vec key, uint32_t k,
+                                   const kernels::radical_inverse::column& col) {
+    const vec a = vec(1u) + mulhi32(absorb(key, 2 * k + 1), vec(col.radix.base - 1), tag{});
+    const vec c = mulhi32(absorb(key, 2 * k), vec(col.radix.base), tag{});
+    return a | (c << 16);
+}
+
+/// pi_k(e) = (a e + c) mod b for a packed map; a e + c < b^2 + b < 2^32.
+STRATA_INLINE vec apply_digit_map(vec packed, vec e, const radix_lanes& r) {
+    return modulo((packed & vec(0xffffu)) * e + (packed >> 16), r);
+}
+
+/// The radical-inverse family.  Rotated: the film's pattern plus one rotation per (pixel,
+/// column).  Digit-scrambled (randomize scramble), the affine digit scramble
+/// (reference::affine_scrambled_fixed32): the digits past the sample's, where the index digit is
+/// 0, are the same for all of a pixel's samples, so keys() folds them into one exact partial
+/// floor and value() finishes the sample's few digits.  Hammersley's i / N column is rotated.
+template <class Policy>
+struct radical_inverse_body {
+    using film = kernels::radical_inverse::film;
+    using column = kernels::radical_inverse::column;
+    /// The rotation, or the partial floor of the digits the samples share; the column's digit
+    /// key; the maps of the first sample digits (the rest are derived per sample).
+    enum slot : int { base_value = 0, digit_key = 1, first_maps = 2, slot_count = 7 };
+    using pixel_keys = key_slots<slot_count>;
+    static constexpr bool scrambled = Policy::digit_scrambled;
+    static constexpr int stored_maps = slot_count - first_maps;
+
+    STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
+                            pixel_keys& k) const {
+        if (!scrambled || col.radix.base == 0) {
+            k.v[base_value] = Policy::rotated
+                                  ? absorb(absorb(pixel.key, purpose_rotation), col.column_index)
+                                  : vec(0u);
+            return;
+        }
+        const vec key = absorb(absorb(pixel.key, purpose_digits), col.column_index);
+        const radix_lanes radix(col.radix);
+        vec f(0u);
+        for (uint32_t d = col.scramble_digits; d-- > col.sample_digits;) {
+            // The index digit is 0 here; folded, it reads d mod b.
+            const vec e(col.folded ? d % col.radix.base : 0u);
+            f = digit_step(apply_digit_map(packed_digit_map(key, d, col), e, radix), f, radix);
+        }
+        k.v[base_value] = f;
+        k.v[digit_key] = key;
+        for (uint32_t d = 0; d < col.sample_digits && d < stored_maps; ++d)
+            k.v[first_maps + d] = packed_digit_map(key, d, col);
+    }
+
+    template <class K>
+    STRATA_INLINE vec value(const film& plan, const column& col, const K& k, vec s) const {
+        if (!scrambled || col.radix.base == 0)
+            return lookup(col.raw, plan.spp, s, tag{}) + k[base_value];
+        // Base 2: every map is e -> e xor c, so the value is the XOR of the reversed index with
+        // the permuted zeros' bits, all of which keys() folded into base_value.
+        if (col.radix.base == 2) return reverse_bits(s, tag{}) ^ k[base_value];
+        const radix_lanes radix(col.radix);
+        vec digit[32];
+        for (uint32_t d = 0; d < col.sample_digits; ++d) {
+            const vec q = divide(s, radix);
+            digit[d] = s - q * radix.base;
+            s = q;
+        }
+        vec f = k[base_value];
+        for (uint32_t d = col.sample_digits; d-- > 0;) {
+            vec e = digit[d];
+            if (col.folded) {
+                e += vec(d % col.radix.base);
+                e = xsimd::select(e >= radix.base, e - radix.base, e);
+            }
+            const vec map = d < stored_maps ? k[first_maps + static_cast<int>(d)]
+                                            : packed_digit_map(k[digit_key], d, col);
+            f = digit_step(apply_digit_map(map, e, radix), f, radix);
+        }
+        return f;
+    }
+};
+
+struct radical_inverse_kernel {
+    using policies = kernels::radical_inverse::policies;
+    template <class Policy>
+    using body = radical_inverse_body<Policy>;
+};
+
+} // namespace
+} // namespace strata::kernels::STRATA_KERNEL_NS

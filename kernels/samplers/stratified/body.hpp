@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+// stratified and lhs, lane by lane (reference: src/samplers/stratified/reference.cpp).
+#pragma once
+
+#include "kernels/common/body_support.hpp"
+#include "kernels/samplers/stratified/plan.hpp"
+
+namespace strata::kernels::STRATA_KERNEL_NS {
+namespace {
+
+STRATA_INLINE vec stratum_value(const kernels::stratified::column& col, vec stratum, vec jitter) {
+    return lookup(col.low, col.strata, stratum, tag{}) +
+           mulhi32(jitter, lookup(col.span, col.strata, stratum, tag{}), tag{});
+}
+
+/// stratified and lhs differ only in which permutation picks the stratum (the policy's `latin`).
+template <class Policy>
+struct strata_body {
+    using film = kernels::stratified::film;
+    using column = kernels::stratified::column;
+    /// Camera dimensions: the stratum permutation's five keys (or a table row's offset) and the
+    /// jitter's base; arrays: the per-sample set's base.
+    enum slot : int { permutation_keys = 0, jitter_key = 5, array_set_key = 6, slot_count = 7 };
+    using pixel_keys = key_slots<slot_count>;
+    static constexpr bool latin = Policy::latin;
+    static uint32_t permutation_tag(const column& col) {
+        return latin ? purpose_strata + col.component : purpose_strata;
+    }
+    STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
+                            pixel_keys& k) const {
+        const vec dim_key = absorb(pixel.key, col.dimension_id);
+        if (col.is_array) {
+            k.v[array_set_key] = absorb(dim_key, purpose_array_set);
+            return;
+        }
+        const vec shuffle_key = absorb(dim_key, permutation_tag(col));
+        if (col.sample_slots != nullptr) // a table row: its offset
+            k.v[permutation_keys] = small_shuffle_offset(shuffle_key, col.set_size);
+        else
+            set_permutation_keys(k, permutation_keys, shuffle_key);
+        k.v[jitter_key] = absorb(dim_key, purpose_jitter + col.component);
+    }
+    /// Keys for pair(): the components share the stratum permutation (and an array's set key),
+    /// so only the camera jitter is derived for y.
+    STRATA_INLINE void pair_keys(const film& plan, const column& cx, const pixel_lanes& pixel,
+                                 pixel_keys& kx, pixel_keys& ky) const requires(!latin) {
+        keys(plan, cx, pixel, kx);
+        if (!cx.is_array)
+            ky.v[jitter_key] = absorb(absorb(pixel.key, cx.dimension_id), purpose_jitter + 1);
+    }
+    /// The stratum a sample's value falls in, and what its jitter is keyed by.  Camera
+    /// dimensions stratify the pixel's samples; an array stratifies the n values of one sample,
+    /// so its keys depend on the sample.
+    struct slot_state {
+        vec stratum, set_key, slot;
+    };
+    template <class K>
+    STRATA_INLINE static slot_state stratum_of(const film& plan, const column& col, const K& k,
+                                               vec s) {
+        slot_state st{s, vec(0u), s};
+        if (col.is_array) {
+            st.set_key = absorb(k[array_set_key], s);
+            st.slot = st.stratum = vec(col.element);
+            if (!Policy::randomized) return st;
+            const vec key = absorb(st.set_key, permutation_tag(col));
+            st.stratum = col.element_slots != nullptr
+                             ? small_shuffle_entry(col.element_slots, col.set_size,
+                                                   small_shuffle_offset(key, col.set_size), st.slot)
+                             : permute(st.slot, col.set_size, key);
+        } else if (Policy::randomized) {
+            st.stratum =
+                col.sample_slots != nullptr
+                    ? small_shuffle_entry(col.sample_slots, col.set_size, k[permutation_keys], s)
+                    : permute(s, col.set_size, keys_at(k, permutation_keys));
+        }
+        return st;
+    }
+    /// A run of one pixel's samples of a camera column shuffled by a table row: one load.
+    STRATA_INLINE static slot_state stratum_of(const film& plan, const column& col,
+                                               const broadcast_keys& k, sample_run s) {
+        if (col.is_array || !Policy::randomized || col.sample_slots == nullptr)
+            return stratum_of(plan, col, k, vec(s));
+        const vec slot(s);
+        return {vec::load_unaligned(col.sample_slots + k.scalar(permutation_keys) + s.first),
+                vec(0u), slot};
+    }
+    template <class K>
+    STRATA_INLINE static vec jitter_of(const film& plan, const column& col, const K& k,
+                                       const slot_state& st) {
+        if (!(Policy::randomized && plan.jitter)) return vec(0x80000000u); // the stratum's centre
+        return col.is_array ? absorb(absorb(st.set_key, purpose_jitter + col.component), st.slot)
+                            : absorb(k[jitter_key], st.slot);
+    }
+    template <class K, class S>
+    STRATA_INLINE vec value(const film& plan, const column& col, const K& k, S s) const {
+        const slot_state st = stratum_of(plan, col, k, s);
+        const vec along = (!latin && col.index_along != nullptr)
+                              ? lookup(col.index_along, col.set_size, st.stratum, tag{})
+                              : st.stratum;
+        return stratum_value(col, along, jitter_of(plan, col, k, st));
+    }
+    /// stratified 2D: both components share the stratum (lhs permutes them independently, so it
+    /// has no pair form).
+    template <class K, class S>
+    STRATA_INLINE void pair(const film& plan, const column& cx, const column& cy, const K& kx,
+                            const K& ky, S s, vec& x, vec& y) const requires(!latin) {
+        const slot_state st = stratum_of(plan, cx, kx, s);
+        x = stratum_value(cx, lookup(cx.index_along, cx.set_size, st.stratum, tag{}),
+                          jitter_of(plan, cx, kx, st));
+        y = stratum_value(cy, lookup(cy.index_along, cy.set_size, st.stratum, tag{}),
+                          jitter_of(plan, cy, ky, st));
+    }
+};
+
+struct stratified_kernel {
+    using policies = kernels::stratified::policies;
+    template <class Policy>
+    using body = strata_body<Policy>;
+};
+
+} // namespace
+} // namespace strata::kernels::STRATA_KERNEL_NS

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+// zsobol: what its kernel body reads (plain data, shared with src/samplers/zsobol/).
+#pragma once
+
+#include "kernels/kernel_plan.hpp"
+#include "type_list.hpp"
+
+#include "strata/sampler.hpp"
+
+namespace strata::kernels::zsobol {
+
+struct film : film_shape {
+    uint32_t extent_bits; ///< log2 of the film's power-of-two extent.
+};
+
+struct column : column_shape {
+    uint32_t scramble_seed; ///< The column's scramble seed.
+    uint32_t digit_key;     ///< The key of the dimension's top digit.
+    uint32_t sample_bits;   ///< log2 of spp x n, the dimension's samples.
+};
+
+/// Digit-permuted Morton order (or plain, for the raw pattern) and the randomizer of every
+/// dimension (randomize owen has none: it runs on the reference).
+template <bool permuted_, sobol_randomizer R, uint32_t modes_>
+struct policy {
+    static constexpr bool permuted = permuted_;
+    static constexpr sobol_randomizer randomizer = R;
+    static constexpr uint32_t modes = modes_;
+};
+using policies = type_list<
+    policy<true, sobol_randomizer::fast_owen,
+           randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::fast_owen)>,
+    policy<false, sobol_randomizer::none, randomize_bit(randomize_mode::none)>,
+    policy<true, sobol_randomizer::xor_shift, randomize_bit(randomize_mode::xor_shift)>>;
+
+} // namespace strata::kernels::zsobol

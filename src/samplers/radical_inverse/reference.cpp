@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// The halton family, the specification.
+#include "samplers/radical_inverse/family.hpp"
+
+#include "reference/affine_digit_scramble.hpp"
+#include "reference/hash.hpp"
+#include "reference/purposes.hpp"
+#include "reference/radical_inverse.hpp"
+
+#include "strata/sequences.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace strata::samplers::radical_inverse {
+
+namespace {
+
+bool is_hammersley(sampler_kind kind) {
+    return kind == sampler_kind::hammersley || kind == sampler_kind::hammersley_zaremba;
+}
+
+} // namespace
+
+void family::check_layout(const sampler_traits& row, const film_config&,
+                          const sample_layout& layout) {
+    const uint64_t primes_needed = layout.columns.size() - (is_hammersley(row.kind) ? 1 : 0);
+    if (primes_needed > prime_count())
+        throw std::invalid_argument(
+            std::string(row.name) + " supports at most " + std::to_string(prime_count()) +
+            " prime-based columns, the request needs " + std::to_string(primes_needed));
+}
+
+family::plan family::make_plan(const film_basics& film) {
+    // Column j gets the j-th prime (Hammersley: column 0 is s / N, then the primes).
+    plan p;
+    const sampler_kind kind = film.film.sampler;
+    p.hammersley = is_hammersley(kind);
+    p.folded = kind == sampler_kind::halton_zaremba || kind == sampler_kind::hammersley_zaremba;
+    const size_t columns = film.layout.columns.size();
+    p.column_base.resize(columns);
+    for (size_t j = 0; j < columns; ++j)
+        p.column_base[j] =
+            p.hammersley && j == 0 ? 0 : prime(static_cast<uint32_t>(p.hammersley ? j - 1 : j));
+    return p;
+}
+
+uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
+                       uint32_t sample, uint32_t column_index) noexcept {
+    using namespace reference;
+    const uint32_t base = p.column_base[column_index];
+    const digit_fold fold = p.folded ? digit_fold::zaremba : digit_fold::none;
+    const randomize_mode mode = film.film.randomize;
+    const uint32_t pixel = pixel_key(film, px, py);
+    if (base != 0 && mode == randomize_mode::scramble) {
+        // Random digit permutations keep the radical inverse's stratification of every b^k
+        // prefix, unlike the rotation, which only shifts it; affine ones give the same variance
+        // at a SIMD lane's cost (affine_digit_scramble.hpp says why).
+        return affine_scrambled_fixed32(base, fold, digit_scramble_key(pixel, column_index),
+                                        sample);
+    }
+    const uint32_t raw =
+        base == 0
+            ? reference::hammersley_first_fixed32(sample, film.layout.spp)
+            : reference::radical_inverse_fixed32({base, fold, digit_scramble::none, 0}, sample);
+    if (mode == randomize_mode::none) return raw;
+    // Cranley-Patterson rotation (Cranley and Patterson 1976) modulo 1 in fixed point: each pixel
+    // gets a shifted copy of the same point set, which keeps its discrepancy within a factor 2^d
+    // and costs one add per value.  Columns are keyed by position because the family packs the
+    // lowest primes onto the columns present.
+    return raw + absorb(absorb(pixel, purpose_rotation), column_index);
+}
+
+} // namespace strata::samplers::radical_inverse

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// sobol: one global Sobol' sequence over the film (pbrt-v4's SobolSampler), scrambled per
+// dimension; a pixel's samples are the points whose first two dimensions fall in it.
+#pragma once
+
+#include "kernels/samplers/sobol/plan.hpp"
+#include "reference/sobol_samplers.hpp"
+#include "samplers/family.hpp"
+
+namespace strata::samplers::sobol {
+
+/// randomize modes of both Sobol' samplers.
+inline constexpr uint32_t sobol_modes =
+    randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none) |
+    randomize_bit(randomize_mode::xor_shift) | randomize_bit(randomize_mode::fast_owen) |
+    randomize_bit(randomize_mode::owen);
+
+struct family {
+    static constexpr sampler_traits rows[] = {
+        {.kind = sampler_kind::sobol,
+         .name = "sobol",
+         .power_of_two = true,
+         .randomize_modes = sobol_modes,
+         .reference_modes = randomize_bit(randomize_mode::owen)},
+    };
+    static constexpr sampler_prose prose[] = {
+        {.kind = sampler_kind::sobol,
+         .standard = "fast Owen scramble per dimension",
+         .raw = "none: the unscrambled sequence",
+         .fast_owen = "fast Owen scramble per dimension",
+         .owen = "Owen scramble per dimension",
+         .shift = "XOR (digital shift) per dimension"},
+    };
+    using policies = kernels::sobol::policies;
+
+    struct plan {
+        uint32_t extent_bits = 0;            ///< log2 of the film's power-of-two extent.
+        reference::sobol_pixel_grid grid{0}; ///< Where each pixel's samples sit in the sequence.
+        sobol_scramble scramble = sobol_scramble::none; ///< Of every dimension.
+    };
+    static plan make_plan(const film_basics& film);
+    static uint32_t value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
+                          uint32_t sample, uint32_t column) noexcept;
+    static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p);
+    static void check_layout(const sampler_traits& row, const film_config& film,
+                             const sample_layout& layout) {
+        reference::check_sobol_index_bits(row, film, layout);
+    }
+};
+
+} // namespace strata::samplers::sobol
