@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
-// Entry points of the per-ISA kernel translation units (one namespace per ISA).
+// Entry points of the per-ISA kernel translation units (one namespace per ISA of
+// kernels/isa_list.hpp).
 #pragma once
 
 #include "kernels/kernel_plan.hpp"
 
 #include <cstdint>
 
-/// Declares what every kernel translation unit (kernels/common/kernels.inl) defines.
-#define STRATA_DECLARE_KERNELS(isa)                                                                \
+/// Declares what every kernel translation unit (kernels/common/entry_points.hpp) defines.
+#define STRATA_ISA(isa, ...)                                                                       \
     namespace strata::kernels::isa {                                                               \
     void fill_tile(const kernel_plan& plan, const kernel_tile& tile);                              \
     void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile);                        \
@@ -15,10 +16,5 @@
     void convert_to_float(const uint32_t* in, float* out, uint64_t count);                         \
     void store_ceiling(float* dst, uint64_t count, float value);                                   \
     }
-
-STRATA_DECLARE_KERNELS(sse4_2)
-STRATA_DECLARE_KERNELS(avx2)
-STRATA_DECLARE_KERNELS(avx512)
-STRATA_DECLARE_KERNELS(avx512icl)
-
-#undef STRATA_DECLARE_KERNELS
+#include "kernels/isa_list.hpp"
+#undef STRATA_ISA

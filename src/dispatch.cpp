@@ -77,60 +77,91 @@ void kernel_fill(const prepared_film& film, const tile_rect& rect, sample_range 
     Kernel(film.kernel(), tile);
 }
 
-// __builtin_cpu_supports checks the OS-enabled state (XCR0) too, unlike xsimd 8.1's detection.
-bool has_sse4_2() {
-    return __builtin_cpu_supports("sse4.2");
+/// Whether this CPU (and OS) has every feature of a space-separated list of
+/// __builtin_cpu_supports names (kernels/isa_list.hpp).  __builtin_cpu_supports checks the
+/// OS-enabled state (XCR0) too, unlike xsimd 8.1's detection; it takes literals only, hence the
+/// table of the names the list may use.
+bool cpu_has(std::string_view features) {
+    static const std::pair<std::string_view, bool> known[] = {
+        {"sse4.2", __builtin_cpu_supports("sse4.2")},
+        {"avx2", __builtin_cpu_supports("avx2")},
+        {"avx512f", __builtin_cpu_supports("avx512f")},
+        {"avx512bw", __builtin_cpu_supports("avx512bw")},
+        {"avx512dq", __builtin_cpu_supports("avx512dq")},
+        {"avx512vl", __builtin_cpu_supports("avx512vl")},
+        {"avx512cd", __builtin_cpu_supports("avx512cd")},
+        {"avx512vbmi", __builtin_cpu_supports("avx512vbmi")},
+        {"gfni", __builtin_cpu_supports("gfni")},
+    };
+    while (!features.empty()) {
+        const size_t end = std::min(features.find(' '), features.size());
+        const std::string_view name = features.substr(0, end);
+        features.remove_prefix(std::min(end + 1, features.size()));
+        if (name.empty()) continue;
+        bool has = false, listed = false;
+        for (const auto& [n, present] : known)
+            if (n == name) {
+                listed = true;
+                has = present;
+            }
+        if (!listed || !has) return false; // an unknown name: never claim support
+    }
+    return true;
 }
-bool has_avx2() {
-    return __builtin_cpu_supports("avx2");
-}
-bool has_avx512() {
-    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
-           __builtin_cpu_supports("avx512cd");
-}
-bool has_avx512icl() {
-    return has_avx512() && __builtin_cpu_supports("gfni") && __builtin_cpu_supports("avx512vbmi");
-}
+
 bool always() {
     return true;
 }
 
-// The entry: the kind, its one spelling (the namespace and folder of its kernels), then the table.
-#define STRATA_KERNEL_ENTRY(isa)                                                                   \
-    isa_kind::isa, #isa, &kernel_fill<&kernels::isa::fill_tile, uint32_t>,                         \
-        &kernel_fill<&kernels::isa::fill_tile_float, float>, &kernels::isa::convert_to_float,      \
-        &kernels::isa::fill_sequence, &kernels::isa::store_ceiling
+template <const char* features>
+bool supports() {
+    return cpu_has(features);
+}
 
-constexpr std::array<implementation, 5> implementations{{
-    {"AVX-512BW + GFNI + VBMI (Ice Lake / Zen 4 class): 16 lanes, GFNI bit reversal",
-     &has_avx512icl, STRATA_KERNEL_ENTRY(avx512icl)},
-    {"AVX-512F/BW/DQ/VL/CD: 16 lanes, masked tail stores", &has_avx512,
-     STRATA_KERNEL_ENTRY(avx512)},
-    {"AVX2: 8 lanes", &has_avx2, STRATA_KERNEL_ENTRY(avx2)},
-    {"SSE4.2: 4 lanes", &has_sse4_2, STRATA_KERNEL_ENTRY(sse4_2)},
+// Each ISA's CPU features, as the template argument of its test.
+#define STRATA_ISA(isa, arch, parent, description, flags, features)                                \
+    constexpr char features_##isa[] = features;
+#include "kernels/isa_list.hpp"
+#undef STRATA_ISA
+
+// The entry: description, CPU test, the kind, its one spelling (the namespace and folder of its
+// kernels), then the table.
+#define STRATA_ISA(isa, arch, parent, description, flags, features)                                \
+    {description,                                                                                  \
+     &supports<features_##isa>,                                                                    \
+     isa_kind::isa,                                                                                \
+     #isa,                                                                                         \
+     &kernel_fill<&kernels::isa::fill_tile, uint32_t>,                                             \
+     &kernel_fill<&kernels::isa::fill_tile_float, float>,                                          \
+     &kernels::isa::convert_to_float,                                                              \
+     &kernels::isa::fill_sequence,                                                                 \
+     &kernels::isa::store_ceiling},
+
+constexpr implementation implementations[] = {
+#include "kernels/isa_list.hpp"
     {"portable scalar reference (the specification)", &always, isa_kind::scalar, "scalar",
      &scalar_fill_fixed, &scalar_fill_float, &scalar_convert, nullptr, &scalar_store_ceiling},
-}};
+};
 
-#undef STRATA_KERNEL_ENTRY
+#undef STRATA_ISA
 
 } // namespace
 
 // The registry's order is isa_kind's order, so that an enum value indexes it.
 constexpr bool registry_in_enum_order() {
-    for (size_t i = 0; i < implementations.size(); ++i)
+    for (size_t i = 0; i < std::size(implementations); ++i)
         if (static_cast<size_t>(implementations[i].id) != i) return false;
     return true;
 }
-static_assert(registry_in_enum_order(), "implementations must follow isa_kind's order");
+static_assert(registry_in_enum_order(),
+              "kernels/isa_list.hpp must list isa_kind's vector ISAs in its order, scalar last");
 
 std::span<const implementation> registry() {
     return implementations;
 }
 
 const implementation& select(isa_kind kind) {
-    if (static_cast<size_t>(kind) >= implementations.size())
+    if (static_cast<size_t>(kind) >= std::size(implementations))
         throw std::invalid_argument("isa must be an isa_kind, got " +
                                     std::to_string(static_cast<long long>(kind)));
     return select(implementations[static_cast<size_t>(kind)].name);

@@ -148,6 +148,9 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
                 per_pixel_rows = rx.per_pixel;
             }
             const bool row_form = rows_x != nullptr;
+            // Not unrolled: a body with few keys would otherwise be peeled 16 times over, which
+            // measured 25 % slower on sobol's full layout (a larger loop, same work).
+#pragma GCC unroll 1
             for (uint32_t b = 0; b < used_batches; ++b) {
                 keys kx, ky;
                 for (int i = 0; i < keys::count; ++i)

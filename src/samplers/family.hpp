@@ -43,7 +43,8 @@ struct film_basics {
 /// What each randomize mode does to a sampler's pattern, for reports ("" when not accepted).
 struct sampler_prose {
     sampler_kind kind;
-    std::string_view standard, raw, scramble, fast_owen, owen, shift, shuffle_all;
+    std::string_view standard = {}, raw = {}, scramble = {}, fast_owen = {}, owen = {}, shift = {},
+                     shuffle_all = {};
 };
 
 /// The samplers a policy serves: its `samplers`, or every one.

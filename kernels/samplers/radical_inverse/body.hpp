@@ -39,7 +39,7 @@ struct radical_inverse_body {
     static constexpr bool scrambled = Policy::digit_scrambled;
     static constexpr int stored_maps = slot_count - first_maps;
 
-    STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
+    STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if (!scrambled || col.radix.base == 0) {
             k.v[base_value] = Policy::rotated

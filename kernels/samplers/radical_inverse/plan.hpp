@@ -13,15 +13,15 @@ namespace strata::kernels::radical_inverse {
 struct film : film_shape {};
 
 struct column : column_shape {
-    const uint32_t* raw; ///< The unrotated value of each sample (the pattern every pixel shares).
+    const uint32_t* raw{}; ///< The unrotated value of each sample (the pattern every pixel shares).
     /// scramble: the column's base (radix.base 0 for Hammersley's i / N column, which is rotated
     /// instead), the digit positions the scramble keeps (D(b), see
     /// src/reference/affine_digit_scramble.hpp), those that vary with the sample (the base-b
     /// digits of spp - 1; 0 for base 2, whose scramble is an XOR), and the Zaremba fold.
-    divisor radix;
-    uint32_t scramble_digits;
-    uint32_t sample_digits;
-    uint32_t folded;
+    divisor radix{};
+    uint32_t scramble_digits{};
+    uint32_t sample_digits{};
+    uint32_t folded{};
 };
 
 /// The raw pattern, the Cranley-Patterson rotation, or the affine digit scramble.

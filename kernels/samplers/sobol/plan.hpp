@@ -15,11 +15,11 @@ struct column : column_shape {
     /// The column's unscrambled value is sobol_x[px] ^ sobol_y[py] ^ sobol_f[f] (the Sobol'
     /// value is linear over GF(2) in the pixel and the sample; image columns are stored shifted
     /// to their offset inside the pixel).  width, height and spp x n entries.
-    const uint32_t* sobol_x;
-    const uint32_t* sobol_y; ///< See sobol_x.
-    const uint32_t* sobol_f; ///< See sobol_x.
-    uint32_t scramble_seed;  ///< The column's scramble seed.
-    uint32_t sample_bits;    ///< log2 of spp x n, the dimension's samples.
+    const uint32_t* sobol_x{};
+    const uint32_t* sobol_y{}; ///< See sobol_x.
+    const uint32_t* sobol_f{}; ///< See sobol_x.
+    uint32_t scramble_seed{};  ///< The column's scramble seed.
+    uint32_t sample_bits{};    ///< log2 of spp x n, the dimension's samples.
 };
 
 /// The randomizer of every dimension (randomize owen has none: it runs on the reference).

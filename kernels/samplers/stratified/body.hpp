@@ -55,8 +55,7 @@ struct strata_body {
         vec stratum, set_key, slot;
     };
     template <class K>
-    STRATA_INLINE static slot_state stratum_of(const film& plan, const column& col, const K& k,
-                                               vec s) {
+    STRATA_INLINE static slot_state stratum_of(const film&, const column& col, const K& k, vec s) {
         slot_state st{s, vec(0u), s};
         if (col.is_array) {
             st.set_key = absorb(k[array_set_key], s);

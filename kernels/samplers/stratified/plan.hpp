@@ -11,19 +11,19 @@
 namespace strata::kernels::stratified {
 
 struct film : film_shape {
-    uint32_t jitter; ///< 1: jittered in the stratum; 0: the stratum's centre.
+    uint32_t jitter{}; ///< 1: jittered in the stratum; 0: the stratum's centre.
 };
 
 struct column : column_shape {
-    uint32_t set_size;    ///< Values stratified together (spp, or n for an array element).
-    uint32_t strata;      ///< Strata along this component (set_size, or nx / ny for stratified 2D).
-    const uint32_t* low;  ///< Stratum lower bounds, `strata` entries.
-    const uint32_t* span; ///< Stratum spans, `strata` entries.
-    const uint32_t* index_along; ///< stratified 2D: t % nx (x) or t / nx (y), set_size entries.
+    uint32_t set_size{}; ///< Values stratified together (spp, or n for an array element).
+    uint32_t strata{};   ///< Strata along this component (set_size, or nx / ny for stratified 2D).
+    const uint32_t* low{};         ///< Stratum lower bounds, `strata` entries.
+    const uint32_t* span{};        ///< Stratum spans, `strata` entries.
+    const uint32_t* index_along{}; ///< stratified 2D: t % nx (x) or t / nx (y), set_size entries.
     /// Small shuffles (src/reference/small_shuffle.hpp) of a camera column's spp strata or of an
     /// array's n strata, 256 rows each; nullptr when the set is larger (the hash permutation).
-    const uint32_t* sample_slots;
-    const uint32_t* element_slots; ///< See sample_slots.
+    const uint32_t* sample_slots{};
+    const uint32_t* element_slots{}; ///< See sample_slots.
 };
 
 /// Latin (lhs: every component permuted by its own key over 1D strata) or not (stratified: one

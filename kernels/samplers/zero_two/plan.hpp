@@ -17,9 +17,9 @@ struct column : column_shape {
     /// column's component at each row's slot.  sample_slots: the block each slot of a row takes
     /// in a shuffle of a pixel's spp samples; element_slots: the same for the n elements inside
     /// an array block.  nullptr where the shuffle is larger (the hash permutation) or absent.
-    const uint32_t* shuffled_points;
-    const uint32_t* sample_slots;  ///< See shuffled_points.
-    const uint32_t* element_slots; ///< See shuffled_points.
+    const uint32_t* shuffled_points{};
+    const uint32_t* sample_slots{};  ///< See shuffled_points.
+    const uint32_t* element_slots{}; ///< See shuffled_points.
 };
 
 /// A randomization of the (0,2) points: scrambled (an XOR or, with `owen`, the fast Owen

@@ -10,13 +10,13 @@
 namespace strata::kernels::zsobol {
 
 struct film : film_shape {
-    uint32_t extent_bits; ///< log2 of the film's power-of-two extent.
+    uint32_t extent_bits{}; ///< log2 of the film's power-of-two extent.
 };
 
 struct column : column_shape {
-    uint32_t scramble_seed; ///< The column's scramble seed.
-    uint32_t digit_key;     ///< The key of the dimension's top digit.
-    uint32_t sample_bits;   ///< log2 of spp x n, the dimension's samples.
+    uint32_t scramble_seed{}; ///< The column's scramble seed.
+    uint32_t digit_key{};     ///< The key of the dimension's top digit.
+    uint32_t sample_bits{};   ///< log2 of spp x n, the dimension's samples.
 };
 
 /// Digit-permuted Morton order (or plain, for the raw pattern) and the randomizer of every
