@@ -16,6 +16,7 @@
 #include <atomic>
 #include <climits>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -296,6 +297,30 @@ TEST(Boundaries, LayoutFindsColumnsByName) {
     EXPECT_THROW(l.index_of("time"), std::out_of_range);
 }
 
+TEST(Boundaries, TheIsaListIsTheRegistry) {
+    // kernels/isa_list.hpp is the one list of ISAs: CMake compiles a unit per line, and the
+    // registry (what --isa, STRATA_ISA, strata info and every ISA test use) must hold exactly
+    // those lines, in order, with their descriptions, and the scalar reference last.
+    std::ifstream list(std::string(STRATA_SOURCE_DIR) + "/kernels/isa_list.hpp");
+    ASSERT_TRUE(list) << "kernels/isa_list.hpp";
+    std::vector<std::pair<std::string, std::string>> listed; // name, description
+    for (std::string line; std::getline(list, line);) {
+        if (line.rfind("STRATA_ISA(", 0) != 0) continue;
+        const size_t name_end = line.find(',');
+        const size_t open = line.find('"'), close = line.find('"', open + 1);
+        ASSERT_NE(close, std::string::npos) << line;
+        listed.emplace_back(line.substr(11, name_end - 11),
+                            line.substr(open + 1, close - open - 1));
+    }
+    const std::vector<strata::isa_info> registry = strata::list_isas();
+    ASSERT_EQ(registry.size(), listed.size() + 1);
+    for (size_t i = 0; i < listed.size(); ++i) {
+        EXPECT_EQ(registry[i].name, listed[i].first);
+        EXPECT_EQ(registry[i].description, listed[i].second);
+    }
+    EXPECT_EQ(registry.back().name, "scalar");
+}
+
 TEST(Boundaries, EverySamplerHasOneTableRow) {
     // The table is the single registration: names, enum order and mode lists come from it.
     std::set<std::string_view> names;
@@ -394,8 +419,9 @@ TEST(Boundaries, SizeProductsAtTheDocumentedMaximumAreRefusedNotWrapped) {
         // A work list longer than 2^64 items (one value per buffer) cannot be represented.
         generate_options tiny;
         tiny.max_tile_values = 1;
-        if (columns > 1)
+        if (columns > 1) {
             EXPECT_THROW(e.generate(tiny, [](const tile_buffer&) {}), std::invalid_argument);
+        }
     }
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The portable primitives (generic_tag): plain xsimd code that every ISA can run.  The ISA
-// folders overload some of them with raw intrinsics (kernels/<isa>/primitives.inl); the
+// folders overload some of them with raw intrinsics (kernels/<isa>/primitives.hpp); the
 // overload for the nearest tag wins.  Bit for bit the same results on every ISA.
 #pragma once
 

@@ -23,6 +23,7 @@
 // what the rows' reference_modes say (src/samplers/table.cpp checks the two agree).
 #pragma once
 
+#include "reference/hash.hpp"
 #include "type_list.hpp"
 
 #include "strata/sampler.hpp"
@@ -68,10 +69,18 @@ constexpr bool is_array(const column& col) noexcept {
 }
 
 /// The key of pixel (px, py): absorb(absorb(seed key, px), py).
-uint32_t pixel_key(const film_basics& film, uint32_t px, uint32_t py) noexcept;
+///
+/// Keys.  A pixel's key absorbs (seed key, x, y); a dimension's key absorbs the dimension's stable
+/// identity into it; every random choice absorbs a purpose tag and then the counters it depends
+/// on (sample, element).  Nothing is sequential, so any value can be computed alone.
+constexpr uint32_t pixel_key(const film_basics& film, uint32_t px, uint32_t py) noexcept {
+    return reference::absorb(reference::absorb(film.seed_key, px), py);
+}
 
 /// The key of a dimension in a pixel: the pixel key absorbing the dimension's stable identity.
-uint32_t dimension_key(uint32_t pixel_key, const column& col) noexcept;
+constexpr uint32_t dimension_key(uint32_t pixel_key, const column& col) noexcept {
+    return reference::absorb(pixel_key, col.dimension_id);
+}
 
 class kernel_builder;
 

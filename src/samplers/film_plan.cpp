@@ -1,22 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The reference's dispatch to the film's family, and the keys every family derives the same way.
-//
-// Keys.  A pixel's key absorbs (seed key, x, y); a dimension's key absorbs the dimension's stable
-// identity into it; every random choice absorbs a purpose tag and then the counters it depends on
-// (sample, element).  Nothing is sequential, so any value can be computed alone.
+// The reference's dispatch to the film's family.
 #include "samplers/film_plan.hpp"
 
-#include "reference/hash.hpp"
-
 namespace strata::samplers {
-
-uint32_t pixel_key(const film_basics& film, uint32_t px, uint32_t py) noexcept {
-    return reference::absorb(reference::absorb(film.seed_key, px), py);
-}
-
-uint32_t dimension_key(uint32_t pixel_key, const column& col) noexcept {
-    return reference::absorb(pixel_key, col.dimension_id);
-}
 
 namespace {
 

@@ -21,7 +21,7 @@ bool kernel_builder::room_for(uint64_t entries) {
 }
 
 const uint32_t* kernel_builder::store(std::vector<uint32_t> table) {
-    // Kernels may load a whole vector of a short table (see lookup in kernels/*/primitives.inl).
+    // Kernels may load a whole vector of a short table (see lookup in kernels/*/primitives.hpp).
     if (table.size() < min_table_entries) table.resize(min_table_entries, 0);
     tables_.push_back(std::move(table));
     return tables_.back().data();
