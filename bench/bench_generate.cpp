@@ -138,15 +138,14 @@ void register_interleaved() {
     }
 }
 
-/// randomize/<sampler>/<isa>/<mode>/camera/spp:16/threads:1: what each randomization of
-/// zero-two, sobol, zsobol and halton costs against zero-two's default, in one run (the same film
-/// and walk as film/...); the scalar reference of each mode runs too (<isa> "scalar") for the
-/// ratio.
+/// randomize/<sampler>/<isa>/<mode>/camera/spp:16/threads:1: what each randomization costs, for
+/// every sampler with more than one (the sampler table says which), in one run (the same film and
+/// walk as film/...); the scalar reference of each mode runs too (<isa> "scalar") for the ratio.
 void register_randomize_modes() {
     strata::scene_request camera;
     camera.lens = camera.time = true;
-    for (strata::sampler_kind kind : {strata::sampler_kind::zero_two, strata::sampler_kind::sobol,
-                                      strata::sampler_kind::zsobol, strata::sampler_kind::halton})
+    for (strata::sampler_kind kind : strata::all_samplers()) {
+        if (strata::randomize_modes(kind).size() < 2) continue;
         for (const std::string& isa : {strata::default_isa(), std::string("scalar")})
             for (strata::randomize_mode mode : strata::randomize_modes(kind)) {
                 const std::string name =
@@ -165,6 +164,7 @@ void register_randomize_modes() {
                     state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
                 })->UseRealTime();
             }
+    }
 }
 
 /// jitter/<stratified|lhs>/<isa>/<on|off>/camera/spp:16/threads:1: what the per-value jitter

@@ -27,8 +27,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from safe_write import write_generated, write_text  # noqa: E402
 import datetime
 
-SAMPLERS = ["random", "stratified", "lhs", "zero-two", "halton", "hammersley",
-            "halton-zaremba", "hammersley-zaremba", "sobol", "zsobol"]
 LAYOUTS = {"pinhole": 2, "camera": 5, "full": 5 + 8 + 16}  # values per sample
 TILE_PIXELS, SPP = 16 * 16, 16
 
@@ -103,6 +101,8 @@ def report(args):
                          "randomize/(zero-two|sobol|zsobol|halton)/)",
                          args.repetitions, args.min_time)
     best = context.get("strata_default_isa", "scalar")
+    # The samplers, in the benchmark's registration order (the sampler table's).
+    samplers = list(dict.fromkeys(k.split("/")[1] for k in m if k.startswith("generate/")))
     threads_all = max(int(k.rsplit(":", 1)[1]) for k in m if k.startswith("generate/"))
 
     def ceiling(nbytes):
@@ -115,7 +115,7 @@ def report(args):
           "%% of store ceiling | 2-thread scaling |" % best)
     print("|---|---|---:|---:|---:|---:|---:|")
     rows = {}
-    for s in SAMPLERS:
+    for s in samplers:
         for layout, per_sample in LAYOUTS.items():
             key = "generate/%s/%s/%s/spp:16/threads:" % (s, best, layout)
             v1 = m.get(key + "1")

@@ -89,18 +89,17 @@ uint32_t extent_bits_of(const film_config& film) noexcept {
                                  1);
 }
 
-uint32_t sobol_dimension_key(const samplers::film_basics& film, const column& col) noexcept {
-    return absorb(film.seed_key, col.dimension_id);
+uint32_t sobol_dimension_key(uint32_t seed_key, const column& col) noexcept {
+    return absorb(seed_key, col.dimension_id);
 }
 
-uint32_t sobol_scramble_seed(const samplers::film_basics& film, const column& col) noexcept {
-    return absorb(sobol_dimension_key(film, col),
+uint32_t sobol_scramble_seed(uint32_t seed_key, const column& col) noexcept {
+    return absorb(sobol_dimension_key(seed_key, col),
                   col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
 }
 
-sobol_sample_slot sobol_slot(const samplers::film_basics& film, const column& col,
-                             uint32_t sample) noexcept {
-    const uint64_t count = uint64_t{film.layout.spp} * col.array_size; // a power of two
+sobol_sample_slot sobol_slot(uint32_t spp, const column& col, uint32_t sample) noexcept {
+    const uint64_t count = uint64_t{spp} * col.array_size; // a power of two
     return {uint64_t{sample} * col.array_size + col.element,
             static_cast<uint32_t>(std::bit_width(count) - 1)};
 }

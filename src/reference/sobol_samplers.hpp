@@ -3,9 +3,9 @@
 // sequence (sobol: one global sequence over the film; zsobol: a digit-permuted Morton index).
 #pragma once
 
-#include "samplers/family.hpp"
 #include "sobol.hpp"
 
+#include "strata/sampler.hpp"
 #include "strata/sequences.hpp"
 
 #include <cstdint>
@@ -76,10 +76,10 @@ uint32_t extent_bits_of(const film_config& film) noexcept;
 
 /// The per-film key of a column's dimension, which seeds its scramble (and zsobol's digit
 /// permutations): one key for the whole film, as pbrt-v4 seeds its Sobol' samplers.
-uint32_t sobol_dimension_key(const samplers::film_basics& film, const column& col) noexcept;
+uint32_t sobol_dimension_key(uint32_t seed_key, const column& col) noexcept;
 
 /// The scramble seed of a column (a function of its dimension and component).
-uint32_t sobol_scramble_seed(const samplers::film_basics& film, const column& col) noexcept;
+uint32_t sobol_scramble_seed(uint32_t seed_key, const column& col) noexcept;
 
 /// Which of its dimension's samples a value is, and how many bits count them: camera
 /// dimensions count the pixel's spp samples; an array of n counts n x spp, sample s's element k
@@ -88,8 +88,7 @@ struct sobol_sample_slot {
     uint64_t f;
     uint32_t bits;
 };
-sobol_sample_slot sobol_slot(const samplers::film_basics& film, const column& col,
-                             uint32_t sample) noexcept;
+sobol_sample_slot sobol_slot(uint32_t spp, const column& col, uint32_t sample) noexcept;
 
 /// Both Sobol' samplers index one sequence by 2m + log2(spp x n) bits: refuse films that need
 /// more than max_sobol_index_bits.  @throws std::invalid_argument naming the sizes.

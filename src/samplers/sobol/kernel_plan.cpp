@@ -13,8 +13,8 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
     for (uint32_t c = 0; c < film.layout.columns.size(); ++c) {
         const column& col = film.layout.columns[c];
         kernels::sobol::column k{builder.shape_of(c)};
-        k.scramble_seed = reference::sobol_scramble_seed(film, col);
-        k.sample_bits = reference::sobol_slot(film, col, 0).bits;
+        k.scramble_seed = reference::sobol_scramble_seed(film.seed_key, col);
+        k.sample_bits = reference::sobol_slot(film.layout.spp, col, 0).bits;
         const uint32_t dim = sobol_dimension_of(col);
         const uint32_t shift = col.kind == dimension_kind::image ? p.extent_bits : 0;
         auto table = [&](uint64_t part, uint64_t size, auto index_of) {

@@ -21,10 +21,10 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
                        uint32_t sample, uint32_t column_index) noexcept {
     using namespace reference;
     const column& col = film.layout.columns[column_index];
-    const sobol_sample_slot slot = sobol_slot(film, col, sample);
+    const sobol_sample_slot slot = sobol_slot(film.layout.spp, col, sample);
     uint32_t v = sobol_unscrambled(p.grid.index(px, py, slot.f), sobol_dimension_of(col));
     if (col.kind == dimension_kind::image) v <<= p.extent_bits;
-    return scrambled_value(v, p.scramble, sobol_scramble_seed(film, col));
+    return scrambled_value(v, p.scramble, sobol_scramble_seed(film.seed_key, col));
 }
 
 } // namespace strata::samplers::sobol

@@ -14,10 +14,10 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
     for (uint32_t c = 0; c < film.layout.columns.size(); ++c) {
         const column& col = film.layout.columns[c];
         kernels::zsobol::column k{builder.shape_of(c)};
-        k.scramble_seed = reference::sobol_scramble_seed(film, col);
-        k.digit_key = reference::absorb(reference::sobol_dimension_key(film, col),
+        k.scramble_seed = reference::sobol_scramble_seed(film.seed_key, col);
+        k.digit_key = reference::absorb(reference::sobol_dimension_key(film.seed_key, col),
                                         reference::purpose_zsobol_digits);
-        k.sample_bits = reference::sobol_slot(film, col, 0).bits;
+        k.sample_bits = reference::sobol_slot(film.layout.spp, col, 0).bits;
         if (2 * p.extent_bits + k.sample_bits > 32)
             builder.run_reference("zsobol's Morton index needs more than the kernel's 32 bits");
         columns.push_back(k);

@@ -19,13 +19,14 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
                        uint32_t sample, uint32_t column_index) noexcept {
     using namespace reference;
     const column& col = film.layout.columns[column_index];
-    const sobol_sample_slot slot = sobol_slot(film, col, sample);
-    const uint32_t digit_key = absorb(sobol_dimension_key(film, col), purpose_zsobol_digits);
+    const sobol_sample_slot slot = sobol_slot(film.layout.spp, col, sample);
+    const uint32_t digit_key =
+        absorb(sobol_dimension_key(film.seed_key, col), purpose_zsobol_digits);
     const uint64_t index = zsobol_index(digit_key, p.extent_bits, px, py, slot.f, slot.bits,
                                         film.film.randomize != randomize_mode::none);
     const uint32_t dim = (is_two_d(col) && col.component == 1) ? 1 : 0;
     return scrambled_value(sobol_unscrambled(index, dim), p.scramble,
-                           sobol_scramble_seed(film, col));
+                           sobol_scramble_seed(film.seed_key, col));
 }
 
 } // namespace strata::samplers::zsobol
