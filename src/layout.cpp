@@ -141,6 +141,10 @@ uint32_t sobol_dimension_of(const column& col) noexcept {
     case dimension_kind::array_2d:
         d = 6 + 3 * (col.dimension_id - dimension_id_array_2d) + col.component;
         break;
+    case dimension_kind::path_1d:
+    case dimension_kind::path_2d:
+        d = col.dimension_id - dimension_id_path + col.component;
+        break;
     }
     constexpr uint32_t first_wrapped = 5;
     return d < sobol_dimensions

@@ -146,8 +146,9 @@ struct film_config {
     bool jitter = true; ///< stratified/lhs: false puts each sample at its stratum's centre.
 };
 
-/// What one output column holds.
-enum class dimension_kind { image, lens, time, array_1d, array_2d };
+/// What one output column holds.  path_1d and path_2d are the draws beyond the camera (see
+/// draw_dimension_path); a film's layout never holds them.
+enum class dimension_kind { image, lens, time, array_1d, array_2d, path_1d, path_2d };
 
 /// One float column of the output: a component of a dimension, possibly one array element.
 struct column {
@@ -185,6 +186,21 @@ inline constexpr uint32_t dimension_id_lens = 1;        ///< See dimension_id_im
 inline constexpr uint32_t dimension_id_time = 2;        ///< See dimension_id_image.
 inline constexpr uint32_t dimension_id_array_1d = 1024; ///< Plus the array's request index.
 inline constexpr uint32_t dimension_id_array_2d = 2048; ///< Plus the array's request index.
+/// Plus the draw dimension d: the identity of a path draw at d (draws, below).
+inline constexpr uint32_t dimension_id_path = 1u << 20;
+
+/// Draws: every sampler defines a value for every dimension d < max_draw_dimension, a pure
+/// function of (sampler, seed, pixel, sample, d).  A 1D draw at d reads dimension d, a 2D draw
+/// at d dimensions d and d + 1, jointly stratified as the sampler stratifies its 2D patterns.
+/// The film's camera columns are draws: the 2D draw at 0 is image (x, y), the 2D draw at 2 lens
+/// (u, v), the 1D draw at 4 time; a path's own dimensions start at 5 (pbrt-v4's wavefront
+/// integrator starts depth k at 6 + 7k).  Every other (dimension, size) is a path draw, keyed by
+/// dimension_id_path + d.
+inline constexpr uint32_t draw_dimension_image = 0;
+inline constexpr uint32_t draw_dimension_lens = 2;       ///< See draw_dimension_image.
+inline constexpr uint32_t draw_dimension_time = 4;       ///< See draw_dimension_image.
+inline constexpr uint32_t draw_dimension_path = 5;       ///< The first dimension of a path's own.
+inline constexpr uint32_t max_draw_dimension = 1u << 16; ///< d + size <= this bound.
 
 /// Limits enforced by resolve_layout (errors name the parameter and the range).
 inline constexpr uint32_t max_spp = 1u << 24;        ///< Samples per pixel (stratum resolution).
@@ -202,8 +218,9 @@ inline constexpr uint32_t max_sobol_index_bits = 52;
 
 /// sobol: the Sobol' dimension a column reads.  Image x and y are dimensions 0 and 1 (they place
 /// the film's samples in pixels), lens u and v 2 and 3, time 4, 1D array i 5 + 3i, 2D array i
-/// 6 + 3i (x) and 7 + 3i (y): a function of the column's own identity, so an effect never moves
-/// another's dimension.  Past the table's 1024 dimensions d wraps to 5 + (d - 5) mod 1019; wrapped
+/// 6 + 3i (x) and 7 + 3i (y), a path draw at d dimension d + component: a function of the
+/// column's own identity, so an effect never moves another's dimension.  Past the table's 1024
+/// dimensions d wraps to 5 + (d - 5) mod 1019; wrapped
 /// columns keep their own scramble seeds (identical only with randomize none).
 uint32_t sobol_dimension_of(const column& col) noexcept;
 

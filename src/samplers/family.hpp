@@ -60,7 +60,7 @@ constexpr uint32_t samplers_of() noexcept {
 /// Whether a column is a component of a 2D dimension (image, lens, 2D arrays).
 constexpr bool is_two_d(const column& col) noexcept {
     return col.kind == dimension_kind::image || col.kind == dimension_kind::lens ||
-           col.kind == dimension_kind::array_2d;
+           col.kind == dimension_kind::array_2d || col.kind == dimension_kind::path_2d;
 }
 
 /// Whether a column is an element of an integrator array.

@@ -8,8 +8,9 @@ namespace {
 
 template <class Family, size_t index>
 uint32_t family_value(const reference::film_plan& plan, uint32_t px, uint32_t py, uint32_t sample,
-                      uint32_t column) noexcept {
-    return Family::value(plan, std::get<index>(plan.family_constants), px, py, sample, column);
+                      const column& col, uint32_t position) noexcept {
+    return Family::value(plan, std::get<index>(plan.family_constants), px, py, sample, col,
+                         position);
 }
 
 } // namespace
@@ -27,6 +28,23 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
         family_constants.emplace<index>(Family::make_plan(*this));
         value = &samplers::family_value<Family, index>;
     });
+}
+
+} // namespace strata::reference
+
+namespace strata::reference {
+
+draw_column draw_column_of(uint32_t dimension, uint32_t size, uint32_t component) noexcept {
+    const uint32_t position = dimension + component;
+    if (size == 2 && dimension == draw_dimension_image)
+        return {{dimension_kind::image, dimension_id_image, component, 0, 0, 1, ""}, position};
+    if (size == 2 && dimension == draw_dimension_lens)
+        return {{dimension_kind::lens, dimension_id_lens, component, 0, 0, 1, ""}, position};
+    if (size == 1 && dimension == draw_dimension_time)
+        return {{dimension_kind::time, dimension_id_time, 0, 0, 0, 1, ""}, position};
+    return {{size == 2 ? dimension_kind::path_2d : dimension_kind::path_1d,
+             dimension_id_path + dimension, component, 0, 0, 1, ""},
+            position};
 }
 
 } // namespace strata::reference

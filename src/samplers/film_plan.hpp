@@ -33,9 +33,10 @@ namespace strata::reference {
 struct film_plan : samplers::film_basics {
     uint32_t family;                        ///< samplers::family_index(film.sampler).
     samplers::family_plan family_constants; ///< The family's plan (alternative `family`).
-    /// The family's value function.
+    /// The family's value function: one value of column `col` at `position` (the layout's index
+    /// of a film column, or a draw's dimension + component).
     uint32_t (*value)(const film_plan&, uint32_t px, uint32_t py, uint32_t sample,
-                      uint32_t column) noexcept;
+                      const column& col, uint32_t position) noexcept;
 
     film_plan(const film_config& f, const sample_layout& l);
 };
@@ -44,7 +45,26 @@ struct film_plan : samplers::film_basics {
 /// @pre px < width, py < height, sample < layout.spp, column < layout.columns.size().
 inline uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t sample,
                              uint32_t column) noexcept {
-    return plan.value(plan, px, py, sample, column);
+    return plan.value(plan, px, py, sample, plan.layout.columns[column], column);
+}
+
+/// The column a draw reads, and its position: the film's image, lens and time columns for the 2D
+/// draws at 0 and 2 and the 1D draw at 4 (at the positions a camera film gives them), a path
+/// column keyed by dimension_id_path + dimension otherwise (position dimension + component).
+struct draw_column {
+    column col;
+    uint32_t position;
+};
+draw_column draw_column_of(uint32_t dimension, uint32_t size, uint32_t component) noexcept;
+
+/// Component `component` of the `size`-D draw at `dimension` of sample `sample` of pixel (px, py)
+/// (see strata::draw_dimension_image).
+/// @pre px < width, py < height, sample < layout.spp, size in {1, 2}, component < size,
+///      dimension + size <= max_draw_dimension (the halton family: below its prime count).
+inline uint32_t draw_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t sample,
+                           uint32_t dimension, uint32_t size, uint32_t component) noexcept {
+    const draw_column d = draw_column_of(dimension, size, component);
+    return plan.value(plan, px, py, sample, d.col, d.position);
 }
 
 } // namespace strata::reference

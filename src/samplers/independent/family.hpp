@@ -21,7 +21,7 @@ struct family {
     struct plan {};
     static plan make_plan(const film_basics&) { return {}; }
     static uint32_t value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
-                          uint32_t sample, uint32_t column) noexcept;
+                          uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan&);
 };
 

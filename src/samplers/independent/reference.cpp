@@ -8,9 +8,8 @@
 namespace strata::samplers::independent {
 
 uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
-                       uint32_t sample, uint32_t column_index) noexcept {
+                       uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
-    const column& col = film.layout.columns[column_index];
     const uint32_t dim_key = dimension_key(pixel_key(film, px, py), col);
     return absorb(absorb(absorb(dim_key, purpose_random + col.component), sample), col.element);
 }

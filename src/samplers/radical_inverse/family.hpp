@@ -45,7 +45,7 @@ struct family {
     };
     static plan make_plan(const film_basics& film);
     static uint32_t value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
-                          uint32_t sample, uint32_t column) noexcept;
+                          uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p);
     /// The family packs the lowest primes onto the columns present: there must be enough.
     static void check_layout(const sampler_traits& row, const film_config& film,

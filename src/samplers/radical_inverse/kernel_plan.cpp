@@ -31,7 +31,7 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
         if (builder.room_for(spp)) {
             std::vector<uint32_t> raw(spp);
             for (uint32_t s = 0; s < spp; ++s)
-                raw[s] = value(raw_film, p, 0, 0, s, c);
+                raw[s] = value(raw_film, p, 0, 0, s, layout.columns[c], c);
             k.raw = builder.store(std::move(raw));
         }
         const uint32_t base = p.column_base[c];

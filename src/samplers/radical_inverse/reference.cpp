@@ -16,6 +16,12 @@ namespace strata::samplers::radical_inverse {
 
 namespace {
 
+/// The base of position j: Hammersley's column 0 is s / N (base 0), then the primes in order.
+/// @pre the prime index is below prime_count() (check_layout; the draws' bound).
+uint32_t base_at(bool hammersley, uint32_t j) {
+    return hammersley && j == 0 ? 0 : prime(hammersley ? j - 1 : j);
+}
+
 bool is_hammersley(sampler_kind kind) {
     return kind == sampler_kind::hammersley || kind == sampler_kind::hammersley_zaremba;
 }
@@ -40,15 +46,17 @@ family::plan family::make_plan(const film_basics& film) {
     const size_t columns = film.layout.columns.size();
     p.column_base.resize(columns);
     for (size_t j = 0; j < columns; ++j)
-        p.column_base[j] =
-            p.hammersley && j == 0 ? 0 : prime(static_cast<uint32_t>(p.hammersley ? j - 1 : j));
+        p.column_base[j] = base_at(p.hammersley, static_cast<uint32_t>(j));
     return p;
 }
 
 uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
-                       uint32_t sample, uint32_t column_index) noexcept {
+                       uint32_t sample, const column& col, uint32_t position) noexcept {
     using namespace reference;
-    const uint32_t base = p.column_base[column_index];
+    (void)col; // the family keys columns by position alone
+    // A film's columns have their bases in the plan; a draw's position may lie past them.
+    const uint32_t base =
+        position < p.column_base.size() ? p.column_base[position] : base_at(p.hammersley, position);
     const digit_fold fold = p.folded ? digit_fold::zaremba : digit_fold::none;
     const randomize_mode mode = film.film.randomize;
     const uint32_t pixel = pixel_key(film, px, py);
@@ -56,8 +64,7 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
         // Random digit permutations keep the radical inverse's stratification of every b^k
         // prefix, unlike the rotation, which only shifts it; affine ones give the same variance
         // at a SIMD lane's cost (affine_digit_scramble.hpp says why).
-        return affine_scrambled_fixed32(base, fold, digit_scramble_key(pixel, column_index),
-                                        sample);
+        return affine_scrambled_fixed32(base, fold, digit_scramble_key(pixel, position), sample);
     }
     const uint32_t raw =
         base == 0
@@ -68,7 +75,7 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
     // gets a shifted copy of the same point set, which keeps its discrepancy within a factor 2^d
     // and costs one add per value.  Columns are keyed by position because the family packs the
     // lowest primes onto the columns present.
-    return raw + absorb(absorb(pixel, purpose_rotation), column_index);
+    return raw + absorb(absorb(pixel, purpose_rotation), position);
 }
 
 } // namespace strata::samplers::radical_inverse

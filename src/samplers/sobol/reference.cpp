@@ -18,9 +18,8 @@ family::plan family::make_plan(const film_basics& film) {
 /// pixel's m), which the scramble then fills: a nested scramble of those bits alone keeps every
 /// pixel's samples in the pixel and every aligned block of pixels a net.
 uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
-                       uint32_t sample, uint32_t column_index) noexcept {
+                       uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
-    const column& col = film.layout.columns[column_index];
     const sobol_sample_slot slot = sobol_slot(film.layout.spp, col, sample);
     uint32_t v = sobol_unscrambled(p.grid.index(px, py, slot.f), sobol_dimension_of(col));
     if (col.kind == dimension_kind::image) v <<= p.extent_bits;

@@ -36,10 +36,11 @@ struct family {
         /// stratified: nx of strata_split(set size) of each column, found once per film rather
         /// than per value (a divisor search of up to sqrt(spp) steps).
         std::vector<uint32_t> column_nx;
+        uint32_t camera_nx = 1; ///< nx of strata_split(spp): camera and path dimensions.
     };
     static plan make_plan(const film_basics& film);
     static uint32_t value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
-                          uint32_t sample, uint32_t column) noexcept;
+                          uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p);
 };
 

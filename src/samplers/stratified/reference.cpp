@@ -29,6 +29,7 @@ stratification_set set_of(const column& col, uint32_t dim_key, uint32_t spp, uin
 family::plan family::make_plan(const film_basics& film) {
     plan p;
     p.latin = film.film.sampler == sampler_kind::lhs;
+    p.camera_nx = strata_split(film.layout.spp).first;
     if (splits_2d_strata(*film.sampler))
         for (const column& col : film.layout.columns)
             p.column_nx.push_back(
@@ -41,9 +42,8 @@ family::plan family::make_plan(const film_basics& film) {
 /// than diagonal) over 1D strata; stratified shares one stratum between the components of a 2D
 /// dimension and splits it into nx x ny.
 uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
-                       uint32_t sample, uint32_t column_index) noexcept {
+                       uint32_t sample, const column& col, uint32_t position) noexcept {
     using namespace reference;
-    const column& col = film.layout.columns[column_index];
     const bool randomized = film.film.randomize != randomize_mode::none;
     const uint32_t dim_key = dimension_key(pixel_key(film, px, py), col);
     const stratification_set set = set_of(col, dim_key, film.layout.spp, sample);
@@ -54,7 +54,9 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
                            ? absorb(absorb(set.key, purpose_jitter + col.component), set.slot)
                            : 0x80000000u;
     if (p.latin || !is_two_d(col)) return stratum_point(stratum, set.size, u);
-    const uint32_t nx = p.column_nx[column_index];
+    // Arrays exist only in films, where position is the layout's; camera and path dimensions
+    // split the pixel's spp strata.
+    const uint32_t nx = is_array(col) ? p.column_nx[position] : p.camera_nx;
     const uint32_t ny = set.size / nx; // nx x ny = strata_split(set.size)
     return col.component == 0 ? stratum_point(stratum % nx, nx, u)
                               : stratum_point(stratum / nx, ny, u);

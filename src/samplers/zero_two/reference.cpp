@@ -33,9 +33,8 @@ uint32_t sequence_index(uint32_t dim_key, uint32_t spp, uint32_t n, uint32_t sam
 /// "scramble" also shuffles the samples of every dimension but the image ("shuffle-all": the
 /// image too), which decorrelates the dimensions.
 uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
-                       uint32_t sample, uint32_t column_index) noexcept {
+                       uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
-    const column& col = film.layout.columns[column_index];
     const randomize_mode mode = film.film.randomize;
     const uint32_t dim_key = dimension_key(pixel_key(film, px, py), col);
     const bool scrambled = mode != randomize_mode::none;

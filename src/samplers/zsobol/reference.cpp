@@ -16,9 +16,8 @@ family::plan family::make_plan(const film_basics& film) {
 /// Sobol' dimensions 0 and 1 (the (0,2)-sequence) at the dimension's permuted Morton index, 1D
 /// dimensions and x from dimension 0, y from dimension 1, as zero-two.
 uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
-                       uint32_t sample, uint32_t column_index) noexcept {
+                       uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
-    const column& col = film.layout.columns[column_index];
     const sobol_sample_slot slot = sobol_slot(film.layout.spp, col, sample);
     const uint32_t digit_key =
         absorb(sobol_dimension_key(film.seed_key, col), purpose_zsobol_digits);
