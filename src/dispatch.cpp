@@ -113,9 +113,12 @@ bool always() {
     return true;
 }
 
+/// The list's CPU test of one ISA, evaluated once: select() runs on every sequence batch, and
+/// parsing the feature names each time halved the speed of short batches.
 template <const char* features>
 bool supports() {
-    return cpu_has(features);
+    static const bool has = cpu_has(features);
+    return has;
 }
 
 // Each ISA's CPU features, as the template argument of its test.
