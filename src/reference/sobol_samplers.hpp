@@ -68,6 +68,12 @@ constexpr uint32_t permute_digit(uint32_t key, uint32_t digit) noexcept {
 uint64_t zsobol_index(uint32_t key, uint32_t m, uint32_t px, uint32_t py, uint64_t f,
                       uint32_t sample_bits, bool permuted) noexcept;
 
+/// The randomize modes of both Sobol' samplers.
+inline constexpr uint32_t sobol_sampler_modes =
+    randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none) |
+    randomize_bit(randomize_mode::xor_shift) | randomize_bit(randomize_mode::fast_owen) |
+    randomize_bit(randomize_mode::owen);
+
 /// The scramble a randomize mode names (the default is fast Owen, as pbrt-v4's).
 sobol_scramble sobol_scramble_of(randomize_mode mode) noexcept;
 

@@ -9,18 +9,12 @@
 
 namespace strata::samplers::sobol {
 
-/// randomize modes of both Sobol' samplers.
-inline constexpr uint32_t sobol_modes =
-    randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none) |
-    randomize_bit(randomize_mode::xor_shift) | randomize_bit(randomize_mode::fast_owen) |
-    randomize_bit(randomize_mode::owen);
-
 struct family {
     static constexpr sampler_traits rows[] = {
         {.kind = sampler_kind::sobol,
          .name = "sobol",
          .power_of_two = true,
-         .randomize_modes = sobol_modes,
+         .randomize_modes = reference::sobol_sampler_modes,
          .reference_modes = randomize_bit(randomize_mode::owen)},
     };
     static constexpr sampler_prose prose[] = {

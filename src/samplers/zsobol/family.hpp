@@ -14,10 +14,7 @@ struct family {
         {.kind = sampler_kind::zsobol,
          .name = "zsobol",
          .power_of_two = true,
-         .randomize_modes =
-             randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none) |
-             randomize_bit(randomize_mode::xor_shift) | randomize_bit(randomize_mode::fast_owen) |
-             randomize_bit(randomize_mode::owen),
+         .randomize_modes = reference::sobol_sampler_modes,
          .reference_modes = randomize_bit(randomize_mode::owen)},
     };
     static constexpr sampler_prose prose[] = {
