@@ -25,7 +25,7 @@ struct column_shape {
     uint32_t array_size;   ///< n of the array (1 otherwise).
     uint32_t is_array;     ///< 1 for array columns.
     uint32_t two_d;        ///< 1 for components of 2D dimensions.
-    uint32_t column_index; ///< Position of the column in the layout.
+    uint32_t column_index; ///< Its position: the layout's index, or a draw's dimension + component.
 };
 
 /// What every kernel body may read of the film (its family's film data starts with it).
@@ -58,6 +58,17 @@ struct kernel_tile {
     uint32_t sample_first, sample_count;
     void* out; ///< uint32_t fractions (fill_tile) or floats (fill_tile_float).
     uint64_t plane_size;
+};
+
+/// A list of rays to draw for: ray i is sample samples[i] of the pixel with flat index
+/// pixels[i] = y * width + x.  Column c of the plan goes to out + c * plane_size, ray i at i.
+struct kernel_rays {
+    const uint32_t* pixels;
+    const uint32_t* samples;
+    uint32_t count;
+    divisor width;       ///< Division by the film's width (base 1: every index is a row).
+    void* out;           ///< uint32_t fractions or floats.
+    uint64_t plane_size; ///< Values between two columns' planes, >= count.
 };
 
 } // namespace strata::kernels

@@ -12,6 +12,8 @@
     namespace strata::kernels::isa {                                                               \
     void fill_tile(const kernel_plan& plan, const kernel_tile& tile);                              \
     void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile);                        \
+    void draw_rays(const kernel_plan& plan, const kernel_rays& rays);                              \
+    void draw_rays_float(const kernel_plan& plan, const kernel_rays& rays);                        \
     void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uint64_t count);  \
     void convert_to_float(const uint32_t* in, float* out, uint64_t count);                         \
     void store_ceiling(float* dst, uint64_t count, float value);                                   \

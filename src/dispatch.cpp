@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "dispatch.hpp"
 
+#include "divisor.hpp"
+
 #include "kernels/kernels.hpp"
 #include "strata/convert.hpp"
 
@@ -51,6 +53,26 @@ void scalar_fill_float(const prepared_film& film, const tile_rect& rect, sample_
     }
 }
 
+/// The reference for a list of rays: one value per (column, ray), each a pure function.
+template <class T>
+void scalar_draw(const prepared_draws& draws, ray_list rays, T* out, uint64_t plane_size) {
+    const reference::film_plan& plan = draws.reference();
+    const uint32_t width = plan.film.width;
+    const auto& columns = draws.columns();
+    for (size_t c = 0; c < columns.size(); ++c) {
+        const auto& [col, position] = columns[c];
+        T* plane = out + c * plane_size;
+        for (uint32_t i = 0; i < rays.count; ++i) {
+            const uint32_t px = rays.pixels[i] % width, py = rays.pixels[i] / width;
+            const uint32_t v = plan.value(plan, px, py, rays.samples[i], col, position);
+            if constexpr (std::is_same_v<T, float>)
+                plane[i] = to_unit_float(v);
+            else
+                plane[i] = v;
+        }
+    }
+}
+
 void scalar_store_ceiling(float* dst, uint64_t count, float value) {
     for (uint64_t i = 0; i < count; ++i)
         dst[i] = value;
@@ -75,6 +97,20 @@ void kernel_fill(const prepared_film& film, const tile_rect& rect, sample_range 
         samples.first, samples.count,
         out.data(),    uint64_t{rect.width} * rect.height * samples.count};
     Kernel(film.kernel(), tile);
+}
+
+using rays_fn = void (*)(const kernels::kernel_plan&, const kernels::kernel_rays&);
+
+/// Adapt a ray-list entry point (fractions or floats, by T) to the registry's signature.
+template <rays_fn Kernel, class T>
+void kernel_draw(const prepared_draws& draws, ray_list rays, T* out, uint64_t plane_size) {
+    if (!draws.vectorized()) return scalar_draw(draws, rays, out, plane_size);
+    const uint32_t width = draws.reference().film.width;
+    const kernels::kernel_rays list{rays.pixels, rays.samples, rays.count,
+                                    width == 1 ? kernels::divisor{1, 0, 0, 0, 0}
+                                               : make_divisor(width),
+                                    out,         plane_size};
+    Kernel(draws.kernel(), list);
 }
 
 /// Whether this CPU (and OS) has every feature of a space-separated list of
@@ -136,6 +172,8 @@ bool supports() {
      #isa,                                                                                         \
      &kernel_fill<&kernels::isa::fill_tile, uint32_t>,                                             \
      &kernel_fill<&kernels::isa::fill_tile_float, float>,                                          \
+     &kernel_draw<&kernels::isa::draw_rays, uint32_t>,                                             \
+     &kernel_draw<&kernels::isa::draw_rays_float, float>,                                          \
      &kernels::isa::convert_to_float,                                                              \
      &kernels::isa::fill_sequence,                                                                 \
      &kernels::isa::store_ceiling},
@@ -143,7 +181,8 @@ bool supports() {
 constexpr implementation implementations[] = {
 #include "kernels/isa_list.hpp"
     {"portable scalar reference (the specification)", &always, isa_kind::scalar, "scalar",
-     &scalar_fill_fixed, &scalar_fill_float, &scalar_convert, nullptr, &scalar_store_ceiling},
+     &scalar_fill_fixed, &scalar_fill_float, &scalar_draw<uint32_t>, &scalar_draw<float>,
+     &scalar_convert, nullptr, &scalar_store_ceiling},
 };
 
 #undef STRATA_ISA

@@ -28,6 +28,21 @@ using fill_fixed_fn = void (*)(const prepared_film& film, const tile_rect& rect,
 using fill_float_fn = void (*)(const prepared_film& film, const tile_rect& rect,
                                sample_range samples, std::span<float> out);
 
+/// A list of rays: ray i is sample samples[i] of the pixel with flat index pixels[i] (checked).
+struct ray_list {
+    const uint32_t* pixels;
+    const uint32_t* samples;
+    uint32_t count;
+};
+
+/// The 32-bit fractions of every draw column for a list of rays: column c at out + c *
+/// plane_size, ray i at offset i (plane_size >= rays.count).
+using draw_fixed_fn = void (*)(const prepared_draws& draws, ray_list rays, uint32_t* out,
+                               uint64_t plane_size);
+/// The same as floats (to_unit_float of each fraction).
+using draw_float_fn = void (*)(const prepared_draws& draws, ray_list rays, float* out,
+                               uint64_t plane_size);
+
 /// Convert fractions to floats exactly as strata::to_unit_float does.
 using convert_fn = void (*)(const uint32_t* in, float* out, uint64_t count);
 
@@ -46,6 +61,8 @@ struct implementation {
     std::string_view name;        ///< isa_name(id); what STRATA_ISA and --isa accept.
     fill_fixed_fn fill_fixed;     ///< Fill a tile's fractions.
     fill_float_fn fill_float;     ///< Fill a tile's floats (conversion fused into the store).
+    draw_fixed_fn draw_fixed;     ///< Draw the fractions of a list of rays.
+    draw_float_fn draw_float;     ///< Draw floats for a list of rays (conversion fused).
     convert_fn convert;           ///< The final uint -> float conversion on its own.
     sequence_fn fill_sequence;    ///< Batch 1D sequences; nullptr: use the scalar reference.
     store_fn store_ceiling;       ///< Plain vector fill of the same bytes (benchmarks only).

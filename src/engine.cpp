@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +30,24 @@ struct engine::impl {
 
     impl(const film_config& f, const scene_request& r, const dispatch::implementation& isa)
         : film(f), layout(resolve_layout(f, r)), prepared(f, layout), implementation(&isa) {}
+
+    /// The kernel data of recent draw lists: a path tracer asks for the same few lists (one per
+    /// depth) again and again, and building one costs far more than a short batch.  Entries are
+    /// immutable and shared, so a batch keeps its own alive while the cache moves on.
+    mutable std::mutex draws_mutex;
+    mutable std::vector<std::pair<std::vector<draw_request>, std::shared_ptr<const prepared_draws>>>
+        draws_cache;
+    static constexpr size_t draws_cache_size = 64;
+
+    std::shared_ptr<const prepared_draws> draws_for(std::span<const draw_request> draws) const {
+        const std::lock_guard lock(draws_mutex);
+        for (auto& [key, value] : draws_cache)
+            if (std::equal(key.begin(), key.end(), draws.begin(), draws.end())) return value;
+        if (draws_cache.size() == draws_cache_size) draws_cache.erase(draws_cache.begin());
+        auto made = std::make_shared<const prepared_draws>(prepared, draws);
+        draws_cache.emplace_back(std::vector<draw_request>(draws.begin(), draws.end()), made);
+        return made;
+    }
 
     void check(const tile_rect& rect) const {
         if (rect.width == 0 || rect.height == 0)
@@ -397,6 +417,110 @@ void engine::fill_interleaved_fixed(uint32_t first_row, uint32_t rows, std::span
         [&](const tile_rect& rect, dispatch::sample_range samples, std::span<uint32_t> planes) {
             self.implementation->fill_fixed(self.prepared, rect, samples, planes);
         });
+}
+
+namespace {
+
+/// The draws' components, after checking every draw.
+uint64_t checked_components(std::span<const draw_request> draws) {
+    uint64_t components = 0;
+    for (size_t j = 0; j < draws.size(); ++j) {
+        const draw_request& d = draws[j];
+        const std::string which = "draws[" + std::to_string(j) + "]";
+        if (d.size != 1 && d.size != 2)
+            throw std::invalid_argument(which + ".size must be 1 or 2, got " +
+                                        std::to_string(d.size));
+        if (uint64_t{d.dimension} + d.size > max_draw_dimension)
+            throw std::invalid_argument(which + ".dimension must be in [0, " +
+                                        std::to_string(max_draw_dimension - d.size) +
+                                        "] for a " + std::to_string(d.size) + "D draw, got " +
+                                        std::to_string(d.dimension));
+        components += d.size;
+    }
+    return components;
+}
+
+/// Check a batch and its output against the film: the number of values it draws.
+uint64_t checked_batch(const film_config& film, const sample_layout& layout,
+                       std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
+                       std::span<const draw_request> draws, uint64_t out_size) {
+    const uint64_t n = pixels.size();
+    if (samples.size() != n)
+        throw std::invalid_argument("samples must hold one sample index per pixel index: " +
+                                    std::to_string(samples.size()) + " samples, " +
+                                    std::to_string(n) + " pixels");
+    const uint64_t film_pixels = uint64_t{film.width} * film.height;
+    if (film_pixels > (uint64_t{1} << 32))
+        throw std::invalid_argument(
+            "pixels: draws address pixels by a 32-bit flat index y * width + x, and this film "
+            "has " +
+            std::to_string(film_pixels) + " pixels (more than 2^32)");
+    for (uint64_t i = 0; i < n; ++i) {
+        if (pixels[i] >= film_pixels)
+            throw std::invalid_argument("pixels[" + std::to_string(i) + "] must be in [0, " +
+                                        std::to_string(film_pixels - 1) +
+                                        "] (y * width + x), got " + std::to_string(pixels[i]));
+        if (samples[i] >= layout.spp)
+            throw std::invalid_argument("samples[" + std::to_string(i) + "] must be in [0, " +
+                                        std::to_string(layout.spp - 1) +
+                                        "] (the effective spp), got " +
+                                        std::to_string(samples[i]));
+    }
+    const uint64_t needed = detail::checked_product({n, checked_components(draws)},
+                                                    "the draws' values (rays x components)");
+    if (out_size != needed)
+        throw std::invalid_argument("out must hold " + std::to_string(needed) +
+                                    " values (rays x draw components), it holds " +
+                                    std::to_string(out_size));
+    return needed;
+}
+
+/// Fill a checked batch through `draw_rays` in chunks the workers share.
+template <class T, class Draw>
+void run_batch(std::span<const uint32_t> pixels, std::span<const uint32_t> samples, T* out,
+               uint64_t values, uint32_t threads, Draw draw_rays) {
+    // Chunks of 4096 rays (a multiple of every vector width): each is one kernel call over its
+    // rays' stretch of every plane, so a batch's split never shows in its values.
+    constexpr uint64_t chunk = 4096;
+    const uint64_t n = pixels.size(), items = (n + chunk - 1) / chunk;
+    run_items(items, threads, values, [&](const tbb::blocked_range<uint64_t>& range) {
+        for (uint64_t item = range.begin(); item != range.end(); ++item) {
+            const uint64_t first = item * chunk;
+            const dispatch::ray_list rays{pixels.data() + first, samples.data() + first,
+                                          static_cast<uint32_t>(std::min(chunk, n - first))};
+            draw_rays(rays, out + first, n);
+        }
+    });
+}
+
+} // namespace
+
+void engine::draw(std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
+                  std::span<const draw_request> draws, std::span<float> out,
+                  uint32_t threads) const {
+    if (!impl_) used_after_move();
+    const impl& self = *impl_;
+    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws, out.size());
+    if (values == 0) return;
+    const auto plan = self.draws_for(draws);
+    run_batch(pixels, samples, out.data(), values, threads,
+              [&](dispatch::ray_list rays, float* dst, uint64_t plane) {
+                  self.implementation->draw_float(*plan, rays, dst, plane);
+              });
+}
+
+void engine::draw_fixed(std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
+                        std::span<const draw_request> draws, std::span<uint32_t> out,
+                        uint32_t threads) const {
+    if (!impl_) used_after_move();
+    const impl& self = *impl_;
+    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws, out.size());
+    if (values == 0) return;
+    const auto plan = self.draws_for(draws);
+    run_batch(pixels, samples, out.data(), values, threads,
+              [&](dispatch::ray_list rays, uint32_t* dst, uint64_t plane) {
+                  self.implementation->draw_fixed(*plan, rays, dst, plane);
+              });
 }
 
 std::string_view isa_name(isa_kind kind) noexcept {

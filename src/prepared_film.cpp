@@ -20,27 +20,53 @@ uint32_t policy_index(sampler_kind kind, randomize_mode mode) {
     return found;
 }
 
-} // namespace
-
-prepared_film::prepared_film(const film_config& film, const sample_layout& layout)
-    : reference_(film, layout), kernel_(reference_) {
-    kernels::kernel_plan& plan = kernel_.plan();
-    plan.family = reference_.family;
-    plan.seed_key = reference_.seed_key;
-    plan.spp = layout.spp;
+/// The kernel data of builder.columns(), by the film's family and for the film's policy.
+void prepare_kernel(samplers::kernel_builder& builder, const reference::film_plan& reference) {
+    kernels::kernel_plan& plan = builder.plan();
+    const film_config& film = reference.film;
+    plan.family = reference.family;
+    plan.seed_key = reference.seed_key;
+    plan.spp = reference.layout.spp;
     for_each_type(samplers::registered_families{}, [&](auto family_type, auto index) {
         using Family = decltype(family_type);
-        if (index != reference_.family) return;
+        if (index != reference.family) return;
         plan.policy = policy_index<Family>(film.sampler, film.randomize);
         // A mode without a kernel policy (full Owen scrambling: 31 64-bit hashes per value) is
         // computed by the reference, as the table's reference_modes say.
         if (plan.policy == Family::policies::size)
-            kernel_.run_reference("randomize " + std::string(randomize_name(film.randomize)) +
+            builder.run_reference("randomize " + std::string(randomize_name(film.randomize)) +
                                   " is computed by the scalar reference on every ISA (the "
                                   "sampler table's reference_modes)");
-        Family::prepare_kernel(kernel_, reference_, std::get<index>(reference_.family_constants));
+        Family::prepare_kernel(builder, reference, std::get<index>(reference.family_constants));
     });
-    if (!vectorized()) kernel_.release(); // the reference needs none of the tables
+    if (!builder.vectorized()) builder.release(); // the reference needs none of the tables
+}
+
+std::vector<samplers::placed_column> layout_columns(const sample_layout& layout) {
+    std::vector<samplers::placed_column> columns;
+    for (uint32_t c = 0; c < layout.columns.size(); ++c)
+        columns.push_back({layout.columns[c], c});
+    return columns;
+}
+
+} // namespace
+
+prepared_film::prepared_film(const film_config& film, const sample_layout& layout)
+    : reference_(film, layout), kernel_(reference_, layout_columns(layout)) {
+    prepare_kernel(kernel_, reference_);
+}
+
+std::vector<samplers::placed_column> draw_columns(std::span<const draw_request> draws) {
+    std::vector<samplers::placed_column> columns;
+    for (const draw_request& d : draws)
+        for (uint32_t component = 0; component < d.size; ++component)
+            columns.push_back(reference::draw_column_of(d.dimension, d.size, component));
+    return columns;
+}
+
+prepared_draws::prepared_draws(const prepared_film& film, std::span<const draw_request> draws)
+    : film_(film), kernel_(film.reference(), draw_columns(draws)) {
+    prepare_kernel(kernel_, film.reference());
 }
 
 } // namespace strata

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Everything derived once per film: the reference plan, and the plain-data plan the kernels read
-// with the tables it points into, both built by the film's sampler family.
+// with the tables it points into, both built by the film's sampler family.  And the same kernel
+// data for a list of draws (the columns a ray batch reads).
 #pragma once
 
 #include "kernels/kernel_plan.hpp"
@@ -8,7 +9,9 @@
 #include "samplers/kernel_builder.hpp"
 
 #include <cstdint>
+#include <span>
 #include <string_view>
+#include <vector>
 
 namespace strata {
 
@@ -35,6 +38,34 @@ class prepared_film {
   private:
     reference::film_plan reference_;
     samplers::kernel_builder kernel_; // reads reference_: declared after it
+};
+
+/// The columns of a list of draws, in output order: each draw's components (x then y).
+/// @pre every draw is valid (size 1 or 2, dimension + size <= max_draw_dimension).
+std::vector<samplers::placed_column> draw_columns(std::span<const draw_request> draws);
+
+/// The kernel data of one list of draws of a prepared film, built by the film's family as for
+/// the film's own columns.  Not copyable; must not outlive the film.
+class prepared_draws {
+  public:
+    prepared_draws(const prepared_film& film, std::span<const draw_request> draws);
+    prepared_draws(const prepared_draws&) = delete;
+    prepared_draws& operator=(const prepared_draws&) = delete;
+
+    const reference::film_plan& reference() const noexcept { return film_.reference(); }
+    const kernels::kernel_plan& kernel() const noexcept { return kernel_.plan(); }
+    /// The draws' columns, in output order (one plane each).
+    const std::vector<samplers::placed_column>& columns() const noexcept {
+        return kernel_.columns();
+    }
+    /// Whether the vectorized kernels implement these draws (else the reference computes them).
+    bool vectorized() const noexcept { return kernel_.vectorized(); }
+    /// Why not, when not vectorized(); "" otherwise.
+    std::string_view reference_reason() const noexcept { return kernel_.reference_reason(); }
+
+  private:
+    const prepared_film& film_;
+    samplers::kernel_builder kernel_;
 };
 
 } // namespace strata

@@ -127,6 +127,28 @@ class engine {
     void fill_interleaved_fixed(uint32_t first_row, uint32_t rows, std::span<uint32_t> out,
                                 uint32_t threads = 0, std::stop_token stop = {}) const;
 
+    /// Draw values for a batch of rays, as a path tracer consumes them (see draw_request and
+    /// draw_dimension_image for the dimension map).  Ray i is sample samples[i] of the pixel
+    /// with flat index pixels[i] = y * width + x; rays may come in any order, with duplicates.
+    /// `out` holds one plane of n = pixels.size() values per draw component, in draw order (a 2D
+    /// draw's x plane, then its y plane): component j of ray i is out[j * n + i].  Every value
+    /// is a pure function of (sampler, seed, pixel, sample, dimension), so the result does not
+    /// depend on the batch, its order, its split or `threads` (0: all cores; batches of 2^16
+    /// values or more are split among them).  The film's layout (its effects) plays no part: a
+    /// draw at any dimension is defined for every film.
+    /// @throws std::invalid_argument, before anything is written: samples.size() !=
+    ///         pixels.size(); a pixel >= width * height (a film of more than 2^32 pixels cannot
+    ///         be addressed by flat index); a sample >= the effective spp; a draw whose size is
+    ///         not 1 or 2 or whose dimension + size > max_draw_dimension; out.size() != n * the
+    ///         draws' components.
+    void draw(std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
+              std::span<const draw_request> draws, std::span<float> out,
+              uint32_t threads = 0) const;
+    /// draw() with the 32-bit fractions before conversion (see convert.hpp).
+    void draw_fixed(std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
+                    std::span<const draw_request> draws, std::span<uint32_t> out,
+                    uint32_t threads = 0) const;
+
     /// Stream the whole film tile by tile to `consumer`.  Memory is bounded by one tile buffer
     /// per worker thread.  Results never depend on tile size or thread count.
     /// @throws std::invalid_argument for a zero tile size, a zero max_tile_values, an empty

@@ -202,6 +202,15 @@ inline constexpr uint32_t draw_dimension_time = 4;       ///< See draw_dimension
 inline constexpr uint32_t draw_dimension_path = 5;       ///< The first dimension of a path's own.
 inline constexpr uint32_t max_draw_dimension = 1u << 16; ///< d + size <= this bound.
 
+/// One draw of a ray batch (engine::draw): the `size`-D values (1 or 2) starting at dimension
+/// `dimension`, dimension + size <= max_draw_dimension.  pbrt-v4's wavefront integrator draws,
+/// at depth k, {6 + 7k, 1}, {7 + 7k, 2}, {9 + 7k, 1}, {10 + 7k, 2}, {12 + 7k, 1}.
+struct draw_request {
+    uint32_t dimension; ///< The first dimension, < max_draw_dimension.
+    uint32_t size;      ///< 1 or 2.
+    friend bool operator==(const draw_request&, const draw_request&) = default;
+};
+
 /// Limits enforced by resolve_layout (errors name the parameter and the range).
 inline constexpr uint32_t max_spp = 1u << 24;        ///< Samples per pixel (stratum resolution).
 inline constexpr uint32_t max_film_side = 1u << 20;  ///< Width and height.

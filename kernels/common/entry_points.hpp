@@ -49,6 +49,16 @@ void fill_tile_float(const kernel_plan& plan, const kernel_tile& tile) {
     fill<true>(plan, tile);
 }
 
+/// The 32-bit fractions of every column of the plan for a list of rays.
+void draw_rays(const kernel_plan& plan, const kernel_rays& rays) {
+    fill_rays<false>(plan, rays);
+}
+
+/// The same as floats, converted as to_unit_float does.
+void draw_rays_float(const kernel_plan& plan, const kernel_rays& rays) {
+    fill_rays<true>(plan, rays);
+}
+
 } // namespace strata::kernels::STRATA_KERNEL_NS
 
 #undef STRATA_INLINE

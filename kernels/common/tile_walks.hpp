@@ -6,6 +6,7 @@
 #pragma once
 
 #include "kernels/common/body_support.hpp"
+#include "kernels/common/radix.hpp"
 #include "kernels/common/stores.hpp"
 #include "strata_kernel_families.hpp" // generated: every family's body, and kernel_families
 
@@ -60,6 +61,51 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
         const mask wrap = px >= width_v;
         px = xsimd::select(wrap, px - width_v, px);
         py = xsimd::select(wrap, py + vec(1u), py);
+    }
+}
+
+/// A list of rays, `lanes` at a time in list order: each lane gathers its ray's pixel (the flat
+/// index split by one exact division) and sample, derives its keys and takes its value, one
+/// column after the other: walk_lanes with the lanes' pixels and samples read instead of
+/// counted.  Lanes past the list's end compute pixel 0, sample 0 and are never stored.
+template <bool to_float, class Body>
+void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, Body body) {
+    using film_data = typename Body::film;
+    using column_data = typename Body::column;
+    const kernel_plan plan = shared_plan; // local copies, as in walk_pixels
+    const kernel_rays rays = shared_rays;
+    const film_data film = *static_cast<const film_data*>(plan.film);
+    const auto* columns = static_cast<const column_data*>(plan.columns);
+    const bool single_column = rays.width.base == 1; // no divisor exists for 1
+    const radix_lanes width(rays.width);
+    const vec width_v(rays.width.base), seed(plan.seed_key);
+    for (uint32_t first = 0; first < rays.count; first += lanes) {
+        const uint32_t count = rays.count - first < static_cast<uint32_t>(lanes)
+                                   ? rays.count - first
+                                   : static_cast<uint32_t>(lanes);
+        vec flat, s;
+        if (count == static_cast<uint32_t>(lanes)) {
+            flat = vec::load_unaligned(rays.pixels + first);
+            s = vec::load_unaligned(rays.samples + first);
+        } else {
+            alignas(64) uint32_t pixels[lanes] = {}, samples[lanes] = {};
+            std::memcpy(pixels, rays.pixels + first, count * sizeof(uint32_t));
+            std::memcpy(samples, rays.samples + first, count * sizeof(uint32_t));
+            flat = vec::load_aligned(pixels);
+            s = vec::load_aligned(samples);
+        }
+        const vec py = single_column ? flat : divide(flat, width);
+        const vec px = flat - py * width_v;
+        const pixel_lanes pixel{absorb(absorb(seed, px), py), px, py};
+        for (uint32_t c = 0; c < plan.column_count; ++c) {
+            const column_data col = columns[c];
+            typename Body::pixel_keys k;
+            for (vec& v : k.v)
+                v = vec(0u);
+            body.keys(film, col, pixel, k);
+            store<to_float>(rays.out, c * rays.plane_size + first, body.value(film, col, k, s),
+                            count);
+        }
     }
 }
 
@@ -249,6 +295,18 @@ void fill(const kernel_plan& plan, const kernel_tile& tile) {
         visit_type(typename family_kernel::policies{}, plan.policy, [&](auto policy) {
             using body = typename family_kernel::template body<decltype(policy)>;
             walk<to_float>(plan, tile, body{});
+        });
+    });
+}
+
+/// The same for a list of rays.
+template <bool to_float>
+void fill_rays(const kernel_plan& plan, const kernel_rays& rays) {
+    visit_type(kernel_families{}, plan.family, [&](auto family) {
+        using family_kernel = decltype(family);
+        visit_type(typename family_kernel::policies{}, plan.policy, [&](auto policy) {
+            using body = typename family_kernel::template body<decltype(policy)>;
+            walk_rays<to_float>(plan, rays, body{});
         });
     });
 }

@@ -10,6 +10,13 @@
 
 namespace strata::reference {
 
+/// The i-th prime, past the public table: the halton family's draws give position j the j-th
+/// prime up to the draws' bound (2^16 positions; the 65536th prime is 821641).
+/// @pre i < prime_at_count.
+uint32_t prime_at(uint32_t i) noexcept;
+/// The primes prime_at() holds: all 82025 below 2^20.
+inline constexpr uint32_t prime_at_count = 82025;
+
 /// The API boundary of the radical-inverse family: the functions below trust their spec.
 /// @throws std::invalid_argument unless spec.base is a table prime and the enums are valid.
 void check_spec(const radical_inverse_spec& spec);

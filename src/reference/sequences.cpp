@@ -92,9 +92,11 @@ uint32_t xor_scramble(uint64_t seed, uint32_t dimension) noexcept {
 
 namespace {
 
+/// Every prime below 2^20: the public table is its part below 131072, the halton family's draws
+/// read the rest (reference::prime_at).
 const std::vector<uint32_t>& prime_table() {
     static const std::vector<uint32_t> table = [] {
-        constexpr uint32_t limit = 131072;
+        constexpr uint32_t limit = 1u << 20;
         std::vector<bool> composite(limit, false);
         std::vector<uint32_t> primes;
         for (uint32_t n = 2; n < limit; ++n) {
@@ -152,7 +154,10 @@ class fraction_digits {
 } // namespace
 
 uint32_t prime_count() noexcept {
-    return static_cast<uint32_t>(prime_table().size());
+    static const auto count = static_cast<uint32_t>(
+        std::lower_bound(prime_table().begin(), prime_table().end(), 131072u) -
+        prime_table().begin());
+    return count;
 }
 
 uint32_t prime(uint32_t i) {
@@ -164,10 +169,14 @@ uint32_t prime(uint32_t i) {
 
 bool is_table_prime(uint32_t b) noexcept {
     const std::vector<uint32_t>& table = prime_table();
-    return std::binary_search(table.begin(), table.end(), b);
+    return std::binary_search(table.begin(), table.begin() + prime_count(), b);
 }
 
 namespace reference {
+
+uint32_t prime_at(uint32_t i) noexcept {
+    return prime_table()[i];
+}
 
 void check_spec(const radical_inverse_spec& spec) {
     if (!is_table_prime(spec.base))

@@ -13,6 +13,7 @@
 //   static uint32_t value(const film_basics&, const plan&, uint32_t px, uint32_t py,
 //                         uint32_t sample, uint32_t column) noexcept;   the specification
 //   static void prepare_kernel(kernel_builder&, const film_basics&, const plan&);
+//                     the kernel data of the builder's columns (a film's layout, or a draw list)
 // and, when its samplers restrict films beyond resolve_layout's own checks,
 //   static void check_layout(const sampler_traits&, const film_config&, const sample_layout&);
 //
@@ -81,6 +82,13 @@ constexpr uint32_t pixel_key(const film_basics& film, uint32_t px, uint32_t py) 
 constexpr uint32_t dimension_key(uint32_t pixel_key, const column& col) noexcept {
     return reference::absorb(pixel_key, col.dimension_id);
 }
+
+/// A column and the position its family keys it by: the layout's index of a film column, or a
+/// draw's dimension + component (reference::draw_column_of).
+struct placed_column {
+    column col;
+    uint32_t position;
+};
 
 class kernel_builder;
 

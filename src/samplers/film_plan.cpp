@@ -34,7 +34,8 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
 
 namespace strata::reference {
 
-draw_column draw_column_of(uint32_t dimension, uint32_t size, uint32_t component) noexcept {
+samplers::placed_column draw_column_of(uint32_t dimension, uint32_t size,
+                                       uint32_t component) noexcept {
     const uint32_t position = dimension + component;
     if (size == 2 && dimension == draw_dimension_image)
         return {{dimension_kind::image, dimension_id_image, component, 0, 0, 1, ""}, position};

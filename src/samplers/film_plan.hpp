@@ -51,11 +51,8 @@ inline uint32_t sample_fixed(const film_plan& plan, uint32_t px, uint32_t py, ui
 /// The column a draw reads, and its position: the film's image, lens and time columns for the 2D
 /// draws at 0 and 2 and the 1D draw at 4 (at the positions a camera film gives them), a path
 /// column keyed by dimension_id_path + dimension otherwise (position dimension + component).
-struct draw_column {
-    column col;
-    uint32_t position;
-};
-draw_column draw_column_of(uint32_t dimension, uint32_t size, uint32_t component) noexcept;
+samplers::placed_column draw_column_of(uint32_t dimension, uint32_t size,
+                                       uint32_t component) noexcept;
 
 /// Component `component` of the `size`-D draw at `dimension` of sample `sample` of pixel (px, py)
 /// (see strata::draw_dimension_image).
@@ -63,7 +60,7 @@ draw_column draw_column_of(uint32_t dimension, uint32_t size, uint32_t component
 ///      dimension + size <= max_draw_dimension (the halton family: below its prime count).
 inline uint32_t draw_fixed(const film_plan& plan, uint32_t px, uint32_t py, uint32_t sample,
                            uint32_t dimension, uint32_t size, uint32_t component) noexcept {
-    const draw_column d = draw_column_of(dimension, size, component);
+    const samplers::placed_column d = draw_column_of(dimension, size, component);
     return plan.value(plan, px, py, sample, d.col, d.position);
 }
 

@@ -32,9 +32,9 @@ const uint32_t* kernel_builder::small_shuffle_slots(uint32_t n) {
 }
 
 kernels::column_shape kernel_builder::shape_of(uint32_t index) const {
-    const column& col = film_.layout.columns[index];
+    const auto& [col, position] = columns_[index];
     return {col.dimension_id,        col.component,           col.element, col.array_size,
-            is_array(col) ? 1u : 0u, is_two_d(col) ? 1u : 0u, index};
+            is_array(col) ? 1u : 0u, is_two_d(col) ? 1u : 0u, position};
 }
 
 void kernel_builder::release() {

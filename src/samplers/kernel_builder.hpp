@@ -22,7 +22,9 @@ class kernel_builder {
     /// builds none and runs the reference, whose memory does not grow with spp.
     static constexpr uint64_t max_table_entries = uint64_t{1} << 24;
 
-    explicit kernel_builder(const film_basics& film) : film_(film) {}
+    /// A builder for `columns` of `film`: its layout's columns, or the columns of a list of draws.
+    kernel_builder(const film_basics& film, std::vector<placed_column> columns)
+        : film_(film), columns_(std::move(columns)) {}
     kernel_builder(const kernel_builder&) = delete;
     kernel_builder& operator=(const kernel_builder&) = delete;
 
@@ -56,15 +58,17 @@ class kernel_builder {
     const uint32_t* small_shuffle_table(uint32_t n, uint64_t key, Content content);
     const uint32_t* small_shuffle_slots(uint32_t n);
 
-    /// The shape of column `index` of the layout (what every body reads of a column).
+    /// The columns the kernel data is built for, in output order.
+    const std::vector<placed_column>& columns() const noexcept { return columns_; }
+    /// The shape of column `index` of columns() (what every body reads of a column).
     kernels::column_shape shape_of(uint32_t index) const;
     /// What every body reads of the film.
     kernels::film_shape film_shape() const noexcept {
         return {film_.layout.spp, film_.film.width, film_.film.height};
     }
 
-    /// Publish the family's kernel data: its film constants and one entry per column, in layout
-    /// order.  The kernel plan points into them for the builder's lifetime.
+    /// Publish the family's kernel data: its film constants and one entry per column, in the
+    /// order of columns().  The kernel plan points into them for the builder's lifetime.
     template <class Film, class Column>
     void publish(const Film& film, std::vector<Column> columns) {
         auto data = std::make_shared<published<Film, Column>>(film, std::move(columns));
@@ -89,6 +93,7 @@ class kernel_builder {
         std::vector<Column> columns;
     };
     const film_basics& film_;
+    std::vector<placed_column> columns_;
     std::vector<std::vector<uint32_t>> tables_; // stable storage (inner buffers never move)
     std::map<uint64_t, const uint32_t*> shared_;
     std::shared_ptr<void> data_;

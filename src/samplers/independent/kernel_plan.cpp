@@ -5,9 +5,9 @@
 
 namespace strata::samplers::independent {
 
-void family::prepare_kernel(kernel_builder& builder, const film_basics& film, const plan&) {
+void family::prepare_kernel(kernel_builder& builder, const film_basics&, const plan&) {
     std::vector<kernels::independent::column> columns;
-    for (uint32_t c = 0; c < film.layout.columns.size(); ++c)
+    for (uint32_t c = 0; c < builder.columns().size(); ++c)
         columns.push_back({builder.shape_of(c)});
     builder.publish(kernels::independent::film{builder.film_shape()}, std::move(columns));
 }

@@ -44,6 +44,8 @@ struct family {
         std::vector<uint32_t> column_base; ///< The prime of each column (0 = s / N).
     };
     static plan make_plan(const film_basics& film);
+    /// The base of a position: a film column's from the plan, a draw's past them (0 = s / N).
+    static uint32_t base_of(const plan& p, uint32_t position) noexcept;
     static uint32_t value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
                           uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p);

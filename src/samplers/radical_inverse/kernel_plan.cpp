@@ -11,30 +11,30 @@
 namespace strata::samplers::radical_inverse {
 
 void family::prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p) {
-    const sample_layout& layout = film.layout;
-    const uint32_t spp = layout.spp;
+    const uint32_t spp = film.layout.spp;
     const bool digit_scramble = film.film.randomize == randomize_mode::scramble;
     // The kernels' digit steps need b^2 + b < 2^32.
     if (digit_scramble)
-        for (uint32_t base : p.column_base)
-            if (base >= 65536)
+        for (const placed_column& placed : builder.columns())
+            if (base_of(p, placed.position) >= 65536)
                 builder.run_reference(
-                    "the digit scramble in a base >= 65536 (more than 6542 columns)");
+                    "the digit scramble in a base >= 65536 (positions past 6542)");
     // spp entries per column.
-    if (uint64_t{spp} * layout.columns.size() > kernel_builder::max_table_entries)
+    if (uint64_t{spp} * builder.columns().size() > kernel_builder::max_table_entries)
         builder.run_reference("its kernel tables would pass 64 MiB (max_table_entries)");
     film_basics raw_film = film;
     raw_film.film.randomize = randomize_mode::none;
     std::vector<kernels::radical_inverse::column> columns;
-    for (uint32_t c = 0; c < layout.columns.size(); ++c) {
+    for (uint32_t c = 0; c < builder.columns().size(); ++c) {
+        const auto& [col, position] = builder.columns()[c];
         kernels::radical_inverse::column k{builder.shape_of(c)};
         if (builder.room_for(spp)) {
             std::vector<uint32_t> raw(spp);
             for (uint32_t s = 0; s < spp; ++s)
-                raw[s] = value(raw_film, p, 0, 0, s, layout.columns[c], c);
+                raw[s] = value(raw_film, p, 0, 0, s, col, position);
             k.raw = builder.store(std::move(raw));
         }
-        const uint32_t base = p.column_base[c];
+        const uint32_t base = base_of(p, position);
         if (digit_scramble && builder.vectorized() && base != 0) {
             k.radix = make_divisor(base);
             k.scramble_digits = reference::affine_scramble_digits(base);

@@ -17,9 +17,9 @@ namespace strata::samplers::radical_inverse {
 namespace {
 
 /// The base of position j: Hammersley's column 0 is s / N (base 0), then the primes in order.
-/// @pre the prime index is below prime_count() (check_layout; the draws' bound).
-uint32_t base_at(bool hammersley, uint32_t j) {
-    return hammersley && j == 0 ? 0 : prime(hammersley ? j - 1 : j);
+/// @pre j <= max_draw_dimension (check_layout keeps a film's columns within prime_count()).
+uint32_t base_at(bool hammersley, uint32_t j) noexcept {
+    return hammersley && j == 0 ? 0 : reference::prime_at(hammersley ? j - 1 : j);
 }
 
 bool is_hammersley(sampler_kind kind) {
@@ -50,13 +50,17 @@ family::plan family::make_plan(const film_basics& film) {
     return p;
 }
 
+uint32_t family::base_of(const plan& p, uint32_t position) noexcept {
+    return position < p.column_base.size() ? p.column_base[position]
+                                           : base_at(p.hammersley, position);
+}
+
 uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
                        uint32_t sample, const column& col, uint32_t position) noexcept {
     using namespace reference;
     (void)col; // the family keys columns by position alone
     // A film's columns have their bases in the plan; a draw's position may lie past them.
-    const uint32_t base =
-        position < p.column_base.size() ? p.column_base[position] : base_at(p.hammersley, position);
+    const uint32_t base = base_of(p, position);
     const digit_fold fold = p.folded ? digit_fold::zaremba : digit_fold::none;
     const randomize_mode mode = film.film.randomize;
     const uint32_t pixel = pixel_key(film, px, py);

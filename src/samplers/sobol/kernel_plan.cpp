@@ -10,8 +10,8 @@ namespace strata::samplers::sobol {
 
 void family::prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p) {
     std::vector<kernels::sobol::column> columns;
-    for (uint32_t c = 0; c < film.layout.columns.size(); ++c) {
-        const column& col = film.layout.columns[c];
+    for (uint32_t c = 0; c < builder.columns().size(); ++c) {
+        const column& col = builder.columns()[c].col;
         kernels::sobol::column k{builder.shape_of(c)};
         k.scramble_seed = reference::sobol_scramble_seed(film.seed_key, col);
         k.sample_bits = reference::sobol_slot(film.layout.spp, col, 0).bits;

@@ -39,16 +39,16 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
     // The tables' size, bounded before any is built: at most 4 per stratum of each distinct set
     // size (bounds, spans, the 2D split's two index tables).
     std::set<uint32_t> sizes{spp};
-    for (const column& col : layout.columns)
-        sizes.insert(col.array_size);
+    for (const placed_column& placed : builder.columns())
+        sizes.insert(placed.col.array_size);
     uint64_t needed = 0;
     for (uint32_t size : sizes)
         needed += 4 * uint64_t{size};
     if (needed > kernel_builder::max_table_entries)
         builder.run_reference("its kernel tables would pass 64 MiB (max_table_entries)");
     std::vector<kernels::stratified::column> columns;
-    for (uint32_t c = 0; c < layout.columns.size(); ++c) {
-        const column& col = layout.columns[c];
+    for (uint32_t c = 0; c < builder.columns().size(); ++c) {
+        const column& col = builder.columns()[c].col;
         kernels::stratified::column k{builder.shape_of(c)};
         k.set_size = k.is_array ? col.array_size : spp;
         k.strata = k.set_size;

@@ -19,8 +19,8 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
     const bool shuffled = film.film.randomize != randomize_mode::none &&
                           film.film.randomize != randomize_mode::scramble;
     std::vector<kernels::zero_two::column> columns;
-    for (uint32_t c = 0; c < film.layout.columns.size(); ++c) {
-        const column& col = film.layout.columns[c];
+    for (uint32_t c = 0; c < builder.columns().size(); ++c) {
+        const column& col = builder.columns()[c].col;
         kernels::zero_two::column k{builder.shape_of(c)};
         if (shuffled && reference::is_small_shuffle(spp)) {
             const bool second = k.two_d && col.component == 1;
