@@ -198,6 +198,7 @@ void register_sequence_benchmarks(); // bench_sequence.cpp
 void register_baseline_benchmarks(); // bench_baseline.cpp
 void register_ceiling_benchmarks();  // bench_baseline.cpp
 void register_scene_benchmarks();    // bench_scenes.cpp
+void register_draw_benchmarks();     // bench_draws.cpp
 
 int main(int argc, char** argv) {
     register_generate();
@@ -209,6 +210,7 @@ int main(int argc, char** argv) {
     register_baseline_benchmarks();
     register_ceiling_benchmarks();
     register_scene_benchmarks();
+    register_draw_benchmarks();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::AddCustomContext("strata_version", strata::version_string);

@@ -16,6 +16,7 @@
     void draw_rays_float(const kernel_plan& plan, const kernel_rays& rays);                        \
     void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uint64_t count);  \
     void convert_to_float(const uint32_t* in, float* out, uint64_t count);                         \
+    uint32_t largest(const uint32_t* values, uint64_t count);                                      \
     void store_ceiling(float* dst, uint64_t count, float value);                                   \
     }
 #include "kernels/isa_list.hpp"

@@ -6,6 +6,7 @@
 #include "kernels/kernels.hpp"
 #include "strata/convert.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <cstring>
@@ -71,6 +72,13 @@ void scalar_draw(const prepared_draws& draws, ray_list rays, T* out, uint64_t pl
                 plane[i] = v;
         }
     }
+}
+
+uint32_t scalar_largest(const uint32_t* values, uint64_t count) {
+    uint32_t top = 0;
+    for (uint64_t i = 0; i < count; ++i)
+        top = std::max(top, values[i]);
+    return top;
 }
 
 void scalar_store_ceiling(float* dst, uint64_t count, float value) {
@@ -175,6 +183,7 @@ bool supports() {
      &kernel_draw<&kernels::isa::draw_rays, uint32_t>,                                             \
      &kernel_draw<&kernels::isa::draw_rays_float, float>,                                          \
      &kernels::isa::convert_to_float,                                                              \
+     &kernels::isa::largest,                                                                       \
      &kernels::isa::fill_sequence,                                                                 \
      &kernels::isa::store_ceiling},
 
@@ -182,7 +191,7 @@ constexpr implementation implementations[] = {
 #include "kernels/isa_list.hpp"
     {"portable scalar reference (the specification)", &always, isa_kind::scalar, "scalar",
      &scalar_fill_fixed, &scalar_fill_float, &scalar_draw<uint32_t>, &scalar_draw<float>,
-     &scalar_convert, nullptr, &scalar_store_ceiling},
+     &scalar_convert, &scalar_largest, nullptr, &scalar_store_ceiling},
 };
 
 #undef STRATA_ISA

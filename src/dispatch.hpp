@@ -46,6 +46,9 @@ using draw_float_fn = void (*)(const prepared_draws& draws, ray_list rays, float
 /// Convert fractions to floats exactly as strata::to_unit_float does.
 using convert_fn = void (*)(const uint32_t* in, float* out, uint64_t count);
 
+/// The largest of values[0, count) (0 for none).
+using largest_fn = uint32_t (*)(const uint32_t* values, uint64_t count);
+
 /// Evaluate a 1D sequence into out[0, count) (see kernels/kernel_plan.hpp: sequence_plan).
 using sequence_fn = void (*)(const kernels::sequence_plan& plan, uint64_t first, uint32_t* out,
                              uint64_t count);
@@ -64,6 +67,7 @@ struct implementation {
     draw_fixed_fn draw_fixed;     ///< Draw the fractions of a list of rays.
     draw_float_fn draw_float;     ///< Draw floats for a list of rays (conversion fused).
     convert_fn convert;           ///< The final uint -> float conversion on its own.
+    largest_fn largest;           ///< The largest of a run of indices (ray-batch checks).
     sequence_fn fill_sequence;    ///< Batch 1D sequences; nullptr: use the scalar reference.
     store_fn store_ceiling;       ///< Plain vector fill of the same bytes (benchmarks only).
 };

@@ -443,7 +443,8 @@ uint64_t checked_components(std::span<const draw_request> draws) {
 /// Check a batch and its output against the film: the number of values it draws.
 uint64_t checked_batch(const film_config& film, const sample_layout& layout,
                        std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
-                       std::span<const draw_request> draws, uint64_t out_size) {
+                       std::span<const draw_request> draws, uint64_t out_size,
+                       dispatch::largest_fn largest) {
     const uint64_t n = pixels.size();
     if (samples.size() != n)
         throw std::invalid_argument("samples must hold one sample index per pixel index: " +
@@ -455,7 +456,9 @@ uint64_t checked_batch(const film_config& film, const sample_layout& layout,
             "pixels: draws address pixels by a 32-bit flat index y * width + x, and this film "
             "has " +
             std::to_string(film_pixels) + " pixels (more than 2^32)");
-    for (uint64_t i = 0; i < n; ++i) {
+    // The largest index first (one vector pass each); the first offender only if needed.
+    const uint32_t top_pixel = largest(pixels.data(), n), top_sample = largest(samples.data(), n);
+    for (uint64_t i = 0; n != 0 && (top_pixel >= film_pixels || top_sample >= layout.spp); ++i) {
         if (pixels[i] >= film_pixels)
             throw std::invalid_argument("pixels[" + std::to_string(i) + "] must be in [0, " +
                                         std::to_string(film_pixels - 1) +
@@ -500,7 +503,8 @@ void engine::draw(std::span<const uint32_t> pixels, std::span<const uint32_t> sa
                   uint32_t threads) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
-    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws, out.size());
+    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws, out.size(),
+                                          self.implementation->largest);
     if (values == 0) return;
     const auto plan = self.draws_for(draws);
     run_batch(pixels, samples, out.data(), values, threads,
@@ -514,7 +518,8 @@ void engine::draw_fixed(std::span<const uint32_t> pixels, std::span<const uint32
                         uint32_t threads) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
-    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws, out.size());
+    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws, out.size(),
+                                          self.implementation->largest);
     if (values == 0) return;
     const auto plan = self.draws_for(draws);
     run_batch(pixels, samples, out.data(), values, threads,

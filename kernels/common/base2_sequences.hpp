@@ -35,6 +35,27 @@ STRATA_INLINE vec fast_owen_reversed(vec v, vec seed) {
     return v;
 }
 
+/// The nested shuffle of [0, n), n a power of two (reference: nested_shuffle): the Laine-Karras
+/// hash of the index, not reversed.  Up to 2^16 only the products' low 16 bits reach the result,
+/// so 16-bit multiplies (one micro-op each, against two for 32-bit lanes) give the same bits.
+STRATA_INLINE vec nested_shuffle(vec v, uint32_t n, vec seed) {
+    const vec odd = (seed >> 16) | vec(1u);
+    if (n <= 65536) {
+        v ^= mullo16(v, vec(0x3d20adeau), tag{});
+        v += seed;
+        v = mullo16(v, odd, tag{});
+        v ^= mullo16(v, vec(0x05526c56u), tag{});
+        v ^= mullo16(v, vec(0x53a22864u), tag{});
+    } else {
+        v ^= v * vec(0x3d20adeau);
+        v += seed;
+        v *= odd;
+        v ^= v * vec(0x05526c56u);
+        v ^= v * vec(0x53a22864u);
+    }
+    return v & vec(n - 1);
+}
+
 /// The fast Owen scramble of a Sobol' value (reference: fast_owen in src/reference/sobol.hpp):
 /// 32-bit multiplies wrap the same way in every lane.
 STRATA_INLINE vec fast_owen(vec v, vec seed) {

@@ -22,6 +22,22 @@ void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
     }
 }
 
+/// The largest of values[0, count) (0 for none): a ray batch's range check, before any output.
+uint32_t largest(const uint32_t* values, uint64_t count) {
+    vec top(0u);
+    uint64_t i = 0;
+    for (; i + lanes <= count; i += lanes)
+        top = xsimd::max(top, vec::load_unaligned(values + i));
+    alignas(64) uint32_t lanes_top[lanes];
+    top.store_aligned(lanes_top);
+    uint32_t result = 0;
+    for (uint32_t v : lanes_top)
+        result = v > result ? v : result;
+    for (; i < count; ++i)
+        result = values[i] > result ? values[i] : result;
+    return result;
+}
+
 /// The store ceiling: fill dst[0, count) with `value` as fast as this ISA stores (4 vectors per
 /// step), the roof that benchmarks divide generation speed by.
 void store_ceiling(float* dst, uint64_t count, float value) {

@@ -64,51 +64,6 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     }
 }
 
-/// A list of rays, `lanes` at a time in list order: each lane gathers its ray's pixel (the flat
-/// index split by one exact division) and sample, derives its keys and takes its value, one
-/// column after the other: walk_lanes with the lanes' pixels and samples read instead of
-/// counted.  Lanes past the list's end compute pixel 0, sample 0 and are never stored.
-template <bool to_float, class Body>
-void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, Body body) {
-    using film_data = typename Body::film;
-    using column_data = typename Body::column;
-    const kernel_plan plan = shared_plan; // local copies, as in walk_pixels
-    const kernel_rays rays = shared_rays;
-    const film_data film = *static_cast<const film_data*>(plan.film);
-    const auto* columns = static_cast<const column_data*>(plan.columns);
-    const bool single_column = rays.width.base == 1; // no divisor exists for 1
-    const radix_lanes width(rays.width);
-    const vec width_v(rays.width.base), seed(plan.seed_key);
-    for (uint32_t first = 0; first < rays.count; first += lanes) {
-        const uint32_t count = rays.count - first < static_cast<uint32_t>(lanes)
-                                   ? rays.count - first
-                                   : static_cast<uint32_t>(lanes);
-        vec flat, s;
-        if (count == static_cast<uint32_t>(lanes)) {
-            flat = vec::load_unaligned(rays.pixels + first);
-            s = vec::load_unaligned(rays.samples + first);
-        } else {
-            alignas(64) uint32_t pixels[lanes] = {}, samples[lanes] = {};
-            std::memcpy(pixels, rays.pixels + first, count * sizeof(uint32_t));
-            std::memcpy(samples, rays.samples + first, count * sizeof(uint32_t));
-            flat = vec::load_aligned(pixels);
-            s = vec::load_aligned(samples);
-        }
-        const vec py = single_column ? flat : divide(flat, width);
-        const vec px = flat - py * width_v;
-        const pixel_lanes pixel{absorb(absorb(seed, px), py), px, py};
-        for (uint32_t c = 0; c < plan.column_count; ++c) {
-            const column_data col = columns[c];
-            typename Body::pixel_keys k;
-            for (vec& v : k.v)
-                v = vec(0u);
-            body.keys(film, col, pixel, k);
-            store<to_float>(rays.out, c * rays.plane_size + first, body.value(film, col, k, s),
-                            count);
-        }
-    }
-}
-
 /// Whether a body computes both components of a 2D dimension at once.
 template <class Body>
 constexpr bool has_pair = requires(const Body& b, const typename Body::film& f,
@@ -271,6 +226,82 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
                     store<to_float>(tile.out, plane_x + offset, body.value(film, cx, mx, samples),
                                     lanes);
                 }
+            }
+            if (pair) ++c;
+        }
+    }
+}
+
+/// A list of rays, in blocks of 256: first each vector's pixels (the flat indices split by one
+/// exact division), pixel keys and samples, lanes rays per vector; then one column (or 2D pair)
+/// after the other over the block's vectors, each lane deriving its keys and its value by the
+/// same body calls as walk_lanes.  Column-invariant choices stay out of the inner loop, as in
+/// walk_pixels.  Lanes past the list's end compute pixel 0, sample 0 and are never stored.
+template <bool to_float, class Body>
+void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, Body body) {
+    using film_data = typename Body::film;
+    using column_data = typename Body::column;
+    using keys = typename Body::pixel_keys;
+    const kernel_plan plan = shared_plan; // local copies, as in walk_pixels
+    const kernel_rays rays = shared_rays;
+    const film_data film = *static_cast<const film_data*>(plan.film);
+    const auto* columns = static_cast<const column_data*>(plan.columns);
+    const bool single_column = rays.width.base == 1; // no divisor exists for 1
+    const radix_lanes width(rays.width);
+    const vec width_v(rays.width.base), seed(plan.seed_key);
+    constexpr uint32_t block = 256, batches = block / lanes;
+    pixel_lanes pixel[batches];
+    vec samples[batches];
+    for (uint32_t block_first = 0; block_first < rays.count; block_first += block) {
+        const uint32_t in_block = rays.count - block_first < block ? rays.count - block_first : block;
+        const uint32_t used = (in_block + lanes - 1) / lanes;
+        for (uint32_t b = 0; b < used; ++b) {
+            const uint32_t first = block_first + b * lanes;
+            const uint32_t count = rays.count - first < static_cast<uint32_t>(lanes)
+                                       ? rays.count - first
+                                       : static_cast<uint32_t>(lanes);
+            vec flat;
+            if (count == static_cast<uint32_t>(lanes)) {
+                flat = vec::load_unaligned(rays.pixels + first);
+                samples[b] = vec::load_unaligned(rays.samples + first);
+            } else {
+                alignas(64) uint32_t tail_pixels[lanes] = {}, tail_samples[lanes] = {};
+                std::memcpy(tail_pixels, rays.pixels + first, count * sizeof(uint32_t));
+                std::memcpy(tail_samples, rays.samples + first, count * sizeof(uint32_t));
+                flat = vec::load_aligned(tail_pixels);
+                samples[b] = vec::load_aligned(tail_samples);
+            }
+            const vec py = single_column ? flat : divide(flat, width);
+            const vec px = flat - py * width_v;
+            pixel[b] = {absorb(absorb(seed, px), py), px, py};
+        }
+        for (uint32_t c = 0; c < plan.column_count; ++c) {
+            const column_data cx = columns[c];
+            bool pair = false;
+            if constexpr (has_pair<Body>) pair = pairs_with_next(columns, plan.column_count, c);
+            const column_data cy = columns[pair ? c + 1 : c];
+            uint64_t out_x = c * rays.plane_size + block_first;
+            uint64_t out_y = (pair ? c + 1 : c) * rays.plane_size + block_first;
+#pragma GCC unroll 1
+            for (uint32_t b = 0; b < used; ++b, out_x += lanes, out_y += lanes) {
+                const uint32_t count = in_block - b * lanes < static_cast<uint32_t>(lanes)
+                                           ? in_block - b * lanes
+                                           : static_cast<uint32_t>(lanes);
+                keys kx, ky;
+                for (int i = 0; i < keys::count; ++i)
+                    kx.v[i] = ky.v[i] = vec(0u);
+                if constexpr (has_pair<Body>) {
+                    if (pair) { // a 2D draw: both components from one derivation of shared keys
+                        vec x, y;
+                        body.pair_keys(film, cx, pixel[b], kx, ky);
+                        body.pair(film, cx, cy, kx, ky, samples[b], x, y);
+                        store<to_float>(rays.out, out_x, x, count);
+                        store<to_float>(rays.out, out_y, y, count);
+                        continue;
+                    }
+                }
+                body.keys(film, cx, pixel[b], kx);
+                store<to_float>(rays.out, out_x, body.value(film, cx, kx, samples[b]), count);
             }
             if (pair) ++c;
         }

@@ -62,6 +62,24 @@ struct fast_owen {
     }
 };
 
+/// A random bijection of [0, n), n a power of two: the Laine-Karras hash of the index itself,
+/// not bit-reversed.  Each step (x ^ x c with c even, + seed, * an odd number) is a bijection
+/// modulo every 2^j whose low j bits depend on the low j bits of x alone, so the map permutes
+/// the residues modulo every 2^j: it is a nested uniform shuffle of the index's digits, least
+/// significant first (Burley 2020, "Practical Hash-based Owen Scrambling", shuffles an Owen
+/// scrambled sequence this way).  Samples 0 .. 2^j - 1 take indices with distinct low j bits,
+/// whose (0,2)-sequence points form a (0,j,2)-net: every prefix of 2^j shuffled samples is a
+/// net, and no table (nor gather) is needed.  @pre n is a power of two.
+constexpr uint32_t nested_shuffle(uint32_t index, uint32_t n, uint32_t seed) noexcept {
+    uint32_t v = index;
+    v ^= v * 0x3d20adeau;
+    v += seed;
+    v *= (seed >> 16) | 1u;
+    v ^= v * 0x05526c56u;
+    v ^= v * 0x53a22864u;
+    return v & (n - 1);
+}
+
 /// Full Owen scrambling (Owen 1995): bit 31 flips with the seed's low bit; each lower bit b flips
 /// by a hash of the bits above it and the seed, 31 hashes per value.
 struct owen {

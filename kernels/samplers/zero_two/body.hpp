@@ -45,6 +45,10 @@ struct zero_two_body {
                                          pixel_keys& k) {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         if (!shuffles(plan, col)) return dim_key;
+        if (col.path) {
+            k.v[shuffle_keys] = dim_key; // the nested shuffle's seed (plan.hpp: path draws)
+            return dim_key;
+        }
         const vec shuffle_key = absorb(dim_key, purpose_shuffle);
         if (small_blocks(plan))
             k.v[shuffle_keys] = small_shuffle_offset(shuffle_key, plan.spp);
@@ -59,7 +63,9 @@ struct zero_two_body {
         if (!scrambled) return;
         const vec dim_key = shared_keys(plan, col, pixel.key, k);
         k.v[scramble_key] =
-            absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
+            col.path && col.component == 0
+                ? dim_key * vec(kernels::zero_two::path_scramble_x_multiplier)
+                : absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
     }
     /// Keys of both components of a 2D dimension for pair(): the components share the dimension
     /// key and the shuffle, so only the scrambles are derived twice (pair() reads only the scramble
@@ -68,12 +74,14 @@ struct zero_two_body {
                                  pixel_keys& kx, pixel_keys& ky) const {
         if (!scrambled) return;
         const vec dim_key = shared_keys(plan, cx, pixel.key, kx);
-        kx.v[scramble_key] = absorb(dim_key, purpose_scramble_x);
+        kx.v[scramble_key] = cx.path ? dim_key * vec(kernels::zero_two::path_scramble_x_multiplier)
+                                     : absorb(dim_key, purpose_scramble_x);
         ky.v[scramble_key] = absorb(dim_key, purpose_scramble_y);
     }
     /// The block (sample) a shuffled slot takes: a table row's entry, or the hash permutation.
     template <class K>
     STRATA_INLINE static vec block_of(const film& plan, const column& col, const K& k, vec s) {
+        if (col.path) return nested_shuffle(s, plan.spp, k[shuffle_keys]);
         return small_blocks(plan)
                    ? small_shuffle_entry(col.sample_slots, plan.spp, k[shuffle_keys], s)
                    : permute(s, plan.spp, keys_at(k, shuffle_keys));
@@ -81,7 +89,7 @@ struct zero_two_body {
     /// The same for a run of one pixel's samples: a table row's run is one load.
     STRATA_INLINE static vec block_of(const film& plan, const column& col, const broadcast_keys& k,
                                       sample_run s) {
-        if (small_blocks(plan))
+        if (small_blocks(plan) && !col.path)
             return vec::load_unaligned(col.sample_slots + k.scalar(shuffle_keys) + s.first);
         return block_of(plan, col, k, vec(s));
     }
@@ -104,7 +112,7 @@ struct zero_two_body {
     }
     /// Camera dimensions shuffled by a table row read their points from the row's entries.
     STRATA_INLINE static bool tabulated(const film& plan, const column& col) {
-        return shuffles(plan, col) && small_blocks(plan) && col.array_size == 1;
+        return shuffles(plan, col) && small_blocks(plan) && col.array_size == 1 && !col.path;
     }
     STRATA_INLINE static vec first(const film& plan, const column& col, vec index) {
         if (small_index_space(plan, col)) return lookup(first_points.vdc, 16, index, tag{});

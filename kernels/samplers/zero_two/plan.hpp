@@ -20,7 +20,19 @@ struct column : column_shape {
     const uint32_t* shuffled_points{};
     const uint32_t* sample_slots{};  ///< See shuffled_points.
     const uint32_t* element_slots{}; ///< See shuffled_points.
+    /// 1 for a path draw (reference: path_keys): its samples are shuffled by the nested shuffle,
+    /// and none of the tables above is used.
+    uint32_t path{};
 };
+
+/// A path draw's keys, all from its dimension key k, a full hash of (pixel, dimension): the
+/// nested shuffle's seed is k, the x scramble k times an odd constant (a bijection of k, so as
+/// uniform as k, its high bits depending on every bit of k), the y scramble a hash of k.  One
+/// hash and a multiply per 1D draw instead of three hashes: in a ray batch the keys are derived
+/// per value, not once per pixel.  The shuffle and the x scramble are related, which is harmless:
+/// a pixel's values of a draw are a scrambled net under any shuffle, and across draws the keys
+/// are independent hashes.
+inline constexpr uint32_t path_scramble_x_multiplier = 0x85ebca77u; // xxHash's PRIME32_2
 
 /// A randomization of the (0,2) points: scrambled (an XOR or, with `owen`, the fast Owen
 /// scramble per pixel and dimension), shuffled (the samples of every dimension but the image,
