@@ -98,6 +98,53 @@ TEST(Draws, PathDrawsOfTheZeroTwoFamiliesAreNetsPerPixel) {
         }
 }
 
+TEST(Draws, EveryPowerOfTwoPrefixOfAZeroTwoPathDrawIsANet) {
+    // The nested shuffle permutes the residues modulo every 2^j, so a pixel's first 2^j samples
+    // of a 2D path draw are a (0,j,2)-net for every j, not only all 256 of them; a 1D draw's
+    // first 2^j samples fall one in each interval of 2^-j.
+    for (randomize_mode mode : randomize_modes(sampler_kind::zero_two)) {
+        const film_config f = camera_film(sampler_kind::zero_two, mode, 256);
+        const reference::film_plan plan(f, resolve_layout(f, {}));
+        for (uint32_t d : {6u, 7u, 100u, max_draw_dimension - 2})
+            for (uint32_t px = 0; px < 4; ++px)
+                for (uint32_t prefix = 1; prefix <= 256; prefix *= 2) {
+                    std::vector<std::pair<uint32_t, uint32_t>> points;
+                    std::set<uint32_t> intervals;
+                    for (uint32_t s = 0; s < prefix; ++s) {
+                        points.emplace_back(reference::draw_fixed(plan, px, 1, s, d, 2, 0),
+                                            reference::draw_fixed(plan, px, 1, s, d, 2, 1));
+                        intervals.insert(static_cast<uint32_t>(
+                            uint64_t{reference::draw_fixed(plan, px, 1, s, d, 1, 0)} * prefix >>
+                            32));
+                    }
+                    ASSERT_TRUE(is_net(points)) << randomize_name(mode) << " d " << d
+                                                << " pixel " << px << " prefix " << prefix;
+                    ASSERT_EQ(intervals.size(), prefix) << randomize_name(mode) << " d " << d;
+                }
+    }
+}
+
+TEST(Draws, ZeroTwoPathDrawsAreShuffledIndependentlyPerDimension) {
+    // The padding decorrelates draws: two draws of one pixel pair their samples by independent
+    // shuffles.  Over 256 pixels at 16 spp, the sample whose 1D value lies in [0, 1/16) in draw
+    // 7 is the one that does in draw 8 for about 1/16 of the pixels (the binomial's mean 16,
+    // sd 3.9; a shared or absent shuffle gives 256).
+    const film_config f = camera_film(sampler_kind::zero_two, randomize_mode::standard, 16);
+    const reference::film_plan plan(f, resolve_layout(f, {}));
+    int same = 0;
+    for (uint32_t py = 0; py < 16; ++py)
+        for (uint32_t px = 0; px < 16; ++px) {
+            auto first_interval = [&](uint32_t d) {
+                for (uint32_t s = 0; s < 16; ++s)
+                    if (reference::draw_fixed(plan, px, py, s, d, 1, 0) < (1u << 28)) return s;
+                return 16u;
+            };
+            same += first_interval(7) == first_interval(8) ? 1 : 0;
+        }
+    EXPECT_GT(same, 2);
+    EXPECT_LT(same, 40);
+}
+
 TEST(Draws, PathDrawsOfStratifiedHaveOneSamplePerStratum) {
     // stratified splits a 2D draw's spp strata nx x ny (12 = 4 x 3) as it splits the camera's;
     // lhs puts one sample in every 1/spp row of each component.

@@ -36,9 +36,13 @@ STRATA_INLINE vec fast_owen_reversed(vec v, vec seed) {
 }
 
 /// The nested shuffle of [0, n), n a power of two (reference: nested_shuffle): the Laine-Karras
-/// hash of the index, not reversed.  Up to 2^16 only the products' low 16 bits reach the result,
-/// so 16-bit multiplies (one micro-op each, against two for 32-bit lanes) give the same bits.
-STRATA_INLINE vec nested_shuffle(vec v, uint32_t n, vec seed) {
+/// hash of the k-bit reversed index, reversed back.  Up to 2^16 only the products' low 16 bits
+/// reach the result, so 16-bit multiplies (one micro-op each, against two for 32-bit lanes) give
+/// the same bits.
+STRATA_INLINE vec nested_shuffle(vec index, uint32_t n, vec seed) {
+    if (n == 1) return vec(0u);
+    const int shift = 32 - __builtin_ctz(n);
+    vec v = reverse_bits(index, tag{}) >> shift;
     const vec odd = (seed >> 16) | vec(1u);
     if (n <= 65536) {
         v ^= mullo16(v, vec(0x3d20adeau), tag{});
@@ -53,7 +57,7 @@ STRATA_INLINE vec nested_shuffle(vec v, uint32_t n, vec seed) {
         v ^= v * vec(0x05526c56u);
         v ^= v * vec(0x53a22864u);
     }
-    return v & vec(n - 1);
+    return reverse_bits(v & vec(n - 1), tag{}) >> shift;
 }
 
 /// The fast Owen scramble of a Sobol' value (reference: fast_owen in src/reference/sobol.hpp):

@@ -8,6 +8,7 @@
 
 #include "strata/sequences.hpp"
 
+#include <bit>
 #include <cstdint>
 
 namespace strata::reference {
@@ -62,22 +63,25 @@ struct fast_owen {
     }
 };
 
-/// A random bijection of [0, n), n a power of two: the Laine-Karras hash of the index itself,
-/// not bit-reversed.  Each step (x ^ x c with c even, + seed, * an odd number) is a bijection
-/// modulo every 2^j whose low j bits depend on the low j bits of x alone, so the map permutes
-/// the residues modulo every 2^j: it is a nested uniform shuffle of the index's digits, least
-/// significant first (Burley 2020, "Practical Hash-based Owen Scrambling", shuffles an Owen
-/// scrambled sequence this way).  Samples 0 .. 2^j - 1 take indices with distinct low j bits,
-/// whose (0,2)-sequence points form a (0,j,2)-net: every prefix of 2^j shuffled samples is a
-/// net, and no table (nor gather) is needed.  @pre n is a power of two.
+/// A random bijection of [0, n), n = 2^k: the nested uniform shuffle of Burley 2020 ("Practical
+/// Hash-based Owen Scrambling"), an Owen scramble of the index's k digits, most significant
+/// first, by the Laine-Karras hash of the k-bit reversed index.  Each of the hash's steps (x ^ x c
+/// with c even, + seed, * an odd number) is a bijection modulo every 2^j whose low j bits depend
+/// on the low j bits of x alone; reversed, each digit of the result depends on the digits above
+/// it.  So every aligned block of 2^j indices maps onto an aligned block: samples 0 .. 2^j - 1
+/// take an aligned block of a (0,2)-sequence, which is a (0,j,2)-net.  Every prefix of 2^j
+/// shuffled samples is a net, and no table (nor a vector gather) is needed.
+/// @pre n is a power of two, index < n.
 constexpr uint32_t nested_shuffle(uint32_t index, uint32_t n, uint32_t seed) noexcept {
-    uint32_t v = index;
+    if (n == 1) return 0;
+    const int shift = 32 - std::countr_zero(n);
+    uint32_t v = reverse_bits32(index) >> shift;
     v ^= v * 0x3d20adeau;
     v += seed;
     v *= (seed >> 16) | 1u;
     v ^= v * 0x05526c56u;
     v ^= v * 0x53a22864u;
-    return v & (n - 1);
+    return reverse_bits32(v & (n - 1)) >> shift;
 }
 
 /// Full Owen scrambling (Owen 1995): bit 31 flips with the seed's low bit; each lower bit b flips
