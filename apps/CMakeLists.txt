@@ -29,7 +29,7 @@ target_link_libraries(strata_render PUBLIC strata TBB::tbb PRIVATE strata_app_co
                       nlohmann_json::nlohmann_json PNG::PNG)
 
 # The commands as a library (parsers and runners): the executable and the argument fuzzer.
-add_library(strata_cli_commands STATIC cli/main.cpp cli/generate.cpp cli/points.cpp cli/npy.cpp
+add_library(strata_cli_commands STATIC cli/main.cpp cli/generate.cpp cli/points.cpp cli/draw.cpp cli/npy.cpp
             cli/arguments.cpp cli/verify.cpp cli/quality.cpp cli/render.cpp)
 target_compile_options(strata_cli_commands PRIVATE -Wall -Wextra)
 target_include_directories(strata_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

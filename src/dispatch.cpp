@@ -114,10 +114,10 @@ template <rays_fn Kernel, class T>
 void kernel_draw(const prepared_draws& draws, ray_list rays, T* out, uint64_t plane_size) {
     if (!draws.vectorized()) return scalar_draw(draws, rays, out, plane_size);
     const uint32_t width = draws.reference().film.width;
-    const kernels::kernel_rays list{rays.pixels, rays.samples, rays.count,
-                                    width == 1 ? kernels::divisor{1, 0, 0, 0, 0}
-                                               : make_divisor(width),
-                                    out,         plane_size};
+    const kernels::kernel_rays list{
+        rays.pixels, rays.samples,
+        rays.count,  width == 1 ? kernels::divisor{1, 0, 0, 0, 0} : make_divisor(width),
+        out,         plane_size};
     Kernel(draws.kernel(), list);
 }
 

@@ -431,10 +431,9 @@ uint64_t checked_components(std::span<const draw_request> draws) {
             throw std::invalid_argument(which + ".size must be 1 or 2, got " +
                                         std::to_string(d.size));
         if (uint64_t{d.dimension} + d.size > max_draw_dimension)
-            throw std::invalid_argument(which + ".dimension must be in [0, " +
-                                        std::to_string(max_draw_dimension - d.size) +
-                                        "] for a " + std::to_string(d.size) + "D draw, got " +
-                                        std::to_string(d.dimension));
+            throw std::invalid_argument(
+                which + ".dimension must be in [0, " + std::to_string(max_draw_dimension - d.size) +
+                "] for a " + std::to_string(d.size) + "D draw, got " + std::to_string(d.dimension));
         components += d.size;
     }
     return components;
@@ -466,8 +465,7 @@ uint64_t checked_batch(const film_config& film, const sample_layout& layout,
         if (samples[i] >= layout.spp)
             throw std::invalid_argument("samples[" + std::to_string(i) + "] must be in [0, " +
                                         std::to_string(layout.spp - 1) +
-                                        "] (the effective spp), got " +
-                                        std::to_string(samples[i]));
+                                        "] (the effective spp), got " + std::to_string(samples[i]));
     }
     const uint64_t needed = detail::checked_product({n, checked_components(draws)},
                                                     "the draws' values (rays x components)");
@@ -503,8 +501,8 @@ void engine::draw(std::span<const uint32_t> pixels, std::span<const uint32_t> sa
                   uint32_t threads) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
-    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws, out.size(),
-                                          self.implementation->largest);
+    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws,
+                                          out.size(), self.implementation->largest);
     if (values == 0) return;
     const auto plan = self.draws_for(draws);
     run_batch(pixels, samples, out.data(), values, threads,
@@ -518,8 +516,8 @@ void engine::draw_fixed(std::span<const uint32_t> pixels, std::span<const uint32
                         uint32_t threads) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
-    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws, out.size(),
-                                          self.implementation->largest);
+    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws,
+                                          out.size(), self.implementation->largest);
     if (values == 0) return;
     const auto plan = self.draws_for(draws);
     run_batch(pixels, samples, out.data(), values, threads,

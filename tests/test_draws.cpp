@@ -117,8 +117,8 @@ TEST(Draws, EveryPowerOfTwoPrefixOfAZeroTwoPathDrawIsANet) {
                             uint64_t{reference::draw_fixed(plan, px, 1, s, d, 1, 0)} * prefix >>
                             32));
                     }
-                    ASSERT_TRUE(is_net(points)) << randomize_name(mode) << " d " << d
-                                                << " pixel " << px << " prefix " << prefix;
+                    ASSERT_TRUE(is_net(points)) << randomize_name(mode) << " d " << d << " pixel "
+                                                << px << " prefix " << prefix;
                     ASSERT_EQ(intervals.size(), prefix) << randomize_name(mode) << " d " << d;
                 }
     }

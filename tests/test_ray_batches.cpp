@@ -19,10 +19,19 @@ namespace {
 using namespace strata;
 
 /// A path tracer's draws at depths 0 and 1 (pbrt-v4's 6 + 7k), the camera's and the bound's.
-const std::vector<draw_request> mixed_draws = {
-    {0, 2},  {2, 2},  {4, 1},  {5, 1},   {6, 1},  {7, 2}, {9, 1},
-    {10, 2}, {12, 1}, {13, 2}, {100, 2}, {max_draw_dimension - 2, 2},
-    {max_draw_dimension - 1, 1}};
+const std::vector<draw_request> mixed_draws = {{0, 2},
+                                               {2, 2},
+                                               {4, 1},
+                                               {5, 1},
+                                               {6, 1},
+                                               {7, 2},
+                                               {9, 1},
+                                               {10, 2},
+                                               {12, 1},
+                                               {13, 2},
+                                               {100, 2},
+                                               {max_draw_dimension - 2, 2},
+                                               {max_draw_dimension - 1, 1}};
 
 uint32_t components_of(const std::vector<draw_request>& draws) {
     uint32_t n = 0;
@@ -124,14 +133,14 @@ TEST_P(RayBatches, CameraDrawsAreTheFilmsBits) {
             std::vector<uint32_t> drawn(plane * 5);
             e.draw_fixed(b.pixels, b.samples, std::vector<draw_request>{{0, 2}, {2, 2}, {4, 1}},
                          drawn);
-            ASSERT_EQ(drawn, film) << GetParam() << " " << sampler_name(kind) << " "
-                                   << randomize_name(mode);
+            ASSERT_EQ(drawn, film)
+                << GetParam() << " " << sampler_name(kind) << " " << randomize_name(mode);
         }
 }
 
 TEST_P(RayBatches, DoNotDependOnOrderSplitOrThreads) {
-    for (sampler_kind kind : {sampler_kind::zero_two, sampler_kind::stratified, sampler_kind::halton,
-                              sampler_kind::zsobol}) {
+    for (sampler_kind kind : {sampler_kind::zero_two, sampler_kind::stratified,
+                              sampler_kind::halton, sampler_kind::zsobol}) {
         const film_config f = test::film_of(kind, 32, 37, 29);
         const engine e(f, {}, GetParam());
         const batch whole = random_batch(e, 3 * 4096 + 77, 12);
@@ -207,8 +216,8 @@ TEST(RayBatchErrors, NameTheArgumentBeforeWritingAnything) {
     const std::vector<uint32_t> pixels{0, 31, 5}, samples{0, 15, 3};
     const std::vector<draw_request> one{{5, 2}};
     std::vector<uint32_t> out(6, 0xABCDu);
-    auto draw = [&](std::vector<uint32_t> px, std::vector<uint32_t> s,
-                    std::vector<draw_request> d, size_t size) {
+    auto draw = [&](std::vector<uint32_t> px, std::vector<uint32_t> s, std::vector<draw_request> d,
+                    size_t size) {
         out.assign(size, 0xABCDu);
         return refusal(out, [&] { e.draw_fixed(px, s, d, out); });
     };

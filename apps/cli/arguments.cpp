@@ -181,7 +181,7 @@ uint32_t effective_workers(uint32_t threads) {
 void refuse_input_as_output(std::string_view what, const std::string& path, std::string_view hint) {
     if (!apps::is_input(path)) return;
     throw usage_error(std::string(what) + " '" + apps::clip_for_message(path) +
-                      "' is an input of this run (the scene); an output never replaces an input" +
+                      "' is an input of this run; an output never replaces an input" +
                       (hint.empty() ? "" : ": " + std::string(hint)));
 }
 

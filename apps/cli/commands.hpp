@@ -53,6 +53,28 @@ points_job parse_points(const std::vector<std::string>& words);
 /// Exit status.
 int run_points(const points_job& job);
 
+/// Most rays `strata draw` takes (a file's rows, or a generated queue's pixels): 2^26, whose
+/// input and output stay below 2 GiB for the seven values of one depth.
+inline constexpr uint64_t max_draw_rays = uint64_t{1} << 26;
+/// Most --draw options.
+inline constexpr uint64_t max_draw_requests = 1024;
+
+/// `strata draw`, parsed.
+struct draw_job {
+    film_config film;                     ///< The film (--sampler ... --no-jitter).
+    std::string isa = "auto";             ///< --isa.
+    uint32_t threads = 0;                 ///< --threads.
+    std::optional<std::string> rays_file; ///< --rays FILE.npy; else a generated queue.
+    std::string queue;                    ///< --queue coherent|scattered.
+    uint32_t sample = 0;                  ///< --sample: the coherent queue's sample index.
+    std::vector<draw_request> draws;      ///< --draw D[:S]... or --depth K.
+    std::string out;                      ///< --out FILE.npy.
+};
+/// @throws usage_error naming the option and its allowed range.
+draw_job parse_draw(const std::vector<std::string>& words);
+/// Exit status.
+int run_draw(const draw_job& job);
+
 /// `strata render`, parsed (the scene read and validated).
 struct render_job {
     scene scene_description;       ///< With the command line's film overrides.

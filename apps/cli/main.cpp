@@ -58,6 +58,20 @@ const command_usage usages[] = {
                   # --out -: the .npy on stdout; --sidecar writes its JSON description
                   # output: float32 (H, W, spp, D) and FILE.json beside it
 )"},
+    {"draw",
+     R"(  strata draw     [--sampler S] [--width W] [--height H] [--spp N] [--seed S]
+                  [--randomize R] [--no-jitter] [--isa I] [--threads T]
+                  [--rays RAYS.npy | --queue coherent|scattered [--sample I]]
+                  [--draw D[:SIZE]]... | [--depth K] --out FILE.npy
+                  # the values a path tracer draws for a batch of rays (engine::draw)
+                  # defaults: zero-two, 256x256, 16 spp, pbrt-v4's draws of depth 0 (dimensions
+                  # 6-12: --depth K gives 6 + 7K on), the coherent queue (every pixel, sample 0)
+                  # --rays: an (n, 2) int32/uint32/int64/uint64 .npy of (y * W + x, sample)
+                  # rows, n in [1, 2^26]; --queue scattered: every pixel in a random order,
+                  # random samples; D + SIZE <= 65536, SIZE 1 or 2, at most 1024 --draw
+                  # output: float32 (components, n), a 2D draw's x plane then its y plane,
+                  # and FILE.json beside it
+)"},
     {"verify",
      R"(  strata verify   [--quick]   # every vectorized ISA against the scalar reference, bit for bit
 )"},
@@ -122,6 +136,8 @@ void parse_command_line(const std::vector<std::string>& words) {
         parse_points(rest);
     } else if (command == "render") {
         parse_render(rest);
+    } else if (command == "draw") {
+        parse_draw(rest);
     } else if (command == "quality") {
         parse_quality(rest);
     } else if (command == "verify") {
@@ -166,6 +182,7 @@ int run_command(int argc, char** argv) {
         if (command == "verify") return command_verify(words);
         if (command == "quality") return run_quality(parse_quality(words));
         if (command == "render") return run_render(parse_render(words));
+        if (command == "draw") return run_draw(parse_draw(words));
         if (!words.empty()) throw usage_error(command + " takes no options");
         return command_info();
     } catch (const usage_error& e) {

@@ -5,8 +5,15 @@
 
 #include <zlib.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <memory>
+#include <regex>
 #include <stdexcept>
 
 namespace strata::cli {
@@ -87,6 +94,96 @@ std::string crc_hex(uint32_t crc) {
     char hex[16];
     std::snprintf(hex, sizeof hex, "%08lx", static_cast<unsigned long>(crc));
     return hex;
+}
+
+namespace {
+
+/// Read exactly `size` bytes at `offset`, or throw.
+void read_exactly(int fd, uint64_t offset, void* data, uint64_t size, const std::string& what) {
+    auto* p = static_cast<char*>(data);
+    while (size > 0) {
+        const ssize_t got =
+            ::pread(fd, p, std::min<uint64_t>(size, uint64_t{1} << 30), static_cast<off_t>(offset));
+        if (got <= 0) throw std::runtime_error(what + " is shorter than its header says");
+        p += got;
+        offset += static_cast<uint64_t>(got);
+        size -= static_cast<uint64_t>(got);
+    }
+}
+
+} // namespace
+
+ray_columns read_rays_npy(const std::string& path, uint64_t max_rows, std::string_view option) {
+    const std::string what = std::string(option) + " '" + apps::clip_for_message(path) + "'";
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw std::runtime_error("cannot open " + what + ": " + std::strerror(errno));
+    const std::unique_ptr<int, void (*)(int*)> closer(new int(fd), [](int* f) {
+        ::close(*f);
+        delete f;
+    });
+    apps::note_input(fd);
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+        throw std::runtime_error(what + " is not a regular file");
+    const auto file_size = static_cast<uint64_t>(st.st_size);
+    unsigned char preamble[12] = {};
+    if (file_size < 10) throw std::runtime_error(what + " is not an .npy file (too short)");
+    read_exactly(fd, 0, preamble, std::min<uint64_t>(12, file_size), what);
+    if (std::memcmp(preamble, "\x93NUMPY", 6) != 0)
+        throw std::runtime_error(what + " is not an .npy file (no \\x93NUMPY magic)");
+    const unsigned major = preamble[6];
+    if (major < 1 || major > 3)
+        throw std::runtime_error(what + ": .npy format version " + std::to_string(major) +
+                                 " is not 1, 2 or 3");
+    const uint64_t header_length = major == 1 ? preamble[8] | uint64_t{preamble[9]} << 8
+                                              : preamble[8] | uint64_t{preamble[9]} << 8 |
+                                                    uint64_t{preamble[10]} << 16 |
+                                                    uint64_t{preamble[11]} << 24;
+    const uint64_t data_offset = (major == 1 ? 10 : 12) + header_length;
+    if (header_length > 65536 || data_offset > file_size)
+        throw std::runtime_error(what + ": the .npy header is longer than the file or 64 KiB");
+    std::string header(header_length, '\0');
+    read_exactly(fd, data_offset - header_length, header.data(), header_length, what);
+    // The dictionary NumPy writes: {'descr': '<i8', 'fortran_order': False, 'shape': (n, 2), }
+    static const std::regex descr(R"('descr'\s*:\s*'([<|=]?)([iu])([48])')");
+    static const std::regex order(R"('fortran_order'\s*:\s*False)");
+    static const std::regex shape(R"('shape'\s*:\s*\(\s*(\d{1,19})\s*,\s*2\s*\))");
+    std::smatch d, s;
+    if (!std::regex_search(header, d, descr) || !std::regex_search(header, order) ||
+        !std::regex_search(header, s, shape))
+        throw std::runtime_error(what + " must hold a C-order (n, 2) array of int32, uint32, "
+                                        "int64 or uint64 (pixel, sample), little-endian");
+    const bool is_signed = d[2] == "i";
+    const unsigned width = d[3] == "4" ? 4 : 8;
+    const uint64_t rows = std::stoull(s[1].str());
+    if (rows < 1 || rows > max_rows)
+        throw std::runtime_error(what + " must hold 1 to " + std::to_string(max_rows) +
+                                 " rays, it holds " + std::to_string(rows));
+    const uint64_t bytes = rows * 2 * width;
+    if (file_size - data_offset < bytes)
+        throw std::runtime_error(what + " is shorter than its header says");
+    ray_columns rays;
+    rays.pixels.resize(rows);
+    rays.samples.resize(rows);
+    std::vector<unsigned char> chunk;
+    constexpr uint64_t rows_per_chunk = uint64_t{1} << 16;
+    for (uint64_t first = 0; first < rows; first += rows_per_chunk) {
+        const uint64_t n = std::min(rows_per_chunk, rows - first);
+        chunk.resize(n * 2 * width);
+        read_exactly(fd, data_offset + first * 2 * width, chunk.data(), chunk.size(), what);
+        for (uint64_t i = 0; i < 2 * n; ++i) {
+            uint64_t v = 0;
+            for (unsigned b = 0; b < width; ++b)
+                v |= uint64_t{chunk[i * width + b]} << (8 * b);
+            const bool negative = is_signed && (v >> (8 * width - 1)) != 0;
+            if (negative || v > UINT32_MAX)
+                throw std::runtime_error(what + ": row " + std::to_string(first + i / 2) + " has " +
+                                         (i % 2 == 0 ? "pixel" : "sample") +
+                                         " index outside [0, 2^32)");
+            (i % 2 == 0 ? rays.pixels : rays.samples)[first + i / 2] = static_cast<uint32_t>(v);
+        }
+    }
+    return rays;
 }
 
 } // namespace strata::cli

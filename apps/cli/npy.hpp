@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -48,6 +49,17 @@ class npy_output {
     std::string header_;
     uint64_t data_bytes_ = 0;
 };
+
+/// The rays of a (n, 2) integer .npy: column 0 the flat pixel index, column 1 the sample index.
+struct ray_columns {
+    std::vector<uint32_t> pixels, samples;
+};
+
+/// Read a C-order little-endian (n, 2) array of int32, uint32, int64 or uint64 (NPY 1.0 to 3.0),
+/// 1 <= n <= max_rows, every value in [0, 2^32).  The file is recorded as an input (so no output
+/// of the run may replace it).  @throws std::runtime_error naming `option`, the file and what is
+/// wrong (not an .npy, another dtype or shape, a value out of range and its row, a short file).
+ray_columns read_rays_npy(const std::string& path, uint64_t max_rows, std::string_view option);
 
 /// CRC-32 (zlib) of `size` bytes continuing `crc` (start with 0).
 uint32_t crc32_of(uint32_t crc, const void* data, uint64_t size);

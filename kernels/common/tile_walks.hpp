@@ -253,7 +253,8 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
     pixel_lanes pixel[batches];
     vec samples[batches];
     for (uint32_t block_first = 0; block_first < rays.count; block_first += block) {
-        const uint32_t in_block = rays.count - block_first < block ? rays.count - block_first : block;
+        const uint32_t in_block =
+            rays.count - block_first < block ? rays.count - block_first : block;
         const uint32_t used = (in_block + lanes - 1) / lanes;
         for (uint32_t b = 0; b < used; ++b) {
             const uint32_t first = block_first + b * lanes;

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+// `strata draw`: the .npy holds exactly engine::draw's values for the rays given or generated,
+// and every bad ray file or option is refused with nothing written.
+#include "cli_fixture.hpp"
+
+#include "strata/strata.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+namespace {
+
+/// The command-line fixture under this file's own suite name.
+class CliDraw : public Cli {};
+
+/// A C-order (n, 2) little-endian integer .npy of `rows`, NPY 1.0, dtype `descr` (<i8, <u4...).
+void write_rays(const std::string& path, const std::vector<std::pair<int64_t, int64_t>>& rows,
+                const std::string& descr) {
+    std::string dict = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (" +
+                       std::to_string(rows.size()) + ", 2), }";
+    dict.append((64 - (10 + dict.size() + 1) % 64) % 64, ' ');
+    dict += '\n';
+    std::string bytes("\x93NUMPY\x01\x00", 8);
+    bytes += static_cast<char>(dict.size() & 0xff);
+    bytes += static_cast<char>(dict.size() >> 8);
+    bytes += dict;
+    const int width = descr[2] == '8' ? 8 : 4;
+    for (const auto& [p, s] : rows)
+        for (int64_t v : {p, s})
+            for (int b = 0; b < width; ++b)
+                bytes += static_cast<char>((static_cast<uint64_t>(v) >> (8 * b)) & 0xff);
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+TEST_F(CliDraw, DrawWritesTheEnginesDrawsForARayFile) {
+    std::vector<std::pair<int64_t, int64_t>> rows;
+    std::mt19937 rng(4);
+    for (int i = 0; i < 37; ++i)
+        rows.emplace_back(rng() % (9 * 7), rng() % 8);
+    for (const std::string descr : {"<i8", "<u4"}) {
+        write_rays(path("rays.npy"), rows, descr);
+        std::vector<uint64_t> shape;
+        const std::vector<float> got =
+            produce("draw --sampler halton --width 9 --height 7 --spp 8 --seed 3 --rays " +
+                        path("rays.npy") + " --draw 5:2 --draw 40000",
+                    "d.npy", shape);
+        ASSERT_EQ(shape, (std::vector<uint64_t>{3, 37}));
+        strata::film_config f;
+        f.sampler = strata::sampler_kind::halton;
+        f.width = 9;
+        f.height = 7;
+        f.spp = 8;
+        f.seed = 3;
+        const strata::engine e(f, {});
+        std::vector<uint32_t> pixels, samples;
+        for (const auto& [p, s] : rows) {
+            pixels.push_back(static_cast<uint32_t>(p));
+            samples.push_back(static_cast<uint32_t>(s));
+        }
+        std::vector<float> expected(3 * 37);
+        e.draw(pixels, samples, std::vector<strata::draw_request>{{5, 2}, {40000, 1}}, expected);
+        EXPECT_EQ(got, expected) << descr;
+        const std::string json = slurp(path("d.json"));
+        EXPECT_NE(json.find("\"sampler\": \"halton\""), std::string::npos) << json;
+        EXPECT_NE(json.find("\"dimension\": 40000"), std::string::npos) << json;
+    }
+}
+
+TEST_F(CliDraw, DrawsCoherentAndScatteredQueuesHoldEveryPixel) {
+    // The coherent queue is every pixel in order at one sample: its depth-0 draws are the
+    // engine's for those rays.  The scattered queue holds every pixel once.
+    std::vector<uint64_t> shape;
+    const std::vector<float> coherent =
+        produce("draw --width 16 --height 8 --spp 4 --sample 3 --depth 1", "c.npy", shape);
+    ASSERT_EQ(shape, (std::vector<uint64_t>{7, 128}));
+    strata::film_config f;
+    f.width = 16;
+    f.height = 8;
+    f.spp = 4;
+    const strata::engine e(f, {});
+    std::vector<uint32_t> pixels(128), samples(128, 3);
+    std::iota(pixels.begin(), pixels.end(), 0u);
+    std::vector<float> expected(7 * 128);
+    e.draw(pixels, samples,
+           std::vector<strata::draw_request>{{13, 1}, {14, 2}, {16, 1}, {17, 2}, {19, 1}},
+           expected);
+    EXPECT_EQ(coherent, expected);
+    const result r = run("draw --width 16 --height 8 --queue scattered --out " + path("s.npy"));
+    EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST_F(CliDraw, DrawRefusesBadRaysAndOptionsWritingNothing) {
+    write_rays(path("negative.npy"), {{0, 0}, {-1, 0}}, "<i8");
+    write_rays(path("far.npy"), {{0, 0}, {64, 0}}, "<i8");
+    write_rays(path("sample.npy"), {{0, 9}}, "<u4");
+    std::ofstream(path("text.npy")) << "not an array";
+    auto refused = [&](const std::string& args, int status, const std::string& needle) {
+        const result r = run(args + " --out " + path("out.npy"));
+        EXPECT_EQ(r.status, status) << args << "\n" << r.err;
+        EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\n" << r.err;
+        EXPECT_FALSE(fs::exists(path("out.npy"))) << args;
+        EXPECT_FALSE(fs::exists(path("out.json"))) << args;
+    };
+    const std::string film = "draw --width 8 --height 8 --spp 8 ";
+    refused(film + "--rays " + path("negative.npy"), 1, "row 1 has pixel index outside");
+    refused(film + "--rays " + path("far.npy"), 2, "row 1 (pixel 64, sample 0) must have pixel");
+    refused(film + "--rays " + path("sample.npy"), 2, "sample in [0, 7]");
+    refused(film + "--rays " + path("text.npy"), 1, "is not an .npy file");
+    refused(film + "--rays " + path("absent.npy"), 1, "cannot open --rays");
+    refused(film + "--draw 65535:2", 2, "--draw's dimension must be in [0, 65534]");
+    refused(film + "--draw 5:3", 2, "--draw's size must be in [1, 2]");
+    refused(film + "--draw 5 --depth 1", 2, "--draw and --depth exclude each other");
+    refused(film + "--sample 8", 2, "--sample must be in [0, 7]");
+    refused(film + "--rays " + path("far.npy") + " --queue scattered", 2, "exclude each other");
+    refused("draw --width 16384 --height 8192", 2, "must be at most 67108864");
+    // The ray file is never replaced by the output.
+    const result r = run(film + "--rays " + path("far.npy") + " --out " + path("far.npy"));
+    EXPECT_EQ(r.status, 2) << r.err;
+}
+
+} // namespace
