@@ -269,7 +269,88 @@ class film {
         return target;
     }
 
+    /// draw(): `size`-D values at `dimension` for the rays (pixels[i], samples[i]).
+    py::array draw(const py::object& pixels, const py::object& samples, uint32_t dimension,
+                   uint32_t size, const py::object& dtype, const py::object& out,
+                   uint32_t threads) const {
+        if (threads > 1024)
+            throw py::value_error("threads must be in [0, 1024], got " + std::to_string(threads));
+        if (size != 1 && size != 2)
+            throw py::value_error("size must be 1 or 2, got " + std::to_string(size));
+        if (uint64_t{dimension} + size > strata::max_draw_dimension)
+            throw py::value_error(
+                "dimension must be in [0, " + std::to_string(strata::max_draw_dimension - size) +
+                "] for a " + std::to_string(size) + "D draw, got " + std::to_string(dimension));
+        const bool fixed = wants_fixed(dtype);
+        const std::vector<uint32_t> px = indices(pixels, "pixels"),
+                                    sx = indices(samples, "samples");
+        if (px.size() != sx.size())
+            throw py::value_error("pixels and samples must have the same length, got " +
+                                  std::to_string(px.size()) + " and " + std::to_string(sx.size()));
+        const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(size),
+                                             static_cast<py::ssize_t>(px.size())};
+        py::array target = fixed ? py::array(py::dtype::of<uint32_t>(), shape)
+                                 : py::array(py::dtype::of<float>(), shape);
+        if (!out.is_none()) {
+            if (!py::isinstance<py::array>(out))
+                throw py::type_error("out must be a numpy.ndarray or None");
+            target = out.cast<py::array>();
+            const py::dtype expected = fixed ? py::dtype::of<uint32_t>() : py::dtype::of<float>();
+            if (!target.dtype().equal(expected))
+                throw py::type_error("out must have dtype " +
+                                     std::string(py::str(py::handle(expected))) + ", got " +
+                                     std::string(py::str(py::handle(target.dtype()))));
+            if (target.ndim() != 2 || target.shape(0) != shape[0] || target.shape(1) != shape[1])
+                throw py::value_error("out must have shape (" + std::to_string(size) + ", " +
+                                      std::to_string(px.size()) + ") (size, rays)");
+            if (!(target.flags() & py::array::c_style) || !target.writeable())
+                throw py::value_error("out must be C-contiguous and writeable");
+        }
+        const std::vector<strata::draw_request> draws{{dimension, size}};
+        const size_t values = static_cast<size_t>(target.size());
+        void* data = target.mutable_data();
+        {
+            const py::gil_scoped_release release;
+            if (fixed)
+                engine_.draw_fixed(px, sx, draws, std::span(static_cast<uint32_t*>(data), values),
+                                   threads);
+            else
+                engine_.draw(px, sx, draws, std::span(static_cast<float*>(data), values), threads);
+        }
+        return target;
+    }
+
   private:
+    /// A 1-D array of integers that fit 32 bits unsigned, as a vector (ValueError / TypeError
+    /// naming `name`).
+    static std::vector<uint32_t> indices(const py::object& values, const std::string& name) {
+        const py::array a = py::array::ensure(values);
+        if (!a) throw py::type_error(name + " must be a 1-D array of integers");
+        const char kind = a.dtype().kind();
+        if (kind != 'i' && kind != 'u')
+            throw py::type_error(name + " must hold integers, got dtype " +
+                                 std::string(py::str(py::handle(a.dtype()))));
+        if (a.ndim() != 1)
+            throw py::value_error(name + " must be 1-D, got " + std::to_string(a.ndim()) +
+                                  " dimensions");
+        std::vector<uint32_t> out(static_cast<size_t>(a.shape(0)));
+        auto check = [&](auto typed) {
+            const auto view = typed.template unchecked<1>();
+            for (py::ssize_t i = 0; i < view.shape(0); ++i) {
+                const auto v = view(i);
+                if (v < 0 || static_cast<uint64_t>(v) > UINT32_MAX)
+                    throw py::value_error(name + "[" + std::to_string(i) +
+                                          "] must be in [0, 2^32 - 1], got " + std::to_string(v));
+                out[static_cast<size_t>(i)] = static_cast<uint32_t>(v);
+            }
+        };
+        if (kind == 'u')
+            check(py::array_t<uint64_t, py::array::forcecast>::ensure(a));
+        else
+            check(py::array_t<int64_t, py::array::forcecast>::ensure(a));
+        return out;
+    }
+
     engine engine_;
     scene_request request_;
 };
@@ -435,6 +516,27 @@ dtype numpy.float32 (the library's floats, never 1.0) or numpy.uint32 (the 32-bi
 out: an array of that shape and dtype, C-contiguous and writeable, filled in place.  The GIL is
 released while the engine runs on `threads` workers (0: all cores); Ctrl-C stops it within
 milliseconds (KeyboardInterrupt).)");
+
+    film_class.def(
+        "draw", on_film(&film::draw), py::arg("pixels"), py::arg("samples"), py::arg("dimension"),
+        py::arg("size") = 1, py::kw_only(),
+        py::arg("dtype") = py::module_::import("numpy").attr("float32"),
+        py::arg("out") = py::none(), py::arg("threads") = 0,
+        R"(Draw the size-D values (1 or 2) at `dimension` for a batch of rays, shape (size, n).
+
+Ray i is sample samples[i] of the pixel with flat index pixels[i] = y * width + x: equal-length
+1-D integer arrays of any integer dtype, any order, duplicates allowed.  The values are a pure
+function of (sampler, seed, pixel, sample, dimension): the film's image is the 2D draw at 0,
+lens the 2D draw at 2, time the 1D draw at 4, and a path's own dimensions start at 5
+(pbrt-v4's wavefront integrator draws depth k from 6 + 7k).  Every dimension + size <= 65536 is
+defined for every film, whatever its effects.
+
+dtype numpy.float32 or numpy.uint32 (the 32-bit fractions); out an array of that shape and dtype,
+C-contiguous and writeable.  The GIL is released while the engine runs on `threads` workers.
+
+Raises ValueError naming the argument (a pixel or sample out of range, a dimension past the
+bound, a size not 1 or 2, lengths that differ, a bad out) and TypeError for non-integer indices
+or a wrong dtype, before anything is written.)");
 
     // pybind11 ignores a second __init__ on a live object without a word: say so instead.
     const py::object native_init = film_class.attr("__init__");

@@ -30,7 +30,7 @@ def test_every_member_of_every_class_is_safe_uninitialised():
         import inspect
         import strata, strata.qmc
         classes = [strata.Film] + [getattr(strata.qmc, n) for n in strata.qmc.__all__]
-        candidates = [(), ("image.x",), (4,), (2, 4)]
+        candidates = [(), ("image.x",), (4,), (2, 4), ([0], [0], 5)]
         for cls in classes:
             for name in sorted(n for n in dir(cls) if not n.startswith("_")):
                 member = inspect.getattr_static(cls, name)
