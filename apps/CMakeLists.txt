@@ -22,14 +22,14 @@ target_link_libraries(strata_quality PUBLIC strata TBB::tbb)
 # The example renderer (strata render) and its scene model: PNG output through libpng (Debian
 # libpng-dev), the standard PNG encoder, instead of a hand-written one.
 find_package(PNG REQUIRED)
-add_library(strata_render STATIC render/scene.cpp render/renderer.cpp)
+add_library(strata_render STATIC render/scene.cpp render/renderer.cpp render/path_tracer.cpp)
 target_compile_options(strata_render PRIVATE -Wall -Wextra)
 target_include_directories(strata_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_render PUBLIC strata TBB::tbb PRIVATE strata_app_common
                       nlohmann_json::nlohmann_json PNG::PNG)
 
 # The commands as a library (parsers and runners): the executable and the argument fuzzer.
-add_library(strata_cli_commands STATIC cli/main.cpp cli/generate.cpp cli/points.cpp cli/draw.cpp cli/npy.cpp
+add_library(strata_cli_commands STATIC cli/main.cpp cli/generate.cpp cli/points.cpp cli/draw.cpp cli/trace.cpp cli/npy.cpp
             cli/arguments.cpp cli/verify.cpp cli/quality.cpp cli/render.cpp)
 target_compile_options(strata_cli_commands PRIVATE -Wall -Wextra)
 target_include_directories(strata_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -26,7 +26,8 @@ add_executable(strata_tests
   test_sobol_samplers.cpp
   test_draws.cpp
   test_ray_batches.cpp
-  test_cli_draw.cpp)
+  test_cli_draw.cpp
+  test_path_tracer.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)
 target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR} ${STRATA_GENERATED_DIR}
                            ${GMPXX_INCLUDE_DIR})

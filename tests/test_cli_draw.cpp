@@ -120,3 +120,24 @@ TEST_F(CliDraw, DrawRefusesBadRaysAndOptionsWritingNothing) {
 }
 
 } // namespace
+
+namespace {
+
+TEST_F(CliDraw, TraceWritesItsImageAndReportsTheDrawnValues) {
+    const result r = run("trace --scene small-light --width 16 --height 12 --spp 4 --out " +
+                         path("t.png") + " --raw " + path("t.raw"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(slurp(path("t.png")).substr(1, 3), "PNG");
+    EXPECT_NE(r.out.find("\"paths\":768"), std::string::npos) << r.out;
+    const result again = run("trace --scene small-light --width 16 --height 12 --spp 4 "
+                             "--batch 5 --threads 1 --reference " +
+                             path("t.raw") + " --raw " + path("u.raw"));
+    ASSERT_EQ(again.status, 0) << again.err;
+    EXPECT_NE(again.out.find("\"rmse\":0.0"), std::string::npos) << again.out;
+    EXPECT_EQ(slurp(path("t.raw")), slurp(path("u.raw")));
+    const result bad = run("trace --scene nowhere --out " + path("x.png"));
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--scene must be"), std::string::npos) << bad.err;
+}
+
+} // namespace

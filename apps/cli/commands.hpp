@@ -75,6 +75,23 @@ draw_job parse_draw(const std::vector<std::string>& words);
 /// Exit status.
 int run_draw(const draw_job& job);
 
+/// `strata trace`, parsed.
+struct trace_job {
+    std::string scene;      ///< --scene: a built-in path-traced scene.
+    film_config film;       ///< --sampler ... (size: --width, --height).
+    uint32_t max_depth = 1; ///< --max-depth (the scene's by default).
+    std::string isa = "auto";
+    uint32_t threads = 0;
+    uint64_t batch = 0;    ///< --batch: rays per engine::draw call (0: a whole queue).
+    std::string reference; ///< --reference IMAGE.raw: report the RMSE against it.
+    std::string raw;       ///< --raw IMAGE.raw: the float image (render::encode_image).
+    std::string out;       ///< --out IMAGE.png.
+};
+/// @throws usage_error naming the option and its allowed range.
+trace_job parse_trace(const std::vector<std::string>& words);
+/// Exit status.
+int run_trace(const trace_job& job);
+
 /// `strata render`, parsed (the scene read and validated).
 struct render_job {
     scene scene_description;       ///< With the command line's film overrides.

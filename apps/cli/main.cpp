@@ -86,6 +86,17 @@ const command_usage usages[] = {
                   # as one JSON line; images of at most 2^28 pixels (16384x16384),
                   # each side at most 1000000 (libpng's limit)
 )"},
+    {"trace",
+     R"(  strata trace    [--scene cornell|small-light] [--sampler S] [--width W] [--height H]
+                  [--spp N] [--seed S] [--randomize R] [--no-jitter] [--max-depth D]
+                  [--threads T] [--isa I] [--batch B] [--reference REF.raw]
+                  [--out IMAGE.png] [--raw IMAGE.raw]
+                  # the wavefront path tracer: per vertex, the live rays' dimensions drawn in
+                  # one batch (engine::draw); prints one JSON line with the time, the share
+                  # spent drawing samples, the values drawn and those a layout fixed up to the
+                  # maximum depth would hold, and the RMSE against --reference
+                  # defaults: cornell, zero-two, 128x128, 16 spp; W x H <= 2^24, D in [1, 64]
+)"},
     {"info", R"(  strata info     # the ISAs compiled in and the one dispatch picks
 )"},
     {"help", R"(  strata help     # this text; strata COMMAND --help for one command
@@ -138,6 +149,8 @@ void parse_command_line(const std::vector<std::string>& words) {
         parse_render(rest);
     } else if (command == "draw") {
         parse_draw(rest);
+    } else if (command == "trace") {
+        parse_trace(rest);
     } else if (command == "quality") {
         parse_quality(rest);
     } else if (command == "verify") {
@@ -183,6 +196,7 @@ int run_command(int argc, char** argv) {
         if (command == "quality") return run_quality(parse_quality(words));
         if (command == "render") return run_render(parse_render(words));
         if (command == "draw") return run_draw(parse_draw(words));
+        if (command == "trace") return run_trace(parse_trace(words));
         if (!words.empty()) throw usage_error(command + " takes no options");
         return command_info();
     } catch (const usage_error& e) {
