@@ -131,7 +131,7 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("points --count 2 --sequence sobol3",
                        "--sequence must be one of vdc|sobol02");
     expect_usage_error("frobnicate", "unknown command 'frobnicate' (commands: points generate "
-                                     "verify quality render info help)");
+                                     "draw verify quality render trace info help)");
 
     result r = run("generate");
     EXPECT_EQ(r.status, 2);
@@ -520,8 +520,8 @@ TEST_F(Cli, DocsCliReferenceIsTheHelpText) {
     ASSERT_EQ(r.status, 0);
     EXPECT_EQ(quoted, r.out) << "docs/cli.md's help block differs from `strata help`";
     // And every command's own --help is its part of that text.
-    for (const std::string& command :
-         {"points", "generate", "verify", "quality", "render", "info"}) {
+    for (const std::string command :
+         {"points", "generate", "draw", "verify", "quality", "render", "trace", "info"}) {
         const std::string own = run(command + " --help").out;
         ASSERT_EQ(own.rfind("usage:\n", 0), 0u) << command;
         EXPECT_NE(r.out.find(own.substr(7)), std::string::npos) << command;
