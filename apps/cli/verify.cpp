@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // `strata verify [--quick]`: every sampler x every ISA this CPU supports x layouts x awkward
-// sizes, compared bit for bit with the scalar reference.
+// sizes, compared bit for bit with the scalar reference: tiles, sample ranges and ray batches.
 #include "commands.hpp"
 
 #include "arguments.hpp"
 #include "strata/strata.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -152,6 +153,51 @@ int command_verify(const std::vector<std::string>& words) {
                     }
                 }
             }
+        // A ray batch (engine::draw) of the film: up to 2000 rays spread over its pixels and
+        // samples, the last pixel and sample among them, drawing the camera's dimensions, path
+        // dimensions and those at the bound, as fractions and as floats.
+        {
+            const uint64_t pixels = uint64_t{c.film.width} * c.film.height, spp = scalar.layout().spp;
+            const uint64_t rays = std::min<uint64_t>(2000, pixels * spp);
+            std::vector<uint32_t> ray_pixels(rays), ray_samples(rays);
+            for (uint64_t i = 0; i < rays; ++i) {
+                ray_pixels[i] = static_cast<uint32_t>(i == 0 ? pixels - 1 : (i * 7919) % pixels);
+                ray_samples[i] = static_cast<uint32_t>(i == 1 ? spp - 1 : (i * 104729) % spp);
+            }
+            const std::vector<draw_request> draws = {{0, 2},    {2, 2},     {4, 1},
+                                                     {5, 1},    {6, 2},     {1000, 2},
+                                                     {65534, 2}, {65535, 1}};
+            const uint64_t n = rays * 13; // the draws' components
+            std::vector<uint32_t> expected(n), got(n);
+            std::vector<float> expected_floats(n), got_floats(n);
+            scalar.draw_fixed(ray_pixels, ray_samples, draws, expected);
+            scalar.draw(ray_pixels, ray_samples, draws, expected_floats);
+            for (size_t v = 0; v < isas.size(); ++v) {
+                vectors[v].draw_fixed(ray_pixels, ray_samples, draws, got);
+                vectors[v].draw(ray_pixels, ray_samples, draws, got_floats);
+                if (corrupt) got[n / 2] ^= 1u;
+                tally& t = table[{std::string(sampler_name(c.film.sampler)), isas[v]}];
+                t.values += 2 * n;
+                if (!vectors[v].vectorized()) t.on_reference += 2 * n;
+                for (uint64_t i = 0; i < 2 * n; ++i) {
+                    uint32_t a = got[i % n], b = expected[i % n];
+                    if (i >= n) {
+                        std::memcpy(&a, &got_floats[i - n], 4);
+                        std::memcpy(&b, &expected_floats[i - n], 4);
+                    }
+                    if (a == b) continue;
+                    if (t.mismatches++ == 0) {
+                        char where[256];
+                        std::snprintf(where, sizeof where,
+                                      "%ux%u spp %u ray batch value %llu (fractions, then "
+                                      "floats): %08x != %08x",
+                                      c.film.width, c.film.height, c.film.spp,
+                                      static_cast<unsigned long long>(i), a, b);
+                        t.first = where;
+                    }
+                }
+            }
+        }
         ++done;
         if (tty)
             std::fprintf(stderr, "\rstrata: verify %5.1f%% (%llu/%zu cases)",
