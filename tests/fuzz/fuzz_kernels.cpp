@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Differential fuzz target: a random film, layout, tile, seed and ISA; every vectorized ISA the
-// CPU has must produce the scalar reference's bits.  A mismatch aborts with the configuration.
+// Differential fuzz target: a random film, layout, tile, seed and ISA, then a random ray batch
+// and list of draws; every vectorized ISA the CPU has must produce the scalar reference's bits.  A mismatch aborts with the configuration.
 #include "strata/engine.hpp"
 
 #include <cstddef>
@@ -85,6 +85,37 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                      film.width, film.height, rect.x0, rect.y0, rect.width, rect.height,
                      request.lens, request.time, request.arrays_1d.size(),
                      request.arrays_2d.size());
+        std::abort();
+    }
+    // A ray batch of the same film: random rays (pixel, sample), a random list of draws at any
+    // dimension up to the bound.
+    const uint32_t pixels = film.width * film.height, spp = reference.layout().spp;
+    const uint32_t rays = 1 + in.next(300);
+    std::vector<uint32_t> ray_pixels(rays), ray_samples(rays);
+    for (uint32_t i = 0; i < rays; ++i) {
+        ray_pixels[i] = in.next(pixels);
+        ray_samples[i] = in.next(spp);
+    }
+    std::vector<draw_request> draws;
+    uint64_t components = 0;
+    for (uint32_t n = 1 + in.next(6); n > 0; --n) {
+        const uint32_t size = 1 + in.next(2);
+        const uint32_t near_bound = in.next(4) == 0;
+        const uint32_t dimension =
+            near_bound ? max_draw_dimension - size - in.next(3) : in.next(2000);
+        draws.push_back({dimension, size});
+        components += size;
+    }
+    std::vector<uint32_t> drawn_expected(rays * components), drawn(rays * components);
+    reference.draw_fixed(ray_pixels, ray_samples, draws, drawn_expected);
+    vectorized.draw_fixed(ray_pixels, ray_samples, draws, drawn);
+    if (drawn != drawn_expected) {
+        std::fprintf(stderr,
+                     "draw mismatch: isa %s sampler %s randomize %s spp %u film %ux%u rays %u "
+                     "draws %zu, first dimension %u\n",
+                     isa, std::string(sampler_name(film.sampler)).c_str(),
+                     std::string(randomize_name(film.randomize)).c_str(), film.spp, film.width,
+                     film.height, rays, draws.size(), draws.front().dimension);
         std::abort();
     }
     return 0;
