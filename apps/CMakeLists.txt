@@ -27,6 +27,8 @@ target_compile_options(strata_render PRIVATE -Wall -Wextra)
 target_include_directories(strata_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_render PUBLIC strata TBB::tbb PRIVATE strata_app_common
                       nlohmann_json::nlohmann_json PNG::PNG)
+# The quality report traces a path-traced scene beside its analytic integrands.
+target_link_libraries(strata_quality PUBLIC strata_render)
 
 # The commands as a library (parsers and runners): the executable and the argument fuzzer.
 add_library(strata_cli_commands STATIC cli/main.cpp cli/generate.cpp cli/points.cpp cli/draw.cpp cli/trace.cpp cli/npy.cpp

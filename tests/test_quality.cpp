@@ -164,6 +164,13 @@ TEST(QualityReport, ShowsWhatTheLectureClaims) {
     // One 64-point pattern per config for the scatter figures.
     for (const auto& p : r.patterns)
         EXPECT_EQ(p.size(), 64u);
+    // The path-traced rows: every cell up to path_max_spp has one, its error falls with spp, and
+    // at 256 spp the (0,2) sampler's is well below random's (its path dimensions are padded
+    // (0,2) patterns, not white noise).
+    for (const measurement& m : r.cells)
+        EXPECT_EQ(m.path_rmse >= 0, m.spp <= o.path_max_spp);
+    EXPECT_LT(r.cell(random, 4).path_rmse, 0.3 * r.cell(random, 0).path_rmse);
+    EXPECT_LT(r.cell(zero_two, 4).path_rmse, 0.7 * r.cell(random, 4).path_rmse);
 }
 
 TEST(QualityReport, RefusesSppThatAreNotPowersOfTwo) {

@@ -157,16 +157,16 @@ int command_verify(const std::vector<std::string>& words) {
         // samples, the last pixel and sample among them, drawing the camera's dimensions, path
         // dimensions and those at the bound, as fractions and as floats.
         {
-            const uint64_t pixels = uint64_t{c.film.width} * c.film.height, spp = scalar.layout().spp;
+            const uint64_t pixels = uint64_t{c.film.width} * c.film.height,
+                           spp = scalar.layout().spp;
             const uint64_t rays = std::min<uint64_t>(2000, pixels * spp);
             std::vector<uint32_t> ray_pixels(rays), ray_samples(rays);
             for (uint64_t i = 0; i < rays; ++i) {
                 ray_pixels[i] = static_cast<uint32_t>(i == 0 ? pixels - 1 : (i * 7919) % pixels);
                 ray_samples[i] = static_cast<uint32_t>(i == 1 ? spp - 1 : (i * 104729) % spp);
             }
-            const std::vector<draw_request> draws = {{0, 2},    {2, 2},     {4, 1},
-                                                     {5, 1},    {6, 2},     {1000, 2},
-                                                     {65534, 2}, {65535, 1}};
+            const std::vector<draw_request> draws = {{0, 2}, {2, 2},    {4, 1},     {5, 1},
+                                                     {6, 2}, {1000, 2}, {65534, 2}, {65535, 1}};
             const uint64_t n = rays * 13; // the draws' components
             std::vector<uint32_t> expected(n), got(n);
             std::vector<float> expected_floats(n), got_floats(n);

@@ -4,6 +4,7 @@
 #include "quality/discrepancy.hpp"
 #include "quality/integrands.hpp"
 #include "quality/spectrum.hpp"
+#include "render/path_tracer.hpp"
 #include "strata/convert.hpp"
 #include "strata/engine.hpp"
 #include "strata/sequences.hpp"
@@ -359,6 +360,24 @@ quality_report run_quality(const quality_options& options) {
         done_weight += m.spp + 64;
         report_progress();
     });
+    // A path-traced scene's error beside the analytic integrands': the wavefront tracer's Cornell
+    // box on the same film size, against a zero-two reference of another seed.
+    {
+        render::path_scene scene = render::builtin_path_scene("cornell");
+        scene.width = scene.height = options.film_side;
+        render::trace_options reference;
+        reference.film.spp = options.path_reference_spp;
+        reference.film.seed = options.seed + 0x9e3779b97f4a7c15ull;
+        const render::image truth = render::trace_paths(scene, reference).img;
+        tbb::parallel_for(size_t{0}, n_cells, [&](size_t i) {
+            measurement& m = report.cells[i];
+            if (m.spp > options.path_max_spp) return;
+            render::trace_options o;
+            o.film = film_of(report.configs[m.config], options, m.spp);
+            o.threads = 1;
+            m.path_rmse = render::rmse(render::trace_paths(scene, o).img, truth);
+        });
+    }
     // Pixel-error spectra, on their own square film, and the figure's error images.
     report.blue_noise.assign(report.configs.size(), {});
     tbb::parallel_for(size_t{0}, report.configs.size(), [&](size_t c) {
@@ -424,6 +443,32 @@ std::string render_markdown(const quality_report& r) {
             for (size_t s : shown)
                 md << " " << number(r.cell(c, s).rmse[i]) << " |";
             md << " " << fixed2(r.slope(c, i)) << " |\n";
+        }
+        md << "\n";
+    }
+
+    {
+        std::vector<size_t> path_shown;
+        for (size_t i = 0; i < o.spps.size(); ++i)
+            if (o.spps[i] <= o.path_max_spp && (o.spps[i] == 1 || o.spps[i] % 4 == 0))
+                path_shown.push_back(i);
+        md << "**path-traced cornell** (`strata trace`: the wavefront path tracer, next-event "
+              "estimation, Russian roulette, its dimensions drawn per depth for the live rays): "
+              "RMSE of the "
+           << o.film_side << "x" << o.film_side << " image against " << o.path_reference_spp
+           << " spp of zero-two with another seed (a row flattens where it meets the "
+              "reference's own error).\n\n| sampler | randomization |";
+        for (size_t s : path_shown)
+            md << " " << o.spps[s] << " spp |";
+        md << "\n|---|---|";
+        for (size_t s = 0; s < path_shown.size(); ++s)
+            md << "---:|";
+        md << "\n";
+        for (size_t c = 0; c < r.configs.size(); ++c) {
+            md << "| " << r.configs[c].label << " | " << r.configs[c].description << " |";
+            for (size_t s : path_shown)
+                md << " " << number(r.cell(c, s).path_rmse) << " |";
+            md << "\n";
         }
         md << "\n";
     }
@@ -543,6 +588,7 @@ std::string render_csv(const quality_report& r) {
         if (m.star >= 0) row(c, spp, "star", m.star);
         row(c, spp, "ns_per_value_pinhole", m.ns_per_value_pinhole);
         row(c, spp, "ns_per_value_camera", m.ns_per_value_camera);
+        if (m.path_rmse >= 0) row(c, spp, "path_rmse_cornell", m.path_rmse);
     }
     for (size_t c = 0; c < r.configs.size(); ++c)
         for (size_t i = 0; i < fs.size(); ++i)

@@ -38,6 +38,8 @@ struct quality_options {
     bool measure_cost = true;    ///< Time the generation (false: ns fields stay 0, no precision).
     uint32_t spectrum_side = 64; ///< Film side of the blue-noise measure.
     std::vector<uint32_t> spectrum_spps{1, 4, 16}; ///< spp of the blue-noise measure.
+    uint32_t path_max_spp = 256;                   ///< The path-traced rows: spp up to this one.
+    uint32_t path_reference_spp = 4096;            ///< Their reference (zero-two, another seed).
     uint32_t error_image_spp = 4;                  ///< spp of the error images (the figure).
     /// Called with the fraction done in [0, 1], possibly from worker threads concurrently.
     std::function<void(double)> progress;
@@ -54,6 +56,9 @@ struct measurement {
     uint32_t l2_pixels = 0, star_pixels = 0; ///< Pixels the discrepancies averaged.
     double ns_per_value_pinhole = 0;         ///< Generation, image only, default ISA, one thread.
     double ns_per_value_camera = 0;          ///< Generation, image + lens + time.
+    /// RMSE of the path-traced Cornell box (render/path_tracer.hpp, film_side^2 pixels) against
+    /// its reference (path_reference_spp of zero-two); -1 above path_max_spp.
+    double path_rmse = -1;
     /// Generation time of one pixel's samples for integrand i: pinhole for the 2D integrands,
     /// camera for the 5D one.
     double ns_per_pixel(size_t integrand) const;

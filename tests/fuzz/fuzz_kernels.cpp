@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Differential fuzz target: a random film, layout, tile, seed and ISA, then a random ray batch
-// and list of draws; every vectorized ISA the CPU has must produce the scalar reference's bits.  A mismatch aborts with the configuration.
+// and list of draws; every vectorized ISA the CPU has must produce the scalar reference's bits.  A
+// mismatch aborts with the configuration.
 #include "strata/engine.hpp"
 
 #include <cstddef>
