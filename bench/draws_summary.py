@@ -43,6 +43,7 @@ def main():
     run = subprocess.run([args.bench, f"--benchmark_filter={pattern}",
                           f"--benchmark_repetitions={args.repetitions}",
                           "--benchmark_report_aggregates_only=true",
+                          "--benchmark_enable_random_interleaving=true",
                           f"--benchmark_min_time={args.min_time}", "--benchmark_format=json"],
                          capture_output=True, text=True, check=True)
     data = json.loads(run.stdout)
@@ -50,13 +51,18 @@ def main():
     for b in data["benchmarks"]:
         if b.get("aggregate_name") == "median":
             median[b["run_name"]] = b["items_per_second"]
+    # The sampler table's order, as the suite registers them.
+    listed = subprocess.run([args.bench, "--benchmark_list_tests=true",
+                             f"--benchmark_filter={pattern}"], capture_output=True, text=True,
+                            check=True).stdout.split()
     samplers = []
-    for name in median:
+    for name in listed:
         s = name.split("/")[1]
         if s not in samplers:
             samplers.append(s)
     lines = [f"`python3 bench/draws_summary.py --repetitions {args.repetitions}` on {isa}, one "
-             "thread, medians; every ratio divides two figures of this run.  Film: fill_tile of a "
+             "thread, medians of repetitions interleaved at random with the other benchmarks; every "
+             "ratio divides two figures of this run.  Film: fill_tile of a "
              "256x256 camera film at 16 spp.  Coherent: every pixel of that film at one sample "
              "index, the seven dimensions of one depth (pbrt-v4's 6 + 7k: 1D, 2D, 1D, 2D, 1D) in "
              "one engine::draw.  Scattered: the same rays in a random order with random sample "
