@@ -19,6 +19,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace strata {
 
@@ -499,21 +500,19 @@ void run_batch(std::span<const uint32_t> pixels, std::span<const uint32_t> sampl
 void engine::draw(std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
                   std::span<const draw_request> draws, std::span<float> out,
                   uint32_t threads) const {
-    if (!impl_) used_after_move();
-    const impl& self = *impl_;
-    const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws,
-                                          out.size(), self.implementation->largest);
-    if (values == 0) return;
-    const auto plan = self.draws_for(draws);
-    run_batch(pixels, samples, out.data(), values, threads,
-              [&](dispatch::ray_list rays, float* dst, uint64_t plane) {
-                  self.implementation->draw_float(*plan, rays, dst, plane);
-              });
+    draw_into(pixels, samples, draws, out, threads);
 }
 
 void engine::draw_fixed(std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
                         std::span<const draw_request> draws, std::span<uint32_t> out,
                         uint32_t threads) const {
+    draw_into(pixels, samples, draws, out, threads);
+}
+
+template <class T>
+void engine::draw_into(std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
+                       std::span<const draw_request> draws, std::span<T> out,
+                       uint32_t threads) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
     const uint64_t values = checked_batch(self.film, self.layout, pixels, samples, draws,
@@ -521,8 +520,11 @@ void engine::draw_fixed(std::span<const uint32_t> pixels, std::span<const uint32
     if (values == 0) return;
     const auto plan = self.draws_for(draws);
     run_batch(pixels, samples, out.data(), values, threads,
-              [&](dispatch::ray_list rays, uint32_t* dst, uint64_t plane) {
-                  self.implementation->draw_fixed(*plan, rays, dst, plane);
+              [&](dispatch::ray_list rays, T* dst, uint64_t plane) {
+                  if constexpr (std::is_same_v<T, float>)
+                      self.implementation->draw_float(*plan, rays, dst, plane);
+                  else
+                      self.implementation->draw_fixed(*plan, rays, dst, plane);
               });
 }
 

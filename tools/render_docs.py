@@ -51,18 +51,24 @@ COMPARISONS = [
 ]
 
 
-def render(strata, scene_dir, scene, options, out_png, cache):
-    command = [strata, "render", "--scene", os.path.join(scene_dir, scene + ".json"),
-               "--out", out_png, "--reference-spp", "1024", "--reference-cache", cache] + options
+def json_line(command, script="render_docs.py"):
+    """Run a strata command that prints one JSON line last; exit naming it if it fails."""
     result = subprocess.run(command, capture_output=True, text=True)
     if result.returncode != 0:
-        sys.exit(f"render_docs.py: {' '.join(command)} failed:\n{result.stderr}")
+        sys.exit(f"{script}: {' '.join(command)} failed:\n{result.stderr}")
     return json.loads(result.stdout.strip().splitlines()[-1])
 
 
-def save(fig, path):
+def render(strata, scene_dir, scene, options, out_png, cache):
+    return json_line([strata, "render", "--scene", os.path.join(scene_dir, scene + ".json"),
+                      "--out", out_png, "--reference-spp", "1024", "--reference-cache", cache]
+                     + options)
+
+
+def save(fig, path, dpi=100):
+    """Write a figure under a temporary name, then rename it into place."""
     tmp = f"{path}.tmp-{os.getpid()}.png"
-    fig.savefig(tmp, dpi=100, bbox_inches="tight")
+    fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
     os.replace(tmp, path)
     plt.close(fig)
 

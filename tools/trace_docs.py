@@ -12,13 +12,12 @@ with matplotlib (python3-matplotlib) and writes the tables.  The reference of ea
 zero-two at --reference-spp with a seed no other run uses.
 """
 import argparse
-import json
 import os
-import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from render_docs import json_line, save as save_figure  # noqa: E402
 from safe_write import write_generated, write_text  # noqa: E402
 
 import matplotlib
@@ -35,18 +34,11 @@ CURVE_SPP = [1, 2, 4, 8, 16, 32, 64, 128]
 
 
 def trace(strata, options):
-    command = [strata, "trace", "--threads", "2"] + options
-    result = subprocess.run(command, capture_output=True, text=True)
-    if result.returncode != 0:
-        sys.exit(f"trace_docs.py: {' '.join(command)} failed:\n{result.stderr}")
-    return json.loads(result.stdout.strip().splitlines()[-1])
+    return json_line([strata, "trace", "--threads", "2"] + options, "trace_docs.py")
 
 
 def save(fig, path):
-    tmp = f"{path}.tmp-{os.getpid()}.png"
-    fig.savefig(tmp, dpi=72, bbox_inches="tight")
-    os.replace(tmp, path)
-    plt.close(fig)
+    save_figure(fig, path, dpi=72)
 
 
 def main():

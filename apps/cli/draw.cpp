@@ -144,12 +144,7 @@ int run_draw(const draw_job& job) {
                               {"size", d.size},
                               {"component", c}});
     j["planes"] = planes;
-    j["dtype"] = "float32";
-    j["shape"] = {components, n};
-    j["data_bytes"] = sum.data_bytes;
-    j["data_crc32"] = crc_hex(sum.data_crc);
-    j["file_bytes"] = sum.file_bytes;
-    j["file_crc32"] = crc_hex(sum.file_crc);
+    describe_npy(j, {components, n}, sum);
     const std::string text = apps::json_document(j);
     json.write(text.data(), text.size());
     apps::publish({&data.file(), &json});

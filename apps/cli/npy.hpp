@@ -61,13 +61,24 @@ struct ray_columns {
 /// wrong (not an .npy, another dtype or shape, a value out of range and its row, a short file).
 ray_columns read_rays_npy(const std::string& path, uint64_t max_rows, std::string_view option);
 
+/// The CRC-32 as the sidecar writes it: eight lower-case hex digits.
+std::string crc_hex(uint32_t crc);
+
+/// The sidecar's description of its .npy: dtype float32, the shape, the sizes and CRC-32s.
+template <class Json>
+void describe_npy(Json& sidecar, const std::vector<uint64_t>& shape, const file_checksum& sum) {
+    sidecar["dtype"] = "float32";
+    sidecar["shape"] = shape;
+    sidecar["data_bytes"] = sum.data_bytes;
+    sidecar["data_crc32"] = crc_hex(sum.data_crc);
+    sidecar["file_bytes"] = sum.file_bytes;
+    sidecar["file_crc32"] = crc_hex(sum.file_crc);
+}
+
 /// CRC-32 (zlib) of `size` bytes continuing `crc` (start with 0).
 uint32_t crc32_of(uint32_t crc, const void* data, uint64_t size);
 
 /// The CRC-32 of A followed by B from their CRC-32s and B's length (zlib's crc32_combine).
 uint32_t crc32_after(uint32_t crc_a, uint32_t crc_b, uint64_t bytes_b);
-
-/// The CRC-32 as the sidecar writes it: eight lower-case hex digits.
-std::string crc_hex(uint32_t crc);
 
 } // namespace strata::cli

@@ -107,12 +107,7 @@ int run_points(const points_job& job) {
     j["scramble"] = job.scramble;
     j["seed"] = job.seed;
     if (job.scramble_seed) j["scramble_seed"] = *job.scramble_seed;
-    j["dtype"] = "float32";
-    j["shape"] = {count, dims};
-    j["data_bytes"] = sum.data_bytes;
-    j["data_crc32"] = crc_hex(sum.data_crc);
-    j["file_bytes"] = sum.file_bytes;
-    j["file_crc32"] = crc_hex(sum.file_crc);
+    describe_npy(j, {count, dims}, sum);
     const std::string text = apps::json_document(j);
     json.write(text.data(), text.size());
     apps::publish({&data.file(), &json});

@@ -147,6 +147,36 @@ void run_interruptibly(uint64_t values, bool caller_output, uint64_t inline_valu
     if (failure) std::rethrow_exception(failure);
 }
 
+/// The array a call fills: a new one of `shape`, or `out` once its type, dtype (float32, or
+/// uint32 when `fixed`), shape (`axes` names its axes in the message), contiguity, alignment and
+/// writeability are checked.
+py::array output_array(const py::object& out, bool fixed, const std::vector<py::ssize_t>& shape,
+                       const std::string& axes) {
+    const py::dtype expected = fixed ? py::dtype::of<uint32_t>() : py::dtype::of<float>();
+    if (out.is_none()) return py::array(expected, shape);
+    if (!py::isinstance<py::array>(out))
+        throw py::type_error("out must be a numpy.ndarray or None");
+    py::array target = out.cast<py::array>();
+    if (!target.dtype().equal(expected))
+        throw py::type_error("out must have dtype " + std::string(py::str(py::handle(expected))) +
+                             ", got " + std::string(py::str(py::handle(target.dtype()))));
+    bool same = target.ndim() == static_cast<py::ssize_t>(shape.size());
+    for (size_t i = 0; same && i < shape.size(); ++i)
+        same = target.shape(static_cast<py::ssize_t>(i)) == shape[i];
+    if (!same) {
+        std::string want = "(", got = "(";
+        for (size_t i = 0; i < shape.size(); ++i)
+            want += std::to_string(shape[i]) + (i + 1 < shape.size() ? ", " : ")");
+        for (py::ssize_t i = 0; i < target.ndim(); ++i)
+            got += std::to_string(target.shape(i)) + (i + 1 < target.ndim() ? ", " : "");
+        throw py::value_error("out must have shape " + want + " " + axes + ", got " + got + ")");
+    }
+    if (!(target.flags() & py::array::c_style) || !target.writeable() ||
+        (reinterpret_cast<uintptr_t>(target.data()) % 4) != 0)
+        throw py::value_error("out must be C-contiguous, aligned and writeable");
+    return target;
+}
+
 /// A film and its engine (a strata.Film).
 class film {
   public:
@@ -221,38 +251,7 @@ class film {
         const auto& layout = engine_.layout();
         const std::vector<py::ssize_t> shape{count, f.width, layout.spp,
                                              static_cast<py::ssize_t>(layout.columns.size())};
-        py::array target;
-        if (out.is_none()) {
-            target = fixed ? py::array(py::dtype::of<uint32_t>(), shape)
-                           : py::array(py::dtype::of<float>(), shape);
-        } else {
-            if (!py::isinstance<py::array>(out))
-                throw py::type_error("out must be a numpy.ndarray or None");
-            target = out.cast<py::array>();
-            const py::dtype expected = fixed ? py::dtype::of<uint32_t>() : py::dtype::of<float>();
-            if (!target.dtype().equal(expected))
-                throw py::type_error("out must have dtype " +
-                                     std::string(py::str(py::handle(expected))) + ", got " +
-                                     std::string(py::str(py::handle(target.dtype()))));
-            bool same = target.ndim() == 4;
-            for (int i = 0; same && i < 4; ++i)
-                same = target.shape(i) == shape[i];
-            if (!same) {
-                std::string want = "(", got = "(";
-                for (size_t i = 0; i < shape.size(); ++i)
-                    want += std::to_string(shape[i]) + (i + 1 < shape.size() ? ", " : ")");
-                for (py::ssize_t i = 0; i < target.ndim(); ++i)
-                    got += std::to_string(target.shape(i)) + (i + 1 < target.ndim() ? ", " : "");
-                throw py::value_error("out must have shape " + want +
-                                      " (rows, width, spp, "
-                                      "columns), got " +
-                                      got + ")");
-            }
-            const int flags = py::array::c_style;
-            if (!(target.flags() & flags) || !target.writeable() ||
-                (reinterpret_cast<uintptr_t>(target.data()) % 4) != 0)
-                throw py::value_error("out must be C-contiguous, aligned and writeable");
-        }
+        py::array target = output_array(out, fixed, shape, "(rows, width, spp, columns)");
         const size_t values = static_cast<size_t>(target.size());
         void* data = target.mutable_data();
         run_interruptibly(
@@ -289,23 +288,7 @@ class film {
                                   std::to_string(px.size()) + " and " + std::to_string(sx.size()));
         const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(size),
                                              static_cast<py::ssize_t>(px.size())};
-        py::array target = fixed ? py::array(py::dtype::of<uint32_t>(), shape)
-                                 : py::array(py::dtype::of<float>(), shape);
-        if (!out.is_none()) {
-            if (!py::isinstance<py::array>(out))
-                throw py::type_error("out must be a numpy.ndarray or None");
-            target = out.cast<py::array>();
-            const py::dtype expected = fixed ? py::dtype::of<uint32_t>() : py::dtype::of<float>();
-            if (!target.dtype().equal(expected))
-                throw py::type_error("out must have dtype " +
-                                     std::string(py::str(py::handle(expected))) + ", got " +
-                                     std::string(py::str(py::handle(target.dtype()))));
-            if (target.ndim() != 2 || target.shape(0) != shape[0] || target.shape(1) != shape[1])
-                throw py::value_error("out must have shape (" + std::to_string(size) + ", " +
-                                      std::to_string(px.size()) + ") (size, rays)");
-            if (!(target.flags() & py::array::c_style) || !target.writeable())
-                throw py::value_error("out must be C-contiguous and writeable");
-        }
+        py::array target = output_array(out, fixed, shape, "(size, rays)");
         const std::vector<strata::draw_request> draws{{dimension, size}};
         const size_t values = static_cast<size_t>(target.size());
         void* data = target.mutable_data();

@@ -157,6 +157,11 @@ class engine {
     void generate(const generate_options& options, const tile_consumer& consumer) const;
 
   private:
+    /// draw() and draw_fixed(): the checks, then the fill of `out`'s type.
+    template <class T>
+    void draw_into(std::span<const uint32_t> pixels, std::span<const uint32_t> samples,
+                   std::span<const draw_request> draws, std::span<T> out, uint32_t threads) const;
+
     struct impl;
     std::unique_ptr<impl> impl_;
 };
