@@ -92,21 +92,30 @@ uint32_t xor_scramble(uint64_t seed, uint32_t dimension) noexcept {
 
 namespace {
 
-/// Every prime below 2^20: the public table is its part below 131072, the halton family's draws
-/// read the rest (reference::prime_at).
+/// Every prime below `limit` (the sieve of Eratosthenes).
+std::vector<uint32_t> primes_below(uint32_t limit) {
+    std::vector<bool> composite(limit, false);
+    std::vector<uint32_t> primes;
+    for (uint32_t n = 2; n < limit; ++n) {
+        if (composite[n]) continue;
+        primes.push_back(n);
+        for (uint64_t m = uint64_t{n} * n; m < limit; m += n)
+            composite[m] = true;
+    }
+    return primes;
+}
+
+/// The public table: every prime below 131072.
 const std::vector<uint32_t>& prime_table() {
-    static const std::vector<uint32_t> table = [] {
-        constexpr uint32_t limit = 1u << 20;
-        std::vector<bool> composite(limit, false);
-        std::vector<uint32_t> primes;
-        for (uint32_t n = 2; n < limit; ++n) {
-            if (composite[n]) continue;
-            primes.push_back(n);
-            for (uint64_t m = uint64_t{n} * n; m < limit; m += n)
-                composite[m] = true;
-        }
-        return primes;
-    }();
+    static const std::vector<uint32_t> table = primes_below(131072);
+    return table;
+}
+
+/// Every prime below 2^20, for the halton family's draws past the public table
+/// (reference::prime_at).  Sieved on first use only: a film never needs it, and the sieve costs
+/// about 30 million instructions.
+const std::vector<uint32_t>& draw_prime_table() {
+    static const std::vector<uint32_t> table = primes_below(1u << 20);
     return table;
 }
 
@@ -154,10 +163,7 @@ class fraction_digits {
 } // namespace
 
 uint32_t prime_count() noexcept {
-    static const auto count = static_cast<uint32_t>(
-        std::lower_bound(prime_table().begin(), prime_table().end(), 131072u) -
-        prime_table().begin());
-    return count;
+    return static_cast<uint32_t>(prime_table().size());
 }
 
 uint32_t prime(uint32_t i) {
@@ -169,13 +175,13 @@ uint32_t prime(uint32_t i) {
 
 bool is_table_prime(uint32_t b) noexcept {
     const std::vector<uint32_t>& table = prime_table();
-    return std::binary_search(table.begin(), table.begin() + prime_count(), b);
+    return std::binary_search(table.begin(), table.end(), b);
 }
 
 namespace reference {
 
 uint32_t prime_at(uint32_t i) noexcept {
-    return prime_table()[i];
+    return i < prime_table().size() ? prime_table()[i] : draw_prime_table()[i];
 }
 
 void check_spec(const radical_inverse_spec& spec) {
