@@ -109,6 +109,27 @@ TEST_P(RayBatches, EqualTheReferenceForEverySamplerAndMode) {
             }
 }
 
+TEST_P(RayBatches, SplitFlatIndicesOfWideFilmsExactly) {
+    // The walk splits y * width + x by one multiply-shift division: films wider than 2^16 and of
+    // odd widths, pixels at the ends of rows and at the last one.
+    for (uint32_t width : {65537u, 99991u, 1u << 20}) {
+        film_config f = test::film_of(sampler_kind::random, 2, width, 3);
+        f.seed = 4;
+        const engine e(f, {}, GetParam());
+        batch b;
+        for (uint32_t y = 0; y < 3; ++y)
+            for (uint32_t x : {0u, 1u, width / 2, width - 2, width - 1}) {
+                b.pixels.push_back(y * width + x);
+                b.samples.push_back((x + y) % 2);
+            }
+        const std::vector<draw_request> draws{{0, 2}, {5, 1}};
+        const std::vector<uint32_t> expected = reference_planes(e, b, draws);
+        std::vector<uint32_t> got(expected.size());
+        e.draw_fixed(b.pixels, b.samples, draws, got);
+        ASSERT_EQ(got, expected) << GetParam() << " width " << width;
+    }
+}
+
 TEST_P(RayBatches, CameraDrawsAreTheFilmsBits) {
     // Every (pixel, sample) of a camera film, drawn at 0 (2D), 2 (2D) and 4 (1D), equals the
     // film's image, lens and time planes as fill_tile_fixed writes them.
