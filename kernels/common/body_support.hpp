@@ -10,6 +10,7 @@
 //   value(film, column, k, s)       per sample: the 32-bit fraction of samples s
 // and optionally
 //   pair_keys / pair                both components of a 2D dimension at once
+//   ray_value(film, column, k, s)   the ray walk's value, where path draws differ
 //   rows(film, column), row_key, finish_key, finish(point, key)
 //                                   a column whose pixel values are one run of a table row,
 //                                   finished by one key (the walk then loads instead of computing)

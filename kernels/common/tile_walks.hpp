@@ -232,6 +232,14 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
     }
 }
 
+/// Whether a body has a value of its own for the ray walk (one that may treat path draws apart).
+template <class Body>
+constexpr bool has_ray_value = requires(const Body& b, const typename Body::film& f,
+                                        const typename Body::column& c,
+                                        const typename Body::pixel_keys& k, vec s) {
+    b.ray_value(f, c, k, s);
+};
+
 /// A list of rays, in blocks of 256: first each vector's pixels (the flat indices split by one
 /// exact division), pixel keys and samples, lanes rays per vector; then one column (or 2D pair)
 /// after the other over the block's vectors, each lane deriving its keys and its value by the
@@ -302,7 +310,12 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                     }
                 }
                 body.keys(film, cx, pixel[b], kx);
-                store<to_float>(rays.out, out_x, body.value(film, cx, kx, samples[b]), count);
+                vec v;
+                if constexpr (has_ray_value<Body>)
+                    v = body.ray_value(film, cx, kx, samples[b]);
+                else
+                    v = body.value(film, cx, kx, samples[b]);
+                store<to_float>(rays.out, out_x, v, count);
             }
             if (pair) ++c;
         }
