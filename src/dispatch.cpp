@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dispatch.hpp"
 
-#include "divisor.hpp"
-
 #include "kernels/kernels.hpp"
 #include "strata/convert.hpp"
 
@@ -113,11 +111,8 @@ using rays_fn = void (*)(const kernels::kernel_plan&, const kernels::kernel_rays
 template <rays_fn Kernel, class T>
 void kernel_draw(const prepared_draws& draws, ray_list rays, T* out, uint64_t plane_size) {
     if (!draws.vectorized()) return scalar_draw(draws, rays, out, plane_size);
-    const uint32_t width = draws.reference().film.width;
-    const kernels::kernel_rays list{
-        rays.pixels, rays.samples,
-        rays.count,  width == 1 ? kernels::divisor{1, 0, 0, 0, 0} : make_divisor(width),
-        out,         plane_size};
+    const kernels::kernel_rays list{rays.pixels,   rays.samples, rays.count,
+                                    draws.width(), out,          plane_size};
     Kernel(draws.kernel(), list);
 }
 

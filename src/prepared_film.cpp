@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "prepared_film.hpp"
 
+#include "divisor.hpp"
+
 #include <string>
 
 namespace strata {
@@ -65,7 +67,9 @@ std::vector<samplers::placed_column> draw_columns(std::span<const draw_request> 
 }
 
 prepared_draws::prepared_draws(const prepared_film& film, std::span<const draw_request> draws)
-    : film_(film), kernel_(film.reference(), draw_columns(draws)) {
+    : film_(film), kernel_(film.reference(), draw_columns(draws)),
+      width_(film.reference().film.width == 1 ? kernels::divisor{1, 0, 0, 0, 0}
+                                              : make_divisor(film.reference().film.width)) {
     prepare_kernel(kernel_, film.reference());
 }
 

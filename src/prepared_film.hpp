@@ -58,6 +58,9 @@ class prepared_draws {
     const std::vector<samplers::placed_column>& columns() const noexcept {
         return kernel_.columns();
     }
+    /// Division by the film's width, for the kernels' split of flat pixel indices (base 1: a
+    /// film one pixel wide, whose indices are rows).
+    const kernels::divisor& width() const noexcept { return width_; }
     /// Whether the vectorized kernels implement these draws (else the reference computes them).
     bool vectorized() const noexcept { return kernel_.vectorized(); }
     /// Why not, when not vectorized(); "" otherwise.
@@ -66,6 +69,7 @@ class prepared_draws {
   private:
     const prepared_film& film_;
     samplers::kernel_builder kernel_;
+    kernels::divisor width_;
 };
 
 } // namespace strata

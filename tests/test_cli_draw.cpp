@@ -67,9 +67,10 @@ TEST_F(CliDraw, DrawWritesTheEnginesDrawsForARayFile) {
     }
 }
 
-TEST_F(CliDraw, DrawsCoherentAndScatteredQueuesHoldEveryPixel) {
-    // The coherent queue is every pixel in order at one sample: its depth-0 draws are the
-    // engine's for those rays.  The scattered queue holds every pixel once.
+TEST_F(CliDraw, DrawsCoherentAndScatteredQueues) {
+    // The coherent queue is every pixel in order at one sample: its depth-1 draws are the
+    // engine's for those rays.  The scattered queue has the same shape and other rays: a random
+    // order of the pixels at random samples, so its planes are not the coherent queue's.
     std::vector<uint64_t> shape;
     const std::vector<float> coherent =
         produce("draw --width 16 --height 8 --spp 4 --sample 3 --depth 1", "c.npy", shape);
@@ -86,8 +87,12 @@ TEST_F(CliDraw, DrawsCoherentAndScatteredQueuesHoldEveryPixel) {
            std::vector<strata::draw_request>{{13, 1}, {14, 2}, {16, 1}, {17, 2}, {19, 1}},
            expected);
     EXPECT_EQ(coherent, expected);
-    const result r = run("draw --width 16 --height 8 --queue scattered --out " + path("s.npy"));
-    EXPECT_EQ(r.status, 0) << r.err;
+    const std::vector<float> scattered =
+        produce("draw --width 16 --height 8 --spp 4 --depth 1 --queue scattered", "s.npy", shape);
+    ASSERT_EQ(shape, (std::vector<uint64_t>{7, 128}));
+    EXPECT_NE(scattered, coherent);
+    for (float v : scattered)
+        ASSERT_TRUE(v >= 0.0f && v < 1.0f) << v;
 }
 
 TEST_F(CliDraw, DrawRefusesBadRaysAndOptionsWritingNothing) {
@@ -104,8 +109,8 @@ TEST_F(CliDraw, DrawRefusesBadRaysAndOptionsWritingNothing) {
     };
     const std::string film = "draw --width 8 --height 8 --spp 8 ";
     refused(film + "--rays " + path("negative.npy"), 1, "row 1 has pixel index outside");
-    refused(film + "--rays " + path("far.npy"), 2, "row 1 (pixel 64, sample 0) must have pixel");
-    refused(film + "--rays " + path("sample.npy"), 2, "sample in [0, 7]");
+    refused(film + "--rays " + path("far.npy"), 2, "(rows: pixels[1] must be in [0, 63]");
+    refused(film + "--rays " + path("sample.npy"), 2, "(rows: samples[0] must be in [0, 7]");
     refused(film + "--rays " + path("text.npy"), 1, "is not an .npy file");
     refused(film + "--rays " + path("absent.npy"), 1, "cannot open --rays");
     refused(film + "--draw 65535:2", 2, "--draw's dimension must be in [0, 65534]");

@@ -160,8 +160,7 @@ TEST_P(RayBatches, CameraDrawsAreTheFilmsBits) {
 }
 
 TEST_P(RayBatches, DoNotDependOnOrderSplitOrThreads) {
-    for (sampler_kind kind : {sampler_kind::zero_two, sampler_kind::stratified,
-                              sampler_kind::halton, sampler_kind::zsobol}) {
+    for (sampler_kind kind : all_samplers()) {
         const film_config f = test::film_of(kind, 32, 37, 29);
         const engine e(f, {}, GetParam());
         const batch whole = random_batch(e, 3 * 4096 + 77, 12);

@@ -86,15 +86,6 @@ int run_draw(const draw_job& job) {
     ray_columns rays;
     if (job.rays_file) {
         rays = read_rays_npy(*job.rays_file, max_draw_rays, "--rays");
-        const uint64_t pixels = uint64_t{job.film.width} * job.film.height;
-        for (uint64_t i = 0; i < rays.pixels.size(); ++i)
-            if (rays.pixels[i] >= pixels || rays.samples[i] >= e.layout().spp)
-                throw usage_error("--rays '" + apps::clip_for_message(*job.rays_file) + "': row " +
-                                  std::to_string(i) + " (pixel " + std::to_string(rays.pixels[i]) +
-                                  ", sample " + std::to_string(rays.samples[i]) +
-                                  ") must have pixel in [0, " + std::to_string(pixels - 1) +
-                                  "] (y * width + x) and sample in [0, " +
-                                  std::to_string(e.layout().spp - 1) + "]");
     } else {
         if (job.sample >= e.layout().spp)
             throw usage_error("--sample must be in [0, " + std::to_string(e.layout().spp - 1) +
@@ -116,7 +107,13 @@ int run_draw(const draw_job& job) {
         components += d.size;
     const uint64_t n = rays.pixels.size();
     std::vector<float> values(components * n);
-    e.draw(rays.pixels, rays.samples, job.draws, values, job.threads); // checks every ray first
+    try { // the engine checks every ray before it writes anything
+        e.draw(rays.pixels, rays.samples, job.draws, values, job.threads);
+    } catch (const std::invalid_argument& bad) {
+        if (!job.rays_file) throw; // a generated queue is valid by construction
+        throw usage_error("--rays '" + apps::clip_for_message(*job.rays_file) +
+                          "' (rows: " + bad.what() + ")");
+    }
 
     const std::string sidecar_path = job.out.substr(0, job.out.size() - 4) + ".json";
     refuse_input_as_output("the sidecar", sidecar_path, "name --out differently");

@@ -28,13 +28,16 @@ uint32_t largest(const uint32_t* values, uint64_t count) {
     uint64_t i = 0;
     for (; i + lanes <= count; i += lanes)
         top = xsimd::max(top, vec::load_unaligned(values + i));
+    if (i < count) { // the tail, padded with zeros (which never raise a maximum)
+        alignas(64) uint32_t tail[lanes] = {};
+        std::memcpy(tail, values + i, (count - i) * sizeof(uint32_t));
+        top = xsimd::max(top, vec::load_aligned(tail));
+    }
     alignas(64) uint32_t lanes_top[lanes];
     top.store_aligned(lanes_top);
     uint32_t result = 0;
-    for (uint32_t v : lanes_top)
+    for (uint32_t v : lanes_top) // across the lanes
         result = v > result ? v : result;
-    for (; i < count; ++i)
-        result = values[i] > result ? values[i] : result;
     return result;
 }
 
