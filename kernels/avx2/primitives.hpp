@@ -28,5 +28,15 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t size, vec index, avx2_t
     return _mm256_i32gather_epi32(reinterpret_cast<const int*>(table), index, 4);
 }
 
+/// 16 entries: a vpermd of each half (index bits 0-2), the half chosen by bit 3 (shifted into the
+/// sign bit that blendv reads), so no gather.
+STRATA_INLINE vec lookup16(const uint32_t* table, vec index, avx2_tag) {
+    const __m256i low = _mm256_permutevar8x32_epi32(vec::load_unaligned(table), index);
+    const __m256i high = _mm256_permutevar8x32_epi32(vec::load_unaligned(table + 8), index);
+    const __m256 upper = _mm256_castsi256_ps(_mm256_slli_epi32(index, 28));
+    return _mm256_castps_si256(
+        _mm256_blendv_ps(_mm256_castsi256_ps(low), _mm256_castsi256_ps(high), upper));
+}
+
 } // namespace
 } // namespace strata::kernels::STRATA_KERNEL_NS

@@ -29,6 +29,11 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t size, vec index, avx512
     return _mm512_i32gather_epi32(index, table, 4);
 }
 
+/// vpermd reads the low 4 bits of each index: one instruction.
+STRATA_INLINE vec lookup16(const uint32_t* table, vec index, avx512_tag) {
+    return _mm512_permutexvar_epi32(index, vec::load_unaligned(table));
+}
+
 /// AVX-512 converts with an explicit rounding mode: toward zero is exactly the definition, and
 /// the embedded mode ignores MXCSR, so FTZ/DAZ and the current rounding mode cannot interfere.
 STRATA_INLINE fvec unit_float(vec u, avx512_tag) {

@@ -105,6 +105,16 @@ STRATA_INLINE vec sobol_randomize(vec v, const Column& col) {
     return v;
 }
 
+/// A GF(2)-linear map of an integer, tabulated by nibbles: table j holds the images of
+/// e << 4j for e < 16, so the image of v is the XOR of one 16-entry lookup per nibble of v (an
+/// in-register permutation each, where gathers from a table of every v would be slow).
+STRATA_INLINE vec linear_lookup(const uint32_t* nibble_tables, uint32_t nibbles, vec v) {
+    vec image = lookup16(nibble_tables, v, tag{});
+    for (uint32_t j = 1; j < nibbles; ++j)
+        image ^= lookup16(nibble_tables + 16 * j, v >> (4 * j), tag{});
+    return image;
+}
+
 /// Which of its dimension's samples a lane's value is: s, or s n + k for element k of an array
 /// (reference: sobol_slot).
 STRATA_INLINE vec sobol_sample_of(const column_shape& col, vec s) {

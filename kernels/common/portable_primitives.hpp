@@ -49,6 +49,11 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t, vec index, generic_tag
     return vec::load_aligned(out);
 }
 
+/// table[index & 15] per lane, for a table of 16 entries: only the low 4 bits of an index count.
+STRATA_INLINE vec lookup16(const uint32_t* table, vec index, generic_tag) {
+    return lookup(table, 16, index & vec(15u), generic_tag{});
+}
+
 /// to_unit_float lane by lane: the largest float <= u / 2^32 (reference:
 /// include/strata/convert.hpp).  Clear the bits below the 24 most significant: smear the top bit
 /// down, shift the smear past the 24 bits that stay, and mask.  The conversion of what is left

@@ -64,6 +64,15 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     }
 }
 
+/// Whether a body reads the pixel key (pixel_lanes::key); the Sobol' samplers place samples by
+/// coordinates only and say so (`static constexpr bool reads_pixel_key = false`), which spares
+/// the walks two hashes per pixel (the ray walk: per ray).
+template <class Body>
+constexpr bool reads_pixel_key = [] {
+    if constexpr (requires { Body::reads_pixel_key; }) return Body::reads_pixel_key;
+    return true;
+}();
+
 /// Whether a body computes both components of a 2D dimension at once.
 template <class Body>
 constexpr bool has_pair = requires(const Body& b, const typename Body::film& f,
@@ -129,7 +138,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
         const uint32_t used_batches = (count + lanes - 1) / lanes;
         for (uint32_t b = 0; b < used_batches; ++b) { // lanes past the tile: never stored
             const vec px = x0 + local_x, py = y0 + local_y;
-            pixel[b] = {absorb(absorb(seed, px), py), px, py};
+            pixel[b] = {reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u), px, py};
             local_x += vec(step_x);
             local_y += vec(step_y);
             const mask wrap = local_x >= width_v;
@@ -282,7 +291,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             }
             const vec py = single_column ? flat : divide(flat, width);
             const vec px = flat - py * width_v;
-            pixel[b] = {absorb(absorb(seed, px), py), px, py};
+            pixel[b] = {reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u), px, py};
         }
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data cx = columns[c];

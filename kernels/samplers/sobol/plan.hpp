@@ -11,15 +11,21 @@ namespace strata::kernels::sobol {
 
 struct film : film_shape {};
 
+/// A GF(2)-linear part of a column's value, as nibble tables (see linear_lookup).
+struct linear_part {
+    const uint32_t* tables{}; ///< 16 entries per nibble.
+    uint32_t nibbles{};       ///< At least 1.
+};
+
 struct column : column_shape {
-    /// The column's unscrambled value is sobol_x[px] ^ sobol_y[py] ^ sobol_f[f] (the Sobol'
-    /// value is linear over GF(2) in the pixel and the sample; image columns are stored shifted
-    /// to their offset inside the pixel).  width, height and spp x n entries.
-    const uint32_t* sobol_x{};
-    const uint32_t* sobol_y{}; ///< See sobol_x.
-    const uint32_t* sobol_f{}; ///< See sobol_x.
-    uint32_t scramble_seed{};  ///< The column's scramble seed.
-    uint32_t sample_bits{};    ///< log2 of spp x n, the dimension's samples.
+    /// The column's unscrambled value is the XOR of three GF(2)-linear parts, of px, py and f
+    /// (the Sobol' value is linear over GF(2) in the pixel and the sample; image columns are
+    /// stored shifted to their offset inside the pixel).
+    linear_part pixel_x{};
+    linear_part pixel_y{};    ///< See pixel_x.
+    linear_part sample{};     ///< See pixel_x; of f = s x n + k, below 2^sample_bits.
+    uint32_t scramble_seed{}; ///< The column's scramble seed.
+    uint32_t sample_bits{};   ///< log2 of spp x n, the dimension's samples.
 };
 
 /// The randomizer of every dimension (randomize owen has none: it runs on the reference).

@@ -59,6 +59,7 @@ struct zsobol_body {
         slot_count = 5
     };
     using pixel_keys = key_slots<slot_count>;
+    static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr bool permuted = Policy::permuted;
     static constexpr sobol_randomizer R = Policy::randomizer;
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,

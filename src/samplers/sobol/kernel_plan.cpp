@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// sobol: three tables per Sobol' dimension, from the reference's own index, which is linear:
-// index(px, py, f) = index(px, 0, 0) ^ index(0, py, 0) ^ index(0, 0, f).
+// sobol: three linear parts per Sobol' dimension, from the reference's own index, which is
+// linear: index(px, py, f) = index(px, 0, 0) ^ index(0, py, 0) ^ index(0, 0, f), and each part
+// is linear in its argument's bits, so it is tabulated by nibbles.
 #include "samplers/kernel_builder.hpp"
 #include "samplers/sobol/family.hpp"
 
@@ -17,19 +18,30 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
         k.sample_bits = reference::sobol_slot(film.layout.spp, col, 0).bits;
         const uint32_t dim = sobol_dimension_of(col);
         const uint32_t shift = col.kind == dimension_kind::image ? p.extent_bits : 0;
-        auto table = [&](uint64_t part, uint64_t size, auto index_of) {
-            return builder.shared_table(uint64_t{dim} << 20 | part, size, [&](uint64_t i) {
-                return reference::sobol_unscrambled(index_of(i), dim) << shift;
-            });
+        // Part `part` over arguments below `end`: the images of e << 4j for every nibble j of
+        // end - 1; entries whose argument reaches `end` are never read (every nibble of an
+        // argument below end, alone, is below end) and stay 0.
+        auto part = [&](uint64_t part_key, uint64_t end, auto index_of) {
+            uint32_t nibbles = 1;
+            while (nibbles < 16 && (end - 1) >> (4 * nibbles) != 0)
+                ++nibbles;
+            const uint32_t* tables = builder.shared_table(
+                uint64_t{dim} << 20 | part_key, 16 * uint64_t{nibbles}, [&](uint64_t i) {
+                    const uint64_t argument = (i % 16) << (4 * (i / 16));
+                    return argument < end
+                               ? reference::sobol_unscrambled(index_of(argument), dim) << shift
+                               : 0u;
+                });
+            return kernels::sobol::linear_part{tables, nibbles};
         };
-        k.sobol_x = table(1, film.film.width, [&](uint64_t px) {
+        k.pixel_x = part(1, film.film.width, [&](uint64_t px) {
             return p.grid.index(static_cast<uint32_t>(px), 0, 0);
         });
-        k.sobol_y = table(2, film.film.height, [&](uint64_t py) {
+        k.pixel_y = part(2, film.film.height, [&](uint64_t py) {
             return p.grid.index(0, static_cast<uint32_t>(py), 0);
         });
-        k.sobol_f = table(k.sample_bits + 3, uint64_t{1} << k.sample_bits,
-                          [&](uint64_t f) { return p.grid.index(0, 0, f); });
+        k.sample = part(k.sample_bits + 3, uint64_t{1} << k.sample_bits,
+                        [&](uint64_t f) { return p.grid.index(0, 0, f); });
         columns.push_back(k);
     }
     builder.publish(kernels::sobol::film{builder.film_shape()}, std::move(columns));
