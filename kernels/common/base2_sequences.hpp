@@ -35,11 +35,12 @@ STRATA_INLINE vec fast_owen_reversed(vec v, vec seed) {
     return v;
 }
 
-/// The nested shuffle of [0, n), n a power of two (reference: nested_shuffle): the Laine-Karras
-/// hash of the k-bit reversed index, reversed back.  Up to 2^16 only the products' low 16 bits
-/// reach the result, so 16-bit multiplies (one micro-op each, against two for 32-bit lanes) give
-/// the same bits.
-STRATA_INLINE vec nested_shuffle(vec index, uint32_t n, vec seed) {
+/// The nested shuffle of [0, n), n a power of two (reference: nested_shuffle), bit-reversed over
+/// 32 bits: the Laine-Karras hash of the k-bit reversed index, its low k bits moved to the top.
+/// Reversed, the shuffled index is its own van der Corput point, so a first component needs no
+/// reversal back.  Up to 2^16 only the products' low 16 bits reach the result, so 16-bit
+/// multiplies (one micro-op each, against two for 32-bit lanes) give the same bits.
+STRATA_INLINE vec nested_shuffle_reversed(vec index, uint32_t n, vec seed) {
     if (n == 1) return vec(0u);
     const int shift = 32 - __builtin_ctz(n);
     vec v = reverse_bits(index, tag{}) >> shift;
@@ -57,7 +58,13 @@ STRATA_INLINE vec nested_shuffle(vec index, uint32_t n, vec seed) {
         v ^= v * vec(0x05526c56u);
         v ^= v * vec(0x53a22864u);
     }
-    return reverse_bits(v & vec(n - 1), tag{}) >> shift;
+    return v << shift;
+}
+
+/// The nested shuffle itself: the reversal of the above, back to k bits.
+STRATA_INLINE vec nested_shuffle(vec index, uint32_t n, vec seed) {
+    if (n == 1) return vec(0u);
+    return reverse_bits(nested_shuffle_reversed(index, n, seed), tag{});
 }
 
 /// The fast Owen scramble of a Sobol' value (reference: fast_owen in src/reference/sobol.hpp):

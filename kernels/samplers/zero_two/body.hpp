@@ -81,7 +81,7 @@ struct zero_two_body {
     /// The block (sample) a shuffled slot takes: a table row's entry, or the hash permutation.
     template <class K>
     STRATA_INLINE static vec block_of(const film& plan, const column& col, const K& k, vec s) {
-        if (col.path) return nested_shuffle(s, plan.spp, k[shuffle_keys]);
+        if (col.path) return nested_shuffle(s, plan.spp, k[shuffle_keys]); // (see point_of)
         return small_blocks(plan)
                    ? small_shuffle_entry(col.sample_slots, plan.spp, k[shuffle_keys], s)
                    : permute(s, plan.spp, keys_at(k, shuffle_keys));
@@ -122,9 +122,24 @@ struct zero_two_body {
         if (small_index_space(plan, col)) return lookup(first_points.sobol, 16, index, tag{});
         return sobol2(index);
     }
+    /// A shuffled path draw's sample, bit-reversed (nested_shuffle_reversed): its first
+    /// component's point as it stands.
+    STRATA_INLINE static bool reversed_path(const film& plan, const column& col) {
+        return col.path && shuffles(plan, col);
+    }
+    template <class K>
+    STRATA_INLINE static vec reversed_block(const film& plan, const K& k, vec s) {
+        return nested_shuffle_reversed(s, plan.spp, k[shuffle_keys]);
+    }
     /// The unscrambled point of a column's samples s.
     template <class K>
     STRATA_INLINE static vec point_of(const film& plan, const column& col, const K& k, vec s) {
+        if (reversed_path(plan, col)) {
+            const vec reversed = reversed_block(plan, k, s);
+            return (col.two_d && col.component == 1)
+                       ? second(plan, col, reverse_bits(reversed, tag{}))
+                       : reversed;
+        }
         if (tabulated(plan, col))
             return small_shuffle_entry(col.shuffled_points, plan.spp, k[shuffle_keys], s);
         const vec index = index_of(plan, col, k, s);
@@ -155,7 +170,10 @@ struct zero_two_body {
     template <class K, class S>
     STRATA_INLINE void pair(const film& plan, const column& cx, const column& cy, const K& kx,
                             const K& ky, S s, vec& x, vec& y) const {
-        if (tabulated(plan, cx) || (!shuffles(plan, cx) && cx.array_size == 1)) {
+        if (reversed_path(plan, cx)) {
+            x = reversed_block(plan, kx, vec(s));
+            y = second(plan, cy, reverse_bits(x, tag{}));
+        } else if (tabulated(plan, cx) || (!shuffles(plan, cx) && cx.array_size == 1)) {
             // Tables or in-register points: each component reads its own, by the same row.
             x = point_of(plan, cx, kx, s);
             y = point_of(plan, cy, kx, s);
