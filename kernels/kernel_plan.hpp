@@ -26,6 +26,7 @@ struct column_shape {
     uint32_t is_array;     ///< 1 for array columns.
     uint32_t two_d;        ///< 1 for components of 2D dimensions.
     uint32_t column_index; ///< Its position: the layout's index, or a draw's dimension + component.
+    uint32_t path;         ///< 1 for a path draw (a dimension past the camera's; never a film's).
 };
 
 /// What every kernel body may read of the film (its family's film data starts with it).

@@ -249,6 +249,16 @@ constexpr bool has_ray_value = requires(const Body& b, const typename Body::film
     b.ray_value(f, c, k, s);
 };
 
+/// Whether a body has a path form: values of path draws (column_shape::path) straight from the
+/// pixel, for the ray walk, which then runs a loop of its own for those columns.
+template <class Body>
+constexpr bool has_path_form = requires(const Body& b, const typename Body::film& f,
+                                        const typename Body::column& c, const pixel_lanes& p, vec s,
+                                        vec& out) {
+    b.path_value(f, c, p, s);
+    b.path_pair(f, c, c, p, s, out, out);
+};
+
 /// A list of rays, in blocks of 256: first each vector's pixels (the flat indices split by one
 /// exact division), pixel keys and samples, lanes rays per vector; then one column (or 2D pair)
 /// after the other over the block's vectors, each lane deriving its keys and its value by the
@@ -300,11 +310,35 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             const column_data cy = columns[pair ? c + 1 : c];
             uint64_t out_x = c * rays.plane_size + block_first;
             uint64_t out_y = (pair ? c + 1 : c) * rays.plane_size + block_first;
+            auto count_of = [&](uint32_t b) {
+                return in_block - b * lanes < static_cast<uint32_t>(lanes)
+                           ? in_block - b * lanes
+                           : static_cast<uint32_t>(lanes);
+            };
+            if constexpr (has_path_form<Body>) {
+                if (cx.path) { // straight-line code: one loop per shape, no column choice inside
+                    if (pair) {
+#pragma GCC unroll 1
+                        for (uint32_t b = 0; b < used; ++b, out_x += lanes, out_y += lanes) {
+                            vec x, y;
+                            body.path_pair(film, cx, cy, pixel[b], samples[b], x, y);
+                            store<to_float>(rays.out, out_x, x, count_of(b));
+                            store<to_float>(rays.out, out_y, y, count_of(b));
+                        }
+                    } else {
+#pragma GCC unroll 1
+                        for (uint32_t b = 0; b < used; ++b, out_x += lanes)
+                            store<to_float>(rays.out, out_x,
+                                            body.path_value(film, cx, pixel[b], samples[b]),
+                                            count_of(b));
+                    }
+                    if (pair) ++c;
+                    continue;
+                }
+            }
 #pragma GCC unroll 1
             for (uint32_t b = 0; b < used; ++b, out_x += lanes, out_y += lanes) {
-                const uint32_t count = in_block - b * lanes < static_cast<uint32_t>(lanes)
-                                           ? in_block - b * lanes
-                                           : static_cast<uint32_t>(lanes);
+                const uint32_t count = count_of(b);
                 keys kx, ky;
                 for (int i = 0; i < keys::count; ++i)
                     kx.v[i] = ky.v[i] = vec(0u);

@@ -45,10 +45,6 @@ struct zero_two_body {
                                          pixel_keys& k) {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         if (!shuffles(plan, col)) return dim_key;
-        if (col.path) {
-            k.v[shuffle_keys] = dim_key; // the nested shuffle's seed (plan.hpp: path draws)
-            return dim_key;
-        }
         const vec shuffle_key = absorb(dim_key, purpose_shuffle);
         if (small_blocks(plan))
             k.v[shuffle_keys] = small_shuffle_offset(shuffle_key, plan.spp);
@@ -63,9 +59,7 @@ struct zero_two_body {
         if (!scrambled) return;
         const vec dim_key = shared_keys(plan, col, pixel.key, k);
         k.v[scramble_key] =
-            col.path && col.component == 0
-                ? dim_key * vec(kernels::zero_two::path_scramble_x_multiplier)
-                : absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
+            absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
     }
     /// Keys of both components of a 2D dimension for pair(): the components share the dimension
     /// key and the shuffle, so only the scrambles are derived twice (pair() reads only the scramble
@@ -74,14 +68,12 @@ struct zero_two_body {
                                  pixel_keys& kx, pixel_keys& ky) const {
         if (!scrambled) return;
         const vec dim_key = shared_keys(plan, cx, pixel.key, kx);
-        kx.v[scramble_key] = cx.path ? dim_key * vec(kernels::zero_two::path_scramble_x_multiplier)
-                                     : absorb(dim_key, purpose_scramble_x);
+        kx.v[scramble_key] = absorb(dim_key, purpose_scramble_x);
         ky.v[scramble_key] = absorb(dim_key, purpose_scramble_y);
     }
     /// The block (sample) a shuffled slot takes: a table row's entry, or the hash permutation.
     template <class K>
     STRATA_INLINE static vec block_of(const film& plan, const column& col, const K& k, vec s) {
-        if (col.path) return nested_shuffle(s, plan.spp, k[shuffle_keys]); // (see point_of)
         return small_blocks(plan)
                    ? small_shuffle_entry(col.sample_slots, plan.spp, k[shuffle_keys], s)
                    : permute(s, plan.spp, keys_at(k, shuffle_keys));
@@ -89,7 +81,7 @@ struct zero_two_body {
     /// The same for a run of one pixel's samples: a table row's run is one load.
     STRATA_INLINE static vec block_of(const film& plan, const column& col, const broadcast_keys& k,
                                       sample_run s) {
-        if (small_blocks(plan) && !col.path)
+        if (small_blocks(plan))
             return vec::load_unaligned(col.sample_slots + k.scalar(shuffle_keys) + s.first);
         return block_of(plan, col, k, vec(s));
     }
@@ -112,7 +104,7 @@ struct zero_two_body {
     }
     /// Camera dimensions shuffled by a table row read their points from the row's entries.
     STRATA_INLINE static bool tabulated(const film& plan, const column& col) {
-        return shuffles(plan, col) && small_blocks(plan) && col.array_size == 1 && !col.path;
+        return shuffles(plan, col) && small_blocks(plan) && col.array_size == 1;
     }
     STRATA_INLINE static vec first(const film& plan, const column& col, vec index) {
         if (small_index_space(plan, col)) return lookup(first_points.vdc, 16, index, tag{});
@@ -122,24 +114,9 @@ struct zero_two_body {
         if (small_index_space(plan, col)) return lookup(first_points.sobol, 16, index, tag{});
         return sobol2(index);
     }
-    /// A shuffled path draw's sample, bit-reversed (nested_shuffle_reversed): its first
-    /// component's point as it stands.
-    STRATA_INLINE static bool reversed_path(const film& plan, const column& col) {
-        return col.path && shuffles(plan, col);
-    }
-    template <class K>
-    STRATA_INLINE static vec reversed_block(const film& plan, const K& k, vec s) {
-        return nested_shuffle_reversed(s, plan.spp, k[shuffle_keys]);
-    }
     /// The unscrambled point of a column's samples s.
     template <class K>
     STRATA_INLINE static vec point_of(const film& plan, const column& col, const K& k, vec s) {
-        if (reversed_path(plan, col)) {
-            const vec reversed = reversed_block(plan, k, s);
-            return (col.two_d && col.component == 1)
-                       ? second(plan, col, reverse_bits(reversed, tag{}))
-                       : reversed;
-        }
         if (tabulated(plan, col))
             return small_shuffle_entry(col.shuffled_points, plan.spp, k[shuffle_keys], s);
         const vec index = index_of(plan, col, k, s);
@@ -170,10 +147,7 @@ struct zero_two_body {
     template <class K, class S>
     STRATA_INLINE void pair(const film& plan, const column& cx, const column& cy, const K& kx,
                             const K& ky, S s, vec& x, vec& y) const {
-        if (reversed_path(plan, cx)) {
-            x = reversed_block(plan, kx, vec(s));
-            y = second(plan, cy, reverse_bits(x, tag{}));
-        } else if (tabulated(plan, cx) || (!shuffles(plan, cx) && cx.array_size == 1)) {
+        if (tabulated(plan, cx) || (!shuffles(plan, cx) && cx.array_size == 1)) {
             // Tables or in-register points: each component reads its own, by the same row.
             x = point_of(plan, cx, kx, s);
             y = point_of(plan, cy, kx, s);
@@ -186,6 +160,46 @@ struct zero_two_body {
             x = scramble(x, kx[scramble_key]);
             y = scramble(y, ky[scramble_key]);
         }
+    }
+    /// Path draws (plan.hpp: one dimension key per draw, the nested shuffle), for the ray walk's
+    /// path form: straight-line code without the film columns' choices.  Shuffled, the sample is
+    /// kept bit-reversed (nested_shuffle_reversed), which is its first component's point itself.
+    STRATA_INLINE static vec path_dimension_key(const column& col, const pixel_lanes& pixel) {
+        return absorb(pixel.key, col.dimension_id);
+    }
+    STRATA_INLINE static vec path_first(const film& plan, const column& col, vec dim_key, vec s) {
+        if constexpr (shuffled) return nested_shuffle_reversed(s, plan.spp, dim_key);
+        return first(plan, col, s);
+    }
+    STRATA_INLINE static vec path_second(const film& plan, const column& col, vec first_point,
+                                         vec s) {
+        if constexpr (shuffled) return second(plan, col, reverse_bits(first_point, tag{}));
+        return second(plan, col, s);
+    }
+    STRATA_INLINE static vec path_scramble_x(vec dim_key) {
+        return dim_key * vec(kernels::zero_two::path_scramble_x_multiplier);
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const pixel_lanes& pixel,
+                                 vec s) const {
+        if constexpr (!scrambled)
+            return col.component == 1 ? second(plan, col, s) : first(plan, col, s);
+        const vec dim_key = path_dimension_key(col, pixel);
+        const vec x = path_first(plan, col, dim_key, s);
+        if (col.component == 1)
+            return scramble(path_second(plan, col, x, s), absorb(dim_key, purpose_scramble_y));
+        return scramble(x, path_scramble_x(dim_key));
+    }
+    STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
+                                 const pixel_lanes& pixel, vec s, vec& x, vec& y) const {
+        if constexpr (!scrambled) {
+            x = first(plan, cx, s);
+            y = second(plan, cy, s);
+            return;
+        }
+        const vec dim_key = path_dimension_key(cx, pixel);
+        const vec first_point = path_first(plan, cx, dim_key, s);
+        y = scramble(path_second(plan, cy, first_point, s), absorb(dim_key, purpose_scramble_y));
+        x = scramble(first_point, path_scramble_x(dim_key));
     }
     /// The walk's row form: a camera column shuffled by a table row takes its points from the
     /// row (offset in shuffle_keys), an unshuffled one with at most 16 samples from the first

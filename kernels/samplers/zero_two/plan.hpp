@@ -19,10 +19,7 @@ struct column : column_shape {
     /// an array block.  nullptr where the shuffle is larger (the hash permutation) or absent.
     const uint32_t* shuffled_points{};
     const uint32_t* sample_slots{};  ///< See shuffled_points.
-    const uint32_t* element_slots{}; ///< See shuffled_points.
-    /// 1 for a path draw (reference: path_keys): its samples are shuffled by the nested shuffle,
-    /// and none of the tables above is used.
-    uint32_t path{};
+    const uint32_t* element_slots{}; ///< See shuffled_points; none is used by path draws.
 };
 
 /// A path draw's keys, all from its dimension key k, a full hash of (pixel, dimension): the

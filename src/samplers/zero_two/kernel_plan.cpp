@@ -22,8 +22,6 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
     for (uint32_t c = 0; c < builder.columns().size(); ++c) {
         const column& col = builder.columns()[c].col;
         kernels::zero_two::column k{builder.shape_of(c)};
-        k.path =
-            col.kind == dimension_kind::path_1d || col.kind == dimension_kind::path_2d ? 1u : 0u;
         if (shuffled && reference::is_small_shuffle(spp) && k.path == 0) {
             const bool second = k.two_d && col.component == 1;
             k.shuffled_points = builder.small_shuffle_table(
