@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <set>
 
 namespace {
@@ -146,25 +147,73 @@ TEST(Draws, ZeroTwoPathDrawsAreShuffledIndependentlyPerDimension) {
 }
 
 TEST(Draws, PathDrawsOfStratifiedHaveOneSamplePerStratum) {
-    // stratified splits a 2D draw's spp strata nx x ny (12 = 4 x 3) as it splits the camera's;
-    // lhs puts one sample in every 1/spp row of each component.
+    // stratified splits a 2D draw's spp strata nx x ny (12 = 4 x 3, 32 = 8 x 4) as it splits the
+    // camera's; lhs puts one sample in every 1/spp row of each component.  12 strata take the
+    // composed shuffle of path draws, 32 the hash permutation.
+    for (sampler_kind kind : {sampler_kind::stratified, sampler_kind::lhs})
+        for (auto [spp, nx, ny] : {std::array<uint32_t, 3>{12, 4, 3}, {32, 8, 4}}) {
+            const film_config f = camera_film(kind, randomize_mode::standard, spp);
+            const reference::film_plan plan(f, resolve_layout(f, {}));
+            for (uint32_t d : {5u, 6u, 7u, 100u, max_draw_dimension - 2}) {
+                std::set<uint64_t> cells, rows_x, rows_y;
+                for (uint32_t s = 0; s < spp; ++s) {
+                    const uint64_t x = reference::draw_fixed(plan, 4, 4, s, d, 2, 0);
+                    const uint64_t y = reference::draw_fixed(plan, 4, 4, s, d, 2, 1);
+                    cells.insert((x * nx >> 32) * ny + (y * ny >> 32));
+                    rows_x.insert(x * spp >> 32);
+                    rows_y.insert(y * spp >> 32);
+                }
+                if (kind == sampler_kind::stratified)
+                    EXPECT_EQ(cells.size(), spp) << "spp " << spp << " d " << d;
+                else
+                    EXPECT_TRUE(rows_x.size() == spp && rows_y.size() == spp)
+                        << "spp " << spp << " d " << d;
+            }
+        }
+}
+
+TEST(Draws, PathStrataOfEverySampleAreUniformOverPixels) {
+    // The composed shuffle of path draws (reference: path_shuffle) must give every sample every
+    // stratum equally often over the pixels, or the estimator is biased.  Sample 5 of a 12-spp
+    // 1D draw over 64 x 64 pixels: 4096 draws into 12 strata; chi-square with 11 degrees of
+    // freedom, limit 35 (p = 0.00025).  A fixed shuffle (no offsets) fails it.
     for (sampler_kind kind : {sampler_kind::stratified, sampler_kind::lhs}) {
         const film_config f = camera_film(kind, randomize_mode::standard, 12);
         const reference::film_plan plan(f, resolve_layout(f, {}));
-        for (uint32_t d : {5u, 6u, 7u, 100u, max_draw_dimension - 2}) {
-            std::set<uint32_t> cells, rows_x, rows_y;
-            for (uint32_t s = 0; s < 12; ++s) {
-                const uint64_t x = reference::draw_fixed(plan, 4, 4, s, d, 2, 0);
-                const uint64_t y = reference::draw_fixed(plan, 4, 4, s, d, 2, 1);
-                cells.insert(static_cast<uint32_t>((x * 4 >> 32) * 3 + (y * 3 >> 32)));
-                rows_x.insert(static_cast<uint32_t>(x * 12 >> 32));
-                rows_y.insert(static_cast<uint32_t>(y * 12 >> 32));
-            }
-            if (kind == sampler_kind::stratified)
-                EXPECT_EQ(cells.size(), 12u) << "d " << d;
-            else
-                EXPECT_TRUE(rows_x.size() == 12u && rows_y.size() == 12u) << "d " << d;
+        for (uint32_t d : {6u, 100u}) {
+            std::array<double, 12> counts{};
+            for (uint32_t py = 0; py < 64; ++py)
+                for (uint32_t px = 0; px < 64; ++px)
+                    counts[uint64_t{reference::draw_fixed(plan, px, py, 5, d, 1, 0)} * 12 >> 32] +=
+                        1;
+            const double expected = 4096.0 / 12;
+            double chi2 = 0;
+            for (double c : counts)
+                chi2 += (c - expected) * (c - expected) / expected;
+            EXPECT_LT(chi2, 35.0) << sampler_name(kind) << " d " << d;
         }
+    }
+}
+
+TEST(Draws, StratifiedPathDrawsPairStrataIndependentlyAcrossDimensions) {
+    // Two draws of one pixel pair their strata by independent shuffles: over 64 x 64 pixels at
+    // 16 spp, the sample in stratum 0 of draw 7 is the one in stratum 0 of draw 8 for about 1/16
+    // of the pixels (binomial mean 256, sd 15.5); shuffles that moved together would give 4096.
+    for (sampler_kind kind : {sampler_kind::stratified, sampler_kind::lhs}) {
+        const film_config f = camera_film(kind, randomize_mode::standard, 16);
+        const reference::film_plan plan(f, resolve_layout(f, {}));
+        int same = 0;
+        for (uint32_t py = 0; py < 64; ++py)
+            for (uint32_t px = 0; px < 64; ++px) {
+                auto in_first_stratum = [&](uint32_t d) {
+                    for (uint32_t s = 0; s < 16; ++s)
+                        if (reference::draw_fixed(plan, px, py, s, d, 1, 0) < (1u << 28)) return s;
+                    return 16u;
+                };
+                same += in_first_stratum(7) == in_first_stratum(8) ? 1 : 0;
+            }
+        EXPECT_GT(same, 256 - 80) << sampler_name(kind);
+        EXPECT_LT(same, 256 + 80) << sampler_name(kind);
     }
 }
 

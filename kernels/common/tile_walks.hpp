@@ -250,13 +250,13 @@ constexpr bool has_ray_value = requires(const Body& b, const typename Body::film
 };
 
 /// Whether a body has a path form: values of path draws (column_shape::path) straight from the
-/// pixel, for the ray walk, which then runs a loop of its own for those columns.
+/// pixel, for the ray walk, which then runs a loop of its own for those columns (with pair(),
+/// also path_pair(film, cx, cy, pixel, s, x, y)).
 template <class Body>
 constexpr bool has_path_form = requires(const Body& b, const typename Body::film& f,
-                                        const typename Body::column& c, const pixel_lanes& p, vec s,
-                                        vec& out) {
+                                        const typename Body::column& c, const pixel_lanes& p,
+                                        vec s) {
     b.path_value(f, c, p, s);
-    b.path_pair(f, c, c, p, s, out, out);
 };
 
 /// A list of rays, in blocks of 256: first each vector's pixels (the flat indices split by one
@@ -318,12 +318,14 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             if constexpr (has_path_form<Body>) {
                 if (cx.path) { // straight-line code: one loop per shape, no column choice inside
                     if (pair) {
+                        if constexpr (has_pair<Body>) {
 #pragma GCC unroll 1
-                        for (uint32_t b = 0; b < used; ++b, out_x += lanes, out_y += lanes) {
-                            vec x, y;
-                            body.path_pair(film, cx, cy, pixel[b], samples[b], x, y);
-                            store<to_float>(rays.out, out_x, x, count_of(b));
-                            store<to_float>(rays.out, out_y, y, count_of(b));
+                            for (uint32_t b = 0; b < used; ++b, out_x += lanes, out_y += lanes) {
+                                vec x, y;
+                                body.path_pair(film, cx, cy, pixel[b], samples[b], x, y);
+                                store<to_float>(rays.out, out_x, x, count_of(b));
+                                store<to_float>(rays.out, out_y, y, count_of(b));
+                            }
                         }
                     } else {
 #pragma GCC unroll 1

@@ -33,4 +33,12 @@ inline constexpr uint32_t permute_multiplier = 0x2c1b3c6du;
 inline constexpr uint32_t small_shuffle_limit = 16;
 inline constexpr uint32_t small_shuffle_rows = 256;
 
+/// Path draws of stratified and lhs (small_shuffle.hpp: path_shuffle): the odd multipliers whose
+/// products with a draw's dimension key give component c's two shuffle offsets (entries 2c and
+/// 2c + 1) and its jitter key (path_jitter_multiplier[c]).  Multiplying by an odd constant is a
+/// bijection of the 32-bit key, so each product is exactly as uniform as the key.
+inline constexpr uint32_t path_shuffle_multiplier[4] = {0x2545f491u, 0x9e3779b1u, 0x85ebca6bu,
+                                                        0xc2b2ae35u};
+inline constexpr uint32_t path_jitter_multiplier[2] = {0x27d4eb2fu, 0x165667b1u};
+
 } // namespace strata::reference

@@ -58,6 +58,29 @@ constexpr uint32_t small_shuffle_row(uint32_t key) noexcept {
     return key >> 24;
 }
 
+/// A path draw's shuffle offset in [0, n), n <= 16, from an odd multiple of its key: the product's
+/// top 28 bits times n, shifted back (fits 32 bits; the bias of the reduction is below n / 2^28).
+constexpr uint32_t path_shuffle_offset(uint32_t key, uint32_t multiplier, uint32_t n) noexcept {
+    return (((key * multiplier) >> 4) * n) >> 28;
+}
+
+/// The shuffle of the n <= 16 strata of a path draw of stratified or lhs (component c's):
+///   pi(s) = P[(P[(s + a) mod n] + b) mod n],
+/// P row 0 of the small shuffles of n (a fixed uniform random permutation), a and b the offsets
+/// of path_shuffle_multiplier[2c] and [2c + 1].  Why not a table row as in films: a ray batch
+/// derives a draw's keys per value, not once per pixel, and a row picked per lane is a gather;
+/// here the cost is two in-register lookups and no hash beyond the dimension key.  Every slot's
+/// stratum is uniform over the keys (either offset alone makes it so), so the estimator stays
+/// unbiased; the family holds n^2 permutations (256 for n = 16, as many as the table's rows),
+/// whose pairings of strata across draws P makes nonlinear.  tests/test_draws.cpp checks the
+/// strata per pixel, the uniformity over pixels and the independence across draws.
+constexpr uint32_t path_shuffle(uint32_t index, uint32_t n, uint32_t key, uint32_t c) noexcept {
+    const uint8_t* p = small_shuffles.slot[n][0];
+    const uint32_t a = path_shuffle_offset(key, path_shuffle_multiplier[2 * c], n);
+    const uint32_t b = path_shuffle_offset(key, path_shuffle_multiplier[2 * c + 1], n);
+    return p[(p[(index + a) % n] + b) % n];
+}
+
 /// Element `index` of the shuffle of n elements chosen by `key`: a table row for small n, the
 /// hash permutation otherwise.  @pre index < n.
 constexpr uint32_t shuffle(uint32_t index, uint32_t n, uint32_t key) noexcept {

@@ -109,6 +109,49 @@ struct strata_body {
         y = stratum_value(cy, lookup(cy.index_along, cy.set_size, st.stratum, tag{}),
                           jitter_of(plan, cy, ky, st));
     }
+    /// Path draws (reference: path_shuffle in src/reference/small_shuffle.hpp), for the ray
+    /// walk's path form: the dimension key alone keys the shuffle and the jitters.  Up to 16
+    /// strata the shuffle composes two in-register lookups of row 0 of sample_slots with two
+    /// offsets; more strata take the hash permutation, as films do.
+    STRATA_INLINE static vec path_offset(vec dim_key, uint32_t multiplier, vec n) {
+        return (((dim_key * vec(multiplier)) >> 4) * n) >> 28;
+    }
+    STRATA_INLINE static vec path_stratum(const column& col, vec dim_key, uint32_t c, vec s) {
+        if constexpr (!Policy::randomized) return s;
+        if (col.sample_slots == nullptr)
+            return permute(s, col.set_size, absorb(dim_key, permutation_tag(col)));
+        const vec n(col.set_size);
+        const vec a = path_offset(dim_key, reference::path_shuffle_multiplier[2 * c], n);
+        const vec b = path_offset(dim_key, reference::path_shuffle_multiplier[2 * c + 1], n);
+        vec t = s + a;
+        t = xsimd::select(t >= n, t - n, t);
+        t = lookup16(col.sample_slots, t, tag{}) + b;
+        t = xsimd::select(t >= n, t - n, t);
+        return lookup16(col.sample_slots, t, tag{});
+    }
+    STRATA_INLINE static vec path_jitter(const film& plan, vec dim_key, uint32_t component, vec s) {
+        if (!(Policy::randomized && plan.jitter)) return vec(0x80000000u); // the stratum's centre
+        return absorb(dim_key * vec(reference::path_jitter_multiplier[component]), s);
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const pixel_lanes& pixel,
+                                 vec s) const {
+        const vec dim_key = absorb(pixel.key, col.dimension_id);
+        const vec stratum = path_stratum(col, dim_key, latin ? col.component : 0, s);
+        const vec along = (!latin && col.index_along != nullptr)
+                              ? lookup(col.index_along, col.set_size, stratum, tag{})
+                              : stratum;
+        return stratum_value(col, along, path_jitter(plan, dim_key, col.component, s));
+    }
+    STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
+                                 const pixel_lanes& pixel, vec s, vec& x, vec& y) const
+        requires(!latin) {
+        const vec dim_key = absorb(pixel.key, cx.dimension_id);
+        const vec stratum = path_stratum(cx, dim_key, 0, s);
+        x = stratum_value(cx, lookup(cx.index_along, cx.set_size, stratum, tag{}),
+                          path_jitter(plan, dim_key, 0, s));
+        y = stratum_value(cy, lookup(cy.index_along, cy.set_size, stratum, tag{}),
+                          path_jitter(plan, dim_key, 1, s));
+    }
 };
 
 struct stratified_kernel {

@@ -48,11 +48,19 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
     const uint32_t dim_key = dimension_key(pixel_key(film, px, py), col);
     const stratification_set set = set_of(col, dim_key, film.layout.spp, sample);
     const uint32_t tag = p.latin ? purpose_strata + col.component : purpose_strata;
-    const uint32_t stratum =
-        randomized ? shuffle(set.slot, set.size, absorb(set.key, tag)) : set.slot;
-    const uint32_t u = (randomized && film.film.jitter)
-                           ? absorb(absorb(set.key, purpose_jitter + col.component), set.slot)
-                           : 0x80000000u;
+    // Path draws: the dimension key alone keys the shuffle (path_shuffle, up to 16 strata) and,
+    // through an odd multiple, the jitter; films derive a key per purpose once per pixel.
+    const bool path = col.kind == dimension_kind::path_1d || col.kind == dimension_kind::path_2d;
+    const uint32_t c = p.latin ? col.component : 0; // the shuffle's component
+    uint32_t stratum = set.slot;
+    if (randomized)
+        stratum = path && is_small_shuffle(set.size)
+                      ? path_shuffle(set.slot, set.size, dim_key, c)
+                      : shuffle(set.slot, set.size, absorb(set.key, tag));
+    uint32_t u = 0x80000000u; // the stratum's centre
+    if (randomized && film.film.jitter)
+        u = path ? absorb(dim_key * path_jitter_multiplier[col.component], set.slot)
+                 : absorb(absorb(set.key, purpose_jitter + col.component), set.slot);
     if (p.latin || !is_two_d(col)) return stratum_point(stratum, set.size, u);
     // Arrays exist only in films, where position is the layout's; camera and path dimensions
     // split the pixel's spp strata.
