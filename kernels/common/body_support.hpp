@@ -29,6 +29,9 @@ namespace {
 /// coordinates (the Sobol' samplers place samples by coordinates).
 struct pixel_lanes {
     vec key, x, y;
+    /// Ray walk only, for path forms: absorb(key, Body::ray_key_purpose), once per ray, where a
+    /// body keys every path draw by the same purpose (0 elsewhere).
+    vec purpose_key;
 };
 
 /// What a body derives per (pixel, column): `count` keys, which the body names (an enum of its

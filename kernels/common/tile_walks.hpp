@@ -42,7 +42,7 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     for (uint64_t first = 0; first < total; first += lanes) {
         const auto count = static_cast<uint32_t>(
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
-        const pixel_lanes pixel{absorb(absorb(seed, x0 + px), y0 + py), x0 + px, y0 + py};
+        const pixel_lanes pixel{absorb(absorb(seed, x0 + px), y0 + py), x0 + px, y0 + py, vec(0u)};
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data col = columns[c];
             typename Body::pixel_keys k;
@@ -138,7 +138,8 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
         const uint32_t used_batches = (count + lanes - 1) / lanes;
         for (uint32_t b = 0; b < used_batches; ++b) { // lanes past the tile: never stored
             const vec px = x0 + local_x, py = y0 + local_y;
-            pixel[b] = {reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u), px, py};
+            pixel[b] = {reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u), px, py,
+                        vec(0u)};
             local_x += vec(step_x);
             local_y += vec(step_y);
             const mask wrap = local_x >= width_v;
@@ -301,7 +302,11 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             }
             const vec py = single_column ? flat : divide(flat, width);
             const vec px = flat - py * width_v;
-            pixel[b] = {reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u), px, py};
+            const vec key = reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u);
+            vec purpose_key(0u);
+            if constexpr (requires { Body::ray_key_purpose; })
+                purpose_key = absorb(key, Body::ray_key_purpose);
+            pixel[b] = {key, px, py, purpose_key};
         }
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data cx = columns[c];
