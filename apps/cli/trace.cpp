@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "common/json_text.hpp"
 #include "common/staged_file.hpp"
+#include "progress.hpp"
 
 #include "render/path_tracer.hpp"
 #include "strata/strata.hpp"
@@ -66,6 +67,8 @@ int run_trace(const trace_job& job) {
     options.isa = job.isa;
     options.threads = job.threads;
     options.batch = job.batch;
+    progress_meter meter("trace", "passes");
+    options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
     const render::trace_result r = render::trace_paths(scene, options);
     std::optional<apps::staged_file> png_file, raw_file;
     if (!job.out.empty()) {

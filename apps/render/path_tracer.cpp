@@ -390,6 +390,7 @@ trace_result trace_paths(const path_scene& scene, const trace_options& options) 
         queue.clear();
         for (uint64_t c : consumed)
             counts.values_consumed += c;
+        if (options.progress) options.progress(s + 1, spp);
     }
     for (uint32_t p = 0; p < pixels; ++p)
         result.img.pixels[p] = static_cast<float>(sum[p] / spp);

@@ -10,6 +10,7 @@
 #include "render/renderer.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,6 +59,8 @@ struct trace_options {
     std::string isa = "auto"; ///< Sample-generation ISA.
     uint32_t threads = 0;     ///< 0: all cores.
     uint64_t batch = 0;       ///< Rays per engine::draw call (0: a whole queue in one).
+    /// Called after each pass with (passes done, spp); empty: none.
+    std::function<void(uint64_t, uint64_t)> progress;
 };
 
 /// What a trace did.

@@ -62,8 +62,10 @@ struct zsobol_body {
     static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr bool permuted = Policy::permuted;
     static constexpr sobol_randomizer R = Policy::randomizer;
-    STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
-                            pixel_keys& k) const {
+    /// The pixel's part of keys(): the digit key below the pixel's digits and the pixel's parts
+    /// of the dimension 0 and 1 values.
+    STRATA_INLINE static void pixel_chain(const film& plan, const column& col,
+                                          const pixel_lanes& pixel, pixel_keys& k) {
         vec key(col.digit_key), prefix(0u);
         for (int j = static_cast<int>(plan.extent_bits) - 1; j >= 0; --j) {
             const vec digit = (((pixel.y >> j) & vec(1u)) << 1) | ((pixel.x >> j) & vec(1u));
@@ -83,6 +85,11 @@ struct zsobol_body {
             k.v[pixel_x] = reverse_bits(high, tag{});
             k.v[pixel_y] = sobol2(high);
         }
+    }
+    STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
+                            pixel_keys& k) const {
+        pixel_chain(plan, col, pixel, k);
+        const vec key = k[below_pixel];
         if (!permuted || col.sample_bits > 4) return;
         switch (col.sample_bits) {
         case 1:
@@ -134,8 +141,13 @@ struct zsobol_body {
         default:
             break;
         }
+        return chained_sample_index(col, k[below_pixel], f);
+    }
+    /// The sample's digits permuted one after the other down the chain of keys from `key`, the
+    /// key below the pixel's digits (what keys() tabulates for at most 4 sample bits).
+    STRATA_INLINE static vec chained_sample_index(const column& col, vec key, vec f) {
         const uint32_t bits = col.sample_bits, lowest = bits & 1u;
-        vec key = k[below_pixel], out(0u);
+        vec out(0u);
         for (uint32_t shift = bits; shift >= lowest + 2; shift -= 2) {
             const vec digit = (f >> (shift - 2)) & vec(3u);
             out |= permute_digit(key, digit) << (shift - 2);
@@ -182,6 +194,29 @@ struct zsobol_body {
         const vec index = sample_index(cx, kx, s);
         x = point_x(cx, kx, index);
         y = point_y(cy, kx, index);
+    }
+    /// The ray walk's path form: one sample per ray, so the sample's own digits are permuted down
+    /// the key chain instead of tabulating the permutations of all of a pixel's samples.
+    template <class K>
+    STRATA_INLINE static vec ray_sample_index(const column& col, const K& k, vec s) {
+        const vec f = sobol_sample_of(col, s);
+        if constexpr (!permuted) return f;
+        return chained_sample_index(col, k[below_pixel], f);
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const pixel_lanes& pixel,
+                                 vec s) const {
+        pixel_keys k;
+        pixel_chain(plan, col, pixel, k);
+        const vec index = ray_sample_index(col, k, s);
+        return (col.two_d && col.component == 1) ? point_y(col, k, index) : point_x(col, k, index);
+    }
+    STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
+                                 const pixel_lanes& pixel, vec s, vec& x, vec& y) const {
+        pixel_keys k;
+        pixel_chain(plan, cx, pixel, k);
+        const vec index = ray_sample_index(cx, k, s);
+        x = point_x(cx, k, index);
+        y = point_y(cy, k, index);
     }
 };
 
