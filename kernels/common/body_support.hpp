@@ -29,8 +29,11 @@ namespace {
 /// coordinates (the Sobol' samplers place samples by coordinates).
 struct pixel_lanes {
     vec key, x, y;
-    /// Ray walk only, for path forms: absorb(key, Body::ray_key_purpose), once per ray, where a
-    /// body keys every path draw by the same purpose (0 elsewhere).
+};
+
+/// The ray walk's pixels, for path forms: also absorb(key, Body::ray_key_purpose), once per ray,
+/// where a body keys every path draw of a ray by the same purpose (0 elsewhere).
+struct ray_lanes : pixel_lanes {
     vec purpose_key;
 };
 

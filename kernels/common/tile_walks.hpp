@@ -42,7 +42,7 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     for (uint64_t first = 0; first < total; first += lanes) {
         const auto count = static_cast<uint32_t>(
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
-        const pixel_lanes pixel{absorb(absorb(seed, x0 + px), y0 + py), x0 + px, y0 + py, vec(0u)};
+        const pixel_lanes pixel{absorb(absorb(seed, x0 + px), y0 + py), x0 + px, y0 + py};
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data col = columns[c];
             typename Body::pixel_keys k;
@@ -138,8 +138,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
         const uint32_t used_batches = (count + lanes - 1) / lanes;
         for (uint32_t b = 0; b < used_batches; ++b) { // lanes past the tile: never stored
             const vec px = x0 + local_x, py = y0 + local_y;
-            pixel[b] = {reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u), px, py,
-                        vec(0u)};
+            pixel[b] = {reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u), px, py};
             local_x += vec(step_x);
             local_y += vec(step_y);
             const mask wrap = local_x >= width_v;
@@ -255,8 +254,7 @@ constexpr bool has_ray_value = requires(const Body& b, const typename Body::film
 /// also path_pair(film, cx, cy, pixel, s, x, y)).
 template <class Body>
 constexpr bool has_path_form = requires(const Body& b, const typename Body::film& f,
-                                        const typename Body::column& c, const pixel_lanes& p,
-                                        vec s) {
+                                        const typename Body::column& c, const ray_lanes& p, vec s) {
     b.path_value(f, c, p, s);
 };
 
@@ -278,7 +276,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
     const radix_lanes width(rays.width);
     const vec width_v(rays.width.base), seed(plan.seed_key);
     constexpr uint32_t block = 256, batches = block / lanes;
-    pixel_lanes pixel[batches];
+    ray_lanes pixel[batches];
     vec samples[batches];
     for (uint32_t block_first = 0; block_first < rays.count; block_first += block) {
         const uint32_t in_block =
@@ -306,7 +304,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             vec purpose_key(0u);
             if constexpr (requires { Body::ray_key_purpose; })
                 purpose_key = absorb(key, Body::ray_key_purpose);
-            pixel[b] = {key, px, py, purpose_key};
+            pixel[b] = {{key, px, py}, purpose_key};
         }
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data cx = columns[c];

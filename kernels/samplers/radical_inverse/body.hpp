@@ -92,7 +92,7 @@ struct radical_inverse_body {
     /// same purpose, so the walk absorbs it once per ray (pixel.purpose_key) and a draw adds one
     /// hash, not two; the digit scramble takes keys() and value() as films do.
     static constexpr uint32_t ray_key_purpose = purpose_rotation;
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const pixel_lanes& pixel,
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
                                  vec s) const {
         if constexpr (!scrambled) {
             const vec raw = lookup(col.raw, plan.spp, s, tag{});

@@ -133,7 +133,7 @@ struct strata_body {
         if (!(Policy::randomized && plan.jitter)) return vec(0x80000000u); // the stratum's centre
         return absorb(dim_key * vec(reference::path_jitter_multiplier[component]), s);
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const pixel_lanes& pixel,
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
                                  vec s) const {
         const vec dim_key = absorb(pixel.key, col.dimension_id);
         const vec stratum = path_stratum(col, dim_key, latin ? col.component : 0, s);
@@ -143,7 +143,7 @@ struct strata_body {
         return stratum_value(col, along, path_jitter(plan, dim_key, col.component, s));
     }
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const pixel_lanes& pixel, vec s, vec& x, vec& y) const
+                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const
         requires(!latin) {
         const vec dim_key = absorb(pixel.key, cx.dimension_id);
         const vec stratum = path_stratum(cx, dim_key, 0, s);

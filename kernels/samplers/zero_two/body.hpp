@@ -164,7 +164,7 @@ struct zero_two_body {
     /// Path draws (plan.hpp: one dimension key per draw, the nested shuffle), for the ray walk's
     /// path form: straight-line code without the film columns' choices.  Shuffled, the sample is
     /// kept bit-reversed (nested_shuffle_reversed), which is its first component's point itself.
-    STRATA_INLINE static vec path_dimension_key(const column& col, const pixel_lanes& pixel) {
+    STRATA_INLINE static vec path_dimension_key(const column& col, const ray_lanes& pixel) {
         return absorb(pixel.key, col.dimension_id);
     }
     STRATA_INLINE static vec path_first(const film& plan, const column& col, vec dim_key, vec s) {
@@ -179,7 +179,7 @@ struct zero_two_body {
     STRATA_INLINE static vec path_scramble_x(vec dim_key) {
         return dim_key * vec(kernels::zero_two::path_scramble_x_multiplier);
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const pixel_lanes& pixel,
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
                                  vec s) const {
         if constexpr (!scrambled)
             return col.component == 1 ? second(plan, col, s) : first(plan, col, s);
@@ -190,7 +190,7 @@ struct zero_two_body {
         return scramble(x, path_scramble_x(dim_key));
     }
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const pixel_lanes& pixel, vec s, vec& x, vec& y) const {
+                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
         if constexpr (!scrambled) {
             x = first(plan, cx, s);
             y = second(plan, cy, s);

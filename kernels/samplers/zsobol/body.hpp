@@ -203,7 +203,7 @@ struct zsobol_body {
         if constexpr (!permuted) return f;
         return chained_sample_index(col, k[below_pixel], f);
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const pixel_lanes& pixel,
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
                                  vec s) const {
         pixel_keys k;
         pixel_chain(plan, col, pixel, k);
@@ -211,7 +211,7 @@ struct zsobol_body {
         return (col.two_d && col.component == 1) ? point_y(col, k, index) : point_x(col, k, index);
     }
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const pixel_lanes& pixel, vec s, vec& x, vec& y) const {
+                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
         pixel_keys k;
         pixel_chain(plan, cx, pixel, k);
         const vec index = ray_sample_index(cx, k, s);
