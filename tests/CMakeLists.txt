@@ -25,6 +25,7 @@ add_executable(strata_tests
   test_sobol.cpp
   test_sobol_samplers.cpp
   test_draws.cpp
+  test_frames.cpp
   test_ray_batches.cpp
   test_cli_draw.cpp
   test_path_tracer.cpp)

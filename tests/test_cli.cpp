@@ -107,6 +107,8 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("generate --seed -1",
                        "--seed must be an integer in [0, 18446744073709551615]");
     expect_usage_error("generate --seed 18446744073709551616", "--seed must be an integer");
+    expect_usage_error("generate --frame 4294967296", "--frame must be in [0, 4294967295]");
+    expect_usage_error("trace --frame -2 --out x.png", "--frame must be an integer");
     expect_usage_error("generate --sampler random --randomize none",
                        "randomize 'none' is not available for the random sampler");
     expect_usage_error("generate --sampler lhs --randomize scramble", "it takes default|none");

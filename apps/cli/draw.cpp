@@ -40,8 +40,8 @@ draw_request parse_draw(const std::string& text) {
 draw_job parse_draw(const std::vector<std::string>& words) {
     const arguments args(words,
                          {"--sampler", "--width", "--height", "--spp", "--seed", "--randomize",
-                          "--no-jitter", "--rays", "--queue", "--sample", "--draw", "--depth",
-                          "--threads", "--isa", "--out"},
+                          "--no-jitter", "--frame", "--rays", "--queue", "--sample", "--draw",
+                          "--depth", "--threads", "--isa", "--out"},
                          {"--no-jitter"});
     draw_job job;
     film_config defaults;
@@ -126,6 +126,7 @@ int run_draw(const draw_job& job) {
     j["sampler"] = sampler_name(job.film.sampler);
     j["randomize"] = randomize_name(job.film.randomize);
     j["seed"] = job.film.seed;
+    j["frame"] = job.film.frame;
     j["width"] = job.film.width;
     j["height"] = job.film.height;
     j["spp"] = e.layout().spp;

@@ -65,6 +65,7 @@ nlohmann::ordered_json sidecar(const generate_job& job, const engine& eng,
     j["version"] = version_string;
     j["sampler"] = sampler_name(job.film.sampler);
     j["seed"] = job.film.seed;
+    j["frame"] = job.film.frame;
     j["width"] = job.film.width;
     j["height"] = job.film.height;
     j["spp"] = layout.spp;

@@ -43,7 +43,7 @@ const command_usage usages[] = {
                    hammersley-zaremba|sobol|zsobol] [--width W] [--height H] [--spp N]
                   [--seed S] [--lens] [--time] [--array1d n]... [--array2d n]...
                   [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all]
-                  [--no-jitter]
+                  [--no-jitter] [--frame F]
                   [--threads T] [--tile WxH]
                   [--isa auto|scalar|...] [--scene FILE.json] --out FILE.npy|-
                   [--sidecar FILE.json]
@@ -54,6 +54,9 @@ const command_usage usages[] = {
                   # --randomize: scramble (zero-two, halton family), fast-owen and owen
                   # (zero-two, sobol, zsobol), xor (sobol, zsobol; default is fast-owen),
                   # shuffle-all (zero-two: pbrt-v2's order, the image shuffled too)
+                  # --frame F in [0, 2^32 - 1]: an independent randomization per animation
+                  # frame (draw, render and trace take it too); 0, the default, is the film's
+                  # bits before frames existed
                   # --scene: the scene's film and only the dimensions its effects need
                   # --out -: the .npy on stdout; --sidecar writes its JSON description
                   # output: float32 (H, W, spp, D) and FILE.json beside it

@@ -18,7 +18,7 @@ namespace strata::cli {
 trace_job parse_trace(const std::vector<std::string>& words) {
     const arguments args(words,
                          {"--scene", "--sampler", "--width", "--height", "--spp", "--seed",
-                          "--randomize", "--no-jitter", "--threads", "--isa", "--batch",
+                          "--randomize", "--no-jitter", "--frame", "--threads", "--isa", "--batch",
                           "--max-depth", "--reference", "--raw", "--out"},
                          {"--no-jitter"});
     trace_job job;
@@ -90,6 +90,7 @@ int run_trace(const trace_job& job) {
     line["sampler"] = sampler_name(job.film.sampler);
     line["spp"] = r.counts.paths / (uint64_t{scene.width} * scene.height);
     line["seed"] = job.film.seed;
+    line["frame"] = job.film.frame;
     line["seconds"] = r.counts.total_seconds;
     line["draw_seconds"] = r.counts.draw_seconds;
     line["draw_share"] =

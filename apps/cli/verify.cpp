@@ -67,6 +67,7 @@ std::vector<verify_case> build_cases(bool quick) {
                     c.film.seed = 0x5eed0000ull + cases.size();
                     c.film.randomize = mode;
                     c.film.jitter = cases.size() % 5 != 4; // some centred stratified / lhs
+                    c.film.frame = cases.size() % 3 == 2 ? static_cast<uint32_t>(cases.size()) : 0;
                     c.request = layouts[l];
                     c.tile_w = sz.tile_w;
                     c.tile_h = sz.tile_h;

@@ -186,8 +186,10 @@ class film {
     static film make(const std::string& sampler, uint32_t width, uint32_t height, uint32_t spp,
                      uint64_t seed, bool lens, bool time, const py::object& arrays_1d,
                      const py::object& arrays_2d, const std::string& randomize, bool jitter,
-                     const std::string& isa) {
+                     long long frame, const std::string& isa) {
         film_config f;
+        if (frame < 0 || frame > static_cast<long long>(UINT32_MAX))
+            throw py::value_error("frame must be in [0, 2^32 - 1], got " + std::to_string(frame));
         const auto kind = strata::parse_sampler(sampler);
         if (!kind)
             throw py::value_error("sampler must be one of " +
@@ -205,6 +207,7 @@ class film {
         f.spp = spp;
         f.seed = seed;
         f.jitter = jitter;
+        f.frame = static_cast<uint32_t>(frame);
         scene_request r;
         r.lens = lens;
         r.time = time;
@@ -432,7 +435,7 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                  py::arg("width") = 64, py::arg("height") = 64, py::arg("spp") = 16,
                  py::arg("seed") = 0, py::arg("lens") = false, py::arg("time") = false,
                  py::arg("arrays_1d") = py::tuple(), py::arg("arrays_2d") = py::tuple(),
-                 py::arg("randomize") = "default", py::arg("jitter") = true,
+                 py::arg("randomize") = "default", py::arg("jitter") = true, py::arg("frame") = 0,
                  py::arg("isa") = "auto")
             .def_static("from_scene", &film::from_scene, py::arg("path"), py::arg("isa") = "auto",
                         "The film and the dimensions a scene file calls for.")
@@ -482,6 +485,9 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                                    }))
             .def_property_readonly("seed",
                                    on_film(+[](const film& f) { return f.get().film().seed; }))
+            .def_property_readonly(
+                "frame", on_film(+[](const film& f) { return f.get().film().frame; }),
+                "The animation frame: an independent randomization per frame; 0 the seed's own.")
             .def_property_readonly("shape", on_film(+[](const film& f) {
                                        const auto& l = f.get().layout();
                                        return py::make_tuple(f.get().film().height,

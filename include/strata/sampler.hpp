@@ -144,6 +144,11 @@ struct film_config {
     uint32_t spp = 1;                                    ///< Requested samples per pixel, >= 1.
     randomize_mode randomize = randomize_mode::standard; ///< Raw or randomized pattern.
     bool jitter = true; ///< stratified/lhs: false puts each sample at its stratum's centre.
+    /// Animation frame: every frame randomizes every pixel (and sobol's and zsobol's dimensions)
+    /// independently of the others, so that a sequence of frames shows no static noise; frame 0
+    /// is the film as it was before frames existed (its seed's key unchanged).  Raw patterns
+    /// (randomize none) are the same in every frame.
+    uint32_t frame = 0;
 };
 
 /// What one output column holds.  path_1d and path_2d are the draws beyond the camera (see

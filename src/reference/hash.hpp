@@ -38,6 +38,15 @@ constexpr uint32_t seed_key(uint64_t seed) noexcept {
                   static_cast<uint32_t>(seed >> 32));
 }
 
+/// The key of a film: its seed's key, and in frame f > 0 that key with (purpose_frame, f)
+/// absorbed.  Every random choice of every sampler descends from this key, so each frame is an
+/// independent randomization; frame 0 keeps the seed's key, so its bits are those of the films
+/// made before frames existed.
+constexpr uint32_t film_key(uint64_t seed, uint32_t frame) noexcept {
+    const uint32_t key = seed_key(seed);
+    return frame == 0 ? key : absorb(absorb(key, purpose_frame), frame);
+}
+
 /// A uniform integer in [0, n) from 32 random bits, by multiply-high (Lemire 2019); the bias is
 /// below n / 2^32.
 constexpr uint32_t reduce(uint32_t random_bits, uint32_t n) noexcept {

@@ -20,6 +20,7 @@ enum purpose : uint32_t {
     purpose_digits = 0x100d,    ///< halton family: digit permutations of a column (scramble)
     purpose_zsobol_digits = 0x100e,  ///< zsobol: the digit permutations of a dimension's index
     purpose_small_shuffles = 0x100f, ///< the table of small shuffles (small_shuffle.hpp)
+    purpose_frame = 0x1010,          ///< a film's key in frames past 0 (hash.hpp: film_key)
 };
 
 /// Constants of the hash permutation's round keys and multiplier (see hash.hpp: permute).

@@ -39,7 +39,7 @@ struct film_basics {
     film_config film;
     sample_layout layout;
     const sampler_traits* sampler; ///< The film's row of the sampler table.
-    uint32_t seed_key = 0;         ///< reference::seed_key(film.seed).
+    uint32_t seed_key = 0;         ///< reference::film_key(film.seed, film.frame).
 };
 
 /// What each randomize mode does to a sampler's pattern, for reports ("" when not accepted).

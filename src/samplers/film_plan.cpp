@@ -20,7 +20,7 @@ uint32_t family_value(const reference::film_plan& plan, uint32_t px, uint32_t py
 namespace strata::reference {
 
 film_plan::film_plan(const film_config& f, const sample_layout& l)
-    : samplers::film_basics{f, l, &traits(f.sampler), strata::reference::seed_key(f.seed)},
+    : samplers::film_basics{f, l, &traits(f.sampler), strata::reference::film_key(f.seed, f.frame)},
       family(samplers::family_index(f.sampler)) {
     for_each_type(samplers::registered_families{}, [&](auto family_type, auto index) {
         using Family = decltype(family_type);

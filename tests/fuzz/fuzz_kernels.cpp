@@ -46,6 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     film.width = 1 + in.next(40);
     film.height = 1 + in.next(24);
     film.seed = in.next64();
+    film.frame = in.next(2) != 0 ? in.next(1000) : 0;
     scene_request request;
     request.lens = in.next(2) != 0;
     request.time = in.next(2) != 0;
