@@ -125,6 +125,24 @@ TEST(Draws, EveryPowerOfTwoPrefixOfAZeroTwoPathDrawIsANet) {
     }
 }
 
+/// Over side x side pixels of a 16-spp film, how many pair their samples across 1D draws d and e
+/// at the first interval of 1/16: the sample whose value of draw d lies in [0, 1/16) is the one
+/// whose value of draw e does.  Independent shuffles give a binomial(pixels, 1/16).
+int pixels_pairing_first_intervals(const reference::film_plan& plan, uint32_t side, uint32_t d,
+                                   uint32_t e) {
+    int same = 0;
+    for (uint32_t py = 0; py < side; ++py)
+        for (uint32_t px = 0; px < side; ++px) {
+            auto first_interval = [&](uint32_t dim) {
+                for (uint32_t s = 0; s < 16; ++s)
+                    if (reference::draw_fixed(plan, px, py, s, dim, 1, 0) < (1u << 28)) return s;
+                return 16u;
+            };
+            same += first_interval(d) == first_interval(e) ? 1 : 0;
+        }
+    return same;
+}
+
 TEST(Draws, ZeroTwoPathDrawsAreShuffledIndependentlyPerDimension) {
     // The padding decorrelates draws: two draws of one pixel pair their samples by independent
     // shuffles.  Over 256 pixels at 16 spp, the sample whose 1D value lies in [0, 1/16) in draw
@@ -132,16 +150,7 @@ TEST(Draws, ZeroTwoPathDrawsAreShuffledIndependentlyPerDimension) {
     // sd 3.9; a shared or absent shuffle gives 256).
     const film_config f = camera_film(sampler_kind::zero_two, randomize_mode::standard, 16);
     const reference::film_plan plan(f, resolve_layout(f, {}));
-    int same = 0;
-    for (uint32_t py = 0; py < 16; ++py)
-        for (uint32_t px = 0; px < 16; ++px) {
-            auto first_interval = [&](uint32_t d) {
-                for (uint32_t s = 0; s < 16; ++s)
-                    if (reference::draw_fixed(plan, px, py, s, d, 1, 0) < (1u << 28)) return s;
-                return 16u;
-            };
-            same += first_interval(7) == first_interval(8) ? 1 : 0;
-        }
+    const int same = pixels_pairing_first_intervals(plan, 16, 7, 8);
     EXPECT_GT(same, 2);
     EXPECT_LT(same, 40);
 }
@@ -202,16 +211,7 @@ TEST(Draws, StratifiedPathDrawsPairStrataIndependentlyAcrossDimensions) {
     for (sampler_kind kind : {sampler_kind::stratified, sampler_kind::lhs}) {
         const film_config f = camera_film(kind, randomize_mode::standard, 16);
         const reference::film_plan plan(f, resolve_layout(f, {}));
-        int same = 0;
-        for (uint32_t py = 0; py < 64; ++py)
-            for (uint32_t px = 0; px < 64; ++px) {
-                auto in_first_stratum = [&](uint32_t d) {
-                    for (uint32_t s = 0; s < 16; ++s)
-                        if (reference::draw_fixed(plan, px, py, s, d, 1, 0) < (1u << 28)) return s;
-                    return 16u;
-                };
-                same += in_first_stratum(7) == in_first_stratum(8) ? 1 : 0;
-            }
+        const int same = pixels_pairing_first_intervals(plan, 64, 7, 8);
         EXPECT_GT(same, 256 - 80) << sampler_name(kind);
         EXPECT_LT(same, 256 + 80) << sampler_name(kind);
     }

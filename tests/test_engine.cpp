@@ -25,13 +25,16 @@ using test::film_of;
 using test::full_request;
 
 TEST(Engine, DeterministicAcrossThreads) {
-    for (sampler_kind kind : all_samplers()) {
-        const engine e(film_of(kind, 16, 37, 23, 5), full_request());
-        const auto one = film_bits(e, 8, 8, 1);
-        EXPECT_EQ(std::count(one.begin(), one.end(), 0xFFFFFFFFu), 0) << "film not covered";
-        EXPECT_EQ(film_bits(e, 8, 8, 2), one) << sampler_name(kind);
-        EXPECT_EQ(film_bits(e, 8, 8, 8), one) << sampler_name(kind);
-    }
+    for (sampler_kind kind : all_samplers())
+        for (uint32_t frame : {0u, 3u}) {
+            film_config f = film_of(kind, 16, 37, 23, 5);
+            f.frame = frame;
+            const engine e(f, full_request());
+            const auto one = film_bits(e, 8, 8, 1);
+            EXPECT_EQ(std::count(one.begin(), one.end(), 0xFFFFFFFFu), 0) << "film not covered";
+            EXPECT_EQ(film_bits(e, 8, 8, 2), one) << sampler_name(kind) << " frame " << frame;
+            EXPECT_EQ(film_bits(e, 8, 8, 8), one) << sampler_name(kind) << " frame " << frame;
+        }
 }
 
 TEST(Engine, TileSizeInvariant) {

@@ -148,6 +148,7 @@ int run_render(const render_job& job) {
             ref.film.jitter = true;
             ref.film.spp = job.reference_spp;
             ref.film.seed = s.film.seed ^ 0x5eed5eed5eedull;
+            ref.film.frame = 0; // converged: no frame of its own (the cache key has none)
             progress_meter meter("reference", "tiles");
             options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
             reference = render_or_refuse(ref, options);
@@ -164,6 +165,7 @@ int run_render(const render_job& job) {
     line["sampler"] = sampler_name(s.film.sampler);
     line["randomize"] = randomize_name(s.film.randomize);
     line["jitter"] = s.film.jitter;
+    line["frame"] = s.film.frame;
     line["spp"] = resolve_layout(s.film, sampling_for(s).request).spp;
     line["width"] = s.film.width;
     line["height"] = s.film.height;

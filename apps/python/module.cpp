@@ -47,20 +47,28 @@ bool wants_fixed(const py::object& dtype) {
                          std::string(py::str(py::handle(d))));
 }
 
-/// One array size: any Python integer or integer-like (numpy.int64: __index__), in
-/// [1, max_array_size].  Compared as Python integers, so 2**70 is out of range, not an overflow.
-uint32_t array_size(py::handle item, const char* name) {
+/// Any Python integer or integer-like (numpy.int64: __index__; not bool) in [low, high].
+/// Compared as Python integers, so 2**70 is out of range, not an overflow.  The messages start
+/// with `what`: "<what> <not_integer>, got <type>", "<what><range_suffix> must be in [low, high],
+/// got <value>".
+uint64_t bounded_integer(py::handle item, const std::string& what, const char* not_integer,
+                         uint64_t low, uint64_t high, const char* range_suffix = "") {
     if (!PyIndex_Check(item.ptr()) || PyBool_Check(item.ptr()))
-        throw py::type_error(std::string(name) + " must hold integers, got " +
+        throw py::type_error(what + " " + not_integer + ", got " +
                              std::string(py::str(py::type::of(item))));
     const py::int_ n = py::reinterpret_steal<py::int_>(PyNumber_Index(item.ptr()));
     if (!n) throw py::error_already_set();
-    const py::int_ low(1), high(strata::max_array_size);
-    if (n < low || n > high)
-        throw py::value_error(std::string(name) + " sizes must be in [1, " +
-                              std::to_string(strata::max_array_size) + "], got " +
+    if (n < py::int_(low) || n > py::int_(high))
+        throw py::value_error(what + range_suffix + " must be in [" + std::to_string(low) + ", " +
+                              std::to_string(high) + "], got " +
                               std::string(py::str(py::handle(n))).substr(0, 100));
-    return n.cast<uint32_t>();
+    return n.cast<uint64_t>();
+}
+
+/// One array size, in [1, max_array_size].
+uint32_t array_size(py::handle item, const char* name) {
+    return static_cast<uint32_t>(
+        bounded_integer(item, name, "must hold integers", 1, strata::max_array_size, " sizes"));
 }
 
 std::vector<uint32_t> array_sizes(const py::object& sizes, const char* name) {
@@ -186,10 +194,10 @@ class film {
     static film make(const std::string& sampler, uint32_t width, uint32_t height, uint32_t spp,
                      uint64_t seed, bool lens, bool time, const py::object& arrays_1d,
                      const py::object& arrays_2d, const std::string& randomize, bool jitter,
-                     long long frame, const std::string& isa) {
+                     const py::object& frame, const std::string& isa) {
         film_config f;
-        if (frame < 0 || frame > static_cast<long long>(UINT32_MAX))
-            throw py::value_error("frame must be in [0, 2^32 - 1], got " + std::to_string(frame));
+        f.frame = static_cast<uint32_t>(
+            bounded_integer(frame, "frame", "must be an integer", 0, UINT32_MAX));
         const auto kind = strata::parse_sampler(sampler);
         if (!kind)
             throw py::value_error("sampler must be one of " +
@@ -207,7 +215,6 @@ class film {
         f.spp = spp;
         f.seed = seed;
         f.jitter = jitter;
-        f.frame = static_cast<uint32_t>(frame);
         scene_request r;
         r.lens = lens;
         r.time = time;
@@ -435,8 +442,8 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                  py::arg("width") = 64, py::arg("height") = 64, py::arg("spp") = 16,
                  py::arg("seed") = 0, py::arg("lens") = false, py::arg("time") = false,
                  py::arg("arrays_1d") = py::tuple(), py::arg("arrays_2d") = py::tuple(),
-                 py::arg("randomize") = "default", py::arg("jitter") = true, py::arg("frame") = 0,
-                 py::arg("isa") = "auto")
+                 py::arg("randomize") = "default", py::arg("jitter") = true,
+                 py::arg("frame") = py::int_(0), py::arg("isa") = "auto")
             .def_static("from_scene", &film::from_scene, py::arg("path"), py::arg("isa") = "auto",
                         "The film and the dimensions a scene file calls for.")
             .def_property_readonly("columns", on_film(&film::columns),

@@ -10,7 +10,9 @@
 //   value(film, column, k, s)       per sample: the 32-bit fraction of samples s
 // and optionally
 //   pair_keys / pair                both components of a 2D dimension at once
-//   ray_value(film, column, k, s)   the ray walk's value, where path draws differ
+//   path_value(film, column, ray, s), path_pair
+//                                   the ray walk's path form: path draws straight from the ray
+//                                   (see has_path_form in tile_walks.hpp)
 //   rows(film, column), row_key, finish_key, finish(point, key)
 //                                   a column whose pixel values are one run of a table row,
 //                                   finished by one key (the walk then loads instead of computing)

@@ -241,14 +241,6 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
     }
 }
 
-/// Whether a body has a value of its own for the ray walk (one that may treat path draws apart).
-template <class Body>
-constexpr bool has_ray_value = requires(const Body& b, const typename Body::film& f,
-                                        const typename Body::column& c,
-                                        const typename Body::pixel_keys& k, vec s) {
-    b.ray_value(f, c, k, s);
-};
-
 /// Whether a body has a path form: values of path draws (column_shape::path) straight from the
 /// pixel, for the ray walk, which then runs a loop of its own for those columns (with pair(),
 /// also path_pair(film, cx, cy, pixel, s, x, y)).
@@ -302,7 +294,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             const vec px = flat - py * width_v;
             const vec key = reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u);
             vec purpose_key(0u);
-            if constexpr (requires { Body::ray_key_purpose; })
+            if constexpr (has_path_form<Body> && requires { Body::ray_key_purpose; })
                 purpose_key = absorb(key, Body::ray_key_purpose);
             pixel[b] = {{key, px, py}, purpose_key};
         }
@@ -358,12 +350,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                     }
                 }
                 body.keys(film, cx, pixel[b], kx);
-                vec v;
-                if constexpr (has_ray_value<Body>)
-                    v = body.ray_value(film, cx, kx, samples[b]);
-                else
-                    v = body.value(film, cx, kx, samples[b]);
-                store<to_float>(rays.out, out_x, v, count);
+                store<to_float>(rays.out, out_x, body.value(film, cx, kx, samples[b]), count);
             }
             if (pair) ++c;
         }

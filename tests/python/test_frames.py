@@ -31,7 +31,17 @@ def test_frame_matches_the_cli(cli, tmp_path):
     assert np.array_equal(theirs.view(np.uint32), film.generate().view(np.uint32))
 
 
-@pytest.mark.parametrize("frame", [-1, 2**32])
+@pytest.mark.parametrize("frame", [-1, 2**32, 2**70])
 def test_out_of_range_frames_are_value_errors(frame):
-    with pytest.raises(ValueError, match="frame"):
+    with pytest.raises(ValueError, match=r"frame must be in \[0, 4294967295\]"):
         strata.Film(frame=frame)
+
+
+@pytest.mark.parametrize("frame", ["3", 1.0, True])
+def test_frames_that_are_not_integers_are_type_errors(frame):
+    with pytest.raises(TypeError, match="frame must be an integer"):
+        strata.Film(frame=frame)
+
+
+def test_numpy_integer_frames_are_accepted():
+    assert strata.Film(frame=np.int64(5)).frame == 5

@@ -16,19 +16,18 @@ struct random_body {
     using pixel_keys = key_slots<slot_count>;
     STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
-        k.v[hash] = col.path_word != 0 ? absorb(pixel.key, col.path_word)
-                                       : absorb(absorb(pixel.key, col.dimension_id),
-                                                purpose_random + col.component);
+        k.v[hash] = absorb(absorb(pixel.key, col.dimension_id), purpose_random + col.component);
     }
     template <class K>
     STRATA_INLINE vec value(const film&, const column& col, const K& k, vec s) const {
         return absorb(absorb(k[hash], s), col.element);
     }
-    /// The ray walk's value: a path draw skips the element (plan.hpp: path_word).  Apart from
-    /// value() so that the film walk, which never sees a path column, keeps its loop.
-    template <class K>
-    STRATA_INLINE vec ray_value(const film& f, const column& col, const K& k, vec s) const {
-        return col.path_word != 0 ? absorb(k[hash], s) : value(f, col, k, s);
+    /// The ray walk's path form: one hash for the draw's key, one for the value (plan.hpp:
+    /// path_word), no element.
+    STRATA_INLINE vec path_value(const film&, const column& col, const ray_lanes& pixel,
+                                 vec s) const {
+        return absorb(
+            absorb(pixel.key, kernels::independent::path_word(col.dimension_id, col.component)), s);
     }
 };
 

@@ -10,10 +10,7 @@
 namespace strata::kernels::independent {
 
 struct film : film_shape {};
-struct column : column_shape {
-    /// A path draw's key word (reference: path_word), 0 for a film column.
-    uint32_t path_word{};
-};
+struct column : column_shape {};
 
 /// The word a path draw's key absorbs into the pixel key: 2 dimension_id + component, which lies
 /// above every dimension identity (< 2^21), so it never meets another column's dimension key.

@@ -88,22 +88,13 @@ struct radical_inverse_body {
         }
         return f;
     }
-    /// The ray walk's path form.  Rotated, every path draw of a ray keys its rotation by the
-    /// same purpose, so the walk absorbs it once per ray (pixel.purpose_key) and a draw adds one
-    /// hash, not two; the digit scramble takes keys() and value() as films do.
+    /// The ray walk's path form, of the rotated mode: every path draw of a ray keys its
+    /// rotation by the same purpose, so the walk absorbs it once per ray (ray_lanes::purpose_key)
+    /// and a draw adds one hash, not two.  The other modes take the walk's general loop.
     static constexpr uint32_t ray_key_purpose = purpose_rotation;
     STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
-                                 vec s) const {
-        if constexpr (!scrambled) {
-            const vec raw = lookup(col.raw, plan.spp, s, tag{});
-            return Policy::rotated ? raw + absorb(pixel.purpose_key, col.column_index) : raw;
-        } else {
-            pixel_keys k;
-            for (vec& v : k.v)
-                v = vec(0u);
-            keys(plan, col, pixel, k);
-            return value(plan, col, k, s);
-        }
+                                 vec s) const requires(Policy::rotated && !scrambled) {
+        return lookup(col.raw, plan.spp, s, tag{}) + absorb(pixel.purpose_key, col.column_index);
     }
 };
 

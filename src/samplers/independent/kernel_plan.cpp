@@ -7,14 +7,8 @@ namespace strata::samplers::independent {
 
 void family::prepare_kernel(kernel_builder& builder, const film_basics&, const plan&) {
     std::vector<kernels::independent::column> columns;
-    for (uint32_t c = 0; c < builder.columns().size(); ++c) {
-        const column& col = builder.columns()[c].col;
-        const bool path =
-            col.kind == dimension_kind::path_1d || col.kind == dimension_kind::path_2d;
-        columns.push_back(
-            {builder.shape_of(c),
-             path ? kernels::independent::path_word(col.dimension_id, col.component) : 0u});
-    }
+    for (uint32_t c = 0; c < builder.columns().size(); ++c)
+        columns.push_back({builder.shape_of(c)});
     builder.publish(kernels::independent::film{builder.film_shape()}, std::move(columns));
 }
 

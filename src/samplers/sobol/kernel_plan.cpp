@@ -7,6 +7,9 @@
 
 #include "reference/sobol.hpp"
 
+#include <algorithm>
+#include <bit>
+
 namespace strata::samplers::sobol {
 
 void family::prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p) {
@@ -22,9 +25,8 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
         // end - 1; entries whose argument reaches `end` are never read (every nibble of an
         // argument below end, alone, is below end) and stay 0.
         auto part = [&](uint64_t part_key, uint64_t end, auto index_of) {
-            uint32_t nibbles = 1;
-            while (nibbles < 16 && (end - 1) >> (4 * nibbles) != 0)
-                ++nibbles;
+            const auto nibbles =
+                static_cast<uint32_t>(std::max<uint64_t>(1, (std::bit_width(end - 1) + 3) / 4));
             const uint32_t* tables = builder.shared_table(
                 uint64_t{dim} << 20 | part_key, 16 * uint64_t{nibbles}, [&](uint64_t i) {
                     const uint64_t argument = (i % 16) << (4 * (i / 16));
