@@ -8,36 +8,43 @@
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
-/// zsobol: the permutation of base-4 digits a key picks (reference: permute_digit), as the
-/// choice and the matrix columns it selects.
-struct digit_permutation {
-    vec choice, columns;
+/// zsobol's digit permutations (reference: permute_digit) are d -> A d + c over GF(2)^2: a
+/// key's choice in [0, 24) picks the matrix A (choice / 4, one of six) and the offset c
+/// (choice % 4).  Per matrix, the images A d of the digits d = 0, 1, 2, 3, 2 bits each, read by
+/// one 16-entry lookup (one vpermd on AVX-512) instead of the matrix columns' arithmetic.
+struct digit_matrix_images {
+    alignas(64) uint32_t images[16] = {};
+    constexpr digit_matrix_images() {
+        constexpr uint32_t matrix_columns = 0x1 | 0x2 << 2 | 0x2 << 4 | 0x1 << 6 | 0x1 << 8 |
+                                            0x3 << 10 | 0x3 << 12 | 0x1 << 14 | 0x2 << 16 |
+                                            0x3 << 18 | 0x3 << 20 | 0x2 << 22;
+        for (uint32_t m = 0; m < 6; ++m) {
+            const uint32_t a = (matrix_columns >> (4 * m)) & 3,
+                           b = (matrix_columns >> (4 * m + 2)) & 3;
+            images[m] = a << 2 | b << 4 | (a ^ b) << 6;
+        }
+    }
 };
+constexpr digit_matrix_images digit_matrices{};
 
-STRATA_INLINE digit_permutation digit_permutation_of(vec key) {
-    constexpr uint32_t matrix_columns = 0x1 | 0x2 << 2 | 0x2 << 4 | 0x1 << 6 | 0x1 << 8 |
-                                        0x3 << 10 | 0x3 << 12 | 0x1 << 14 | 0x2 << 16 | 0x3 << 18 |
-                                        0x3 << 20 | 0x2 << 22;
-    const vec choice = ((key >> 8) * vec(24u)) >> 24;
-    return {choice, vec(matrix_columns) >> ((choice >> 2) << 2)};
+/// The choice in [0, 24) of `key`'s permutation.
+STRATA_INLINE vec permutation_choice(vec key) {
+    return ((key >> 8) * vec(24u)) >> 24;
 }
 
 /// One digit through the permutation of `key`.
 STRATA_INLINE vec permute_digit(vec key, vec digit) {
-    const digit_permutation p = digit_permutation_of(key);
-    const vec zero(0u), one(1u), three(3u);
-    const vec image = ((zero - (digit & one)) & (p.columns & three)) ^
-                      ((zero - ((digit >> 1) & one)) & ((p.columns >> 2) & three));
-    return image ^ (p.choice & three);
+    const vec choice = permutation_choice(key);
+    const vec images = lookup16(digit_matrices.images, choice >> 2, tag{});
+    return ((images >> (digit << 1)) & vec(3u)) ^ (choice & vec(3u));
 }
 
 /// The images of digits 0, 1, 2, 3 under the permutation of `key`, 2 bits each: the permuted
 /// digit d is then (packed >> 2d) & 3.
 STRATA_INLINE vec packed_digit_permutation(vec key) {
-    const digit_permutation p = digit_permutation_of(key);
-    const vec three(3u), c = p.choice & three;
-    const vec a = p.columns & three, b = (p.columns >> 2) & three;
-    return c | ((a ^ c) << 2) | ((b ^ c) << 4) | ((a ^ b ^ c) << 6);
+    const vec choice = permutation_choice(key);
+    const vec images = lookup16(digit_matrices.images, choice >> 2, tag{});
+    return images ^ ((choice & vec(3u)) * vec(0x55u)); // c in all four slots
 }
 
 /// zsobol.  Per pixel: the digit key below the pixel's digits, the pixel's part of the dimension 0
@@ -67,7 +74,17 @@ struct zsobol_body {
     STRATA_INLINE static void pixel_chain(const film& plan, const column& col,
                                           const pixel_lanes& pixel, pixel_keys& k) {
         vec key(col.digit_key), prefix(0u);
-        for (int j = static_cast<int>(plan.extent_bits) - 1; j >= 0; --j) {
+        int below = static_cast<int>(plan.extent_bits);
+        if constexpr (permuted) {
+            if (col.top_digits != 0) { // the top digits' chain, tabulated (one read per value)
+                below -= static_cast<int>(col.top_digits);
+                const vec top = ((pixel.y >> below) << col.top_digits) | (pixel.x >> below);
+                const uint32_t size = 1u << (2 * col.top_digits);
+                key = lookup(col.top_keys, size, top, tag{});
+                prefix = lookup(col.top_prefix, size, top, tag{});
+            }
+        }
+        for (int j = below - 1; j >= 0; --j) {
             const vec digit = (((pixel.y >> j) & vec(1u)) << 1) | ((pixel.x >> j) & vec(1u));
             if constexpr (permuted) {
                 prefix = (prefix << 2) | permute_digit(key, digit);

@@ -6,8 +6,44 @@
 
 #include "reference/hash.hpp"
 #include "reference/purposes.hpp"
+#include "reference/sobol_samplers.hpp"
+
+#include <algorithm>
+#include <vector>
 
 namespace strata::samplers::zsobol {
+
+namespace {
+
+/// The most pixel digits whose key chain is tabulated: 4^7 entries (64 KiB) per table, which
+/// stays in L2 while the walks read it, and takes about 22 000 hashes to build.
+constexpr uint32_t max_top_digits = 7;
+
+/// The key chain of the reference (zsobol_index) through `digits` top digits, for every top
+/// pixel (tx, ty) < 2^digits, at index (ty << digits) | tx: the key below them and their
+/// permuted digits.  Depth first, so every prefix is hashed once.
+struct top_chain {
+    uint32_t digits;
+    std::vector<uint32_t> keys, prefix;
+
+    top_chain(uint32_t digit_key, uint32_t d)
+        : digits(d), keys(size_t{1} << (2 * d)), prefix(size_t{1} << (2 * d)) {
+        visit(0, digit_key, 0, 0, 0);
+    }
+    void visit(uint32_t level, uint32_t key, uint32_t permuted, uint32_t tx, uint32_t ty) {
+        if (level == digits) {
+            keys[(ty << digits) | tx] = key;
+            prefix[(ty << digits) | tx] = permuted;
+            return;
+        }
+        for (uint32_t digit = 0; digit < 4; ++digit)
+            visit(level + 1, reference::absorb(key, digit),
+                  (permuted << 2) | reference::permute_digit(key, digit), (tx << 1) | (digit & 1),
+                  (ty << 1) | (digit >> 1));
+    }
+};
+
+} // namespace
 
 void family::prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p) {
     std::vector<kernels::zsobol::column> columns;
@@ -20,6 +56,19 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
         k.sample_bits = reference::sobol_slot(film.layout.spp, col, 0).bits;
         if (2 * p.extent_bits + k.sample_bits > 32)
             builder.run_reference("zsobol's Morton index needs more than the kernel's 32 bits");
+        const uint32_t digits = std::min(p.extent_bits, max_top_digits);
+        if (film.film.randomize != randomize_mode::none && digits != 0) {
+            if (!columns.empty() && columns.back().digit_key == k.digit_key) { // a 2D pair
+                k.top_keys = columns.back().top_keys;
+                k.top_prefix = columns.back().top_prefix;
+                k.top_digits = digits;
+            } else if (builder.room_for(uint64_t{2} << (2 * digits))) {
+                top_chain chain(k.digit_key, digits);
+                k.top_keys = builder.store(std::move(chain.keys));
+                k.top_prefix = builder.store(std::move(chain.prefix));
+                k.top_digits = digits;
+            }
+        }
         columns.push_back(k);
     }
     builder.publish(kernels::zsobol::film{builder.film_shape(), p.extent_bits}, std::move(columns));
