@@ -159,6 +159,42 @@ TEST_P(RayBatches, CameraDrawsAreTheFilmsBits) {
         }
 }
 
+TEST_P(RayBatches, ZsobolPastItsTabulatedTopDigits) {
+    // zsobol's kernels read the key chain of a pixel's top 7 base-4 digits from a table and hash
+    // the digits below: extents of 2^2 (all tabulated), 2^7 (exactly), 2^8 and 2^10 (digits
+    // left below the table), through the film walk and the ray walk.
+    scene_request camera;
+    camera.lens = camera.time = true;
+    for (randomize_mode mode : randomize_modes(sampler_kind::zsobol))
+        for (const auto& [width, height, spp] :
+             {std::tuple{3u, 4u, 4u}, std::tuple{128u, 1u, 2u}, std::tuple{129u, 2u, 16u},
+              std::tuple{1000u, 3u, 32u}}) {
+            film_config f = test::film_of(sampler_kind::zsobol, spp, width, height);
+            f.randomize = mode;
+            f.seed = 61;
+            const engine e(f, camera, GetParam());
+            const batch b = random_batch(e, 301, width);
+            const std::vector<uint32_t> expected = reference_planes(e, b, mixed_draws);
+            std::vector<uint32_t> got(expected.size());
+            e.draw_fixed(b.pixels, b.samples, mixed_draws, got);
+            ASSERT_EQ(got, expected)
+                << GetParam() << " " << randomize_name(mode) << " film " << width << "x" << height;
+            const reference::film_plan plan(e.film(), e.layout());
+            const tile_rect rect{width - std::min(width, 40u), 0, std::min(width, 40u), height};
+            const uint64_t plane = uint64_t{rect.width} * rect.height * spp;
+            std::vector<uint32_t> film(plane * 5);
+            e.fill_tile_fixed(rect, film);
+            for (uint32_t y = 0; y < rect.height; ++y)
+                for (uint32_t x = 0; x < rect.width; ++x)
+                    for (uint32_t s = 0; s < spp; ++s)
+                        for (uint32_t c = 0; c < 5; ++c)
+                            ASSERT_EQ(film[c * plane + (uint64_t{y} * rect.width + x) * spp + s],
+                                      reference::sample_fixed(plan, rect.x0 + x, y, s, c))
+                                << GetParam() << " " << randomize_name(mode) << " film " << width
+                                << "x" << height << " column " << c;
+        }
+}
+
 TEST_P(RayBatches, DoNotDependOnOrderSplitOrThreads) {
     for (sampler_kind kind : all_samplers()) {
         const film_config f = test::film_of(kind, 32, 37, 29);
