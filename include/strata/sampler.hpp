@@ -29,6 +29,10 @@ enum class sampler_kind {
     /// Sobol' (0,2) points in a hierarchically permuted Morton order of the pixels (Ahmed and
     /// Wonka 2020; pbrt-v4's ZSobolSampler), so that pixel errors are distributed as blue noise.
     zsobol,
+    /// A rank-1 lattice (Hickernell et al.'s generator vector, as OpenQMC's), progressive by the
+    /// bit-reversed index: every aligned block of 2^k samples of a pixel is the lattice of 2^k
+    /// points, shifted.  Per pixel and dimension a toroidal shift and a nested index scramble.
+    lattice,
 };
 
 /// How each pixel's pattern is randomized.

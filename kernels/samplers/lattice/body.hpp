@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+// lattice, lane by lane (reference: src/samplers/lattice/reference.cpp).
+#pragma once
+
+#include "kernels/common/body_support.hpp"
+#include "kernels/samplers/lattice/plan.hpp"
+
+namespace strata::kernels::STRATA_KERNEL_NS {
+namespace {
+
+/// lattice.  Per (pixel, dimension) one key, which seeds the index scramble and, times a
+/// constant, gives each component's shift; per value a bit reversal, the hash and one multiply
+/// by the generator (none for component 0).  Both components of a 2D dimension share the point.
+template <class Policy>
+struct lattice_body {
+    using film = kernels::lattice::film;
+    using column = kernels::lattice::column;
+    enum slot : int { key = 0, shift_x = 1, shift_y = 2, slot_count = 3 };
+    using pixel_keys = key_slots<slot_count>;
+    static constexpr bool randomized = Policy::randomized;
+
+    STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
+                            pixel_keys& k) const {
+        if constexpr (!randomized) return;
+        const vec dim_key = absorb(pixel.key, col.dimension_id);
+        k.v[key] = dim_key;
+        k.v[shift_x] = dim_key * vec(kernels::lattice::shift_multiplier[0]);
+        k.v[shift_y] = dim_key * vec(kernels::lattice::shift_multiplier[1]);
+    }
+    STRATA_INLINE void pair_keys(const film& plan, const column& cx, const pixel_lanes& pixel,
+                                 pixel_keys& kx, pixel_keys& ky) const {
+        keys(plan, cx, pixel, kx);
+        ky = kx;
+    }
+    /// The point phi(j) before the generator: the reversed index, hashed unless raw or the image.
+    template <class K>
+    STRATA_INLINE static vec point(const column& col, const K& k, vec s) {
+        const vec index = col.is_array ? s * vec(col.array_size) + vec(col.element) : s;
+        const vec reversed = reverse_bits(index, tag{});
+        if constexpr (!randomized) return reversed;
+        return col.scrambled_index ? fast_owen_reversed(reversed, k[key]) : reversed;
+    }
+    template <class K>
+    STRATA_INLINE static vec component_value(const column& col, const K& k, vec p) {
+        if (col.two_d && col.component == 1) {
+            const vec y = p * vec(kernels::lattice::generator[1]);
+            if constexpr (randomized) return y + k[shift_y];
+            return y;
+        }
+        if constexpr (randomized) return p + k[shift_x];
+        return p;
+    }
+    template <class K>
+    STRATA_INLINE vec value(const film&, const column& col, const K& k, vec s) const {
+        return component_value(col, k, point(col, k, s));
+    }
+    template <class K>
+    STRATA_INLINE void pair(const film&, const column& cx, const column& cy, const K& kx, const K&,
+                            vec s, vec& x, vec& y) const {
+        const vec p = point(cx, kx, s);
+        x = component_value(cx, kx, p);
+        y = component_value(cy, kx, p);
+    }
+};
+
+struct lattice_kernel {
+    using policies = kernels::lattice::policies;
+    template <class Policy>
+    using body = lattice_body<Policy>;
+};
+
+} // namespace
+} // namespace strata::kernels::STRATA_KERNEL_NS

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// lattice: what its kernel body reads (plain data, shared with src/samplers/lattice/).
+#pragma once
+
+#include "kernels/kernel_plan.hpp"
+#include "type_list.hpp"
+
+#include "strata/sampler.hpp"
+
+namespace strata::kernels::lattice {
+
+/// The generator vector's first two components, of Hickernell et al.'s rank-1 lattice
+/// (1, 364981, 245389, 97823) ("Weighted compound integration rules with higher order
+/// convergence for all N", 2011), the vector OpenQMC's lattice sampler uses: component 0 of every
+/// dimension (a 1D draw's value, a 2D draw's x) takes 1, component 1 (y) takes 364981.  Chosen
+/// for every N = 2^k at once, so every power-of-two prefix of the progressive order is a good
+/// lattice.
+inline constexpr uint32_t generator[2] = {1u, 364981u};
+
+/// The toroidal shift of component c is the dimension key times shift_multiplier[c]: odd
+/// constants, so each shift is a bijection of the key and as uniform as it, and the two
+/// components' shifts differ (xxHash's PRIME32_3 and Murmur3's fmix constant).  One multiply
+/// instead of a hash: a ray batch derives the keys of every value.
+inline constexpr uint32_t shift_multiplier[2] = {0xc2b2ae3du, 0x85ebca6bu};
+
+struct film : film_shape {};
+struct column : column_shape {
+    uint32_t
+        scrambled_index{}; ///< 1: the index is scrambled per pixel (every column but the image).
+};
+
+/// The randomization: the toroidal shift and the index scramble per pixel and dimension, or the
+/// raw lattice.
+template <bool randomized_, randomize_mode mode>
+struct policy {
+    static constexpr bool randomized = randomized_;
+    static constexpr uint32_t modes = randomize_bit(mode);
+};
+using policies =
+    type_list<policy<true, randomize_mode::standard>, policy<false, randomize_mode::none>>;
+
+} // namespace strata::kernels::lattice
