@@ -28,6 +28,7 @@ add_executable(strata_tests
   test_frames.cpp
   test_ray_batches.cpp
   test_lattice.cpp
+  test_pmj.cpp
   test_cli_draw.cpp
   test_path_tracer.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)

@@ -33,6 +33,10 @@ enum class sampler_kind {
     /// bit-reversed index: every aligned block of 2^k samples of a pixel is the lattice of 2^k
     /// points, shifted.  Per pixel and dimension a toroidal shift and a nested index scramble.
     lattice,
+    /// Progressive multi-jittered (0,2) sequences (Christensen et al. 2018), per pixel and
+    /// dimension, point by point as Helmer et al. 2021 generate them: every aligned block of 2^k
+    /// samples of a pixel is stratified in all elementary intervals of 2^k, in every 2D draw.
+    pmj02,
 };
 
 /// How each pixel's pattern is randomized.

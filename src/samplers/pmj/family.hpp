@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+// pmj02: progressive multi-jittered (0,2) sequences (Christensen, Kensler and Kilpatrick 2018),
+// per pixel and per dimension, generated point by point (Helmer, Christensen and Kensler 2021).
+#pragma once
+
+#include "kernels/samplers/pmj/plan.hpp"
+#include "samplers/family.hpp"
+
+namespace strata::samplers::pmj {
+
+struct family {
+    static constexpr sampler_traits rows[] = {
+        {.kind = sampler_kind::pmj02,
+         .name = "pmj02",
+         .power_of_two = true,
+         .randomize_modes =
+             randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none) |
+             randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen),
+         .reference_modes = randomize_bit(randomize_mode::owen)},
+    };
+    static constexpr sampler_prose prose[] = {
+        {.kind = sampler_kind::pmj02,
+         .standard = "fast Owen scramble + nested shuffle against the image",
+         .raw = "none: the raw pmj02 sequence in every pixel",
+         .fast_owen = "fast Owen scramble + nested shuffle against the image",
+         .owen = "Owen scramble + nested shuffle against the image"},
+    };
+    using policies = kernels::pmj::policies;
+
+    struct plan {};
+    static plan make_plan(const film_basics&) { return {}; }
+    static uint32_t value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
+                          uint32_t sample, const column& col, uint32_t position) noexcept;
+    static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan&);
+};
+
+} // namespace strata::samplers::pmj

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// pmj02, the specification.
+#include "samplers/pmj/family.hpp"
+#include "samplers/pmj/pmj02.hpp"
+
+#include "reference/sobol.hpp"
+
+namespace strata::samplers::pmj {
+
+/// A pixel's dimension is its own scrambled pmj02 sequence of spp x n points: index
+/// sample x n + element (an array's n elements of one sample are an aligned block), shuffled by
+/// the nested shuffle (every dimension but the image, which stays in sequence order so that its
+/// prefixes are nets in pixel space), so that the dimensions of one sample are decorrelated and
+/// every aligned block of 2^k samples is still an aligned block of the sequence, a net; then
+/// Owen-scrambled per component (fast: the Laine-Karras hash, as pbrt-v4's FastOwenScrambler;
+/// or full).  2D dimensions take x from component 0 and y from component 1, 1D ones component 0.
+uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
+                       uint32_t sample, const column& col, uint32_t) noexcept {
+    using namespace reference;
+    const uint32_t samples = film.layout.spp * col.array_size;
+    const uint32_t index = sample * col.array_size + col.element;
+    const uint32_t component = is_two_d(col) ? col.component : 0;
+    const randomize_mode mode = film.film.randomize;
+    if (mode == randomize_mode::none) return pmj02_point(index, component);
+    const uint32_t key = dimension_key(pixel_key(film, px, py), col);
+    const uint32_t shuffled =
+        col.kind == dimension_kind::image ? index : nested_shuffle(index, samples, key);
+    const uint32_t point = pmj02_point(shuffled, component);
+    const uint32_t seed = key * kernels::pmj::scramble_multiplier[component];
+    return mode == randomize_mode::owen ? owen{seed}(point) : fast_owen{seed}(point);
+}
+
+} // namespace strata::samplers::pmj
