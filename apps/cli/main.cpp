@@ -40,7 +40,8 @@ const command_usage usages[] = {
 )"},
     {"generate",
      R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
-                   hammersley-zaremba|sobol|zsobol] [--width W] [--height H] [--spp N]
+                   hammersley-zaremba|sobol|zsobol|lattice|pmj02] [--width W] [--height H]
+                  [--spp N]
                   [--seed S] [--lens] [--time] [--array1d n]... [--array2d n]...
                   [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all]
                   [--no-jitter] [--frame F]
@@ -52,8 +53,9 @@ const command_usage usages[] = {
                   # at most 2^18 columns; T in [0, 1024]
                   # sobol, zsobol: 2m + log2(N n) <= 52, 2^m = the film's power-of-two extent
                   # --randomize: scramble (zero-two, halton family), fast-owen and owen
-                  # (zero-two, sobol, zsobol), xor (sobol, zsobol; default is fast-owen),
-                  # shuffle-all (zero-two: pbrt-v2's order, the image shuffled too)
+                  # (zero-two, sobol, zsobol, pmj02), xor (sobol, zsobol; default is
+                  # fast-owen), shuffle-all (zero-two: pbrt-v2's order, the image shuffled
+                  # too); lattice: default or none
                   # --frame F in [0, 2^32 - 1]: an independent randomization per animation
                   # frame (draw, render and trace take it too); 0, the default, is the film's
                   # bits before frames existed
