@@ -42,6 +42,8 @@ SAMPLER_COLORS = {
     "hammersley-zaremba": "#e377c2",
     "sobol": "#17becf",
     "zsobol": "#7f7f7f",
+    "lattice": "#8c564b",
+    "pmj02": "#ff7f0e",
 }
 LEVEL_STYLES = {"default": "-", "scramble": "--", "no-jitter": "-.", "none": ":",
                 "fast-owen": (0, (5, 1)), "owen": (0, (1, 1)), "xor": (0, (3, 1, 1, 1))}

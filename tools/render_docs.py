@@ -26,7 +26,8 @@ import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 SCENES = ["checkerboard", "defocus", "motion-blur", "soft-shadows", "everything"]
-SAMPLERS = ["random", "stratified", "lhs", "zero-two", "halton", "hammersley", "sobol", "zsobol"]
+SAMPLERS = ["random", "stratified", "lhs", "zero-two", "halton", "hammersley", "sobol", "zsobol",
+            "lattice", "pmj02"]
 TABLE_SPP = [1, 4, 16, 64]
 
 # The lecture's comparisons: (file, title, scene, [(label, options)]).
