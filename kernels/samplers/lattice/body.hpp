@@ -25,7 +25,8 @@ struct lattice_body {
         const vec dim_key = absorb(pixel.key, col.dimension_id);
         k.v[key] = dim_key;
         k.v[shift_x] = dim_key * vec(kernels::lattice::shift_multiplier[0]);
-        k.v[shift_y] = dim_key * vec(kernels::lattice::shift_multiplier[1]);
+        if (col.two_d)
+            k.v[shift_y] = dim_key * vec(kernels::lattice::shift_multiplier[1]); // 1D: unused
     }
     STRATA_INLINE void pair_keys(const film& plan, const column& cx, const pixel_lanes& pixel,
                                  pixel_keys& kx, pixel_keys& ky) const {

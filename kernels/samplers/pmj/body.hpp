@@ -26,7 +26,8 @@ struct pmj_body {
         const vec dim_key = absorb(pixel.key, col.dimension_id);
         k.v[key] = dim_key;
         k.v[seed_x] = dim_key * vec(kernels::pmj::scramble_multiplier[0]);
-        k.v[seed_y] = dim_key * vec(kernels::pmj::scramble_multiplier[1]);
+        if (col.two_d)
+            k.v[seed_y] = dim_key * vec(kernels::pmj::scramble_multiplier[1]); // 1D: unused
     }
     STRATA_INLINE void pair_keys(const film& plan, const column& cx, const pixel_lanes& pixel,
                                  pixel_keys& kx, pixel_keys& ky) const {
