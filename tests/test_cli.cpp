@@ -103,7 +103,7 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("generate --height 1048577", "--height must be in [1, 1048576]");
     expect_usage_error("generate --spp abc", "--spp must be an integer in [1, 16777216]");
     expect_usage_error("generate --spp 16777217", "--spp must be in [1, 16777216]");
-    expect_usage_error("generate --sampler pmj02bn", "--sampler must be one of random|stratified");
+    expect_usage_error("generate --sampler pmj03", "--sampler must be one of random|stratified");
     expect_usage_error("generate --seed -1",
                        "--seed must be an integer in [0, 18446744073709551615]");
     expect_usage_error("generate --seed 18446744073709551616", "--seed must be an integer");

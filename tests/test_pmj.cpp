@@ -6,9 +6,13 @@
 #include "sampler_test_util.hpp"
 #include "samplers/film_plan.hpp"
 #include "samplers/pmj/pmj02.hpp"
+#include "samplers/pmj/pmj02bn.hpp"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace {
@@ -133,6 +137,105 @@ TEST(Pmj02, ArraysAndSmallFilmsAreNetsInTheKernels) {
                                return std::pair{pixel.values[lens][s], pixel.values[lens + 1][s]};
                            }))
             << "lens prefix 2^" << k;
+}
+
+TEST(Pmj02bn, XorValuesNameEachNewPointsPartner) {
+    // In the digital sequence, point 2^L + i and point i ^ xor share their first L digits and
+    // differ in digit L + 1, in each component: the rule the generator places new points by.
+    for (uint32_t c = 0; c < 2; ++c)
+        for (uint32_t level = 0; level < 16; ++level) {
+            const uint32_t xor_value = samplers::pmj::pmj02_xor_value(c, level);
+            ASSERT_LT(xor_value, 1u << level);
+            for (uint32_t i = 0; i < (1u << level); ++i) {
+                const uint32_t a = samplers::pmj::pmj02_point((1u << level) + i, c);
+                const uint32_t b = samplers::pmj::pmj02_point(i ^ xor_value, c);
+                ASSERT_EQ((a ^ b) >> (31 - level), 1u) << "component " << c << " level " << level;
+            }
+        }
+}
+
+TEST(Pmj02bn, EverySetIsAZeroTwoSequence) {
+    const auto start = std::chrono::steady_clock::now();
+    const samplers::pmj::pmj02bn_sets& sets = samplers::pmj::pmj02bn_tables();
+    std::printf("pmj02bn: %u sets of %u points in %.0f ms (the first use in this process)\n",
+                samplers::pmj::pmj02bn_set_count, samplers::pmj::pmj02bn_points,
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count());
+    for (uint32_t set = 0; set < samplers::pmj::pmj02bn_set_count; ++set) {
+        const auto at = [&](uint32_t i) { return std::pair{sets.x(set, i), sets.y(set, i)}; };
+        for (uint32_t k = 0; k <= 12; ++k)
+            for (uint32_t first = 0; first < 4096; first += set < 4 ? 1u << k : 4096)
+                ASSERT_TRUE(is_net(first, k, at)) << "set " << set << " k " << k << " at " << first;
+    }
+}
+
+TEST(Pmj02bn, EveryPrefixOfEveryDrawIsStratified) {
+    for (randomize_mode mode : randomize_modes(sampler_kind::pmj02bn)) {
+        film_config f = test::film_of(sampler_kind::pmj02bn, 4096, 16, 16);
+        f.randomize = mode;
+        f.seed = 11;
+        const reference::film_plan plan(f, resolve_layout(f, {}));
+        for (uint32_t d : {0u, 2u, 6u, 100u, max_draw_dimension - 2}) {
+            std::vector<std::pair<uint32_t, uint32_t>> points(4096);
+            for (uint32_t s = 0; s < 4096; ++s)
+                points[s] = {reference::draw_fixed(plan, 3, 12, s, d, 2, 0),
+                             reference::draw_fixed(plan, 3, 12, s, d, 2, 1)};
+            for (uint32_t k = 0; k <= 12; ++k)
+                ASSERT_TRUE(is_net(0, k, [&](uint32_t i) { return points[i]; }))
+                    << randomize_name(mode) << " 2D draw at " << d << ": prefix of 2^" << k;
+        }
+        for (uint32_t d : {4u, 9u, max_draw_dimension - 1}) {
+            std::vector<uint32_t> values(4096);
+            for (uint32_t s = 0; s < 4096; ++s)
+                values[s] = reference::draw_fixed(plan, 3, 12, s, d, 1, 0);
+            for (uint32_t k = 0; k <= 12; ++k)
+                ASSERT_TRUE(is_stratified(0, k, [&](uint32_t i) { return values[i]; }))
+                    << randomize_name(mode) << " 1D draw at " << d << ": prefix of 2^" << k;
+        }
+    }
+}
+
+/// The smallest toroidal distance among the first n image samples of pixel (px, py), times
+/// sqrt(n) (so that patterns of different n compare).
+double min_distance(const reference::film_plan& plan, uint32_t px, uint32_t py, uint32_t n) {
+    std::vector<std::pair<double, double>> p;
+    for (uint32_t s = 0; s < n; ++s)
+        p.emplace_back(std::ldexp(reference::draw_fixed(plan, px, py, s, 0, 2, 0), -32),
+                       std::ldexp(reference::draw_fixed(plan, px, py, s, 0, 2, 1), -32));
+    double best = 2;
+    for (uint32_t i = 0; i < n; ++i)
+        for (uint32_t j = 0; j < i; ++j) {
+            const double dx = std::abs(p[i].first - p[j].first),
+                         dy = std::abs(p[i].second - p[j].second);
+            const double ex = std::min(dx, 1 - dx), ey = std::min(dy, 1 - dy);
+            best = std::min(best, std::sqrt(ex * ex + ey * ey));
+        }
+    return best * std::sqrt(static_cast<double>(n));
+}
+
+TEST(Pmj02bn, SamplesLieFartherApartThanPmj02s) {
+    // Best candidate spreads the points: over 256 pixels, the mean smallest distance between
+    // the first 4, 16 and 64 image samples of a pixel exceeds pmj02's by more than 12 % (it is
+    // 20-30 % on these sets; two independent pmj02 films differ by a few %).  pmj02 fails it
+    // against itself, and a generator with one candidate per point fails it.
+    const auto plan_of = [](sampler_kind kind) {
+        film_config f = test::film_of(kind, 64, 16, 16);
+        f.seed = 5;
+        return reference::film_plan(f, resolve_layout(f, {}));
+    };
+    const reference::film_plan bn = plan_of(sampler_kind::pmj02bn),
+                               plain = plan_of(sampler_kind::pmj02);
+    for (uint32_t n : {4u, 16u, 64u}) {
+        double mean_bn = 0, mean_plain = 0;
+        for (uint32_t py = 0; py < 16; ++py)
+            for (uint32_t px = 0; px < 16; ++px) {
+                mean_bn += min_distance(bn, px, py, n) / 256;
+                mean_plain += min_distance(plain, px, py, n) / 256;
+            }
+        std::printf("n %u: mean smallest distance x sqrt(n): pmj02bn %.3f, pmj02 %.3f\n", n,
+                    mean_bn, mean_plain);
+        EXPECT_GT(mean_bn, 1.12 * mean_plain) << "n " << n;
+    }
 }
 
 } // namespace

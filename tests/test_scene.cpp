@@ -93,7 +93,7 @@ TEST(Scenes, InvalidScenesNameTheJsonPathAndTheRange) {
         {R"({"lights": [], )" + plane + "}", "lights: expected at least one light"},
         {"{" + light + ", " + plane + R"(, "film": {"spp": 0}})",
          "film.spp: expected an integer in [1, 65536], got 0"},
-        {"{" + light + ", " + plane + R"(, "film": {"sampler": "pmj02bn"}})",
+        {"{" + light + ", " + plane + R"(, "film": {"sampler": "pmj03"}})",
          "film.sampler: expected one of random|stratified|lhs|zero-two"},
         {"{" + light + ", " + plane + R"(, "colour": 1})", "colour: unknown field"},
         {"{" + light + R"(, "surfaces": [{"type": "sphere", "center": [0, 0, 0], "radius": -1}]})",

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -71,6 +72,11 @@ std::vector<verify_case> build_cases(bool quick) {
                     c.request = layouts[l];
                     c.tile_w = sz.tile_w;
                     c.tile_h = sz.tile_h;
+                    try { // a film its sampler refuses (pmj02bn past 4096 values) is no case
+                        (void)resolve_layout(c.film, c.request);
+                    } catch (const std::invalid_argument&) {
+                        continue;
+                    }
                     cases.push_back(c);
                 }
         }

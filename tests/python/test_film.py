@@ -101,7 +101,7 @@ def test_scene_films_match_the_cli(cli, tmp_path, source_dir):
 
 
 @pytest.mark.parametrize("kwargs, error, needle", [
-    (dict(sampler="pmj02bn"), ValueError, "sampler must be one of"),
+    (dict(sampler="pmj03"), ValueError, "sampler must be one of"),
     (dict(width=0), ValueError, "width must be in [1, 1048576]"),
     (dict(spp=0), ValueError, "spp must be in [1, 16777216]"),
     (dict(randomize="sometimes"), ValueError, "randomize must be one of"),

@@ -16,18 +16,35 @@ template <class Policy>
 struct pmj_body {
     using film = kernels::pmj::film;
     using column = kernels::pmj::column;
-    enum slot : int { key = 0, seed_x = 1, seed_y = 2, slot_count = 3 };
+    /// pmj02: the shuffle's key and the scrambles' seeds.  pmj02bn: the shuffle's key, then where
+    /// the x and the y of the chosen set and symmetry start in bn_points, and their flips.
+    enum slot : int { key = 0, seed_x = 1, seed_y = 2, flip_x = 3, flip_y = 4, slot_count = 5 };
     using pixel_keys = key_slots<slot_count>;
     static constexpr bool randomized = Policy::randomized;
+    static constexpr bool blue_noise = Policy::blue_noise;
 
     STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (!randomized) return;
         const vec dim_key = absorb(pixel.key, col.dimension_id);
         k.v[key] = dim_key;
+        if constexpr (blue_noise) {
+            const vec choice = dim_key * vec(kernels::pmj::bn_multiplier);
+            const vec swap = (choice >> 26) & vec(1u);
+            const vec set_start = (choice >> 27) << 13; // 2 x bn_set_points per set
+            k.v[seed_x] = set_start | (swap << 12);
+            k.v[seed_y] = set_start | ((swap ^ vec(1u)) << 12);
+            k.v[flip_x] = flip_of(choice >> 24);
+            k.v[flip_y] = flip_of(choice >> 22);
+            return;
+        }
         k.v[seed_x] = dim_key * vec(kernels::pmj::scramble_multiplier[0]);
         if (col.two_d)
             k.v[seed_y] = dim_key * vec(kernels::pmj::scramble_multiplier[1]); // 1D: unused
+    }
+    /// bn_flips[bits & 3]: the top bit for bit 0, every bit but the top one for bit 1.
+    STRATA_INLINE static vec flip_of(vec bits) {
+        return ((bits & vec(1u)) << 31) ^ ((vec(0u) - ((bits >> 1) & vec(1u))) >> 1);
     }
     STRATA_INLINE void pair_keys(const film& plan, const column& cx, const pixel_lanes& pixel,
                                  pixel_keys& kx, pixel_keys& ky) const {
@@ -58,13 +75,38 @@ struct pmj_body {
         const vec seed = (col.two_d && col.component == 1) ? k[seed_y] : k[seed_x];
         return reverse_bits(fast_owen_reversed(p, seed), tag{});
     }
+    /// pmj02bn: the set's point at the (shuffled) index under the symmetry, or set 0's raw.
+    template <class K>
+    STRATA_INLINE static vec stored_index(const column& col, const K& k, vec s) {
+        const vec index = sobol_sample_of(col, s);
+        if constexpr (randomized)
+            if (col.shuffled) return nested_shuffle(index, col.samples, k[key]);
+        return index;
+    }
+    template <class K>
+    STRATA_INLINE static vec stored_point(const column& col, const K& k, vec index, bool second) {
+        constexpr uint32_t size = 2 * kernels::pmj::bn_sets * kernels::pmj::bn_set_points;
+        if constexpr (!randomized)
+            return lookup(col.bn_points, size,
+                          second ? index + vec(kernels::pmj::bn_set_points) : index, tag{});
+        return lookup(col.bn_points, size, (second ? k[seed_y] : k[seed_x]) + index, tag{}) ^
+               (second ? k[flip_y] : k[flip_x]);
+    }
     template <class K>
     STRATA_INLINE vec value(const film&, const column& col, const K& k, vec s) const {
+        if constexpr (blue_noise)
+            return stored_point(col, k, stored_index(col, k, s), col.two_d && col.component == 1);
         return point(col, k, reversed_index(col, k, s));
     }
     template <class K>
     STRATA_INLINE void pair(const film&, const column& cx, const column& cy, const K& kx, const K&,
                             vec s, vec& x, vec& y) const {
+        if constexpr (blue_noise) {
+            const vec index = stored_index(cx, kx, s);
+            x = stored_point(cx, kx, index, false);
+            y = stored_point(cy, kx, index, true);
+            return;
+        }
         const vec reversed = reversed_index(cx, kx, s);
         x = point(cx, kx, reversed);
         y = point(cy, kx, reversed);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// pmj02: what its kernel body reads (plain data, shared with src/samplers/pmj/).
+// pmj02 and pmj02bn: what their kernel body reads (plain data, shared with src/samplers/pmj/).
 #pragma once
 
 #include "kernels/kernel_plan.hpp"
@@ -15,6 +15,17 @@ namespace strata::kernels::pmj {
 /// hash each (xxHash's PRIME32_1 and PRIME32_4).  A ray batch derives them per value.
 inline constexpr uint32_t scramble_multiplier[2] = {0x9e3779b1u, 0x27d4eb2fu};
 
+/// pmj02bn: a dimension key k picks the set and the symmetry from the top bits of
+/// k * bn_multiplier (an odd constant; the nested shuffle takes k itself): bits 27-31 the set,
+/// bit 26 whether x and y swap, bits 24-25 and 22-23 the flips of x and y, each one of
+/// bn_flips: the identity, x + 1/2, 1/2 - x and -x mod 1 (XORs with 0, the top bit, every bit
+/// but the top one, every bit).  Each is an isometry of the torus that maps every elementary
+/// interval onto one, so a set keeps its nets and its distances under all 32.
+inline constexpr uint32_t bn_multiplier = 0x165667b1u; // xxHash's PRIME32_5
+inline constexpr uint32_t bn_flips[4] = {0u, 0x80000000u, 0x7fffffffu, 0xffffffffu};
+inline constexpr uint32_t bn_set_points = 4096; ///< Points per set: the bound on spp x n.
+inline constexpr uint32_t bn_sets = 32;
+
 struct film : film_shape {};
 
 struct column : column_shape {
@@ -25,17 +36,26 @@ struct column : column_shape {
     uint32_t nibbles{};  ///< Nibbles of an index below spp x n (at least 1).
     uint32_t samples{};  ///< spp x n, the dimension's samples per pixel (a power of two).
     uint32_t shuffled{}; ///< 1: the samples are shuffled (every dimension but the image).
+    /// pmj02bn: the sets, set s at [2 s, 2 s + 2) x bn_set_points: its x, then its y.
+    const uint32_t* bn_points{};
 };
 
-/// The randomization: nested shuffle and fast Owen scramble per pixel and dimension, or the raw
-/// sequence (full Owen scrambling runs on the reference).
-template <bool randomized_, uint32_t modes_>
+/// The randomization: nested shuffle and fast Owen scramble (pmj02) or a set and a symmetry
+/// (pmj02bn) per pixel and dimension, or the raw sequence (pmj02's full Owen scrambling runs on
+/// the reference).
+template <bool randomized_, bool blue_noise_, uint32_t modes_>
 struct policy {
     static constexpr bool randomized = randomized_;
+    static constexpr bool blue_noise = blue_noise_; ///< pmj02bn's generated sets
     static constexpr uint32_t modes = modes_;
+    static constexpr uint32_t samplers =
+        blue_noise_ ? sampler_bit(sampler_kind::pmj02bn) : sampler_bit(sampler_kind::pmj02);
 };
-using policies = type_list<policy<true, randomize_bit(randomize_mode::standard) |
-                                            randomize_bit(randomize_mode::fast_owen)>,
-                           policy<false, randomize_bit(randomize_mode::none)>>;
+using policies = type_list<
+    policy<true, false,
+           randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::fast_owen)>,
+    policy<false, false, randomize_bit(randomize_mode::none)>,
+    policy<true, true, randomize_bit(randomize_mode::standard)>,
+    policy<false, true, randomize_bit(randomize_mode::none)>>;
 
 } // namespace strata::kernels::pmj

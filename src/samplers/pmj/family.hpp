@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // pmj02: progressive multi-jittered (0,2) sequences (Christensen, Kensler and Kilpatrick 2018),
-// per pixel and per dimension, generated point by point (Helmer, Christensen and Kensler 2021).
+// per pixel and per dimension, generated point by point (Helmer, Christensen and Kensler 2021);
+// pmj02bn: their best-candidate variant, from sets the library generates once per process.
 #pragma once
 
 #include "kernels/samplers/pmj/plan.hpp"
@@ -17,6 +18,11 @@ struct family {
              randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none) |
              randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen),
          .reference_modes = randomize_bit(randomize_mode::owen)},
+        {.kind = sampler_kind::pmj02bn,
+         .name = "pmj02bn",
+         .power_of_two = true,
+         .randomize_modes =
+             randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none)},
     };
     static constexpr sampler_prose prose[] = {
         {.kind = sampler_kind::pmj02,
@@ -24,6 +30,10 @@ struct family {
          .raw = "none: the raw pmj02 sequence in every pixel",
          .fast_owen = "fast Owen scramble + nested shuffle against the image",
          .owen = "Owen scramble + nested shuffle against the image"},
+        {.kind = sampler_kind::pmj02bn,
+         .standard = "one of 32 sets under one of 32 torus symmetries + nested shuffle against "
+                     "the image",
+         .raw = "none: set 0 in every pixel"},
     };
     using policies = kernels::pmj::policies;
 
@@ -32,6 +42,9 @@ struct family {
     static uint32_t value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
                           uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan&);
+    /// pmj02bn: spp x n <= 4096, the points of its sets.
+    static void check_layout(const sampler_traits& row, const film_config& film,
+                             const sample_layout& layout);
 };
 
 } // namespace strata::samplers::pmj

@@ -4,6 +4,7 @@
 #include "samplers/kernel_builder.hpp"
 #include "samplers/pmj/family.hpp"
 #include "samplers/pmj/pmj02.hpp"
+#include "samplers/pmj/pmj02bn.hpp"
 
 #include "reference/sobol.hpp"
 
@@ -28,6 +29,8 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
                 return reverse_bits32(pmj02_point(nibble << (4 * j), component));
             });
         k.shuffled = col.kind != dimension_kind::image ? 1u : 0u;
+        if (film.sampler->kind == sampler_kind::pmj02bn)
+            k.bn_points = pmj02bn_tables().points.data();
         columns.push_back(k);
     }
     builder.publish(kernels::pmj::film{builder.film_shape()}, std::move(columns));

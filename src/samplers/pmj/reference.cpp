@@ -2,8 +2,13 @@
 // pmj02, the specification.
 #include "samplers/pmj/family.hpp"
 #include "samplers/pmj/pmj02.hpp"
+#include "samplers/pmj/pmj02bn.hpp"
 
 #include "reference/sobol.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace strata::samplers::pmj {
 
@@ -14,6 +19,10 @@ namespace strata::samplers::pmj {
 /// every aligned block of 2^k samples is still an aligned block of the sequence, a net; then
 /// Owen-scrambled per component (fast: the Laine-Karras hash, as pbrt-v4's FastOwenScrambler;
 /// or full).  2D dimensions take x from component 0 and y from component 1, 1D ones component 0.
+///
+/// pmj02bn takes the same index, shuffled alike, into one of the library's sets
+/// (pmj02bn_tables) under one of 32 symmetries, both chosen by the dimension key
+/// (kernels/samplers/pmj/plan.hpp: bn_multiplier).
 uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
                        uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
@@ -21,6 +30,18 @@ uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32
     const uint32_t index = sample * col.array_size + col.element;
     const uint32_t component = is_two_d(col) ? col.component : 0;
     const randomize_mode mode = film.film.randomize;
+    if (film.sampler->kind == sampler_kind::pmj02bn) {
+        const pmj02bn_sets& sets = pmj02bn_tables();
+        if (mode == randomize_mode::none)
+            return component == 0 ? sets.x(0, index) : sets.y(0, index);
+        const uint32_t key = dimension_key(pixel_key(film, px, py), col);
+        const uint32_t shuffled =
+            col.kind == dimension_kind::image ? index : nested_shuffle(index, samples, key);
+        const uint32_t choice = key * kernels::pmj::bn_multiplier;
+        const uint32_t set = choice >> 27, source = component ^ ((choice >> 26) & 1u);
+        const uint32_t flip = kernels::pmj::bn_flips[(choice >> (24 - 2 * component)) & 3u];
+        return (source == 0 ? sets.x(set, shuffled) : sets.y(set, shuffled)) ^ flip;
+    }
     if (mode == randomize_mode::none) return pmj02_point(index, component);
     const uint32_t key = dimension_key(pixel_key(film, px, py), col);
     const uint32_t shuffled =
@@ -28,6 +49,19 @@ uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32
     const uint32_t point = pmj02_point(shuffled, component);
     const uint32_t seed = key * kernels::pmj::scramble_multiplier[component];
     return mode == randomize_mode::owen ? owen{seed}(point) : fast_owen{seed}(point);
+}
+
+void family::check_layout(const sampler_traits& row, const film_config&,
+                          const sample_layout& layout) {
+    if (row.kind != sampler_kind::pmj02bn) return;
+    uint64_t largest_array = 1;
+    for (const column& col : layout.columns)
+        largest_array = std::max<uint64_t>(largest_array, col.array_size);
+    if (largest_array * layout.spp > pmj02bn_points)
+        throw std::invalid_argument("pmj02bn needs spp x n <= " + std::to_string(pmj02bn_points) +
+                                    " (the points of its sets), got spp " +
+                                    std::to_string(layout.spp) + " x n " +
+                                    std::to_string(largest_array) + "; use pmj02 for more samples");
 }
 
 } // namespace strata::samplers::pmj
