@@ -44,6 +44,7 @@ SAMPLER_COLORS = {
     "zsobol": "#7f7f7f",
     "lattice": "#8c564b",
     "pmj02": "#ff7f0e",
+    "pmj02bn": "#aec7e8",
 }
 LEVEL_STYLES = {"default": "-", "scramble": "--", "no-jitter": "-.", "none": ":",
                 "fast-owen": (0, (5, 1)), "owen": (0, (1, 1)), "xor": (0, (3, 1, 1, 1))}

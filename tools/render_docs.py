@@ -27,7 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 SCENES = ["checkerboard", "defocus", "motion-blur", "soft-shadows", "everything"]
 SAMPLERS = ["random", "stratified", "lhs", "zero-two", "halton", "hammersley", "sobol", "zsobol",
-            "lattice", "pmj02"]
+            "lattice", "pmj02", "pmj02bn"]
 TABLE_SPP = [1, 4, 16, 64]
 
 # The lecture's comparisons: (file, title, scene, [(label, options)]).

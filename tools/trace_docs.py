@@ -28,7 +28,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 SCENES = ["cornell", "small-light"]
 SAMPLERS = ["random", "stratified", "lhs", "zero-two", "halton", "hammersley", "halton-zaremba",
-            "hammersley-zaremba", "sobol", "zsobol", "lattice", "pmj02"]
+            "hammersley-zaremba", "sobol", "zsobol", "lattice", "pmj02", "pmj02bn"]
 IMAGE_SPP = [1, 4, 16, 64]
 CURVE_SPP = [1, 2, 4, 8, 16, 32, 64, 128]
 

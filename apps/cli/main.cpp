@@ -40,8 +40,8 @@ const command_usage usages[] = {
 )"},
     {"generate",
      R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|
-                   hammersley-zaremba|sobol|zsobol|lattice|pmj02] [--width W] [--height H]
-                  [--spp N]
+                   hammersley-zaremba|sobol|zsobol|lattice|pmj02|pmj02bn] [--width W]
+                  [--height H] [--spp N]
                   [--seed S] [--lens] [--time] [--array1d n]... [--array2d n]...
                   [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all]
                   [--no-jitter] [--frame F]
@@ -52,10 +52,11 @@ const command_usage usages[] = {
                   # W, H in [1, 2^20]; N in [1, 2^24]; n in [1, 65536], each at most 1024 times;
                   # at most 2^18 columns; T in [0, 1024]
                   # sobol, zsobol: 2m + log2(N n) <= 52, 2^m = the film's power-of-two extent
+                  # pmj02bn: N n <= 4096
                   # --randomize: scramble (zero-two, halton family), fast-owen and owen
                   # (zero-two, sobol, zsobol, pmj02), xor (sobol, zsobol; default is
                   # fast-owen), shuffle-all (zero-two: pbrt-v2's order, the image shuffled
-                  # too); lattice: default or none
+                  # too); lattice, pmj02bn: default or none
                   # --frame F in [0, 2^32 - 1]: an independent randomization per animation
                   # frame (draw, render and trace take it too); 0, the default, is the film's
                   # bits before frames existed
