@@ -296,10 +296,10 @@ class IsaDeterministic : public ::testing::TestWithParam<std::string> {
 };
 
 TEST_P(IsaDeterministic, AcrossThreadsTilesAndFloatingPointEnvironment) {
-    for (sampler_kind kind :
-         {sampler_kind::zero_two, sampler_kind::stratified, sampler_kind::lhs,
-          sampler_kind::halton_zaremba, sampler_kind::random, sampler_kind::sobol,
-          sampler_kind::zsobol, sampler_kind::lattice, sampler_kind::pmj02}) {
+    for (sampler_kind kind : {sampler_kind::zero_two, sampler_kind::stratified, sampler_kind::lhs,
+                              sampler_kind::halton_zaremba, sampler_kind::random,
+                              sampler_kind::sobol, sampler_kind::zsobol, sampler_kind::lattice,
+                              sampler_kind::pmj02, sampler_kind::pmj02bn}) {
         const film_config f = film_of(kind, 16, 23, 13, 77);
         const engine vector(f, full_request(), GetParam()), scalar(f, full_request(), "scalar");
         const auto expected = film_bits(scalar, 16, 16, 1);

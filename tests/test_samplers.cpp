@@ -140,9 +140,9 @@ TEST(AllSamplers, PixelsAndSeedsDecorrelate) {
 TEST(AllSamplers, DimensionsKeepTheirValuesWhenEffectsChange) {
     // Dimensions have identities: adding lens, time or arrays never changes another column.
     // (Halton-family samplers pack primes onto present columns instead; see HaltonFamily.)
-    for (sampler_kind kind :
-         {sampler_kind::random, sampler_kind::stratified, sampler_kind::lhs, sampler_kind::zero_two,
-          sampler_kind::sobol, sampler_kind::zsobol, sampler_kind::lattice, sampler_kind::pmj02}) {
+    for (sampler_kind kind : {sampler_kind::random, sampler_kind::stratified, sampler_kind::lhs,
+                              sampler_kind::zero_two, sampler_kind::sobol, sampler_kind::zsobol,
+                              sampler_kind::lattice, sampler_kind::pmj02, sampler_kind::pmj02bn}) {
         const film_config f = film_of(kind, 8, 3, 2, 42);
         const engine pinhole(f, {});
         scene_request lens_only;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 namespace {
@@ -67,6 +68,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (vector_isas.empty()) return 0;
     const char* isa = vector_isas[in.next(static_cast<uint32_t>(vector_isas.size()))];
 
+    try { // a film its sampler refuses (pmj02bn past 4096 values per pixel) is no input
+        (void)resolve_layout(film, request);
+    } catch (const std::invalid_argument&) {
+        return 0;
+    }
     const engine reference(film, request, "scalar"), vectorized(film, request, isa);
     const uint64_t values = uint64_t{rect.width} * rect.height * reference.layout().spp *
                             reference.layout().columns.size();
