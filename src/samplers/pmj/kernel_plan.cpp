@@ -18,6 +18,8 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
     for (uint32_t c = 0; c < builder.columns().size(); ++c) {
         const column& col = builder.columns()[c].col;
         kernels::pmj::column k{builder.shape_of(c)};
+        if (uint64_t{film.layout.spp} * col.array_size > (uint64_t{1} << 31))
+            builder.run_reference("pmj02's kernels count a pixel's samples in 32 bits, up to 2^31");
         k.samples = film.layout.spp * col.array_size;
         k.nibbles = std::max(1u, (static_cast<uint32_t>(std::bit_width(k.samples - 1)) + 3) / 4);
         const uint32_t component = is_two_d(col) ? col.component : 0;
