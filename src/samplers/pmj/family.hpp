@@ -38,7 +38,8 @@ struct family {
     using policies = kernels::pmj::policies;
 
     struct plan {};
-    static plan make_plan(const film_basics&) { return {}; }
+    /// pmj02bn's sets are generated here, with the engine, if this process has none yet.
+    static plan make_plan(const film_basics& film);
     static uint32_t value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
                           uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan&);

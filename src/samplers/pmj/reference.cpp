@@ -12,6 +12,11 @@
 
 namespace strata::samplers::pmj {
 
+family::plan family::make_plan(const film_basics& film) {
+    if (film.sampler->kind == sampler_kind::pmj02bn) (void)pmj02bn_tables();
+    return {};
+}
+
 /// A pixel's dimension is its own scrambled pmj02 sequence of spp x n points: index
 /// sample x n + element (an array's n elements of one sample are an aligned block), shuffled by
 /// the nested shuffle (every dimension but the image, which stays in sequence order so that its
