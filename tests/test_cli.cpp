@@ -232,7 +232,9 @@ TEST_F(Cli, StreamedOutputHasBoundedMemoryAndTheSameBytes) {
     ASSERT_GT(small, 0);
     ASSERT_GT(large, 0);
     EXPECT_LT(large, small + 16 * 1024) << "peak RSS " << small << " KiB vs " << large << " KiB";
+#if !defined(__SANITIZE_ADDRESS__) // AddressSanitizer's shadow and quarantine alone take ~60 MiB
     EXPECT_LT(large, 64 * 1024);
+#endif
     const result bad = run("generate --out - --sidecar " + path("x.npy"));
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("--sidecar must name a file ending in .json"), std::string::npos);

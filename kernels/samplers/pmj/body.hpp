@@ -76,12 +76,14 @@ struct pmj_body {
         return reverse_bits(fast_owen_reversed(p, seed), tag{});
     }
     /// pmj02bn: the set's point at the (shuffled) index under the symmetry, or set 0's raw.
+    /// Masked to a set: lanes past the tile may hold samples past spp, and their gather must
+    /// stay inside the sets (their values are never stored; a stored index is below 4096).
     template <class K>
     STRATA_INLINE static vec stored_index(const column& col, const K& k, vec s) {
         const vec index = sobol_sample_of(col, s);
         if constexpr (randomized)
             if (col.shuffled) return nested_shuffle(index, col.samples, k[key]);
-        return index;
+        return index & vec(kernels::pmj::bn_set_points - 1);
     }
     template <class K>
     STRATA_INLINE static vec stored_point(const column& col, const K& k, vec index, bool second) {

@@ -78,8 +78,11 @@ struct zsobol_body {
         if constexpr (permuted) {
             if (col.top_digits != 0) { // the top digits' chain, tabulated (one read per value)
                 below -= static_cast<int>(col.top_digits);
-                const vec top = ((pixel.y >> below) << col.top_digits) | (pixel.x >> below);
                 const uint32_t size = 1u << (2 * col.top_digits);
+                // Masked: lanes past the tile may hold coordinates past the film's extent, and
+                // their gather must stay inside the table (their values are never stored).
+                const vec top =
+                    (((pixel.y >> below) << col.top_digits) | (pixel.x >> below)) & vec(size - 1);
                 key = lookup(col.top_keys, size, top, tag{});
                 prefix = lookup(col.top_prefix, size, top, tag{});
             }
