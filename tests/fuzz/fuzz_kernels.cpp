@@ -34,6 +34,16 @@ struct byte_reader {
 
 } // namespace
 
+/// pmj02bn's sets are generated once per process (0.1 s, many times that under the sanitizers):
+/// libFuzzer calls this before the inputs, whose time it bounds, so no input pays for them.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    strata::film_config film;
+    film.sampler = strata::sampler_kind::pmj02bn;
+    film.width = film.height = film.spp = 1;
+    const strata::engine warm(film, {});
+    return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     using namespace strata;
     byte_reader in{data, size};
