@@ -72,7 +72,7 @@ std::vector<verify_case> build_cases(bool quick) {
                     c.request = layouts[l];
                     c.tile_w = sz.tile_w;
                     c.tile_h = sz.tile_h;
-                    try { // a film its sampler refuses (pmj02bn past 4096 values) is no case
+                    try { // a film its sampler's check_layout refuses is no case
                         (void)resolve_layout(c.film, c.request);
                     } catch (const std::invalid_argument&) {
                         continue;

@@ -78,7 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (vector_isas.empty()) return 0;
     const char* isa = vector_isas[in.next(static_cast<uint32_t>(vector_isas.size()))];
 
-    try { // a film its sampler refuses (pmj02bn past 4096 values per pixel) is no input
+    try { // a film its sampler's check_layout refuses is no input
         (void)resolve_layout(film, request);
     } catch (const std::invalid_argument&) {
         return 0;

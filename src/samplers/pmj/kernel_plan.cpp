@@ -22,6 +22,12 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
             builder.run_reference("pmj02's kernels count a pixel's samples in 32 bits, up to 2^31");
         k.samples = film.layout.spp * col.array_size;
         k.nibbles = std::max(1u, (static_cast<uint32_t>(std::bit_width(k.samples - 1)) + 3) / 4);
+        k.shuffled = col.kind != dimension_kind::image ? 1u : 0u;
+        if (film.sampler->kind == sampler_kind::pmj02bn) { // its sets replace the nibble tables
+            k.bn_points = pmj02bn_tables().points.data();
+            columns.push_back(k);
+            continue;
+        }
         const uint32_t component = is_two_d(col) ? col.component : 0;
         k.reversed_points = builder.shared_table(
             uint64_t{component} << 8 | k.nibbles, 16u * k.nibbles, [&](uint64_t i) {
@@ -30,9 +36,6 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
                 const uint32_t nibble = reverse_bits32(e) >> 28; // the index's bits, reversed
                 return reverse_bits32(pmj02_point(nibble << (4 * j), component));
             });
-        k.shuffled = col.kind != dimension_kind::image ? 1u : 0u;
-        if (film.sampler->kind == sampler_kind::pmj02bn)
-            k.bn_points = pmj02bn_tables().points.data();
         columns.push_back(k);
     }
     builder.publish(kernels::pmj::film{builder.film_shape()}, std::move(columns));
