@@ -79,6 +79,7 @@ set_target_properties(strata PROPERTIES VERSION ${PROJECT_VERSION}
 # The users of the library: the strata command, the quality report, the example renderer.
 if(STRATA_BUILD_APPS)
   add_subdirectory(apps)
+  add_subdirectory(tools/blue_noise)
 endif()
 
 # Package: exported targets, config and version files (find_package(strata)).

@@ -27,6 +27,8 @@ struct column_shape {
     uint32_t two_d;        ///< 1 for components of 2D dimensions.
     uint32_t column_index; ///< Its position: the layout's index, or a draw's dimension + component.
     uint32_t path;         ///< 1 for a path draw (a dimension past the camera's; never a film's).
+    /// Blue-noise films: where the column's dimension reads the table (blue_noise_placement).
+    uint32_t blue_noise_placement;
 };
 
 /// What every kernel body may read of the film (its family's film data starts with it).
@@ -34,6 +36,9 @@ struct film_shape {
     uint32_t spp;    ///< The film's samples per pixel.
     uint32_t width;  ///< The film's width in pixels.
     uint32_t height; ///< The film's height in pixels.
+    /// Blue-noise films: the table's keys and ranks (64 x 64 entries each); null otherwise.
+    const uint32_t* blue_noise_keys;
+    const uint32_t* blue_noise_ranks; ///< See blue_noise_keys.
 };
 
 /// The per-film plan of the tile walks.  `film` and `columns` point to the data of the film's

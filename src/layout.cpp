@@ -180,6 +180,18 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
                            "' is not available for the " + std::string(sampler_name(film.sampler)) +
                            " sampler; it takes " + allowed);
     }
+    if (film.blue_noise) {
+        std::string with_tables;
+        for (const sampler_traits& row : sampler_table())
+            if (row.blue_noise_tables)
+                with_tables += (with_tables.empty() ? "" : ", ") + std::string(row.name);
+        require(sampler.blue_noise_tables, "blue_noise is not available for the " +
+                                               std::string(sampler.name) +
+                                               " sampler; samplers with tables: " + with_tables);
+        require(film.randomize != randomize_mode::none,
+                "blue_noise needs a randomized pattern (its tables are per-pixel keys), got "
+                "randomize none");
+    }
     require(request.arrays_1d.size() <= max_arrays && request.arrays_2d.size() <= max_arrays,
             "at most " + std::to_string(max_arrays) + " arrays of each kind (array1d, array2d)");
 
@@ -233,6 +245,13 @@ sample_layout resolve_layout(const film_config& film, const scene_request& reque
         // Sequence points per pixel are 32-bit (n * spp of them for zero-two).
         require(uint64_t{eff} * layout.spp <= (uint64_t{1} << 32),
                 std::string(option) + " size times spp must be at most 2^32");
+        // A blue-noise rank moves a sample index anywhere below max(spp, the rank bound).
+        require(!film.blue_noise || uint64_t{eff} * std::max(std::bit_ceil(uint64_t{layout.spp}),
+                                                             uint64_t{blue_noise_rank_bound}) <=
+                                        (uint64_t{1} << 32),
+                std::string(option) + " size times max(spp, " +
+                    std::to_string(blue_noise_rank_bound) +
+                    ") must be at most 2^32 with blue_noise (ranks reach every index below it)");
         return eff;
     };
     for (size_t i = 0; i < request.arrays_1d.size(); ++i) {

@@ -9,14 +9,16 @@ namespace strata {
 
 namespace {
 
-/// Position of the first policy of `Family` that implements `mode` for `kind`; `size` when none.
+/// Position of the first policy of `Family` that implements `mode` for `kind`, reading
+/// blue-noise tables or not as `blue_noise` says; `size` when none.
 template <class Family>
-uint32_t policy_index(sampler_kind kind, randomize_mode mode) {
+uint32_t policy_index(sampler_kind kind, randomize_mode mode, bool blue_noise) {
     uint32_t found = Family::policies::size;
     for_each_type(typename Family::policies{}, [&](auto policy, auto index) {
         using Policy = decltype(policy);
         if (found == Family::policies::size && (Policy::modes & randomize_bit(mode)) != 0 &&
-            (samplers::samplers_of<Policy>() & sampler_bit(kind)) != 0)
+            (samplers::samplers_of<Policy>() & sampler_bit(kind)) != 0 &&
+            samplers::reads_blue_noise_tables<Policy>() == blue_noise)
             found = static_cast<uint32_t>(index);
     });
     return found;
@@ -32,13 +34,15 @@ void prepare_kernel(samplers::kernel_builder& builder, const reference::film_pla
     for_each_type(samplers::registered_families{}, [&](auto family_type, auto index) {
         using Family = decltype(family_type);
         if (index != reference.family) return;
-        plan.policy = policy_index<Family>(film.sampler, film.randomize);
+        plan.policy = policy_index<Family>(film.sampler, film.randomize, film.blue_noise);
         // A mode without a kernel policy (full Owen scrambling: 31 64-bit hashes per value) is
         // computed by the reference, as the table's reference_modes say.
         if (plan.policy == Family::policies::size)
-            builder.run_reference("randomize " + std::string(randomize_name(film.randomize)) +
-                                  " is computed by the scalar reference on every ISA (the "
-                                  "sampler table's reference_modes)");
+            builder.run_reference(
+                "randomize " + std::string(randomize_name(film.randomize)) +
+                (film.blue_noise ? " with blue_noise" : "") +
+                " is computed by the scalar reference on every ISA (the sampler table's "
+                "reference_modes)");
         Family::prepare_kernel(builder, reference, std::get<index>(reference.family_constants));
     });
     if (!builder.vectorized()) builder.release(); // the reference needs none of the tables

@@ -27,6 +27,11 @@ struct verify_case {
     uint32_t tile_w, tile_h;
 };
 
+/// The report's row of a film: its sampler, and "+blue-noise" with tables.
+std::string row_name(const film_config& film) {
+    return std::string(sampler_name(film.sampler)) + (film.blue_noise ? "+blue-noise" : "");
+}
+
 std::vector<verify_case> build_cases(bool quick) {
     scene_request pinhole, camera, arrays, full;
     camera.lens = camera.time = true;
@@ -56,30 +61,35 @@ std::vector<verify_case> build_cases(bool quick) {
     }
     std::vector<verify_case> cases;
     for (sampler_kind kind : all_samplers())
-        for (randomize_mode mode : randomize_modes(kind)) {
-            for (const size& sz : sizes)
-                for (size_t l = 0; l < layouts.size(); ++l) {
-                    if (quick && l != 0 && l != 3) continue;
-                    verify_case c;
-                    c.film.sampler = kind;
-                    c.film.width = sz.w;
-                    c.film.height = sz.h;
-                    c.film.spp = sz.spp;
-                    c.film.seed = 0x5eed0000ull + cases.size();
-                    c.film.randomize = mode;
-                    c.film.jitter = cases.size() % 5 != 4; // some centred stratified / lhs
-                    c.film.frame = cases.size() % 3 == 2 ? static_cast<uint32_t>(cases.size()) : 0;
-                    c.request = layouts[l];
-                    c.tile_w = sz.tile_w;
-                    c.tile_h = sz.tile_h;
-                    try { // a film its sampler's check_layout refuses is no case
-                        (void)resolve_layout(c.film, c.request);
-                    } catch (const std::invalid_argument&) {
-                        continue;
+        for (randomize_mode mode : randomize_modes(kind))
+            for (bool blue_noise : {false, true}) {
+                if (blue_noise && (!traits(kind).blue_noise_tables || mode == randomize_mode::none))
+                    continue;
+                for (const size& sz : sizes)
+                    for (size_t l = 0; l < layouts.size(); ++l) {
+                        if (quick && l != 0 && l != 3) continue;
+                        verify_case c;
+                        c.film.sampler = kind;
+                        c.film.width = sz.w;
+                        c.film.height = sz.h;
+                        c.film.spp = sz.spp;
+                        c.film.seed = 0x5eed0000ull + cases.size();
+                        c.film.randomize = mode;
+                        c.film.blue_noise = blue_noise;
+                        c.film.jitter = cases.size() % 5 != 4; // some centred stratified / lhs
+                        c.film.frame =
+                            cases.size() % 3 == 2 ? static_cast<uint32_t>(cases.size()) : 0;
+                        c.request = layouts[l];
+                        c.tile_w = sz.tile_w;
+                        c.tile_h = sz.tile_h;
+                        try { // a film its sampler's check_layout refuses is no case
+                            (void)resolve_layout(c.film, c.request);
+                        } catch (const std::invalid_argument&) {
+                            continue;
+                        }
+                        cases.push_back(c);
                     }
-                    cases.push_back(c);
-                }
-        }
+            }
     return cases;
 }
 
@@ -132,7 +142,7 @@ int command_verify(const std::vector<std::string>& words) {
                     vector.fill_tile(rect, got_floats);
                     vector.fill_samples(rect, range_first, range_count, got_range);
                     if (corrupt) got[n / 2] ^= 1u;
-                    tally& t = table[{std::string(sampler_name(c.film.sampler)), isa}];
+                    tally& t = table[{row_name(c.film), isa}];
                     t.values += 2 * n + m;
                     if (!vector.vectorized()) t.on_reference += 2 * n + m;
                     for (uint64_t i = 0; i < 2 * n + m; ++i) {
@@ -183,7 +193,7 @@ int command_verify(const std::vector<std::string>& words) {
                 vectors[v].draw_fixed(ray_pixels, ray_samples, draws, got);
                 vectors[v].draw(ray_pixels, ray_samples, draws, got_floats);
                 if (corrupt) got[n / 2] ^= 1u;
-                tally& t = table[{std::string(sampler_name(c.film.sampler)), isas[v]}];
+                tally& t = table[{row_name(c.film), isas[v]}];
                 t.values += 2 * n;
                 if (!vectors[v].vectorized()) t.on_reference += 2 * n;
                 for (uint64_t i = 0; i < 2 * n; ++i) {

@@ -105,6 +105,8 @@ struct sampler_traits {
     /// scrambling: 31 hashes per value).  Every other mode runs on the vector kernels, except
     /// for the size limits engine::reference_reason() names.  A test holds the engine to it.
     uint32_t reference_modes = 0;
+    /// film_config::blue_noise is accepted: the sampler has screen-space blue-noise tables.
+    bool blue_noise_tables = false;
 };
 
 /// The sampler table: every sampler's row, in sampler_kind order.
@@ -161,7 +163,21 @@ struct film_config {
     /// is the film as it was before frames existed (its seed's key unchanged).  Raw patterns
     /// (randomize none) are the same in every frame.
     uint32_t frame = 0;
+    /// Screen-space blue noise (samplers whose sampler_traits::blue_noise_tables is set: lattice,
+    /// pmj02, sobol; a randomized mode): every dimension's per-pixel key and rank come from the
+    /// sampler's optimized table of blue_noise_tile x blue_noise_tile entries, tiled over the
+    /// film at a placement the seed, the frame and the dimension choose, so that neighbouring
+    /// pixels' errors are anti-correlated (blue noise) at low spp.  The rank is XORed into the
+    /// sample index.  A pixel's randomization is then one of the table's entries: seeds and
+    /// frames move the table instead of drawing new keys.
+    bool blue_noise = false;
 };
+
+/// The side of a blue-noise table's square tile, in pixels (film_config::blue_noise).
+inline constexpr uint32_t blue_noise_tile = 64;
+/// Ranks are below this bound: a blue-noise film's sample index s becomes s XOR rank, so every
+/// aligned block of 2^k samples stays an aligned block of the sequence (its nets are kept).
+inline constexpr uint32_t blue_noise_rank_bound = 1u << 16;
 
 /// What one output column holds.  path_1d and path_2d are the draws beyond the camera (see
 /// draw_dimension_path); a film's layout never holds them.

@@ -24,6 +24,8 @@
 #include "kernels/common/base2_sequences.hpp"
 #include "kernels/common/hash.hpp"
 
+#include "strata/sampler.hpp"
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
@@ -121,6 +123,26 @@ STRATA_INLINE vec linear_lookup(const uint32_t* nibble_tables, uint32_t nibbles,
     for (uint32_t j = 1; j < nibbles; ++j)
         image ^= lookup16(nibble_tables + 16 * j, v >> (4 * j), tag{});
     return image;
+}
+
+/// A dimension's key and rank in the lanes' pixels (reference: samplers::randomization_of).
+struct dimension_lanes {
+    vec key, rank;
+};
+
+/// The film's blue-noise table entry each lane's pixel reads for column `col` (placed at its
+/// blue_noise_placement), or the pixel key absorbing the dimension (rank 0) without tables.
+/// Lanes past a tile's last pixel hold any coordinates: the entry is masked into the tile.
+STRATA_INLINE dimension_lanes dimension_randomization(const film_shape& film,
+                                                      const column_shape& col,
+                                                      const pixel_lanes& pixel) {
+    if (film.blue_noise_keys == nullptr) return {absorb(pixel.key, col.dimension_id), vec(0u)};
+    constexpr uint32_t side = blue_noise_tile, mask = side - 1;
+    static_assert(side == 64, "placements hold 6-bit offsets");
+    const vec entry = (((pixel.y + vec(col.blue_noise_placement >> 6)) & vec(mask)) << 6) |
+                      ((pixel.x + vec(col.blue_noise_placement)) & vec(mask));
+    return {lookup(film.blue_noise_keys, side * side, entry, tag{}),
+            lookup(film.blue_noise_ranks, side * side, entry, tag{})};
 }
 
 /// Which of its dimension's samples a lane's value is: s, or s n + k for element k of an array

@@ -21,6 +21,7 @@ enum purpose : uint32_t {
     purpose_zsobol_digits = 0x100e,  ///< zsobol: the digit permutations of a dimension's index
     purpose_small_shuffles = 0x100f, ///< the table of small shuffles (small_shuffle.hpp)
     purpose_frame = 0x1010,          ///< a film's key in frames past 0 (hash.hpp: film_key)
+    purpose_blue_noise = 0x1011,     ///< where a dimension reads its blue-noise table
 };
 
 /// Constants of the hash permutation's round keys and multiplier (see hash.hpp: permute).

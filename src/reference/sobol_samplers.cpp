@@ -109,9 +109,11 @@ void check_sobol_index_bits(const sampler_traits& row, const film_config& film,
     uint64_t largest_array = 1;
     for (const column& col : layout.columns)
         largest_array = std::max<uint64_t>(largest_array, col.array_size);
-    const uint32_t extent_bits = extent_bits_of(film);
-    const uint32_t sample_bits =
-        static_cast<uint32_t>(std::bit_width(largest_array * layout.spp) - 1);
+    // A blue-noise film's pixels have sequences of their own, of every index a rank reaches.
+    const uint32_t extent_bits = film.blue_noise ? 0 : extent_bits_of(film);
+    const uint64_t samples =
+        film.blue_noise ? std::max<uint64_t>(layout.spp, blue_noise_rank_bound) : layout.spp;
+    const uint32_t sample_bits = static_cast<uint32_t>(std::bit_width(largest_array * samples) - 1);
     if (2 * extent_bits + sample_bits > max_sobol_index_bits)
         throw std::invalid_argument(
             std::string(row.name) +

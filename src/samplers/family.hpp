@@ -16,6 +16,8 @@
 //                     the kernel data of the builder's columns (a film's layout, or a draw list)
 // and, when its samplers restrict films beyond resolve_layout's own checks,
 //   static void check_layout(const sampler_traits&, const film_config&, const sample_layout&);
+// and, when rows set blue_noise_tables,
+//   static const blue_noise_table* blue_noise_tables(const sampler_traits&);   the row's table
 //
 // A policy is a randomize mode as a type: the kernel body is instantiated with it (as pbrt-v4
 // passes a randomizer functor to one sample body).  Its `modes` are the randomize_bit()s it
@@ -29,10 +31,28 @@
 
 #include "strata/sampler.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <string_view>
 
 namespace strata::samplers {
+
+/// A screen-space blue-noise table (film_config::blue_noise): blue_noise_tile^2 entries, row-major,
+/// each a key and a rank, optimized by tools/blue_noise (see docs/samplers.md).
+struct blue_noise_table {
+    const uint32_t* keys;  ///< A dimension's key in the pixel the entry lands on.
+    const uint32_t* ranks; ///< XORed into the sample index, below blue_noise_rank_bound.
+};
+inline constexpr uint32_t blue_noise_entries = blue_noise_tile * blue_noise_tile;
+
+/// A family's committed table: `data` holds the keys, then the ranks (the text strata_blue_noise
+/// writes into src/samplers/<family>/blue_noise_table.inc).
+template <size_t N>
+constexpr blue_noise_table table_of(const uint32_t (&data)[N]) noexcept {
+    static_assert(N == 2 * blue_noise_entries, "a table holds a key and a rank per entry");
+    return {data, data + blue_noise_entries};
+}
 
 /// The shared per-film constants every family's reference reads.
 struct film_basics {
@@ -40,6 +60,8 @@ struct film_basics {
     sample_layout layout;
     const sampler_traits* sampler; ///< The film's row of the sampler table.
     uint32_t seed_key = 0;         ///< reference::film_key(film.seed, film.frame).
+    /// The family's table when film.blue_noise (a tool may point it at a table of its own).
+    const blue_noise_table* blue_noise = nullptr;
 };
 
 /// What each randomize mode does to a sampler's pattern, for reports ("" when not accepted).
@@ -56,6 +78,27 @@ constexpr uint32_t samplers_of() noexcept {
         return Policy::samplers;
     else
         return ~0u;
+}
+
+/// How many sample indices a pixel's column reaches: spp times an array's n, or, in a
+/// blue-noise film, whose ranks move a sample anywhere below max(spp, blue_noise_rank_bound)
+/// rounded up to a power of two, that many times n (resolve_layout bounds it by 2^32).
+constexpr uint64_t reached_samples(const film_basics& film, const column& col) noexcept {
+    const uint64_t spp =
+        film.blue_noise == nullptr
+            ? film.layout.spp
+            : std::max<uint64_t>(std::bit_ceil(uint64_t{film.layout.spp}), blue_noise_rank_bound);
+    return spp * col.array_size;
+}
+
+/// Whether a policy reads blue-noise tables (a film with film_config::blue_noise takes only such
+/// policies, every other film only the others): its `blue_noise_tables`, or false.
+template <class Policy>
+constexpr bool reads_blue_noise_tables() noexcept {
+    if constexpr (requires { Policy::blue_noise_tables; })
+        return Policy::blue_noise_tables;
+    else
+        return false;
 }
 
 /// Whether a column is a component of a 2D dimension (image, lens, 2D arrays).
@@ -81,6 +124,37 @@ constexpr uint32_t pixel_key(const film_basics& film, uint32_t px, uint32_t py) 
 /// The key of a dimension in a pixel: the pixel key absorbing the dimension's stable identity.
 constexpr uint32_t dimension_key(uint32_t pixel_key, const column& col) noexcept {
     return reference::absorb(pixel_key, col.dimension_id);
+}
+
+/// Where a dimension's blue-noise table is placed: the offset (x in bits 0-5, y in bits 6-11) of
+/// its tile, from the film key and the dimension.  Each dimension reads the one table at its own
+/// offset (so its keys are decorrelated from the other dimensions'), and a seed or frame moves
+/// every offset; a shift of a tile keeps every pixel's neighbours, so the errors stay blue.
+constexpr uint32_t blue_noise_placement(uint32_t seed_key, uint32_t dimension_id) noexcept {
+    return reference::absorb(reference::absorb(seed_key, reference::purpose_blue_noise),
+                             dimension_id);
+}
+
+/// The entry of a blue-noise table that pixel (px, py) reads for a dimension placed at `placement`.
+constexpr uint32_t blue_noise_entry(uint32_t placement, uint32_t px, uint32_t py) noexcept {
+    constexpr uint32_t mask = blue_noise_tile - 1;
+    return (((py + (placement >> 6)) & mask) * blue_noise_tile) + ((px + placement) & mask);
+}
+
+/// A dimension's randomization in a pixel: its key and the rank XORed into its sample index.
+struct dimension_randomization {
+    uint32_t key;
+    uint32_t rank;
+};
+
+/// The key and rank of column `col` in pixel (px, py): the film's blue-noise table entry when
+/// it has one (film_config::blue_noise), else dimension_key(pixel_key(...)) and rank 0.
+constexpr dimension_randomization randomization_of(const film_basics& film, uint32_t px,
+                                                   uint32_t py, const column& col) noexcept {
+    if (film.blue_noise == nullptr) return {dimension_key(pixel_key(film, px, py), col), 0};
+    const uint32_t e =
+        blue_noise_entry(blue_noise_placement(film.seed_key, col.dimension_id), px, py);
+    return {film.blue_noise->keys[e], film.blue_noise->ranks[e]};
 }
 
 /// A column and the position its family keys it by: the layout's index of a film column, or a

@@ -25,6 +25,8 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
     for_each_type(samplers::registered_families{}, [&](auto family_type, auto index) {
         using Family = decltype(family_type);
         if (index != family) return;
+        if constexpr (requires { Family::blue_noise_tables(*sampler); })
+            if (film.blue_noise) blue_noise = Family::blue_noise_tables(*sampler);
         family_constants.emplace<index>(Family::make_plan(*this));
         value = &samplers::family_value<Family, index>;
     });

@@ -34,8 +34,15 @@ const uint32_t* kernel_builder::small_shuffle_slots(uint32_t n) {
 kernels::column_shape kernel_builder::shape_of(uint32_t index) const {
     const auto& [col, position] = columns_[index];
     const bool path = col.kind == dimension_kind::path_1d || col.kind == dimension_kind::path_2d;
-    return {col.dimension_id,        col.component,           col.element, col.array_size,
-            is_array(col) ? 1u : 0u, is_two_d(col) ? 1u : 0u, position,    path ? 1u : 0u};
+    return {col.dimension_id,
+            col.component,
+            col.element,
+            col.array_size,
+            is_array(col) ? 1u : 0u,
+            is_two_d(col) ? 1u : 0u,
+            position,
+            path ? 1u : 0u,
+            blue_noise_placement(film_.seed_key, col.dimension_id)};
 }
 
 void kernel_builder::release() {

@@ -64,7 +64,9 @@ class kernel_builder {
     kernels::column_shape shape_of(uint32_t index) const;
     /// What every body reads of the film.
     kernels::film_shape film_shape() const noexcept {
-        return {film_.layout.spp, film_.film.width, film_.film.height};
+        return {film_.layout.spp, film_.film.width, film_.film.height,
+                film_.blue_noise ? film_.blue_noise->keys : nullptr,
+                film_.blue_noise ? film_.blue_noise->ranks : nullptr};
     }
 
     /// Publish the family's kernel data: its film constants and one entry per column, in the

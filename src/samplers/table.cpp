@@ -25,12 +25,16 @@ struct assembled_table {
     bool complete = true; ///< Every position filled exactly once, prose beside its row.
 };
 
-/// The modes a family's kernel policies implement for sampler `kind`.
+/// The modes a family's kernel policies implement for sampler `kind` (without blue-noise tables:
+/// reference_modes speak of those films; a blue-noise film of a mode without its own policy
+/// runs on the reference too).
 template <class Family>
 constexpr uint32_t kernel_modes(sampler_kind kind) {
     uint32_t modes = 0;
     for_each_type(typename Family::policies{}, [&](auto policy, auto) {
-        if (samplers_of<decltype(policy)>() & sampler_bit(kind)) modes |= decltype(policy)::modes;
+        if ((samplers_of<decltype(policy)>() & sampler_bit(kind)) &&
+            !reads_blue_noise_tables<decltype(policy)>())
+            modes |= decltype(policy)::modes;
     });
     return modes;
 }

@@ -15,15 +15,18 @@ template <class Policy>
 struct lattice_body {
     using film = kernels::lattice::film;
     using column = kernels::lattice::column;
-    enum slot : int { key = 0, shift_x = 1, shift_y = 2, slot_count = 3 };
+    enum slot : int { key = 0, shift_x = 1, shift_y = 2, rank = 3, slot_count = 4 };
     using pixel_keys = key_slots<slot_count>;
     static constexpr bool randomized = Policy::randomized;
+    static constexpr bool tables = Policy::blue_noise_tables;
 
-    STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
+    STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (!randomized) return;
-        const vec dim_key = absorb(pixel.key, col.dimension_id);
+        const dimension_lanes d = dimension_randomization(plan, col, pixel);
+        const vec dim_key = d.key;
         k.v[key] = dim_key;
+        k.v[rank] = d.rank;
         k.v[shift_x] = dim_key * vec(kernels::lattice::shift_multiplier[0]);
         if (col.two_d)
             k.v[shift_y] = dim_key * vec(kernels::lattice::shift_multiplier[1]); // 1D: unused
@@ -36,6 +39,7 @@ struct lattice_body {
     /// The point phi(j) before the generator: the reversed index, hashed unless raw or the image.
     template <class K>
     STRATA_INLINE static vec point(const column& col, const K& k, vec s) {
+        if constexpr (tables) s ^= k[rank];
         const vec index = col.is_array ? s * vec(col.array_size) + vec(col.element) : s;
         const vec reversed = reverse_bits(index, tag{});
         if constexpr (!randomized) return reversed;

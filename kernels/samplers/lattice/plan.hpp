@@ -31,12 +31,14 @@ struct column : column_shape {
 
 /// The randomization: the toroidal shift and the index scramble per pixel and dimension, or the
 /// raw lattice.
-template <bool randomized_, randomize_mode mode>
+template <bool randomized_, randomize_mode mode, bool tables = false>
 struct policy {
     static constexpr bool randomized = randomized_;
+    static constexpr bool blue_noise_tables = tables; ///< Keys and ranks from the film's table.
     static constexpr uint32_t modes = randomize_bit(mode);
 };
 using policies =
-    type_list<policy<true, randomize_mode::standard>, policy<false, randomize_mode::none>>;
+    type_list<policy<true, randomize_mode::standard>, policy<false, randomize_mode::none>,
+              policy<true, randomize_mode::standard, true>>;
 
 } // namespace strata::kernels::lattice

@@ -18,17 +18,29 @@ struct pmj_body {
     using column = kernels::pmj::column;
     /// pmj02: the shuffle's key and the scrambles' seeds.  pmj02bn: the shuffle's key, then where
     /// the x and the y of the chosen set and symmetry start in bn_points, and their flips.
-    enum slot : int { key = 0, seed_x = 1, seed_y = 2, flip_x = 3, flip_y = 4, slot_count = 5 };
+    /// A blue-noise table's films also take a rank, XORed into the sample.
+    enum slot : int {
+        key = 0,
+        seed_x = 1,
+        seed_y = 2,
+        flip_x = 3,
+        flip_y = 4,
+        rank = 5,
+        slot_count = 6
+    };
     using pixel_keys = key_slots<slot_count>;
     static constexpr bool randomized = Policy::randomized;
-    static constexpr bool blue_noise = Policy::blue_noise;
+    static constexpr bool bn_sets = Policy::bn_sets;
+    static constexpr bool tables = Policy::blue_noise_tables;
 
-    STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
+    STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (!randomized) return;
-        const vec dim_key = absorb(pixel.key, col.dimension_id);
+        const dimension_lanes d = dimension_randomization(plan, col, pixel);
+        const vec dim_key = d.key;
         k.v[key] = dim_key;
-        if constexpr (blue_noise) {
+        k.v[rank] = d.rank;
+        if constexpr (bn_sets) {
             const vec choice = dim_key * vec(kernels::pmj::bn_multiplier);
             const vec swap = (choice >> 26) & vec(1u);
             const vec set_start = (choice >> 27) << 13; // 2 x bn_set_points per set
@@ -55,6 +67,7 @@ struct pmj_body {
     /// nibble tables are indexed by its top nibbles, which saves reversing it back.
     template <class K>
     STRATA_INLINE static vec reversed_index(const column& col, const K& k, vec s) {
+        if constexpr (tables) s ^= k[rank];
         const vec index = sobol_sample_of(col, s);
         if constexpr (randomized)
             if (col.shuffled) return nested_shuffle_reversed(index, col.samples, k[key]);
@@ -96,14 +109,14 @@ struct pmj_body {
     }
     template <class K>
     STRATA_INLINE vec value(const film&, const column& col, const K& k, vec s) const {
-        if constexpr (blue_noise)
+        if constexpr (bn_sets)
             return stored_point(col, k, stored_index(col, k, s), col.two_d && col.component == 1);
         return point(col, k, reversed_index(col, k, s));
     }
     template <class K>
     STRATA_INLINE void pair(const film&, const column& cx, const column& cy, const K& kx, const K&,
                             vec s, vec& x, vec& y) const {
-        if constexpr (blue_noise) {
+        if constexpr (bn_sets) {
             const vec index = stored_index(cx, kx, s);
             x = stored_point(cx, kx, index, false);
             y = stored_point(cy, kx, index, true);

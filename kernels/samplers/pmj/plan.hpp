@@ -43,19 +43,21 @@ struct column : column_shape {
 /// The randomization: nested shuffle and fast Owen scramble (pmj02) or a set and a symmetry
 /// (pmj02bn) per pixel and dimension, or the raw sequence (pmj02's full Owen scrambling runs on
 /// the reference).
-template <bool randomized_, bool blue_noise_, uint32_t modes_>
+template <bool randomized_, bool bn_sets_, uint32_t modes_, bool tables = false>
 struct policy {
     static constexpr bool randomized = randomized_;
-    static constexpr bool blue_noise = blue_noise_; ///< pmj02bn's generated sets
+    static constexpr bool bn_sets = bn_sets_;         ///< pmj02bn's generated sets
+    static constexpr bool blue_noise_tables = tables; ///< Keys and ranks from the film's table.
     static constexpr uint32_t modes = modes_;
     static constexpr uint32_t samplers =
-        blue_noise_ ? sampler_bit(sampler_kind::pmj02bn) : sampler_bit(sampler_kind::pmj02);
+        bn_sets_ ? sampler_bit(sampler_kind::pmj02bn) : sampler_bit(sampler_kind::pmj02);
 };
-using policies = type_list<
-    policy<true, false,
-           randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::fast_owen)>,
-    policy<false, false, randomize_bit(randomize_mode::none)>,
-    policy<true, true, randomize_bit(randomize_mode::standard)>,
-    policy<false, true, randomize_bit(randomize_mode::none)>>;
+inline constexpr uint32_t owen_modes =
+    randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::fast_owen);
+using policies = type_list<policy<true, false, owen_modes>,
+                           policy<false, false, randomize_bit(randomize_mode::none)>,
+                           policy<true, true, randomize_bit(randomize_mode::standard)>,
+                           policy<false, true, randomize_bit(randomize_mode::none)>,
+                           policy<true, false, owen_modes, true>>;
 
 } // namespace strata::kernels::pmj

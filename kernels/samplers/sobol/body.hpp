@@ -17,12 +17,20 @@ template <class Policy>
 struct sobol_body {
     using film = kernels::sobol::film;
     using column = kernels::sobol::column;
-    enum slot : int { pixel_part = 0, slot_count = 1 }; ///< The pixel's two entries, XORed.
-    using pixel_keys = key_slots<slot_count>;
+    /// The pixel's two entries, XORed; blue-noise films: the scramble seed and the rank.
+    enum slot : int { pixel_part = 0, seed = 0, rank = 1 };
+    static constexpr bool tables = Policy::blue_noise_tables;
+    using pixel_keys = key_slots<tables ? 2 : 1>;
     static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr sobol_randomizer R = Policy::randomizer;
-    STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
+    STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
+        if constexpr (tables) {
+            const dimension_lanes d = dimension_randomization(plan, col, pixel);
+            k.v[seed] = d.key * vec(kernels::sobol::blue_noise_seed_multiplier[col.component]);
+            k.v[rank] = d.rank;
+            return;
+        }
         // Lanes past a tile's last pixel may hold coordinates outside the film: their values are
         // never stored, and in-register tables cannot be read out of bounds.
         k.v[pixel_part] = linear_lookup(col.pixel_x.tables, col.pixel_x.nibbles, pixel.x) ^
@@ -30,6 +38,12 @@ struct sobol_body {
     }
     template <class K>
     STRATA_INLINE vec value(const film&, const column& col, const K& k, vec s) const {
+        if constexpr (tables) {
+            const vec v = linear_lookup(col.sample.tables, col.sample.nibbles,
+                                        sobol_sample_of(col, s ^ k[rank]));
+            if constexpr (R == sobol_randomizer::fast_owen) return fast_owen(v, k[seed]);
+            return v ^ k[seed];
+        }
         const vec sample =
             linear_lookup(col.sample.tables, col.sample.nibbles, sobol_sample_of(col, s));
         return sobol_randomize<R>(k[pixel_part] ^ sample, col);

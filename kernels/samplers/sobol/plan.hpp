@@ -28,16 +28,26 @@ struct column : column_shape {
     uint32_t sample_bits{};   ///< log2 of spp x n, the dimension's samples.
 };
 
-/// The randomizer of every dimension (randomize owen has none: it runs on the reference).
-template <sobol_randomizer R, uint32_t modes_>
+/// Blue-noise films: each pixel has its own Sobol' sequence (Heitz et al. 2019), and the scramble
+/// seed of component c of a dimension is its table key times blue_noise_seed_multiplier[c] (odd
+/// constants, xxHash's PRIME32_1 and PRIME32_4: bijections of the key, one multiply each).
+inline constexpr uint32_t blue_noise_seed_multiplier[2] = {0x9e3779b1u, 0x27d4eb2fu};
+
+/// The randomizer of every dimension (randomize owen has none: it runs on the reference), and
+/// whether the film reads a blue-noise table.
+template <sobol_randomizer R, uint32_t modes_, bool tables = false>
 struct policy {
     static constexpr sobol_randomizer randomizer = R;
     static constexpr uint32_t modes = modes_;
+    static constexpr bool blue_noise_tables = tables; ///< Per-pixel sequences, table keys.
 };
+inline constexpr uint32_t owen_modes =
+    randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::fast_owen);
 using policies =
-    type_list<policy<sobol_randomizer::fast_owen, randomize_bit(randomize_mode::standard) |
-                                                      randomize_bit(randomize_mode::fast_owen)>,
+    type_list<policy<sobol_randomizer::fast_owen, owen_modes>,
               policy<sobol_randomizer::none, randomize_bit(randomize_mode::none)>,
-              policy<sobol_randomizer::xor_shift, randomize_bit(randomize_mode::xor_shift)>>;
+              policy<sobol_randomizer::xor_shift, randomize_bit(randomize_mode::xor_shift)>,
+              policy<sobol_randomizer::fast_owen, owen_modes, true>,
+              policy<sobol_randomizer::xor_shift, randomize_bit(randomize_mode::xor_shift), true>>;
 
 } // namespace strata::kernels::sobol

@@ -14,7 +14,8 @@ struct family {
         {.kind = sampler_kind::lattice,
          .name = "lattice",
          .randomize_modes =
-             randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none)},
+             randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none),
+         .blue_noise_tables = true},
     };
     static constexpr sampler_prose prose[] = {
         {.kind = sampler_kind::lattice,
@@ -28,6 +29,8 @@ struct family {
     static uint32_t value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
                           uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan&);
+    /// Its blue-noise table (blue_noise_table.inc, written by tools/regenerate_blue_noise).
+    static const blue_noise_table* blue_noise_tables(const sampler_traits&) noexcept;
 };
 
 } // namespace strata::samplers::lattice

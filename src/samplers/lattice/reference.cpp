@@ -6,6 +6,17 @@
 
 namespace strata::samplers::lattice {
 
+namespace {
+constexpr uint32_t table_data[] = {
+#include "samplers/lattice/blue_noise_table.inc"
+};
+constexpr blue_noise_table table = table_of(table_data);
+} // namespace
+
+const blue_noise_table* family::blue_noise_tables(const sampler_traits&) noexcept {
+    return &table;
+}
+
 /// Point i of a pixel's dimension is the lattice point frac(phi(j) g), phi the base-2 radical
 /// inverse, in 32-bit fixed point: reverse_bits(j) * g mod 2^32, then shifted by the dimension's
 /// key mod 2^32 (the toroidal shift).  For N = 2^k, reverse_bits(j) over j < N is m 2^(32-k) for
@@ -19,13 +30,17 @@ namespace strata::samplers::lattice {
 /// 32 - k bits, keep sharing them and cover all 2^k values of their top k bits: every aligned
 /// block of 2^k samples is still the lattice of N = 2^k points, shifted.  An array's index is
 /// sample * n + element, so one sample's n elements are an aligned block too.
+///
+/// A blue-noise film takes the key and rank from its table (randomization_of); the rank is XORed
+/// into the sample, which keeps every aligned block of samples an aligned block.
 uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
                        uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
-    const uint32_t index = sample * col.array_size + col.element;
     const uint32_t g = kernels::lattice::generator[is_two_d(col) ? col.component : 0];
-    if (film.film.randomize == randomize_mode::none) return reverse_bits32(index) * g;
-    const uint32_t key = dimension_key(pixel_key(film, px, py), col);
+    if (film.film.randomize == randomize_mode::none)
+        return reverse_bits32(sample * col.array_size + col.element) * g;
+    const auto [key, rank] = randomization_of(film, px, py, col);
+    const uint32_t index = (sample ^ rank) * col.array_size + col.element;
     const uint32_t point = col.kind == dimension_kind::image
                                ? reverse_bits32(index)
                                : reverse_bits32(fast_owen{key}(index)); // the hash, reversed

@@ -17,7 +17,8 @@ struct family {
          .randomize_modes =
              randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::none) |
              randomize_bit(randomize_mode::fast_owen) | randomize_bit(randomize_mode::owen),
-         .reference_modes = randomize_bit(randomize_mode::owen)},
+         .reference_modes = randomize_bit(randomize_mode::owen),
+         .blue_noise_tables = true},
         {.kind = sampler_kind::pmj02bn,
          .name = "pmj02bn",
          .power_of_two = true,
@@ -43,6 +44,8 @@ struct family {
     static uint32_t value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
                           uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan&);
+    /// pmj02's blue-noise table (blue_noise_table.inc, written by tools/regenerate_blue_noise).
+    static const blue_noise_table* blue_noise_tables(const sampler_traits&) noexcept;
     /// pmj02bn: spp x n <= 4096, the points of its sets.
     static void check_layout(const sampler_traits& row, const film_config& film,
                              const sample_layout& layout);

@@ -18,9 +18,10 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
     for (uint32_t c = 0; c < builder.columns().size(); ++c) {
         const column& col = builder.columns()[c].col;
         kernels::pmj::column k{builder.shape_of(c)};
-        if (uint64_t{film.layout.spp} * col.array_size > (uint64_t{1} << 31))
+        const uint64_t samples = reached_samples(film, col);
+        if (samples > (uint64_t{1} << 31))
             builder.run_reference("pmj02's kernels count a pixel's samples in 32 bits, up to 2^31");
-        k.samples = film.layout.spp * col.array_size;
+        k.samples = static_cast<uint32_t>(std::min<uint64_t>(samples, uint64_t{1} << 31));
         k.nibbles = std::max(1u, (static_cast<uint32_t>(std::bit_width(k.samples - 1)) + 3) / 4);
         k.shuffled = col.kind != dimension_kind::image ? 1u : 0u;
         if (film.sampler->kind == sampler_kind::pmj02bn) { // its sets replace the nibble tables

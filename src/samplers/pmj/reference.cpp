@@ -12,6 +12,17 @@
 
 namespace strata::samplers::pmj {
 
+namespace {
+constexpr uint32_t table_data[] = {
+#include "samplers/pmj/blue_noise_table.inc"
+};
+constexpr blue_noise_table table = table_of(table_data);
+} // namespace
+
+const blue_noise_table* family::blue_noise_tables(const sampler_traits&) noexcept {
+    return &table;
+}
+
 family::plan family::make_plan(const film_basics& film) {
     if (film.sampler->kind == sampler_kind::pmj02bn) (void)pmj02bn_tables();
     return {};
@@ -28,18 +39,26 @@ family::plan family::make_plan(const film_basics& film) {
 /// pmj02bn takes the same index, shuffled alike, into one of the library's sets
 /// (pmj02bn_tables) under one of 32 symmetries, both chosen by the dimension key
 /// (kernels/samplers/pmj/plan.hpp: bn_multiplier).
+///
+/// A blue-noise pmj02 film takes the key and rank from its table (randomization_of); the rank is
+/// XORed into the sample, and the shuffle runs over every index a rank reaches
+/// (reached_samples), so every aligned block of 2^k samples is still a net.
 uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
                        uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
-    const uint32_t samples = film.layout.spp * col.array_size;
-    const uint32_t index = sample * col.array_size + col.element;
+    const auto samples = static_cast<uint32_t>(reached_samples(film, col));
     const uint32_t component = is_two_d(col) ? col.component : 0;
     const randomize_mode mode = film.film.randomize;
+    const uint32_t raw_index = sample * col.array_size + col.element;
+    if (mode == randomize_mode::none && film.sampler->kind == sampler_kind::pmj02bn) {
+        const pmj02bn_sets& sets = pmj02bn_tables();
+        return component == 0 ? sets.x(0, raw_index) : sets.y(0, raw_index);
+    }
+    if (mode == randomize_mode::none) return pmj02_point(raw_index, component);
+    const auto [key, rank] = randomization_of(film, px, py, col); // rank 0 without tables
+    const uint32_t index = (sample ^ rank) * col.array_size + col.element;
     if (film.sampler->kind == sampler_kind::pmj02bn) {
         const pmj02bn_sets& sets = pmj02bn_tables();
-        if (mode == randomize_mode::none)
-            return component == 0 ? sets.x(0, index) : sets.y(0, index);
-        const uint32_t key = dimension_key(pixel_key(film, px, py), col);
         const uint32_t shuffled =
             col.kind == dimension_kind::image ? index : nested_shuffle(index, samples, key);
         const uint32_t choice = key * kernels::pmj::bn_multiplier;
@@ -47,8 +66,6 @@ uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32
         const uint32_t flip = kernels::pmj::bn_flips[(choice >> (24 - 2 * component)) & 3u];
         return (source == 0 ? sets.x(set, shuffled) : sets.y(set, shuffled)) ^ flip;
     }
-    if (mode == randomize_mode::none) return pmj02_point(index, component);
-    const uint32_t key = dimension_key(pixel_key(film, px, py), col);
     const uint32_t shuffled =
         col.kind == dimension_kind::image ? index : nested_shuffle(index, samples, key);
     const uint32_t point = pmj02_point(shuffled, component);

@@ -15,7 +15,8 @@ struct family {
          .name = "sobol",
          .power_of_two = true,
          .randomize_modes = reference::sobol_sampler_modes,
-         .reference_modes = randomize_bit(randomize_mode::owen)},
+         .reference_modes = randomize_bit(randomize_mode::owen),
+         .blue_noise_tables = true},
     };
     static constexpr sampler_prose prose[] = {
         {.kind = sampler_kind::sobol,
@@ -36,6 +37,8 @@ struct family {
     static uint32_t value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
                           uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p);
+    /// Its blue-noise table (blue_noise_table.inc, written by tools/regenerate_blue_noise).
+    static const blue_noise_table* blue_noise_tables(const sampler_traits&) noexcept;
     static void check_layout(const sampler_traits& row, const film_config& film,
                              const sample_layout& layout) {
         reference::check_sobol_index_bits(row, film, layout);

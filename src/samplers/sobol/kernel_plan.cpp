@@ -18,9 +18,11 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
         const column& col = builder.columns()[c].col;
         kernels::sobol::column k{builder.shape_of(c)};
         k.scramble_seed = reference::sobol_scramble_seed(film.seed_key, col);
-        k.sample_bits = reference::sobol_slot(film.layout.spp, col, 0).bits;
+        k.sample_bits = static_cast<uint32_t>(std::bit_width(reached_samples(film, col)) - 1);
         const uint32_t dim = sobol_dimension_of(col);
-        const uint32_t shift = col.kind == dimension_kind::image ? p.extent_bits : 0;
+        const bool own_sequence = film.blue_noise != nullptr; // blue noise: per-pixel sequences
+        const uint32_t shift =
+            col.kind == dimension_kind::image && !own_sequence ? p.extent_bits : 0;
         // Part `part` over arguments below `end`: the images of e << 4j for every nibble j of
         // end - 1; entries whose argument reaches `end` are never read (every nibble of an
         // argument below end, alone, is below end) and stay 0.
@@ -36,6 +38,12 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
                 });
             return kernels::sobol::linear_part{tables, nibbles};
         };
+        if (own_sequence) { // sample f of the pixel's own sequence is index f
+            k.sample =
+                part(k.sample_bits + 3, uint64_t{1} << k.sample_bits, [](uint64_t f) { return f; });
+            columns.push_back(k);
+            continue;
+        }
         k.pixel_x = part(1, film.film.width, [&](uint64_t px) {
             return p.grid.index(static_cast<uint32_t>(px), 0, 0);
         });

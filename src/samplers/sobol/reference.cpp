@@ -6,6 +6,17 @@
 
 namespace strata::samplers::sobol {
 
+namespace {
+constexpr uint32_t table_data[] = {
+#include "samplers/sobol/blue_noise_table.inc"
+};
+constexpr blue_noise_table table = table_of(table_data);
+} // namespace
+
+const blue_noise_table* family::blue_noise_tables(const sampler_traits&) noexcept {
+    return &table;
+}
+
 family::plan family::make_plan(const film_basics& film) {
     plan p;
     p.extent_bits = reference::extent_bits_of(film.film);
@@ -17,9 +28,21 @@ family::plan family::make_plan(const film_basics& film) {
 /// One global sequence; image columns keep only the offset inside the pixel (the bits below the
 /// pixel's m), which the scramble then fills: a nested scramble of those bits alone keeps every
 /// pixel's samples in the pixel and every aligned block of pixels a net.
+///
+/// A blue-noise film gives each pixel its own Sobol' sequence instead (Heitz et al. 2019, "A
+/// low-discrepancy sampler that distributes Monte Carlo errors as a blue noise in screen
+/// space"): sample s ^ rank of the dimension, scrambled by its table key, the image's first two
+/// dimensions a (0,2)-sequence inside the pixel.
 uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
                        uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
+    if (film.blue_noise != nullptr) {
+        const auto [key, rank] = randomization_of(film, px, py, col);
+        const uint64_t f = sobol_slot(film.layout.spp, col, sample ^ rank).f;
+        const uint32_t component = is_two_d(col) ? col.component : 0;
+        return scrambled_value(sobol_unscrambled(f, sobol_dimension_of(col)), p.scramble,
+                               key * kernels::sobol::blue_noise_seed_multiplier[component]);
+    }
     const sobol_sample_slot slot = sobol_slot(film.layout.spp, col, sample);
     uint32_t v = sobol_unscrambled(p.grid.index(px, py, slot.f), sobol_dimension_of(col));
     if (col.kind == dimension_kind::image) v <<= p.extent_bits;
