@@ -25,6 +25,7 @@ add_executable(strata_tests
   test_sobol.cpp
   test_sobol_samplers.cpp
   test_draws.cpp
+  test_blue_noise.cpp
   test_frames.cpp
   test_ray_batches.cpp
   test_lattice.cpp
@@ -36,6 +37,7 @@ target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJ
                            ${GMPXX_INCLUDE_DIR})
 find_package(ZLIB REQUIRED)
 target_link_libraries(strata_tests PRIVATE strata strata_quality strata_render strata_app_common
+                      strata_blue_noise_optimizer
                       TBB::tbb ZLIB::ZLIB GTest::gtest_main
                       ${GMPXX_LIBRARY} ${GMP_LIBRARY})
 target_compile_definitions(strata_tests PRIVATE

@@ -4,6 +4,7 @@
 
 #include "strata/engine.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <mutex>
@@ -84,6 +85,26 @@ inline std::vector<uint32_t> film_bits(const engine& e, uint32_t tile_w, uint32_
                     }
     });
     return out;
+}
+
+/// Whether points [first, first + 2^k) have one point in every elementary interval of area
+/// 2^-k, for every shape 2^-a x 2^-(k-a).
+template <class Point>
+inline bool is_net(uint32_t first, uint32_t k, Point at) {
+    const uint32_t n = 1u << k;
+    std::vector<char> seen(n);
+    for (uint32_t a = 0; a <= k; ++a) {
+        std::fill(seen.begin(), seen.end(), 0);
+        for (uint32_t i = first; i < first + n; ++i) {
+            const auto [x, y] = at(i);
+            const uint64_t cx = a == 0 ? 0 : x >> (32 - a);
+            const uint64_t cy = a == k ? 0 : y >> (32 - (k - a));
+            char& cell = seen[(cx << (k - a)) | cy];
+            if (cell) return false;
+            cell = 1;
+        }
+    }
+    return true;
 }
 
 } // namespace strata::test

@@ -109,6 +109,11 @@ TEST_F(Cli, UsageErrorsNameTheOptionAndRange) {
     expect_usage_error("generate --seed 18446744073709551616", "--seed must be an integer");
     expect_usage_error("generate --frame 4294967296", "--frame must be in [0, 4294967295]");
     expect_usage_error("trace --frame -2 --out x.png", "--frame must be an integer");
+    expect_usage_error("generate --sampler zero-two --blue-noise --out x.npy",
+                       "blue_noise is not available for the zero-two sampler; samplers with "
+                       "tables: sobol, lattice, pmj02");
+    expect_usage_error("generate --sampler lattice --randomize none --blue-noise --out x.npy",
+                       "blue_noise needs a randomized pattern");
     expect_usage_error("generate --sampler random --randomize none",
                        "randomize 'none' is not available for the random sampler");
     expect_usage_error("generate --sampler lhs --randomize scramble", "it takes default|none");

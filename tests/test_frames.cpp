@@ -56,31 +56,41 @@ TEST(Frames, FramesAreIndependentRandomizationsOfEverySampler) {
     // independent: within one film, their pixels share each frame's scrambles.
     scene_request camera;
     camera.lens = camera.time = true;
+    // Blue-noise films too: there a frame moves every dimension's table to a new placement.
     for (sampler_kind kind : all_samplers())
-        for (randomize_mode mode : randomize_modes(kind)) {
-            if (mode == randomize_mode::none) continue;
-            for (auto [px, py, s, column] :
-                 {std::array<uint32_t, 4>{0, 0, 0, 0}, {3, 2, 5, 1}, {1, 3, 9, 3}, {2, 1, 15, 4}}) {
-                std::vector<double> frame[3];
-                int equal = 0;
-                for (uint64_t seed = 0; seed < 400; ++seed)
-                    for (uint32_t f = 0; f < 3; ++f) {
-                        film_config film = test::film_of(kind, 16, 4, 4);
-                        film.randomize = mode;
-                        film.seed = seed;
-                        film.frame = f;
-                        const reference::film_plan plan(film, resolve_layout(film, camera));
-                        const uint32_t v = reference::sample_fixed(plan, px, py, s, column);
-                        frame[f].push_back(v);
-                        if (f > 0 && v == static_cast<uint32_t>(frame[0].back())) ++equal;
-                    }
-                EXPECT_LT(std::abs(correlation(frame[0], frame[1])), 0.25)
-                    << sampler_name(kind) << " " << randomize_name(mode) << " column " << column;
-                EXPECT_LT(std::abs(correlation(frame[1], frame[2])), 0.25)
-                    << sampler_name(kind) << " " << randomize_name(mode) << " column " << column;
-                EXPECT_LT(equal, 40) << sampler_name(kind) << " " << randomize_name(mode);
+        for (randomize_mode mode : randomize_modes(kind))
+            for (bool blue_noise : {false, true}) {
+                if (mode == randomize_mode::none) continue;
+                if (blue_noise &&
+                    (mode != randomize_mode::standard || !traits(kind).blue_noise_tables))
+                    continue;
+                for (auto [px, py, s, column] : {std::array<uint32_t, 4>{0, 0, 0, 0},
+                                                 {3, 2, 5, 1},
+                                                 {1, 3, 9, 3},
+                                                 {2, 1, 15, 4}}) {
+                    std::vector<double> frame[3];
+                    int equal = 0;
+                    for (uint64_t seed = 0; seed < 400; ++seed)
+                        for (uint32_t f = 0; f < 3; ++f) {
+                            film_config film = test::film_of(kind, 16, 4, 4);
+                            film.randomize = mode;
+                            film.seed = seed;
+                            film.frame = f;
+                            film.blue_noise = blue_noise;
+                            const reference::film_plan plan(film, resolve_layout(film, camera));
+                            const uint32_t v = reference::sample_fixed(plan, px, py, s, column);
+                            frame[f].push_back(v);
+                            if (f > 0 && v == static_cast<uint32_t>(frame[0].back())) ++equal;
+                        }
+                    EXPECT_LT(std::abs(correlation(frame[0], frame[1])), 0.25)
+                        << sampler_name(kind) << " " << randomize_name(mode) << " column "
+                        << column;
+                    EXPECT_LT(std::abs(correlation(frame[1], frame[2])), 0.25)
+                        << sampler_name(kind) << " " << randomize_name(mode) << " column "
+                        << column;
+                    EXPECT_LT(equal, 40) << sampler_name(kind) << " " << randomize_name(mode);
+                }
             }
-        }
 }
 
 TEST(Frames, RawPatternsAreTheSameInEveryFrame) {

@@ -72,23 +72,30 @@ TEST_P(IsaMatchesReference, EverySamplerLayoutAndSize) {
     odd_arrays.arrays_1d = {1, 7};
     odd_arrays.arrays_2d = {3};
     for (sampler_kind kind : all_samplers())
-        for (randomize_mode mode : randomize_modes(kind)) {
-            for (const scene_request& r : {scene_request{}, camera, full_request(), odd_arrays})
-                for (uint32_t spp : {1u, 3u, 16u, 17u})
-                    for (auto [w, h] : {std::pair{1u, 1u}, {7u, 3u}, {17u, 5u}}) {
-                        film_config f = film_of(kind, spp, w, h, 0x9e3779b97f4a7c15ull);
-                        f.randomize = mode;
-                        compare(f, r, 3, 2);
-                        if (HasFatalFailure()) return;
-                    }
-        }
+        for (randomize_mode mode : randomize_modes(kind))
+            for (bool blue_noise : {false, true}) {
+                if (blue_noise && (!traits(kind).blue_noise_tables || mode == randomize_mode::none))
+                    continue;
+                for (const scene_request& r : {scene_request{}, camera, full_request(), odd_arrays})
+                    for (uint32_t spp : {1u, 3u, 16u, 17u})
+                        for (auto [w, h] : {std::pair{1u, 1u}, {7u, 3u}, {17u, 5u}, {67u, 2u}}) {
+                            film_config f = film_of(kind, spp, w, h, 0x9e3779b97f4a7c15ull);
+                            f.randomize = mode;
+                            f.blue_noise = blue_noise;
+                            compare(f, r, 3, 2);
+                            if (HasFatalFailure()) return;
+                        }
+            }
 }
 
 TEST_P(IsaMatchesReference, EveryTailLength) {
     // One pixel of spp 1..33 values per plane: every remainder modulo 4, 8 and 16 lanes.
     for (sampler_kind kind : all_samplers())
         for (uint32_t spp = 1; spp <= 33; ++spp) {
-            compare(film_of(kind, spp, 1, 1, spp), full_request(), 1, 1);
+            film_config f = film_of(kind, spp, 1, 1, spp);
+            compare(f, full_request(), 1, 1);
+            f.blue_noise = traits(kind).blue_noise_tables;
+            if (f.blue_noise) compare(f, full_request(), 1, 1);
             if (HasFatalFailure()) return;
         }
 }
@@ -300,19 +307,23 @@ TEST_P(IsaDeterministic, AcrossThreadsTilesAndFloatingPointEnvironment) {
                               sampler_kind::halton_zaremba, sampler_kind::random,
                               sampler_kind::sobol, sampler_kind::zsobol, sampler_kind::lattice,
                               sampler_kind::pmj02, sampler_kind::pmj02bn}) {
-        const film_config f = film_of(kind, 16, 23, 13, 77);
-        const engine vector(f, full_request(), GetParam()), scalar(f, full_request(), "scalar");
-        const auto expected = film_bits(scalar, 16, 16, 1);
-        EXPECT_EQ(film_bits(vector, 16, 16, 1), expected);
-        EXPECT_EQ(film_bits(vector, 5, 3, 2), expected);
-        EXPECT_EQ(film_bits(vector, 64, 1, 8), expected);
-        const unsigned int saved = _mm_getcsr();
-        for (int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
-            std::fesetround(mode);
-            _mm_setcsr(_mm_getcsr() | 0x8040); // flush-to-zero and denormals-are-zero
-            EXPECT_EQ(film_bits(vector, 7, 7, 1), expected) << "rounding mode " << mode;
+        for (bool blue_noise : {false, true}) {
+            if (blue_noise && !traits(kind).blue_noise_tables) continue;
+            film_config f = film_of(kind, 16, 23, 13, 77);
+            f.blue_noise = blue_noise;
+            const engine vector(f, full_request(), GetParam()), scalar(f, full_request(), "scalar");
+            const auto expected = film_bits(scalar, 16, 16, 1);
+            EXPECT_EQ(film_bits(vector, 16, 16, 1), expected);
+            EXPECT_EQ(film_bits(vector, 5, 3, 2), expected);
+            EXPECT_EQ(film_bits(vector, 64, 1, 8), expected);
+            const unsigned int saved = _mm_getcsr();
+            for (int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+                std::fesetround(mode);
+                _mm_setcsr(_mm_getcsr() | 0x8040); // flush-to-zero and denormals-are-zero
+                EXPECT_EQ(film_bits(vector, 7, 7, 1), expected) << "rounding mode " << mode;
+            }
+            _mm_setcsr(saved);
         }
-        _mm_setcsr(saved);
     }
 }
 

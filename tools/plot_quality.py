@@ -47,7 +47,8 @@ SAMPLER_COLORS = {
     "pmj02bn": "#aec7e8",
 }
 LEVEL_STYLES = {"default": "-", "scramble": "--", "no-jitter": "-.", "none": ":",
-                "fast-owen": (0, (5, 1)), "owen": (0, (1, 1)), "xor": (0, (3, 1, 1, 1))}
+                "fast-owen": (0, (5, 1)), "owen": (0, (1, 1)), "xor": (0, (3, 1, 1, 1)),
+                "blue-noise": (0, (6, 2, 1, 2))}
 
 
 def load(directory):

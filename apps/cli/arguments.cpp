@@ -146,6 +146,7 @@ film_config parse_film_options(const arguments& args, film_config film) {
     if (const auto v = args.value("--randomize"))
         film.randomize = *parse_randomize(parse_choice("--randomize", *v, randomize_names_list()));
     if (args.flag("--no-jitter")) film.jitter = false;
+    if (args.flag("--blue-noise")) film.blue_noise = true;
     if (const auto v = args.value("--frame"))
         film.frame = static_cast<uint32_t>(parse_unsigned("--frame", *v, 0, UINT32_MAX));
     return film;

@@ -85,6 +85,7 @@ uint32_t effective_workers(uint32_t threads);
 
 /// The options every film command takes (for the argument lists).
 inline const std::vector<std::string> film_option_names = {
-    "--sampler", "--width", "--height", "--spp", "--seed", "--randomize", "--no-jitter", "--frame"};
+    "--sampler",   "--width",     "--height",     "--spp",  "--seed",
+    "--randomize", "--no-jitter", "--blue-noise", "--frame"};
 
 } // namespace strata::cli

@@ -40,9 +40,9 @@ draw_request parse_draw(const std::string& text) {
 draw_job parse_draw(const std::vector<std::string>& words) {
     const arguments args(words,
                          {"--sampler", "--width", "--height", "--spp", "--seed", "--randomize",
-                          "--no-jitter", "--frame", "--rays", "--queue", "--sample", "--draw",
-                          "--depth", "--threads", "--isa", "--out"},
-                         {"--no-jitter"});
+                          "--no-jitter", "--blue-noise", "--frame", "--rays", "--queue", "--sample",
+                          "--draw", "--depth", "--threads", "--isa", "--out"},
+                         {"--no-jitter", "--blue-noise"});
     draw_job job;
     film_config defaults;
     defaults.width = defaults.height = 256;
@@ -127,6 +127,7 @@ int run_draw(const draw_job& job) {
     j["randomize"] = randomize_name(job.film.randomize);
     j["seed"] = job.film.seed;
     j["frame"] = job.film.frame;
+    j["blue_noise"] = job.film.blue_noise;
     j["width"] = job.film.width;
     j["height"] = job.film.height;
     j["spp"] = e.layout().spp;

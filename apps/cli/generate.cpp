@@ -66,6 +66,7 @@ nlohmann::ordered_json sidecar(const generate_job& job, const engine& eng,
     j["sampler"] = sampler_name(job.film.sampler);
     j["seed"] = job.film.seed;
     j["frame"] = job.film.frame;
+    j["blue_noise"] = job.film.blue_noise;
     j["width"] = job.film.width;
     j["height"] = job.film.height;
     j["spp"] = layout.spp;
@@ -156,7 +157,7 @@ generate_job parse_generate(const std::vector<std::string>& words) {
     std::vector<std::string> allowed = film_option_names;
     allowed.insert(allowed.end(), {"--lens", "--time", "--array1d", "--array2d", "--threads",
                                    "--tile", "--isa", "--out", "--scene", "--sidecar"});
-    const arguments args(words, allowed, {"--lens", "--time", "--no-jitter"});
+    const arguments args(words, allowed, {"--lens", "--time", "--no-jitter", "--blue-noise"});
     generate_job job;
     film_config base;
     base.width = base.height = 64;

@@ -44,7 +44,7 @@ const command_usage usages[] = {
                   [--height H] [--spp N]
                   [--seed S] [--lens] [--time] [--array1d n]... [--array2d n]...
                   [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all]
-                  [--no-jitter] [--frame F]
+                  [--no-jitter] [--blue-noise] [--frame F]
                   [--threads T] [--tile WxH]
                   [--isa auto|scalar|...] [--scene FILE.json] --out FILE.npy|-
                   [--sidecar FILE.json]
@@ -60,13 +60,16 @@ const command_usage usages[] = {
                   # --frame F in [0, 2^32 - 1]: an independent randomization per animation
                   # frame (draw, render and trace take it too); 0, the default, is the film's
                   # bits before frames existed
+                  # --blue-noise (lattice, pmj02, sobol; not with none): per-pixel keys and
+                  # ranks from the sampler's 64x64 optimized table, so that pixel errors are
+                  # blue noise at low spp (draw, render and trace take it too)
                   # --scene: the scene's film and only the dimensions its effects need
                   # --out -: the .npy on stdout; --sidecar writes its JSON description
                   # output: float32 (H, W, spp, D) and FILE.json beside it
 )"},
     {"draw",
      R"(  strata draw     [--sampler S] [--width W] [--height H] [--spp N] [--seed S]
-                  [--randomize R] [--no-jitter] [--isa I] [--threads T]
+                  [--randomize R] [--no-jitter] [--blue-noise] [--isa I] [--threads T]
                   [--rays RAYS.npy | --queue coherent|scattered [--sample I]]
                   [--draw D[:SIZE]]... | [--depth K] --out FILE.npy
                   # the values a path tracer draws for a batch of rays (engine::draw)
@@ -86,16 +89,16 @@ const command_usage usages[] = {
 )"},
     {"render",
      R"(  strata render   --scene FILE.json --out IMAGE.png [--sampler S] [--spp N] [--seed S]
-                  [--randomize R] [--no-jitter] [--width W] [--height H] [--threads T]
-                  [--isa I] [--reference-spp N] [--reference-cache DIR]
+                  [--randomize R] [--no-jitter] [--blue-noise] [--width W] [--height H]
+                  [--threads T] [--isa I] [--reference-spp N] [--reference-cache DIR]
                   # the example renderer; prints time and RMSE against a converged reference
                   # as one JSON line; images of at most 2^28 pixels (16384x16384),
                   # each side at most 1000000 (libpng's limit)
 )"},
     {"trace",
      R"(  strata trace    [--scene cornell|small-light] [--sampler S] [--width W] [--height H]
-                  [--spp N] [--seed S] [--randomize R] [--no-jitter] [--max-depth D]
-                  [--threads T] [--isa I] [--batch B] [--reference REF.raw]
+                  [--spp N] [--seed S] [--randomize R] [--no-jitter] [--blue-noise]
+                  [--max-depth D] [--threads T] [--isa I] [--batch B] [--reference REF.raw]
                   [--out IMAGE.png] [--raw IMAGE.raw]
                   # the wavefront path tracer: per vertex, the live rays' dimensions drawn in
                   # one batch (engine::draw); prints one JSON line with the time, the share

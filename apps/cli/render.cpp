@@ -55,7 +55,7 @@ render_job parse_render(const std::vector<std::string>& words) {
     std::vector<std::string> allowed = film_option_names;
     allowed.insert(allowed.end(), {"--scene", "--out", "--threads", "--isa", "--reference-spp",
                                    "--reference-cache"});
-    const arguments args(words, allowed, {"--no-jitter"});
+    const arguments args(words, allowed, {"--no-jitter", "--blue-noise"});
     render_job job;
     job.scene_file = args.required("--scene");
     job.out = args.required("--out");
@@ -148,7 +148,8 @@ int run_render(const render_job& job) {
             ref.film.jitter = true;
             ref.film.spp = job.reference_spp;
             ref.film.seed = s.film.seed ^ 0x5eed5eed5eedull;
-            ref.film.frame = 0; // converged: no frame of its own (the cache key has none)
+            ref.film.frame = 0;          // converged: no frame of its own (the cache key has none)
+            ref.film.blue_noise = false; // zero-two has no tables
             progress_meter meter("reference", "tiles");
             options.progress = [&](uint64_t done, uint64_t total) { meter.update(done, total); };
             reference = render_or_refuse(ref, options);
@@ -166,6 +167,7 @@ int run_render(const render_job& job) {
     line["randomize"] = randomize_name(s.film.randomize);
     line["jitter"] = s.film.jitter;
     line["frame"] = s.film.frame;
+    line["blue_noise"] = s.film.blue_noise;
     line["spp"] = resolve_layout(s.film, sampling_for(s).request).spp;
     line["width"] = s.film.width;
     line["height"] = s.film.height;

@@ -18,9 +18,9 @@ namespace strata::cli {
 trace_job parse_trace(const std::vector<std::string>& words) {
     const arguments args(words,
                          {"--scene", "--sampler", "--width", "--height", "--spp", "--seed",
-                          "--randomize", "--no-jitter", "--frame", "--threads", "--isa", "--batch",
-                          "--max-depth", "--reference", "--raw", "--out"},
-                         {"--no-jitter"});
+                          "--randomize", "--no-jitter", "--blue-noise", "--frame", "--threads",
+                          "--isa", "--batch", "--max-depth", "--reference", "--raw", "--out"},
+                         {"--no-jitter", "--blue-noise"});
     trace_job job;
     job.scene = parse_choice("--scene", args.value("--scene").value_or("cornell"),
                              render::builtin_path_scenes());
@@ -91,6 +91,7 @@ int run_trace(const trace_job& job) {
     line["spp"] = r.counts.paths / (uint64_t{scene.width} * scene.height);
     line["seed"] = job.film.seed;
     line["frame"] = job.film.frame;
+    line["blue_noise"] = job.film.blue_noise;
     line["seconds"] = r.counts.total_seconds;
     line["draw_seconds"] = r.counts.draw_seconds;
     line["draw_share"] =

@@ -194,8 +194,9 @@ class film {
     static film make(const std::string& sampler, uint32_t width, uint32_t height, uint32_t spp,
                      uint64_t seed, bool lens, bool time, const py::object& arrays_1d,
                      const py::object& arrays_2d, const std::string& randomize, bool jitter,
-                     const py::object& frame, const std::string& isa) {
+                     const py::object& frame, bool blue_noise, const std::string& isa) {
         film_config f;
+        f.blue_noise = blue_noise;
         f.frame = static_cast<uint32_t>(
             bounded_integer(frame, "frame", "must be an integer", 0, UINT32_MAX));
         const auto kind = strata::parse_sampler(sampler);
@@ -443,7 +444,8 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                  py::arg("seed") = 0, py::arg("lens") = false, py::arg("time") = false,
                  py::arg("arrays_1d") = py::tuple(), py::arg("arrays_2d") = py::tuple(),
                  py::arg("randomize") = "default", py::arg("jitter") = true,
-                 py::arg("frame") = py::int_(0), py::arg("isa") = "auto")
+                 py::arg("frame") = py::int_(0), py::arg("blue_noise") = false,
+                 py::arg("isa") = "auto")
             .def_static("from_scene", &film::from_scene, py::arg("path"), py::arg("isa") = "auto",
                         "The film and the dimensions a scene file calls for.")
             .def_property_readonly("columns", on_film(&film::columns),
@@ -495,6 +497,10 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
             .def_property_readonly(
                 "frame", on_film(+[](const film& f) { return f.get().film().frame; }),
                 "The animation frame: an independent randomization per frame; 0 the seed's own.")
+            .def_property_readonly(
+                "blue_noise", on_film(+[](const film& f) { return f.get().film().blue_noise; }),
+                "Whether pixel keys and ranks come from the sampler's blue-noise table (lattice, "
+                "pmj02, sobol): pixel errors are blue noise at low spp.")
             .def_property_readonly("shape", on_film(+[](const film& f) {
                                        const auto& l = f.get().layout();
                                        return py::make_tuple(f.get().film().height,

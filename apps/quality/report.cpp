@@ -55,6 +55,7 @@ film_config film_of(const sampler_config& c, const quality_options& o, uint32_t 
     f.sampler = c.sampler;
     f.randomize = c.randomize;
     f.jitter = c.jitter;
+    f.blue_noise = c.blue_noise;
     f.seed = o.seed;
     f.width = f.height = o.film_side;
     f.spp = spp;
@@ -288,6 +289,9 @@ std::vector<sampler_config> all_configs() {
             const sampler_traits& sampler = traits(kind);
             if (splits_2d_strata(sampler) && mode == randomize_mode::standard)
                 out.push_back({kind, mode, false, base + "no-jitter", describe(kind, mode, false)});
+            if (sampler.blue_noise_tables && mode == randomize_mode::standard)
+                out.push_back({kind, mode, true, base + "blue-noise",
+                               describe(kind, mode, true) + " from the blue-noise table", true});
         }
     return out;
 }

@@ -20,12 +20,15 @@ struct sampler_config {
     bool jitter;             ///< stratified / lhs only.
     std::string label;       ///< e.g. "zero-two/default", "stratified/no-jitter".
     std::string description; ///< The randomization in words ("xor + shuffle", "rotation", ...).
+    bool blue_noise = false; ///< Keys and ranks from the sampler's blue-noise table.
     /// Whether each pixel gets its own image pattern (raw and centred patterns repeat in every
     /// pixel, so their RMSE over pixels is a bias that more pixels do not average away).
     bool randomized() const noexcept { return randomize != randomize_mode::none && jitter; }
 };
 
-/// Every sampler and every randomization level it offers (plus stratified without jitter).
+/// Every sampler and every randomization level it offers (plus stratified without jitter, and
+/// "<sampler>/blue-noise": the default level with the sampler's blue-noise table, where it has
+/// one).
 std::vector<sampler_config> all_configs();
 
 /// What to measure.

@@ -59,6 +59,10 @@ std::vector<test_integrand> test_integrands(uint64_t seed, uint32_t count) {
 /// (the first draw past the image, which every later draw resembles), each at 1 and 4 samples:
 /// the spp where blue noise shows most.
 constexpr uint32_t prefix_sizes[] = {1, 4};
+/// The 4-sample errors weigh a little more: of the weights 1, 1.3, 1.6, 2 and 3 tried, 1.3 gave
+/// pmj02 and sobol the most even ratios at 1 and 4 spp (4 samples of a net have small errors,
+/// which unit variance alone over-weighs less than the single samples' spread).
+constexpr double prefix_weights[] = {1.0, 1.3};
 constexpr uint32_t integrands_per_draw = 16;
 constexpr uint32_t features =
     2 * static_cast<uint32_t>(std::size(prefix_sizes)) * integrands_per_draw;
@@ -126,7 +130,9 @@ std::vector<int32_t> entry_errors(const optimizer_options& o, const std::vector<
             const double c = errors[uint64_t{e} * features + f] - mean;
             squares += c * c;
         }
-        const double scale = squares > 0 ? 256 / std::sqrt(squares / count) : 0;
+        const uint32_t prefix = (f / integrands_per_draw) % std::size(prefix_sizes);
+        const double scale =
+            squares > 0 ? prefix_weights[prefix] * 256 / std::sqrt(squares / count) : 0;
         for (uint32_t e = 0; e < count; ++e) {
             const double v = (errors[uint64_t{e} * features + f] - mean) * scale;
             fixed[uint64_t{e} * features + f] =
