@@ -138,31 +138,38 @@ void register_interleaved() {
     }
 }
 
+/// `name`: the camera layout (image, lens, time) of `film` at 16 spp over 114 x 114 pixels (about
+/// 2^20 values, as generate/...), generated on one thread by `isa`; items are values.
+void register_camera_film(const std::string& name, strata::film_config film,
+                          const std::string& isa) {
+    film.spp = 16;
+    film.width = film.height = 114;
+    benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+        strata::scene_request camera;
+        camera.lens = camera.time = true;
+        const strata::engine engine(film, camera, isa);
+        strata::generate_options options;
+        options.threads = 1;
+        strata::bench::generate_every_iteration(state, engine, options);
+        state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
+    })->UseRealTime();
+}
+
 /// randomize/<sampler>/<isa>/<mode>/camera/spp:16/threads:1: what each randomization costs, for
 /// every sampler with more than one (the sampler table says which), in one run (the same film and
 /// walk as film/...); the scalar reference of each mode runs too (<isa> "scalar") for the ratio.
 void register_randomize_modes() {
-    strata::scene_request camera;
-    camera.lens = camera.time = true;
     for (strata::sampler_kind kind : strata::all_samplers()) {
         if (strata::randomize_modes(kind).size() < 2) continue;
         for (const std::string& isa : {strata::default_isa(), std::string("scalar")})
             for (strata::randomize_mode mode : strata::randomize_modes(kind)) {
-                const std::string name =
-                    "randomize/" + std::string(strata::sampler_name(kind)) + "/" + isa + "/" +
-                    std::string(strata::randomize_name(mode)) + "/camera/spp:16/threads:1";
-                benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
-                    strata::film_config film;
-                    film.sampler = kind;
-                    film.randomize = mode;
-                    film.spp = 16;
-                    film.width = film.height = 114; // about 2^20 values, as generate/...
-                    const strata::engine engine(film, camera, isa);
-                    strata::generate_options options;
-                    options.threads = 1;
-                    strata::bench::generate_every_iteration(state, engine, options);
-                    state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
-                })->UseRealTime();
+                strata::film_config film;
+                film.sampler = kind;
+                film.randomize = mode;
+                register_camera_film("randomize/" + std::string(strata::sampler_name(kind)) + "/" +
+                                         isa + "/" + std::string(strata::randomize_name(mode)) +
+                                         "/camera/spp:16/threads:1",
+                                     film, isa);
             }
     }
 }
@@ -170,26 +177,35 @@ void register_randomize_modes() {
 /// jitter/<stratified|lhs>/<isa>/<on|off>/camera/spp:16/threads:1: what the per-value jitter
 /// hash costs, the same film with and without it, in one run.
 void register_jitter() {
-    strata::scene_request camera;
-    camera.lens = camera.time = true;
     for (strata::sampler_kind kind : {strata::sampler_kind::stratified, strata::sampler_kind::lhs})
         for (bool jitter : {true, false}) {
-            const std::string name = "jitter/" + std::string(strata::sampler_name(kind)) + "/" +
+            strata::film_config film;
+            film.sampler = kind;
+            film.jitter = jitter;
+            register_camera_film("jitter/" + std::string(strata::sampler_name(kind)) + "/" +
                                      strata::default_isa() + (jitter ? "/on" : "/off") +
-                                     "/camera/spp:16/threads:1";
-            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& state) {
+                                     "/camera/spp:16/threads:1",
+                                 film, strata::default_isa());
+        }
+}
+
+/// blue-noise/<sampler>/<isa>/<on|off>/camera/spp:16/threads:1: the samplers with blue-noise
+/// tables with and without them, and the scalar reference with them (<isa> "scalar"), in one run.
+void register_blue_noise() {
+    for (strata::sampler_kind kind : strata::all_samplers()) {
+        if (!strata::traits(kind).blue_noise_tables) continue;
+        for (const std::string& isa : {strata::default_isa(), std::string("scalar")})
+            for (bool tables : {true, false}) {
+                if (isa == "scalar" && !tables) continue;
                 strata::film_config film;
                 film.sampler = kind;
-                film.jitter = jitter;
-                film.spp = 16;
-                film.width = film.height = 114; // about 2^20 values, as generate/...
-                const strata::engine engine(film, camera);
-                strata::generate_options options;
-                options.threads = 1;
-                strata::bench::generate_every_iteration(state, engine, options);
-                state.SetItemsProcessed(state.iterations() * int64_t{114} * 114 * 16 * 5);
-            })->UseRealTime();
-        }
+                film.blue_noise = tables;
+                register_camera_film("blue-noise/" + std::string(strata::sampler_name(kind)) + "/" +
+                                         isa + (tables ? "/on" : "/off") +
+                                         "/camera/spp:16/threads:1",
+                                     film, isa);
+            }
+    }
 }
 
 } // namespace
@@ -205,6 +221,7 @@ int main(int argc, char** argv) {
     register_film_sizes();
     register_randomize_modes();
     register_jitter();
+    register_blue_noise();
     register_interleaved();
     register_sequence_benchmarks();
     register_baseline_benchmarks();
