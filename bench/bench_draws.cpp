@@ -34,9 +34,10 @@ constexpr uint32_t side = 256, spp = 16;
 const std::vector<draw_request> depth_draws = {{6, 1}, {7, 2}, {9, 1}, {10, 2}, {12, 1}};
 constexpr uint32_t depth_components = 7;
 
-film_config film_of(sampler_kind kind) {
+film_config film_of(sampler_kind kind, bool blue_noise) {
     film_config f;
     f.sampler = kind;
+    f.blue_noise = blue_noise;
     f.width = f.height = side;
     f.spp = spp;
     f.seed = 1;
@@ -68,8 +69,8 @@ queue make_queue(bool scattered) {
     return q;
 }
 
-void run_film(benchmark::State& state, sampler_kind kind, std::string isa) {
-    const engine e(film_of(kind), camera(), isa);
+void run_film(benchmark::State& state, film_config f, std::string isa) {
+    const engine e(f, camera(), isa);
     tile_buffer tile;
     for (auto _ : state) {
         e.fill_tile({0, 0, side, side}, tile);
@@ -79,8 +80,8 @@ void run_film(benchmark::State& state, sampler_kind kind, std::string isa) {
     state.SetLabel(e.vectorized() ? "vectorized" : "reference");
 }
 
-void run_batch(benchmark::State& state, sampler_kind kind, std::string isa, bool scattered) {
-    const engine e(film_of(kind), camera(), isa);
+void run_batch(benchmark::State& state, film_config f, std::string isa, bool scattered) {
+    const engine e(f, camera(), isa);
     const queue q = make_queue(scattered);
     std::vector<float> out(q.pixels.size() * depth_components);
     for (auto _ : state) {
@@ -91,8 +92,7 @@ void run_batch(benchmark::State& state, sampler_kind kind, std::string isa, bool
     state.SetLabel(e.vectorized() ? "vectorized" : "reference");
 }
 
-void run_scalar_loop(benchmark::State& state, sampler_kind kind, bool scattered) {
-    const film_config f = film_of(kind);
+void run_scalar_loop(benchmark::State& state, film_config f, bool scattered) {
     const reference::film_plan plan(f, resolve_layout(f, camera()));
     const queue q = make_queue(scattered);
     const size_t n = q.pixels.size();
@@ -114,25 +114,30 @@ void run_scalar_loop(benchmark::State& state, sampler_kind kind, bool scattered)
 } // namespace
 
 void register_draw_benchmarks() {
-    for (sampler_kind kind : all_samplers()) {
-        const std::string sampler(sampler_name(kind));
-        for (const isa_info& isa : list_isas()) {
-            if (!isa.supported) continue;
-            const std::string prefix = "draws/" + sampler + "/" + isa.name + "/";
-            benchmark::RegisterBenchmark((prefix + "film/threads:1").c_str(), run_film, kind,
-                                         isa.name)
-                ->Unit(benchmark::kMicrosecond);
-            for (bool scattered : {false, true})
-                benchmark::RegisterBenchmark(
-                    (prefix + (scattered ? "scattered" : "coherent") + "/threads:1").c_str(),
-                    run_batch, kind, isa.name, scattered)
+    // Every sampler, and those with blue-noise tables once more with them ("<sampler>+blue-noise").
+    for (sampler_kind kind : all_samplers())
+        for (bool blue_noise : {false, true}) {
+            if (blue_noise && !traits(kind).blue_noise_tables) continue;
+            const film_config f = film_of(kind, blue_noise);
+            const std::string sampler =
+                std::string(sampler_name(kind)) + (blue_noise ? "+blue-noise" : "");
+            for (const isa_info& isa : list_isas()) {
+                if (!isa.supported) continue;
+                const std::string prefix = "draws/" + sampler + "/" + isa.name + "/";
+                benchmark::RegisterBenchmark((prefix + "film/threads:1").c_str(), run_film, f,
+                                             isa.name)
                     ->Unit(benchmark::kMicrosecond);
+                for (bool scattered : {false, true})
+                    benchmark::RegisterBenchmark(
+                        (prefix + (scattered ? "scattered" : "coherent") + "/threads:1").c_str(),
+                        run_batch, f, isa.name, scattered)
+                        ->Unit(benchmark::kMicrosecond);
+            }
+            for (bool scattered : {false, true})
+                benchmark::RegisterBenchmark(("draws/" + sampler + "/reference/" +
+                                              (scattered ? "scattered" : "coherent") + "/threads:1")
+                                                 .c_str(),
+                                             run_scalar_loop, f, scattered)
+                    ->Unit(benchmark::kMillisecond);
         }
-        for (bool scattered : {false, true})
-            benchmark::RegisterBenchmark(("draws/" + sampler + "/reference/" +
-                                          (scattered ? "scattered" : "coherent") + "/threads:1")
-                                             .c_str(),
-                                         run_scalar_loop, kind, scattered)
-                ->Unit(benchmark::kMillisecond);
-    }
 }
