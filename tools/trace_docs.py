@@ -28,9 +28,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 SCENES = ["cornell", "small-light"]
 SAMPLERS = ["random", "stratified", "lhs", "zero-two", "halton", "hammersley", "halton-zaremba",
-            "hammersley-zaremba", "sobol", "zsobol", "lattice", "pmj02", "pmj02bn"]
+            "hammersley-zaremba", "sobol", "sobol+blue-noise", "zsobol", "lattice",
+            "lattice+blue-noise", "pmj02", "pmj02+blue-noise", "pmj02bn"]
 IMAGE_SPP = [1, 4, 16, 64]
 CURVE_SPP = [1, 2, 4, 8, 16, 32, 64, 128]
+
+
+def sampler_options(name):
+    """The trace options of a SAMPLERS entry: "<sampler>" or "<sampler>+blue-noise"."""
+    sampler, _, tables = name.partition("+")
+    return ["--sampler", sampler] + (["--blue-noise"] if tables else [])
 
 
 def trace(strata, options):
@@ -65,7 +72,7 @@ def main():
         for i, sampler in enumerate(SAMPLERS):
             for j, spp in enumerate(IMAGE_SPP):
                 png = os.path.join(work, f"{scene}-{sampler}-{spp}.png")
-                r = trace(args.strata, ["--scene", scene, "--sampler", sampler, "--spp", str(spp),
+                r = trace(args.strata, ["--scene", scene, *sampler_options(sampler), "--spp", str(spp),
                                         "--reference", ref, "--out", png] + size)
                 rows.append((scene, sampler, spp, r))
                 ax = axes[i][j]
@@ -76,7 +83,7 @@ def main():
             for spp in CURVE_SPP:
                 errors, seconds = [], []
                 for seed in range(args.seeds):
-                    r = trace(args.strata, ["--scene", scene, "--sampler", sampler, "--spp",
+                    r = trace(args.strata, ["--scene", scene, *sampler_options(sampler), "--spp",
                                             str(spp), "--seed", str(seed + 1), "--reference",
                                             ref, "--raw", os.path.join(work, "curve.raw")] + size)
                     errors.append(r["rmse"])
@@ -92,7 +99,7 @@ def main():
     for i, scene in enumerate(SCENES):
         for sampler in SAMPLERS:
             points = curves[(scene, sampler)]
-            style = "--" if sampler in ("random",) else "-"
+            style = "--" if sampler in ("random",) else ":" if "+" in sampler else "-"
             axes[i][0].loglog([p[0] for p in points], [p[1] for p in points], style, marker=".",
                               label=sampler)
             axes[i][1].loglog([p[2] for p in points], [p[1] for p in points], style, marker=".",
