@@ -107,4 +107,22 @@ inline bool is_net(uint32_t first, uint32_t k, Point at) {
     return true;
 }
 
+/// Every sampler in every randomize mode, and the samplers with blue-noise tables once more with
+/// them in each randomized mode: sampler, randomize and blue_noise of a film_config.
+inline std::vector<film_config> every_sampler_mode_and_tables() {
+    std::vector<film_config> out;
+    for (sampler_kind kind : all_samplers())
+        for (randomize_mode mode : randomize_modes(kind))
+            for (bool blue_noise : {false, true}) {
+                if (blue_noise && (!traits(kind).blue_noise_tables || mode == randomize_mode::none))
+                    continue;
+                film_config f;
+                f.sampler = kind;
+                f.randomize = mode;
+                f.blue_noise = blue_noise;
+                out.push_back(f);
+            }
+    return out;
+}
+
 } // namespace strata::test

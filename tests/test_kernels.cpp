@@ -71,21 +71,16 @@ TEST_P(IsaMatchesReference, EverySamplerLayoutAndSize) {
     scene_request odd_arrays;
     odd_arrays.arrays_1d = {1, 7};
     odd_arrays.arrays_2d = {3};
-    for (sampler_kind kind : all_samplers())
-        for (randomize_mode mode : randomize_modes(kind))
-            for (bool blue_noise : {false, true}) {
-                if (blue_noise && (!traits(kind).blue_noise_tables || mode == randomize_mode::none))
-                    continue;
-                for (const scene_request& r : {scene_request{}, camera, full_request(), odd_arrays})
-                    for (uint32_t spp : {1u, 3u, 16u, 17u})
-                        for (auto [w, h] : {std::pair{1u, 1u}, {7u, 3u}, {17u, 5u}, {67u, 2u}}) {
-                            film_config f = film_of(kind, spp, w, h, 0x9e3779b97f4a7c15ull);
-                            f.randomize = mode;
-                            f.blue_noise = blue_noise;
-                            compare(f, r, 3, 2);
-                            if (HasFatalFailure()) return;
-                        }
-            }
+    for (const film_config& variant : test::every_sampler_mode_and_tables())
+        for (const scene_request& r : {scene_request{}, camera, full_request(), odd_arrays})
+            for (uint32_t spp : {1u, 3u, 16u, 17u})
+                for (auto [w, h] : {std::pair{1u, 1u}, {7u, 3u}, {17u, 5u}, {67u, 2u}}) {
+                    film_config f = film_of(variant.sampler, spp, w, h, 0x9e3779b97f4a7c15ull);
+                    f.randomize = variant.randomize;
+                    f.blue_noise = variant.blue_noise;
+                    compare(f, r, 3, 2);
+                    if (HasFatalFailure()) return;
+                }
 }
 
 TEST_P(IsaMatchesReference, EveryTailLength) {

@@ -83,30 +83,33 @@ class RayBatches : public ::testing::TestWithParam<std::string> {
 TEST_P(RayBatches, EqualTheReferenceForEverySamplerAndMode) {
     // Batch sizes around the vector widths (tails shorter than a vector, one past it) and past one
     // 4096-ray chunk; a film whose width is not a power of two and one of width 1.
-    for (sampler_kind kind : all_samplers())
-        for (randomize_mode mode : randomize_modes(kind))
-            for (const auto& [width, height, spp] :
-                 {std::tuple{13u, 5u, 16u}, std::tuple{1u, 9u, 7u}}) {
-                film_config f = test::film_of(kind, spp, width, height);
-                f.randomize = mode;
-                f.seed = 977;
-                const engine e(f, {}, GetParam());
-                for (size_t n : {1, 15, 17, 33, 4100}) {
-                    if (n == 4100 && mode != randomize_modes(kind).front()) continue; // time
-                    const batch b = random_batch(e, n, static_cast<uint32_t>(n) + spp);
-                    const std::vector<uint32_t> expected = reference_planes(e, b, mixed_draws);
-                    std::vector<uint32_t> got(expected.size(), 0xDEADBEEFu);
-                    e.draw_fixed(b.pixels, b.samples, mixed_draws, got);
-                    ASSERT_EQ(got, expected)
-                        << GetParam() << " " << sampler_name(kind) << " " << randomize_name(mode)
-                        << " film " << width << "x" << height << " spp " << spp << " n " << n;
-                    std::vector<float> floats(expected.size(), -1.0f);
-                    e.draw(b.pixels, b.samples, mixed_draws, floats);
-                    for (size_t i = 0; i < floats.size(); ++i)
-                        ASSERT_EQ(floats[i], to_unit_float(expected[i]))
-                            << GetParam() << " " << sampler_name(kind) << " value " << i;
-                }
+    for (const film_config& variant : test::every_sampler_mode_and_tables())
+        for (const auto& [width, height, spp] :
+             {std::tuple{13u, 5u, 16u}, std::tuple{1u, 9u, 7u}, std::tuple{70u, 2u, 4u}}) {
+            const sampler_kind kind = variant.sampler;
+            const randomize_mode mode = variant.randomize;
+            film_config f = test::film_of(kind, spp, width, height);
+            f.randomize = mode;
+            f.blue_noise = variant.blue_noise;
+            f.seed = 977;
+            const engine e(f, {}, GetParam());
+            for (size_t n : {1, 15, 17, 33, 4100}) {
+                if (n == 4100 && mode != randomize_modes(kind).front()) continue; // time
+                const batch b = random_batch(e, n, static_cast<uint32_t>(n) + spp);
+                const std::vector<uint32_t> expected = reference_planes(e, b, mixed_draws);
+                std::vector<uint32_t> got(expected.size(), 0xDEADBEEFu);
+                e.draw_fixed(b.pixels, b.samples, mixed_draws, got);
+                ASSERT_EQ(got, expected)
+                    << GetParam() << " " << sampler_name(kind) << " " << randomize_name(mode)
+                    << (f.blue_noise ? " blue-noise" : "") << " film " << width << "x" << height
+                    << " spp " << spp << " n " << n;
+                std::vector<float> floats(expected.size(), -1.0f);
+                e.draw(b.pixels, b.samples, mixed_draws, floats);
+                for (size_t i = 0; i < floats.size(); ++i)
+                    ASSERT_EQ(floats[i], to_unit_float(expected[i]))
+                        << GetParam() << " " << sampler_name(kind) << " value " << i;
             }
+        }
 }
 
 TEST_P(RayBatches, SplitFlatIndicesOfWideFilmsExactly) {
@@ -135,28 +138,29 @@ TEST_P(RayBatches, CameraDrawsAreTheFilmsBits) {
     // film's image, lens and time planes as fill_tile_fixed writes them.
     scene_request camera;
     camera.lens = camera.time = true;
-    for (sampler_kind kind : all_samplers())
-        for (randomize_mode mode : randomize_modes(kind)) {
-            film_config f = test::film_of(kind, 8, 6, 5);
-            f.randomize = mode;
-            f.seed = 5;
-            const engine e(f, camera, GetParam());
-            const uint32_t spp = e.layout().spp, pixels = f.width * f.height;
-            const uint64_t plane = uint64_t{pixels} * spp;
-            std::vector<uint32_t> film(plane * 5);
-            e.fill_tile_fixed({0, 0, f.width, f.height}, film);
-            batch b;
-            for (uint32_t p = 0; p < pixels; ++p)
-                for (uint32_t s = 0; s < spp; ++s) {
-                    b.pixels.push_back(p);
-                    b.samples.push_back(s);
-                }
-            std::vector<uint32_t> drawn(plane * 5);
-            e.draw_fixed(b.pixels, b.samples, std::vector<draw_request>{{0, 2}, {2, 2}, {4, 1}},
-                         drawn);
-            ASSERT_EQ(drawn, film)
-                << GetParam() << " " << sampler_name(kind) << " " << randomize_name(mode);
-        }
+    for (const film_config& variant : test::every_sampler_mode_and_tables()) {
+        const sampler_kind kind = variant.sampler;
+        const randomize_mode mode = variant.randomize;
+        film_config f = test::film_of(kind, 8, 6, 5);
+        f.randomize = mode;
+        f.blue_noise = variant.blue_noise;
+        f.seed = 5;
+        const engine e(f, camera, GetParam());
+        const uint32_t spp = e.layout().spp, pixels = f.width * f.height;
+        const uint64_t plane = uint64_t{pixels} * spp;
+        std::vector<uint32_t> film(plane * 5);
+        e.fill_tile_fixed({0, 0, f.width, f.height}, film);
+        batch b;
+        for (uint32_t p = 0; p < pixels; ++p)
+            for (uint32_t s = 0; s < spp; ++s) {
+                b.pixels.push_back(p);
+                b.samples.push_back(s);
+            }
+        std::vector<uint32_t> drawn(plane * 5);
+        e.draw_fixed(b.pixels, b.samples, std::vector<draw_request>{{0, 2}, {2, 2}, {4, 1}}, drawn);
+        ASSERT_EQ(drawn, film) << GetParam() << " " << sampler_name(kind) << " "
+                               << randomize_name(mode);
+    }
 }
 
 TEST_P(RayBatches, ZsobolPastItsTabulatedTopDigits) {
