@@ -36,7 +36,9 @@ const command_usage usages[] = {
                   [--seed S | --scramble-seed X] --out FILE.npy
                   # N in [1, 2^40]; D: 1 (vdc), 2 (sobol02), up to 1024 (sobol), up to 12251
                   # primes (+1 hammersley); fast-owen and owen are sobol's; --scramble-seed X
-                  # (sobol only): every dimension's raw 32-bit seed, as pbrt-v4's scramblers
+                  # (sobol only): every dimension's raw 32-bit seed, as pbrt-v4's scramblers;
+                  # hammersley: points [I, I + N) of the set of I + N points (first coordinate
+                  # i / (I + N))
 )"},
     {"generate",
      R"(  strata generate [--sampler random|stratified|lhs|zero-two|halton|hammersley|halton-zaremba|

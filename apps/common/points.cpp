@@ -56,6 +56,11 @@ struct coordinate_plan {
         radical.seed = r.seed;
     }
 
+    /// The Hammersley set's N.
+    uint64_t set_size() const {
+        return request.total != 0 ? request.total : request.start + request.count;
+    }
+
     sequence_spec batch(uint64_t j) const {
         sequence_spec spec;
         if (request.sequence == "sobol") {
@@ -70,7 +75,7 @@ struct coordinate_plan {
             spec.scramble = scrambled ? xor_scramble(request.seed, static_cast<uint32_t>(j)) : 0u;
         } else if (hammersley && j == 0) {
             spec.kind = sequence_kind::hammersley_first;
-            spec.total = request.count;
+            spec.total = set_size();
         } else {
             spec.kind = sequence_kind::radical_inverse;
             spec.radical = radical;
@@ -95,9 +100,9 @@ struct coordinate_plan {
         }
         if (hammersley && j == 0) {
             if constexpr (single)
-                return hammersley_first_float(row, request.count);
+                return hammersley_first_float(index, set_size());
             else // i / N, correctly rounded: below 1 - 2^-40 < 1 for every N <= 2^40
-                return static_cast<double>(row) / static_cast<double>(request.count);
+                return static_cast<double>(index) / static_cast<double>(set_size());
         }
         radical_inverse_spec spec = radical;
         spec.base = prime(static_cast<uint32_t>(hammersley ? j - 1 : j));
@@ -108,44 +113,73 @@ struct coordinate_plan {
     }
 };
 
+/// Per-thread buffers of one chunk: a column's 32-bit fractions, and a block of columns of T.
+struct chunk_scratch {
+    std::vector<uint32_t> fractions;
+    std::vector<double> block; ///< Room for block_columns x rows values of T (float or double).
+};
+
+/// Columns are computed contiguously, block_columns at a time, and each block is then written
+/// row by row (block_columns consecutive values: one or two cache lines per row).  Writing each
+/// column straight into the (rows, dims) array instead strides by dims values per store, which
+/// past a few dimensions is a cache-line (and, at d = 1024, a page) per value.
+constexpr uint64_t block_columns = 16;
+
+/// Column j of rows [row0, row0 + n) into column[0, n): the batch path's fractions converted, or
+/// the exact scalar functions where the batch path has no bits (past 32-bit indices, and below
+/// 2^-8 in float32).
+template <class T>
+void fill_column(const coordinate_plan& plan, uint64_t j, uint64_t row0, uint64_t n, T* column,
+                 std::vector<uint32_t>& fractions) {
+    constexpr bool single = std::is_same_v<T, float>;
+    const points_request& request = plan.request;
+    const sequence_spec spec = plan.batch(j);
+    const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
+    const uint64_t index = request.start + row0;
+    constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
+    // sobol's batch takes indices up to 2^52 (checked), and its 32-bit value is its definition:
+    // no small value needs the exact path.
+    const bool sobol = spec.kind == sequence_kind::sobol;
+    const bool batch = hammersley_column || sobol || (index < batch_end && n <= batch_end - index);
+    fractions.resize(n);
+    if (batch) fill_sequence_fixed32(spec, index, fractions);
+    // Where the 32-bit fractions are the value: one branch-free pass (vectorized by the compiler).
+    if (batch && (sobol || (!single && plan.binary))) {
+        for (uint64_t r = 0; r < n; ++r)
+            if constexpr (single)
+                column[r] = to_unit_float(fractions[r]);
+            else
+                column[r] = fractions[r] * 0x1p-32;
+        return;
+    }
+    for (uint64_t r = 0; r < n; ++r) {
+        if constexpr (single) {
+            if (batch && fractions[r] >= (1u << 24)) {
+                column[r] = to_unit_float(fractions[r]);
+                continue;
+            }
+        }
+        column[r] = plan.template exact<T>(row0 + r, j);
+    }
+}
+
 /// One chunk of rows [row0, row0 + n) into out (its first row).
 template <class T>
 void fill_chunk(const coordinate_plan& plan, uint64_t row0, uint64_t n, T* out,
-                std::vector<uint32_t>& fractions, const std::stop_token& stop) {
-    constexpr bool single = std::is_same_v<T, float>;
-    const points_request& request = plan.request;
-    const uint64_t dims = request.dims;
-    fractions.resize(n);
-    for (uint64_t j = 0; j < dims; ++j) {
-        if (stop.stop_requested()) return; // a column is at most 2^15 values: milliseconds
-        const sequence_spec spec = plan.batch(j);
-        const bool hammersley_column = spec.kind == sequence_kind::hammersley_first;
-        const uint64_t index = hammersley_column ? row0 : request.start + row0;
-        constexpr uint64_t batch_end = uint64_t{1} << 32; // the batch path's 32-bit indices
-        // sobol's batch takes indices up to 2^52 (checked), and its 32-bit value is its
-        // definition: no small value needs the exact path.
-        const bool sobol = spec.kind == sequence_kind::sobol;
-        const bool batch =
-            hammersley_column || sobol || (index < batch_end && n <= batch_end - index);
-        if (batch) fill_sequence_fixed32(spec, index, fractions);
-        T* column = out + j;
-        // Where the 32-bit fractions are the value: one branch-free pass.
-        if (batch && (sobol || (!single && plan.binary))) {
-            for (uint64_t r = 0; r < n; ++r)
-                if constexpr (single)
-                    column[r * dims] = to_unit_float(fractions[r]);
-                else
-                    column[r * dims] = fractions[r] * 0x1p-32;
-            continue;
+                chunk_scratch& scratch, const std::stop_token& stop) {
+    const uint64_t dims = plan.request.dims;
+    scratch.block.resize(block_columns * n);
+    T* block = reinterpret_cast<T*>(scratch.block.data());
+    for (uint64_t j0 = 0; j0 < dims; j0 += block_columns) {
+        const uint64_t width = std::min(block_columns, dims - j0);
+        for (uint64_t k = 0; k < width; ++k) {
+            if (stop.stop_requested()) return; // a column is at most 2^15 values: milliseconds
+            fill_column(plan, j0 + k, row0, n, block + k * n, scratch.fractions);
         }
         for (uint64_t r = 0; r < n; ++r) {
-            if constexpr (single) {
-                if (batch && fractions[r] >= (1u << 24)) {
-                    column[r * dims] = to_unit_float(fractions[r]);
-                    continue;
-                }
-            }
-            column[r * dims] = plan.template exact<T>(row0 + r, j);
+            T* row = out + r * dims + j0;
+            for (uint64_t k = 0; k < width; ++k)
+                row[k] = block[k * n + r];
         }
     }
 }
@@ -155,9 +189,12 @@ void fill(const points_request& request, uint64_t first, uint64_t rows, T* out,
           const std::stop_token& stop) {
     const coordinate_plan plan(request);
     const uint64_t dims = request.dims;
-    constexpr uint64_t chunk_rows = uint64_t{1} << 15;
+    // About 2^18 values a chunk (at most 2^15 rows): a chunk's rows stay in the core's cache
+    // while its column blocks are written into them, and calls of the batch path stay long.
+    const uint64_t chunk_rows =
+        std::clamp<uint64_t>((uint64_t{1} << 18) / dims, 64, uint64_t{1} << 15);
     const uint64_t chunks = (rows + chunk_rows - 1) / chunk_rows;
-    tbb::enumerable_thread_specific<std::vector<uint32_t>> scratch;
+    tbb::enumerable_thread_specific<chunk_scratch> scratch;
     // Chunks in parallel (the output's pages are touched by the threads that fill them).
     tbb::parallel_for(uint64_t{0}, chunks, [&](uint64_t c) {
         const uint64_t done = c * chunk_rows, n = std::min(chunk_rows, rows - done);
@@ -207,6 +244,18 @@ void check_points(const points_request& r, std::string_view prefix) {
                                                    std::to_string(r.dims));
     }
     require(!r.scramble_seed || sobol, p + "scramble-seed is for sequence sobol");
+    if (r.total != 0) {
+        require(is_hammersley(r.sequence),
+                p + "total is for the hammersley sequences, got sequence " + r.sequence);
+        require(r.total <= (uint64_t{1} << 40) && r.count <= r.total &&
+                    r.start <= r.total - r.count,
+                p + "total must be in [start + count, 2^40], got " + std::to_string(r.total) +
+                    " for start " + std::to_string(r.start) + " and count " +
+                    std::to_string(r.count));
+    }
+    if (is_hammersley(r.sequence))
+        require(r.start <= (uint64_t{1} << 40) - r.count,
+                p + "start + count must be at most 2^40 for sequence " + r.sequence);
     if (sobol)
         require(r.start < sobol_index_limit && r.count <= sobol_index_limit - r.start,
                 p +

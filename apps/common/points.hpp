@@ -21,6 +21,10 @@ struct points_request {
     std::string scramble = "none";         ///< One of point_scrambles(sequence).
     uint64_t seed = 0;                     ///< Seeds every randomization (see README).
     std::optional<uint32_t> scramble_seed; ///< sobol: one raw 32-bit seed for every dimension.
+    /// The Hammersley sequences: the set's size N, whose point i has first coordinate i / N
+    /// (0: start + count).  A request is then points [start, start + count) of that one set, so
+    /// a set drawn in pieces is the set drawn whole.
+    uint64_t total = 0;
 };
 
 /// vdc, sobol02, sobol, halton, hammersley, halton-zaremba, hammersley-zaremba.

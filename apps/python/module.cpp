@@ -351,7 +351,7 @@ class film {
 
 py::array points(const std::string& sequence, uint64_t count, uint64_t start, uint64_t dims,
                  const std::string& scramble, uint64_t seed, std::optional<uint32_t> scramble_seed,
-                 const py::object& dtype) {
+                 const py::object& dtype, uint64_t total) {
     strata::apps::points_request r;
     r.sequence = sequence;
     r.count = count;
@@ -360,6 +360,7 @@ py::array points(const std::string& sequence, uint64_t count, uint64_t start, ui
     r.scramble = scramble;
     r.seed = seed;
     r.scramble_seed = scramble_seed;
+    r.total = total;
     strata::apps::check_points(r, "");
     const py::dtype d = py::dtype::from_args(dtype);
     const bool single = d.equal(py::dtype::of<float>());
@@ -557,9 +558,10 @@ or a wrong dtype, before anything is written.)");
     m.def("points", &points, py::arg("sequence"), py::arg("count"), py::arg("start") = 0,
           py::arg("dims") = 1, py::arg("scramble") = "none", py::arg("seed") = 0,
           py::arg("scramble_seed") = py::none(),
-          py::arg("dtype") = py::module_::import("numpy").attr("float64"),
+          py::arg("dtype") = py::module_::import("numpy").attr("float64"), py::arg("total") = 0,
           R"(Points start .. start + count - 1 of a sequence, shape (count, dims).
 
 The values of `strata points` (float32 bit-identical to its .npy); float64 keeps the 32-bit
-fractions exactly.)");
+fractions exactly.  The Hammersley sequences: `total` is the set's size N (first coordinate
+i / N; 0: start + count), so a set drawn in pieces equals the set drawn whole.)");
 }

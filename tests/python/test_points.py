@@ -58,3 +58,53 @@ def test_bad_points_arguments_raise(kwargs, error, needle):
     with pytest.raises(error) as info:
         strata.points(**kwargs)
     assert needle in str(info.value)
+
+
+@pytest.mark.parametrize("sequence", ["hammersley", "hammersley-zaremba"])
+def test_a_hammersley_set_drawn_in_pieces_is_the_set_drawn_whole(sequence):
+    # Point i of a set of N has first coordinate i / N, whatever piece of the set a call draws.
+    n = 1000
+    whole = strata.points(sequence, n, dims=3, scramble="digit-permutation", seed=4)
+    assert whole[:, 0].tolist() == [i / n for i in range(n)]
+    pieces, first = [], 0
+    for size in (1, 7, 250, 1, 333, 408):
+        pieces.append(strata.points(sequence, size, start=first, dims=3,
+                                    scramble="digit-permutation", seed=4, total=n))
+        first += size
+    assert first == n
+    assert np.array_equal(np.concatenate(pieces), whole)
+
+
+def test_hammersley_engines_draw_only_what_is_asked():
+    # One point at a time, 4096 times: each call costs one point (the set was rebuilt per call
+    # before, quadratic in n), and the points are the set's, in order.
+    engine = strata.qmc.Hammersley(d=2, n=4096, seed=3)
+    drawn = np.concatenate([engine.random(1) for _ in range(4096)])
+    whole = strata.qmc.Hammersley(d=2, n=4096, seed=3).random(4096)
+    assert np.array_equal(drawn, whole)
+    assert drawn[:, 0].tolist() == [i / 4096 for i in range(4096)]
+
+
+def test_total_is_checked():
+    with pytest.raises(ValueError, match=r"total must be in \[start \+ count, 2\^40\]"):
+        strata.points("hammersley", 10, start=5, total=12)
+    with pytest.raises(ValueError, match="total is for the hammersley sequences"):
+        strata.points("halton", 10, total=12)
+
+
+@pytest.mark.parametrize("dims", [1, 15, 16, 17, 33, 1024])
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_many_dimensions_are_each_dimensions_own_column(dims, dtype):
+    # The rows are written by blocks of 16 columns: every column must still be its dimension,
+    # whatever the block it falls in and however the rows split into chunks.
+    n = 300
+    pts = strata.points("sobol", n, start=11, dims=dims, scramble="fast-owen", seed=2,
+                        dtype=dtype)
+    for j in sorted({0, dims // 2, dims - 1}):
+        alone = strata.points("sobol", n, start=11, dims=j + 1, scramble="fast-owen", seed=2,
+                              dtype=dtype)
+        assert np.array_equal(pts[:, j], alone[:, j])
+    if dims > 16:
+        big = strata.points("halton", 5000, dims=dims if dims < 1024 else 40, dtype=dtype)
+        rows = strata.points("halton", 1, start=4321, dims=big.shape[1], dtype=dtype)
+        assert np.array_equal(big[4321], rows[0])

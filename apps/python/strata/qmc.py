@@ -121,10 +121,11 @@ class _FixedCountEngine(_StrataEngine):
         if self.num_generated + n > self.n:
             raise ValueError(f"this {type(self).__name__} set has n={self.n} points; "
                              f"{self.num_generated} drawn, {n} more asked for")
-        whole = _strata.points(self._sequence, self.n, start=0, dims=self.d,
-                               scramble=self._scramble_name if self.scramble else "none",
-                               seed=self._strata_seed)
-        return whole[self.num_generated:self.num_generated + n]
+        # Only the points asked for, of the one set of self.n: O(n) per call, and values that
+        # depend on the set's size alone, not on how the draws split it.
+        return _strata.points(self._sequence, n, start=self.num_generated, dims=self.d,
+                              scramble=self._scramble_name if self.scramble else "none",
+                              seed=self._strata_seed, total=self.n)
 
 
 class Hammersley(_FixedCountEngine):
