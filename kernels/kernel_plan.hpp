@@ -90,6 +90,9 @@ enum class sequence_kind : uint32_t {
     sobol
 };
 
+/// Indices per block of the sobol sequence kernel: its table holds one block's values.
+inline constexpr uint32_t sobol_block_entries = 256;
+
 /// Per-sequence constants (built by src/sequence_batch.cpp).
 struct sequence_plan {
     sequence_kind kind;
@@ -100,6 +103,9 @@ struct sequence_plan {
     uint32_t tail;     ///< folded: floor(2^32 * the fold's tail after `digits` digits).
     uint64_t total;    ///< hammersley_first: N (the first coordinate is i / N), <= 2^32.
     const uint32_t* sobol_columns; ///< sobol: the 52 generator-matrix columns of the dimension.
+    /// sobol: the dimension's values of indices 0 .. 255 (sobol_block_entries), built once per
+    /// process for every dimension, so that a short batch does not rebuild them.
+    const uint32_t* sobol_block;
     uint32_t sobol_fast_owen;      ///< sobol: 1 to apply the fast Owen scramble after the XOR.
 };
 

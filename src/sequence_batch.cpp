@@ -9,6 +9,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace strata {
 
@@ -18,6 +19,24 @@ namespace {
 /// (which wraps for the last 64-bit index).
 constexpr bool indices_below(uint64_t first, uint64_t count, uint64_t limit) {
     return count == 0 || (first < limit && count - 1 < limit - first);
+}
+
+/// Every dimension's values of indices 0 .. 255 (XORs of its first 8 columns), one row of
+/// sobol_block_stride each: the last 64 entries are zeros that a partial block's last vector may
+/// read.  1.25 MiB, built on first use (a function-local static: thread-safe), where building
+/// the row per batch cost about a nanosecond per value of a 256-point batch.
+constexpr uint64_t sobol_block_stride = kernels::sobol_block_entries + 64;
+const uint32_t* sobol_blocks() {
+    static const std::vector<uint32_t> blocks = [] {
+        std::vector<uint32_t> t(sobol_dimensions * sobol_block_stride, 0u);
+        for (uint32_t d = 0; d < sobol_dimensions; ++d) {
+            uint32_t* row = t.data() + uint64_t{d} * sobol_block_stride;
+            for (uint32_t k = 1; k < kernels::sobol_block_entries; ++k)
+                row[k] = row[k & (k - 1)] ^ reference::sobol_matrices[d][__builtin_ctz(k)];
+        }
+        return t;
+    }();
+    return blocks.data();
 }
 
 /// The kernel plan, or false when the request needs the scalar reference.
@@ -41,6 +60,7 @@ bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
         if (spec.sobol_mode == sobol_scramble::owen) return false;
         plan.kind = kernels::sequence_kind::sobol;
         plan.sobol_columns = reference::sobol_matrices[spec.dimension];
+        plan.sobol_block = sobol_blocks() + uint64_t{spec.dimension} * sobol_block_stride;
         plan.sobol_fast_owen = spec.sobol_mode == sobol_scramble::fast_owen ? 1 : 0;
         plan.scramble = spec.sobol_mode == sobol_scramble::none ? 0u : spec.sobol_seed;
         return true;

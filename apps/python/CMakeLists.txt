@@ -23,10 +23,17 @@ set_target_properties(strata_python PROPERTIES OUTPUT_NAME _strata
 target_compile_options(strata_python PRIVATE -Wall -Wextra)
 target_link_libraries(strata_python PRIVATE strata strata_app_common strata_render)
 
-set(strata_python_sources strata/__init__.py strata/qmc.py)
+# The package's Python sources, its type stubs (checked by tests/python/test_typing.py with
+# mypy --strict) and the PEP 561 marker that tells type checkers to read them.
+set(strata_python_sources strata/__init__.py strata/qmc.py strata/__init__.pyi strata/qmc.pyi
+    strata/_strata.pyi strata/py.typed)
 foreach(file ${strata_python_sources})
   configure_file(${file} ${PROJECT_BINARY_DIR}/python/${file} COPYONLY)
 endforeach()
+# Package metadata beside the package (a dist-info directory, as pip would write), so that
+# importlib.metadata.version("strata") is the project's version.
+set(strata_dist_info strata-${PROJECT_VERSION}.dist-info)
+configure_file(METADATA.in ${PROJECT_BINARY_DIR}/python/${strata_dist_info}/METADATA @ONLY)
 
 # Installed into the prefix's site-packages for this Python: on Debian, lib/python3.X/
 # dist-packages, which /usr/bin/python3 searches under /usr/local (the default prefix).
@@ -40,3 +47,5 @@ install(TARGETS strata_python LIBRARY DESTINATION ${STRATA_PYTHON_INSTALL_DIR}/s
         COMPONENT python)
 install(FILES ${strata_python_sources} DESTINATION ${STRATA_PYTHON_INSTALL_DIR}/strata
         COMPONENT python)
+install(FILES ${PROJECT_BINARY_DIR}/python/${strata_dist_info}/METADATA
+        DESTINATION ${STRATA_PYTHON_INSTALL_DIR}/${strata_dist_info} COMPONENT python)

@@ -57,13 +57,9 @@ void fill_linear_sequence(uint32_t scramble, uint64_t first, uint32_t* out, uint
 /// scramble folds into f(base) and the fast Owen scramble is applied per vector.
 void fill_sobol_dimension(const sequence_plan& plan, uint64_t first, uint32_t* out,
                           uint64_t count) {
-    constexpr uint32_t block = 256;
-    alignas(64) uint32_t table[block + 64]; // padded: a partial block's last vector may overrun
-    table[0] = 0;
-    for (uint32_t k = 1; k < block; ++k)
-        table[k] = table[k & (k - 1)] ^ plan.sobol_columns[__builtin_ctz(k)];
-    for (uint32_t k = block; k < block + 64; ++k)
-        table[k] = 0;
+    constexpr uint32_t block = sobol_block_entries;
+    static_assert(block == 256, "the index bits above 8 select the block's base");
+    const uint32_t* table = plan.sobol_block; // padded: a partial block's last vector may overrun
     const bool owen = plan.sobol_fast_owen != 0;
     const uint32_t shift = owen ? 0u : plan.scramble; // the XOR shift, folded into the base
     uint64_t done = 0;
