@@ -52,16 +52,19 @@ bool wants_fixed(const py::object& dtype) {
 /// with `what`: "<what> <not_integer>, got <type>", "<what><range_suffix> must be in [low, high],
 /// got <value>".
 uint64_t bounded_integer(py::handle item, const std::string& what, const char* not_integer,
-                         uint64_t low, uint64_t high, const char* range_suffix = "") {
+                         uint64_t low, uint64_t high, const char* range_suffix = "",
+                         const char* range_text = nullptr) {
     if (!PyIndex_Check(item.ptr()) || PyBool_Check(item.ptr()))
         throw py::type_error(what + " " + not_integer + ", got " +
                              std::string(py::str(py::type::of(item))));
     const py::int_ n = py::reinterpret_steal<py::int_>(PyNumber_Index(item.ptr()));
     if (!n) throw py::error_already_set();
     if (n < py::int_(low) || n > py::int_(high))
-        throw py::value_error(what + range_suffix + " must be in [" + std::to_string(low) + ", " +
-                              std::to_string(high) + "], got " +
-                              std::string(py::str(py::handle(n))).substr(0, 100));
+        throw py::value_error(
+            what + range_suffix + " must be in " +
+            (range_text ? std::string(range_text)
+                        : "[" + std::to_string(low) + ", " + std::to_string(high) + "]") +
+            ", got " + std::string(py::str(py::handle(n))).substr(0, 100));
     return n.cast<uint64_t>();
 }
 
@@ -191,10 +194,11 @@ class film {
     film(const film_config& config, const scene_request& request, const std::string& isa)
         : engine_(config, request, isa), request_(request) {}
 
-    static film make(const std::string& sampler, uint32_t width, uint32_t height, uint32_t spp,
-                     uint64_t seed, bool lens, bool time, const py::object& arrays_1d,
-                     const py::object& arrays_2d, const std::string& randomize, bool jitter,
-                     const py::object& frame, bool blue_noise, const std::string& isa) {
+    static film make(const std::string& sampler, const py::object& width, const py::object& height,
+                     const py::object& spp, const py::object& seed, bool lens, bool time,
+                     const py::object& arrays_1d, const py::object& arrays_2d,
+                     const std::string& randomize, bool jitter, const py::object& frame,
+                     bool blue_noise, const std::string& isa) {
         film_config f;
         f.blue_noise = blue_noise;
         f.frame = static_cast<uint32_t>(
@@ -211,10 +215,15 @@ class film {
                                   randomize.substr(0, 100) + "'");
         f.sampler = *kind;
         f.randomize = *mode;
-        f.width = width;
-        f.height = height;
-        f.spp = spp;
-        f.seed = seed;
+        // Every integer is checked as a Python integer, so that 2**33 or -1 is a ValueError naming
+        // the parameter and its range, not a conversion failure of the binding.
+        f.width = static_cast<uint32_t>(
+            bounded_integer(width, "width", "must be an integer", 1, strata::max_film_side));
+        f.height = static_cast<uint32_t>(
+            bounded_integer(height, "height", "must be an integer", 1, strata::max_film_side));
+        f.spp = static_cast<uint32_t>(
+            bounded_integer(spp, "spp", "must be an integer", 1, strata::max_spp));
+        f.seed = bounded_integer(seed, "seed", "must be an integer", 0, UINT64_MAX);
         f.jitter = jitter;
         scene_request r;
         r.lens = lens;
@@ -240,10 +249,10 @@ class film {
     }
 
     /// generate(): the rows asked for, into `out` or a new array.
-    py::array generate(uint32_t threads, const py::object& dtype, const py::object& rows,
-                       const py::object& out) const {
-        if (threads > 1024)
-            throw py::value_error("threads must be in [0, 1024], got " + std::to_string(threads));
+    py::array generate(const py::object& threads_object, const py::object& dtype,
+                       const py::object& rows, const py::object& out) const {
+        const auto threads = static_cast<uint32_t>(
+            bounded_integer(threads_object, "threads", "must be an integer", 0, 1024));
         const bool fixed = wants_fixed(dtype);
         const film_config& f = engine_.film();
         uint32_t first = 0, count = f.height;
@@ -280,13 +289,18 @@ class film {
     }
 
     /// draw(): `size`-D values at `dimension` for the rays (pixels[i], samples[i]).
-    py::array draw(const py::object& pixels, const py::object& samples, uint32_t dimension,
-                   uint32_t size, const py::object& dtype, const py::object& out,
-                   uint32_t threads) const {
-        if (threads > 1024)
-            throw py::value_error("threads must be in [0, 1024], got " + std::to_string(threads));
+    py::array draw(const py::object& pixels, const py::object& samples,
+                   const py::object& dimension_object, const py::object& size_object,
+                   const py::object& dtype, const py::object& out,
+                   const py::object& threads_object) const {
+        constexpr const char* integer = "must be an integer";
+        const auto threads =
+            static_cast<uint32_t>(bounded_integer(threads_object, "threads", integer, 0, 1024));
+        const uint64_t size = bounded_integer(size_object, "size", integer, 0, UINT64_MAX);
         if (size != 1 && size != 2)
             throw py::value_error("size must be 1 or 2, got " + std::to_string(size));
+        const auto dimension = static_cast<uint32_t>(
+            bounded_integer(dimension_object, "dimension", integer, 0, UINT32_MAX));
         if (uint64_t{dimension} + size > strata::max_draw_dimension)
             throw py::value_error(
                 "dimension must be in [0, " + std::to_string(strata::max_draw_dimension - size) +
@@ -349,35 +363,41 @@ class film {
     scene_request request_;
 };
 
-py::array points(const std::string& sequence, uint64_t count, uint64_t start, uint64_t dims,
-                 const std::string& scramble, uint64_t seed, std::optional<uint32_t> scramble_seed,
-                 const py::object& dtype, uint64_t total) {
+py::array points(const std::string& sequence, const py::object& count_object,
+                 const py::object& start, const py::object& dims, const std::string& scramble,
+                 const py::object& seed, const py::object& scramble_seed, const py::object& dtype,
+                 const py::object& total) {
+    constexpr const char* integer = "must be an integer";
     strata::apps::points_request r;
     r.sequence = sequence;
-    r.count = count;
-    r.start = start;
-    r.dims = dims;
+    r.count = bounded_integer(count_object, "count", integer, 1, uint64_t{1} << 40, "",
+                              "[1, 2^40]"); // check_points' words
+    const uint64_t count = r.count;
+    r.start = bounded_integer(start, "start", integer, 0, UINT64_MAX);
+    r.dims = bounded_integer(dims, "dims", integer, 1, UINT32_MAX);
     r.scramble = scramble;
-    r.seed = seed;
-    r.scramble_seed = scramble_seed;
-    r.total = total;
+    r.seed = bounded_integer(seed, "seed", integer, 0, UINT64_MAX);
+    if (!scramble_seed.is_none())
+        r.scramble_seed = static_cast<uint32_t>(
+            bounded_integer(scramble_seed, "scramble_seed", integer, 0, UINT32_MAX));
+    r.total = bounded_integer(total, "total", integer, 0, uint64_t{1} << 40, "", "[0, 2^40]");
     strata::apps::check_points(r, "");
     const py::dtype d = py::dtype::from_args(dtype);
     const bool single = d.equal(py::dtype::of<float>());
     if (!single && !d.equal(py::dtype::of<double>()))
         throw py::type_error("dtype must be numpy.float32 or numpy.float64, got " +
                              std::string(py::str(py::handle(d))));
-    if (count > (uint64_t{1} << 32) / std::max<uint64_t>(dims, 1))
+    if (count > (uint64_t{1} << 32) / std::max<uint64_t>(r.dims, 1))
         throw py::value_error("count * dims must be at most 2^32 values in one call, got " +
-                              std::to_string(count) + " x " + std::to_string(dims));
+                              std::to_string(count) + " x " + std::to_string(r.dims));
     const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(count),
-                                         static_cast<py::ssize_t>(dims)};
+                                         static_cast<py::ssize_t>(r.dims)};
     py::array out = single ? py::array(py::dtype::of<float>(), shape)
                            : py::array(py::dtype::of<double>(), shape);
     void* data = out.mutable_data();
     // Full Owen scrambling is the one scramble whose points the scalar reference computes.
     run_interruptibly(
-        count * dims, false, scramble == "owen" ? slow_values : fast_values,
+        count * r.dims, false, scramble == "owen" ? slow_values : fast_values,
         [&](std::stop_token stop) {
             if (single)
                 strata::apps::fill_points(r, 0, count, static_cast<float*>(data), stop);
@@ -426,6 +446,19 @@ PYBIND11_MODULE(_strata, m) {
     m.def("randomize_modes", &strata::randomize_names_list, "The randomize mode names.");
     m.def("sequences", &strata::apps::point_sequences, "The sequence names of points().");
     m.def(
+        "max_dims",
+        [](const std::string& sequence) -> uint64_t {
+            if (sequence == "vdc") return 1;
+            if (sequence == "sobol02") return 2;
+            if (sequence == "sobol") return strata::sobol_dimensions;
+            const auto& names = strata::apps::point_sequences();
+            if (std::find(names.begin(), names.end(), sequence) == names.end())
+                throw py::value_error("sequence must be one of " + names_of(names) + ", got '" +
+                                      sequence.substr(0, 100) + "'");
+            return strata::prime_count() + (sequence.rfind("hammersley", 0) == 0 ? 1 : 0);
+        },
+        py::arg("sequence"), "The most coordinates points() gives `sequence` (its dims bound).");
+    m.def(
         "isas",
         [] {
             std::vector<std::string> out;
@@ -441,8 +474,9 @@ PYBIND11_MODULE(_strata, m) {
 Only the dimensions the scene calls for become columns: image.x, image.y, then lens.u, lens.v
 (lens=True), time (time=True), then the integrator arrays in request order.)")
             .def(py::init(&film::make), py::kw_only(), py::arg("sampler") = "zero-two",
-                 py::arg("width") = 64, py::arg("height") = 64, py::arg("spp") = 16,
-                 py::arg("seed") = 0, py::arg("lens") = false, py::arg("time") = false,
+                 py::arg("width") = py::int_(64), py::arg("height") = py::int_(64),
+                 py::arg("spp") = py::int_(16), py::arg("seed") = py::int_(0),
+                 py::arg("lens") = false, py::arg("time") = false,
                  py::arg("arrays_1d") = py::tuple(), py::arg("arrays_2d") = py::tuple(),
                  py::arg("randomize") = "default", py::arg("jitter") = true,
                  py::arg("frame") = py::int_(0), py::arg("blue_noise") = false,
@@ -510,7 +544,8 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                                    }),
                                    "(height, width, spp, columns): the shape generate() returns.")
             .def(
-                "generate", on_film(&film::generate), py::kw_only(), py::arg("threads") = 0,
+                "generate", on_film(&film::generate), py::kw_only(),
+                py::arg("threads") = py::int_(0),
                 py::arg("dtype") = py::module_::import("numpy").attr("float32"),
                 py::arg("rows") = py::none(), py::arg("out") = py::none(),
                 R"(Fill the film (or rows=slice(a, b) of it) into an array of shape (rows, W, spp, D).
@@ -522,9 +557,9 @@ milliseconds (KeyboardInterrupt).)");
 
     film_class.def(
         "draw", on_film(&film::draw), py::arg("pixels"), py::arg("samples"), py::arg("dimension"),
-        py::arg("size") = 1, py::kw_only(),
+        py::arg("size") = py::int_(1), py::kw_only(),
         py::arg("dtype") = py::module_::import("numpy").attr("float32"),
-        py::arg("out") = py::none(), py::arg("threads") = 0,
+        py::arg("out") = py::none(), py::arg("threads") = py::int_(0),
         R"(Draw the size-D values (1 or 2) at `dimension` for a batch of rays, shape (size, n).
 
 Ray i is sample samples[i] of the pixel with flat index pixels[i] = y * width + x: equal-length
@@ -555,10 +590,11 @@ or a wrong dtype, before anything is written.)");
         // which returns before the body on an object already initialised.
         py::is_method(film_class), py::name("init_once"), py::doc(init_doc.c_str()));
 
-    m.def("points", &points, py::arg("sequence"), py::arg("count"), py::arg("start") = 0,
-          py::arg("dims") = 1, py::arg("scramble") = "none", py::arg("seed") = 0,
-          py::arg("scramble_seed") = py::none(),
-          py::arg("dtype") = py::module_::import("numpy").attr("float64"), py::arg("total") = 0,
+    m.def("points", &points, py::arg("sequence"), py::arg("count"), py::arg("start") = py::int_(0),
+          py::arg("dims") = py::int_(1), py::arg("scramble") = "none",
+          py::arg("seed") = py::int_(0), py::arg("scramble_seed") = py::none(),
+          py::arg("dtype") = py::module_::import("numpy").attr("float64"),
+          py::arg("total") = py::int_(0),
           R"(Points start .. start + count - 1 of a sequence, shape (count, dims).
 
 The values of `strata points` (float32 bit-identical to its .npy); float64 keeps the 32-bit

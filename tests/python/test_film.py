@@ -109,7 +109,7 @@ def test_scene_films_match_the_cli(cli, tmp_path, source_dir):
     (dict(arrays_1d=[0]), ValueError, "arrays_1d sizes must be in [1, 65536]"),
     (dict(arrays_2d=["4"]), TypeError, "arrays_2d must hold integers"),
     (dict(isa="sse9"), ValueError, "isa"),
-    (dict(width=-1), TypeError, ""),
+    (dict(width=-1), ValueError, "width must be in [1, 1048576], got -1"),
 ])
 def test_bad_film_arguments_raise_naming_the_parameter(kwargs, error, needle):
     with pytest.raises(error) as info:

@@ -52,7 +52,7 @@ def test_float64_keeps_the_exact_fractions():
     (dict(sequence="sobol", count=2, start=2**52), ValueError, "at most 2^52"),
     (dict(sequence="sobol", count=2, dtype=np.int32), TypeError, "dtype must be"),
     (dict(sequence="sobol", count=2**31, dims=4), ValueError, "count * dims must be at most 2^32"),
-    (dict(sequence="sobol", count=-2), TypeError, ""),
+    (dict(sequence="sobol", count=-2), ValueError, "count must be in [1, 2^40], got -2"),
 ])
 def test_bad_points_arguments_raise(kwargs, error, needle):
     with pytest.raises(error) as info:

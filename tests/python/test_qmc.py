@@ -73,7 +73,7 @@ def test_values_are_strata_points():
 
 
 def test_bad_engine_arguments():
-    with pytest.raises(ValueError, match=r"d must be in \[1, 1024\]"):
+    with pytest.raises(ValueError, match=r"d must be in \[0, 1024\]"):
         strata.qmc.Sobol(d=2000)
     with pytest.raises(ValueError, match="n=16 points"):
         strata.qmc.Hammersley(d=2, n=16).random(17)

@@ -36,6 +36,8 @@ def test_every_member_of_every_class_is_safe_uninitialised():
                 member = inspect.getattr_static(cls, name)
                 if isinstance(member, (staticmethod, classmethod)) or name == "from_scene":
                     continue  # not a method of an object
+                if isinstance(member, (int, str)):
+                    continue  # a class constant (Sobol.MAXDIM): no object involved
                 messages = []
                 for args in candidates:
                     obj = cls.__new__(cls)

@@ -11,8 +11,12 @@ Subclasses of scipy's ``QMCEngine``, so ``random``, ``reset``, ``fast_forward``,
 
 ``scramble=True`` means strata's randomization of each sequence (Sobol': hash-based Owen
 scrambling; Halton and Hammersley: random digit permutations), seeded from ``seed``, which takes
-what scipy's engines take (None, an int or a ``numpy.random.Generator``).
+what scipy's engines take (None, an int, a ``numpy.random.Generator`` or a
+``numpy.random.RandomState``).  ``d=0`` gives points of no coordinates, as scipy's engines do,
+and ``scipy.integrate.qmc_quad`` (scipy 1.10: ``scipy.integrate._quadrature._qmc_quad``) takes
+every engine: it rebuilds engines from ``_init_quad``.
 """
+import operator
 import warnings
 
 import numpy as np
@@ -23,6 +27,28 @@ from . import _strata
 __all__ = ["Sobol", "Halton", "Hammersley", "HaltonZaremba", "HammersleyZaremba", "VanDerCorput"]
 
 
+def _index(value, name):
+    """An integer argument as a Python int, or TypeError naming it (bools are refused)."""
+    if isinstance(value, bool):
+        raise TypeError(f"{name} must be an integer, got bool")
+    try:
+        return operator.index(value)
+    except TypeError:
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__}") from None
+
+
+def _draw_seed(rng):
+    """strata's 64-bit seed from the engine's generator: a Generator or a RandomState."""
+    if isinstance(rng, np.random.RandomState):
+        return int(rng.randint(0, 2**63, dtype=np.int64))
+    return int(rng.integers(0, 2**63, dtype=np.int64))
+
+
+def _strata_max_dims(sequence):
+    """The coordinates a Halton-family sequence has: one per prime strata holds (+1 Hammersley)."""
+    return int(_strata.max_dims(sequence))
+
+
 class _StrataEngine(_scipy_qmc.QMCEngine):
     """Points of one strata sequence; the engine state is only the count drawn so far."""
 
@@ -31,14 +57,18 @@ class _StrataEngine(_scipy_qmc.QMCEngine):
     _max_dims = None
 
     def __init__(self, d, *, scramble=True, seed=None, optimization=None):
-        if self._max_dims is not None and not 1 <= int(d) <= self._max_dims:
-            raise ValueError(f"d must be in [1, {self._max_dims}] for {type(self).__name__}, "
-                             f"got {d}")
+        d = _index(d, "d")
+        most = self._max_dims if self._max_dims is not None else _strata_max_dims(self._sequence)
+        if not 0 <= d <= most:
+            raise ValueError(f"d must be in [0, {most}] for {type(self).__name__}, got {d}")
         super().__init__(d=d, optimization=optimization, seed=seed)
         self.scramble = bool(scramble)
+        # What scipy.integrate's qmc_quad passes to type(engine)(seed=..., **_init_quad) to make
+        # independent randomizations of this engine.
+        self._init_quad = {"d": d, "scramble": True, "optimization": optimization}
         # One 64-bit strata seed, drawn once from the engine's generator (which advances a
-        # Generator passed in, as scipy's engines do): reset() keeps the same sequence.
-        self._strata_seed = int(self.rng.integers(0, 2**63, dtype=np.int64)) if scramble else 0
+        # Generator or RandomState passed in, as scipy's engines do): reset() keeps the sequence.
+        self._strata_seed = _draw_seed(self.rng) if scramble else 0
 
     def __getattr__(self, name):
         # Reached only for a missing attribute.  On an object made by __new__ alone (no
@@ -56,8 +86,12 @@ class _StrataEngine(_scipy_qmc.QMCEngine):
                               seed=self._strata_seed)
 
     def _random(self, n=1, *, workers=1):
-        if n == 0:
-            return np.empty((0, self.d))
+        n = _index(n, "n")
+        if n < 0:
+            raise ValueError(f"n must be a non-negative integer, got {n}")
+        _index(workers, "workers")  # scipy's spelling; strata's points use every core anyway
+        if n == 0 or self.d == 0:
+            return np.empty((n, self.d))
         return self._points(n)
 
     def fast_forward(self, n):
@@ -76,6 +110,24 @@ class Sobol(_StrataEngine):
     _sequence = "sobol"
     _scramble_name = "fast-owen"
     _max_dims = 1024
+    MAXDIM = 1024  #: scipy's name for the dimensions the engine has
+
+    def __init__(self, d, *, scramble=True, bits=None, seed=None, optimization=None):
+        # strata's Sobol' values have 32 bits: bits=None or 32 keeps them, fewer truncates them
+        # to that many (scipy's meaning: values on a grid of 2**-bits); more have no meaning.
+        bits = 32 if bits is None else _index(bits, "bits")
+        if not 1 <= bits <= 32:
+            raise ValueError(f"bits must be in [1, 32] for strata's Sobol' points (32-bit "
+                             f"fractions), got {bits}")
+        self.bits = bits
+        super().__init__(d, scramble=scramble, seed=seed, optimization=optimization)
+        self._init_quad["bits"] = bits
+
+    def _points(self, n):
+        points = super()._points(n)
+        if self.bits < 32:
+            points = np.floor(points * 2.0**self.bits) / 2.0**self.bits
+        return points
 
     def random(self, n=1, *, workers=1):
         total = self.num_generated + int(n)
@@ -112,10 +164,12 @@ class _FixedCountEngine(_StrataEngine):
     """Hammersley sets: the first coordinate is i / n, so the set's size is fixed up front."""
 
     def __init__(self, d, n, *, scramble=True, seed=None, optimization=None):
-        if int(n) < 1:
-            raise ValueError(f"n must be at least 1, got {n}")
-        self.n = int(n)
+        n = _index(n, "n")
+        if not 1 <= n <= 2**40:
+            raise ValueError(f"n must be in [1, 2^40], got {n}")
+        self.n = n
         super().__init__(d, scramble=scramble, seed=seed, optimization=optimization)
+        self._init_quad["n"] = n
 
     def _points(self, n):
         if self.num_generated + n > self.n:

@@ -31,6 +31,17 @@ class _StrataEngine:
     def fast_forward(self, n: int) -> Any: ...
 
 class Sobol(_StrataEngine):
+    MAXDIM: int
+    bits: int
+    def __init__(
+        self,
+        d: int,
+        *,
+        scramble: bool = True,
+        bits: Optional[int] = None,
+        seed: SeedLike = None,
+        optimization: Optional[str] = None,
+    ) -> None: ...
     def random_base2(self, m: int) -> npt.NDArray[np.float64]: ...
 
 class Halton(_StrataEngine): ...
