@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The uint -> float conversion: [0, 1), round toward zero, exact on dyadics, monotone.
+#include "common/points.hpp"
 #include "strata/convert.hpp"
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cfenv>
 #include <cmath>
 #include <cstdint>
@@ -113,3 +115,27 @@ TEST(Convert, IndependentOfRoundingMode) {
 }
 
 } // namespace
+
+TEST(Convert, PointsVectorizableConversionIsToUnitFloat) {
+    // apps/common/points.hpp's unit_float_of is to_unit_float by another route (round to
+    // nearest, then one ulp toward zero): equal on every value below 2^20, around every power of
+    // two and every 2^k - 1, on a stride through the whole range, in every rounding mode.
+    std::vector<uint32_t> values;
+    for (uint32_t v = 0; v < (1u << 20); ++v)
+        values.push_back(v);
+    for (uint32_t k = 20; k < 32; ++k)
+        for (int64_t d = -300; d <= 300; ++d)
+            values.push_back(static_cast<uint32_t>((int64_t{1} << k) + d));
+    for (uint64_t v = 0; v < (uint64_t{1} << 32); v += 4099)
+        values.push_back(static_cast<uint32_t>(v));
+    values.push_back(0xffffffffu);
+    const int saved = std::fegetround();
+    for (int mode : {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+        std::fesetround(mode);
+        for (uint32_t v : values)
+            ASSERT_EQ(std::bit_cast<uint32_t>(strata::apps::unit_float_of(v)),
+                      std::bit_cast<uint32_t>(strata::to_unit_float(v)))
+                << std::hex << v << " rounding mode " << mode;
+    }
+    std::fesetround(saved);
+}

@@ -147,7 +147,7 @@ void fill_column(const coordinate_plan& plan, uint64_t j, uint64_t row0, uint64_
     if (batch && (sobol || (!single && plan.binary))) {
         for (uint64_t r = 0; r < n; ++r)
             if constexpr (single)
-                column[r] = to_unit_float(fractions[r]);
+                column[r] = unit_float_of(fractions[r]); // to_unit_float, vectorized
             else
                 column[r] = fractions[r] * 0x1p-32;
         return;

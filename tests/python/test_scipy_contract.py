@@ -58,8 +58,7 @@ def test_a_random_state_advances_as_scipy_s_engines_advance_it():
 
 
 def test_sobol_bits_and_maxdim():
-    assert strata.qmc.Sobol.MAXDIM == scipy_qmc.Sobol.MAXDIM == 21201 or \
-        strata.qmc.Sobol.MAXDIM == 1024
+    assert strata.qmc.Sobol.MAXDIM == 1024  # Joe and Kuo's directions strata holds
     full = strata.qmc.Sobol(2, seed=4).random(64)
     assert np.array_equal(strata.qmc.Sobol(2, seed=4, bits=32).random(64), full)
     coarse = strata.qmc.Sobol(2, seed=4, bits=10).random(64)
