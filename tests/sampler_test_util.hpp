@@ -114,8 +114,7 @@ inline std::vector<film_config> every_sampler_mode_and_tables() {
     for (sampler_kind kind : all_samplers())
         for (randomize_mode mode : randomize_modes(kind))
             for (bool blue_noise : {false, true}) {
-                if (blue_noise && (!traits(kind).blue_noise_tables || mode == randomize_mode::none))
-                    continue;
+                if (blue_noise && !accepts_blue_noise(kind, mode)) continue;
                 film_config f;
                 f.sampler = kind;
                 f.randomize = mode;

@@ -63,8 +63,7 @@ std::vector<verify_case> build_cases(bool quick) {
     for (sampler_kind kind : all_samplers())
         for (randomize_mode mode : randomize_modes(kind))
             for (bool blue_noise : {false, true}) {
-                if (blue_noise && (!traits(kind).blue_noise_tables || mode == randomize_mode::none))
-                    continue;
+                if (blue_noise && !accepts_blue_noise(kind, mode)) continue;
                 for (const size& sz : sizes)
                     for (size_t l = 0; l < layouts.size(); ++l) {
                         if (quick && l != 0 && l != 3) continue;

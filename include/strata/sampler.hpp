@@ -173,6 +173,12 @@ struct film_config {
     bool blue_noise = false;
 };
 
+/// Whether a film of `kind` in `mode` may set film_config::blue_noise: the sampler has tables
+/// and the mode randomizes (its keys are what the tables replace).
+inline bool accepts_blue_noise(sampler_kind kind, randomize_mode mode) {
+    return traits(kind).blue_noise_tables && mode != randomize_mode::none;
+}
+
 /// The side of a blue-noise table's square tile, in pixels (film_config::blue_noise).
 inline constexpr uint32_t blue_noise_tile = 64;
 /// Ranks are below this bound: a blue-noise film's sample index s becomes s XOR rank, so every

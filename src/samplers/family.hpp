@@ -16,8 +16,8 @@
 //                     the kernel data of the builder's columns (a film's layout, or a draw list)
 // and, when its samplers restrict films beyond resolve_layout's own checks,
 //   static void check_layout(const sampler_traits&, const film_config&, const sample_layout&);
-// and, when rows set blue_noise_tables,
-//   static const blue_noise_table* blue_noise_tables(const sampler_traits&);   the row's table
+// and, when a row sets blue_noise_tables,
+//   static constexpr uint32_t blue_noise_table_data[];   its table: keys, then ranks (table_of)
 //
 // A policy is a randomize mode as a type: the kernel body is instantiated with it (as pbrt-v4
 // passes a randomizer functor to one sample body).  Its `modes` are the randomize_bit()s it

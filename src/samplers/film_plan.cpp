@@ -25,8 +25,11 @@ film_plan::film_plan(const film_config& f, const sample_layout& l)
     for_each_type(samplers::registered_families{}, [&](auto family_type, auto index) {
         using Family = decltype(family_type);
         if (index != family) return;
-        if constexpr (requires { Family::blue_noise_tables(*sampler); })
-            if (film.blue_noise) blue_noise = Family::blue_noise_tables(*sampler);
+        if constexpr (requires { Family::blue_noise_table_data; }) {
+            static constexpr samplers::blue_noise_table table =
+                samplers::table_of(Family::blue_noise_table_data);
+            if (film.blue_noise) blue_noise = &table;
+        }
         family_constants.emplace<index>(Family::make_plan(*this));
         value = &samplers::family_value<Family, index>;
     });

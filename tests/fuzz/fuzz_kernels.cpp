@@ -71,8 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     rect.width = 1 + in.next(film.width - rect.x0);
     rect.height = 1 + in.next(film.height - rect.y0);
     // Read last, so that the inputs kept before blue noise still mean the films they meant.
-    film.blue_noise = traits(film.sampler).blue_noise_tables &&
-                      film.randomize != randomize_mode::none && in.next(2) != 0;
+    film.blue_noise = accepts_blue_noise(film.sampler, film.randomize) && in.next(2) != 0;
 
     std::vector<const char*> vector_isas;
     static std::vector<isa_info> isas = list_isas();

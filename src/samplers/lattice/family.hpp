@@ -29,8 +29,11 @@ struct family {
     static uint32_t value(const film_basics& film, const plan&, uint32_t px, uint32_t py,
                           uint32_t sample, const column& col, uint32_t position) noexcept;
     static void prepare_kernel(kernel_builder& builder, const film_basics& film, const plan&);
-    /// Its blue-noise table (blue_noise_table.inc, written by tools/regenerate_blue_noise).
-    static const blue_noise_table* blue_noise_tables(const sampler_traits&) noexcept;
+    /// The blue-noise table of its row with blue_noise_tables (written by
+    /// tools/regenerate_blue_noise): keys, then ranks.
+    static constexpr uint32_t blue_noise_table_data[] = {
+#include "samplers/lattice/blue_noise_table.inc"
+    };
 };
 
 } // namespace strata::samplers::lattice

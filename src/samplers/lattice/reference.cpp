@@ -6,17 +6,6 @@
 
 namespace strata::samplers::lattice {
 
-namespace {
-constexpr uint32_t table_data[] = {
-#include "samplers/lattice/blue_noise_table.inc"
-};
-constexpr blue_noise_table table = table_of(table_data);
-} // namespace
-
-const blue_noise_table* family::blue_noise_tables(const sampler_traits&) noexcept {
-    return &table;
-}
-
 /// Point i of a pixel's dimension is the lattice point frac(phi(j) g), phi the base-2 radical
 /// inverse, in 32-bit fixed point: reverse_bits(j) * g mod 2^32, then shifted by the dimension's
 /// key mod 2^32 (the toroidal shift).  For N = 2^k, reverse_bits(j) over j < N is m 2^(32-k) for

@@ -12,17 +12,6 @@
 
 namespace strata::samplers::pmj {
 
-namespace {
-constexpr uint32_t table_data[] = {
-#include "samplers/pmj/blue_noise_table.inc"
-};
-constexpr blue_noise_table table = table_of(table_data);
-} // namespace
-
-const blue_noise_table* family::blue_noise_tables(const sampler_traits&) noexcept {
-    return &table;
-}
-
 family::plan family::make_plan(const film_basics& film) {
     if (film.sampler->kind == sampler_kind::pmj02bn) (void)pmj02bn_tables();
     return {};

@@ -6,17 +6,6 @@
 
 namespace strata::samplers::sobol {
 
-namespace {
-constexpr uint32_t table_data[] = {
-#include "samplers/sobol/blue_noise_table.inc"
-};
-constexpr blue_noise_table table = table_of(table_data);
-} // namespace
-
-const blue_noise_table* family::blue_noise_tables(const sampler_traits&) noexcept {
-    return &table;
-}
-
 family::plan family::make_plan(const film_basics& film) {
     plan p;
     p.extent_bits = reference::extent_bits_of(film.film);
