@@ -107,33 +107,40 @@ void register_film_sizes() {
 }
 
 /// interleaved/zero-two/<isa>/camera/spp:16/1024x1024/threads:<T>: a whole film into one array
-/// in NumPy's (H, W, spp, D) order (engine::fill_interleaved): the C++ side of the Python
-/// binding's speed ratio (bench/python_speed.py runs both in one go).
+/// in NumPy's (H, W, spp, D) order (engine::fill_interleaved), and planes/... the same film as
+/// (D, H, W, spp) (engine::fill_planes): the C++ side of the Python binding's speed ratios
+/// (bench/python_speed.py runs them in one go).
 void register_interleaved() {
     strata::scene_request camera;
     camera.lens = camera.time = true;
     const std::string isa = strata::default_isa();
     const auto all_threads = static_cast<uint32_t>(tbb::info::default_concurrency());
     for (uint32_t threads : {1u, all_threads}) {
-        const std::string name = "interleaved/zero-two/" + isa +
-                                 "/camera/spp:16/1024x1024/threads:" + std::to_string(threads);
-        benchmark::RegisterBenchmark(name.c_str(),
-                                     [=](benchmark::State& state) {
-                                         strata::film_config film;
-                                         film.sampler = strata::sampler_kind::zero_two;
-                                         film.spp = 16;
-                                         film.width = film.height = 1024;
-                                         const strata::engine engine(film, camera, isa);
-                                         std::vector<float> out(uint64_t{1024} * 1024 * 16 * 5);
-                                         for (auto _ : state) {
-                                             engine.fill_interleaved(0, 1024, out, threads);
-                                             benchmark::DoNotOptimize(out.data());
-                                         }
-                                         state.SetItemsProcessed(state.iterations() *
-                                                                 static_cast<int64_t>(out.size()));
-                                     })
-            ->UseRealTime()
-            ->Unit(benchmark::kMillisecond);
+        for (const bool planes : {false, true}) {
+            const std::string name = std::string(planes ? "planes/" : "interleaved/") +
+                                     "zero-two/" + isa +
+                                     "/camera/spp:16/1024x1024/threads:" + std::to_string(threads);
+            benchmark::RegisterBenchmark(
+                name.c_str(),
+                [=](benchmark::State& state) {
+                    strata::film_config film;
+                    film.sampler = strata::sampler_kind::zero_two;
+                    film.spp = 16;
+                    film.width = film.height = 1024;
+                    const strata::engine engine(film, camera, isa);
+                    std::vector<float> out(uint64_t{1024} * 1024 * 16 * 5);
+                    for (auto _ : state) {
+                        if (planes)
+                            engine.fill_planes(0, 1024, out, threads);
+                        else
+                            engine.fill_interleaved(0, 1024, out, threads);
+                        benchmark::DoNotOptimize(out.data());
+                    }
+                    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(out.size()));
+                })
+                ->UseRealTime()
+                ->Unit(benchmark::kMillisecond);
+        }
         if (all_threads == 1) break;
     }
 }

@@ -63,6 +63,8 @@ struct kernel_tile {
     uint32_t x0, y0, width, height;
     uint32_t sample_first, sample_count;
     void* out; ///< uint32_t fractions (fill_tile) or floats (fill_tile_float).
+    /// Values between two columns' planes: at least width * height * sample_count, more when
+    /// the tile lands in a larger array's planes (engine::fill_planes).
     uint64_t plane_size;
 };
 

@@ -17,6 +17,8 @@
     void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uint64_t count);  \
     void convert_to_float(const uint32_t* in, float* out, uint64_t count);                         \
     uint32_t largest(const uint32_t* values, uint64_t count);                                      \
+    void interleave(const uint32_t* planes, uint64_t plane_size, uint32_t columns, uint64_t count, \
+                    uint32_t* dst);                                                                \
     void store_ceiling(float* dst, uint64_t count, float value);                                   \
     }
 #include "kernels/isa_list.hpp"

@@ -18,15 +18,14 @@ namespace strata::dispatch {
 namespace {
 
 void scalar_fill_fixed(const prepared_film& film, const tile_rect& rect, sample_range samples,
-                       std::span<uint32_t> out) {
+                       uint32_t* out, uint64_t plane_size) {
     const reference::film_plan& plan = film.reference();
     const uint32_t held = samples.count;
-    const uint64_t plane = uint64_t{rect.width} * rect.height * held;
     const auto columns = static_cast<uint32_t>(plan.layout.columns.size());
     for (uint32_t c = 0; c < columns; ++c)
         for (uint32_t y = 0; y < rect.height; ++y)
             for (uint32_t x = 0; x < rect.width; ++x) {
-                uint32_t* dst = out.data() + c * plane + (uint64_t{y} * rect.width + x) * held;
+                uint32_t* dst = out + c * plane_size + (uint64_t{y} * rect.width + x) * held;
                 for (uint32_t s = 0; s < held; ++s)
                     dst[s] = reference::sample_fixed(plan, rect.x0 + x, rect.y0 + y,
                                                      samples.first + s, c);
@@ -39,17 +38,20 @@ void scalar_convert(const uint32_t* in, float* out, uint64_t count) {
 }
 
 void scalar_fill_float(const prepared_film& film, const tile_rect& rect, sample_range samples,
-                       std::span<float> out) {
-    // The fractions go into the float buffer itself (same size), then are converted in place:
-    // no second buffer of the tile's size.
+                       float* out, uint64_t plane_size) {
+    // The fractions go into the float planes themselves (same size), then are converted in
+    // place: no second buffer of the tile's size.
     static_assert(sizeof(float) == sizeof(uint32_t));
-    std::span<uint32_t> fixed(reinterpret_cast<uint32_t*>(out.data()), out.size());
-    scalar_fill_fixed(film, rect, samples, fixed);
-    for (size_t i = 0; i < out.size(); ++i) {
-        uint32_t u;
-        std::memcpy(&u, &out[i], sizeof u);
-        out[i] = to_unit_float(u);
-    }
+    scalar_fill_fixed(film, rect, samples, reinterpret_cast<uint32_t*>(out), plane_size);
+    const uint64_t plane = uint64_t{rect.width} * rect.height * samples.count;
+    const size_t columns = film.reference().layout.columns.size();
+    for (size_t c = 0; c < columns; ++c)
+        for (uint64_t i = 0; i < plane; ++i) {
+            float& value = out[c * plane_size + i];
+            uint32_t u;
+            std::memcpy(&u, &value, sizeof u);
+            value = to_unit_float(u);
+        }
 }
 
 /// The reference for a list of rays: one value per (column, ray), each a pure function.
@@ -79,6 +81,13 @@ uint32_t scalar_largest(const uint32_t* values, uint64_t count) {
     return top;
 }
 
+void scalar_interleave(const uint32_t* planes, uint64_t plane_size, uint32_t columns,
+                       uint64_t count, uint32_t* dst) {
+    for (uint64_t k = 0; k < count; ++k)
+        for (uint32_t c = 0; c < columns; ++c)
+            dst[k * columns + c] = planes[c * plane_size + k];
+}
+
 void scalar_store_ceiling(float* dst, uint64_t count, float value) {
     for (uint64_t i = 0; i < count; ++i)
         dst[i] = value;
@@ -88,20 +97,17 @@ using kernel_fn = void (*)(const kernels::kernel_plan&, const kernels::kernel_ti
 
 /// Adapt a kernel entry point (fractions or floats, by T) to the registry's signature.
 template <kernel_fn Kernel, class T>
-void kernel_fill(const prepared_film& film, const tile_rect& rect, sample_range samples,
-                 std::span<T> out) {
+void kernel_fill(const prepared_film& film, const tile_rect& rect, sample_range samples, T* out,
+                 uint64_t plane_size) {
     if (!film.vectorized()) {
         if constexpr (std::is_same_v<T, float>)
-            scalar_fill_float(film, rect, samples, out);
+            scalar_fill_float(film, rect, samples, out, plane_size);
         else
-            scalar_fill_fixed(film, rect, samples, out);
+            scalar_fill_fixed(film, rect, samples, out, plane_size);
         return;
     }
-    const kernels::kernel_tile tile{
-        rect.x0,       rect.y0,
-        rect.width,    rect.height,
-        samples.first, samples.count,
-        out.data(),    uint64_t{rect.width} * rect.height * samples.count};
+    const kernels::kernel_tile tile{rect.x0,       rect.y0,       rect.width, rect.height,
+                                    samples.first, samples.count, out,        plane_size};
     Kernel(film.kernel(), tile);
 }
 
@@ -180,13 +186,14 @@ bool supports() {
      &kernels::isa::convert_to_float,                                                              \
      &kernels::isa::largest,                                                                       \
      &kernels::isa::fill_sequence,                                                                 \
+     &kernels::isa::interleave,                                                                    \
      &kernels::isa::store_ceiling},
 
 constexpr implementation implementations[] = {
 #include "kernels/isa_list.hpp"
     {"portable scalar reference (the specification)", &always, isa_kind::scalar, "scalar",
      &scalar_fill_fixed, &scalar_fill_float, &scalar_draw<uint32_t>, &scalar_draw<float>,
-     &scalar_convert, &scalar_largest, nullptr, &scalar_store_ceiling},
+     &scalar_convert, &scalar_largest, nullptr, &scalar_interleave, &scalar_store_ceiling},
 };
 
 #undef STRATA_ISA

@@ -19,14 +19,16 @@ struct sample_range {
     uint32_t count; ///< Samples per pixel held.
 };
 
-/// Fill the 32-bit fractions of one tile (plane layout as in tile_buffer, `samples.count`
-/// values per pixel).
+/// Fill the 32-bit fractions of one tile: column c's plane at out + c * plane_size, each plane in
+/// tile_buffer's order (row, x, sample) with `samples.count` values per pixel.  plane_size is at
+/// least the tile's width * height * samples.count; a larger one lets the planes of a band of
+/// whole rows land in a (columns, rows, width, spp) array directly.
 using fill_fixed_fn = void (*)(const prepared_film& film, const tile_rect& rect,
-                               sample_range samples, std::span<uint32_t> out);
+                               sample_range samples, uint32_t* out, uint64_t plane_size);
 
 /// Fill a tile with floats: the fractions of fill_fixed_fn converted by to_unit_float.
 using fill_float_fn = void (*)(const prepared_film& film, const tile_rect& rect,
-                               sample_range samples, std::span<float> out);
+                               sample_range samples, float* out, uint64_t plane_size);
 
 /// A list of rays: ray i is sample samples[i] of the pixel with flat index pixels[i] (checked).
 struct ray_list {
@@ -53,6 +55,11 @@ using largest_fn = uint32_t (*)(const uint32_t* values, uint64_t count);
 using sequence_fn = void (*)(const kernels::sequence_plan& plan, uint64_t first, uint32_t* out,
                              uint64_t count);
 
+/// Interleave `columns` planes of `count` 32-bit values (column c at planes + c * plane_size)
+/// into dst: value k of column c goes to dst[k * columns + c].  Floats travel as their bits.
+using interleave_fn = void (*)(const uint32_t* planes, uint64_t plane_size, uint32_t columns,
+                               uint64_t count, uint32_t* dst);
+
 /// Fill a buffer with one value as fast as the ISA stores (the benchmarks' roof).
 using store_fn = void (*)(float* dst, uint64_t count, float value);
 
@@ -69,6 +76,7 @@ struct implementation {
     convert_fn convert;           ///< The final uint -> float conversion on its own.
     largest_fn largest;           ///< The largest of a run of indices (ray-batch checks).
     sequence_fn fill_sequence;    ///< Batch 1D sequences; nullptr: use the scalar reference.
+    interleave_fn interleave;     ///< Planes -> (value, column) order (the interleaved layout).
     store_fn store_ceiling;       ///< Plain vector fill of the same bytes (benchmarks only).
 };
 

@@ -79,7 +79,7 @@ struct engine::impl {
                                         " values exceed what one buffer can hold");
         // Integers first, floats last: kernels convert each fraction once, right before its store.
         out.values.resize(count);
-        implementation->fill_float(prepared, rect, samples, std::span(out.values.data(), count));
+        implementation->fill_float(prepared, rect, samples, out.values.data(), count / out.columns);
     }
 };
 
@@ -129,7 +129,8 @@ void engine::fill_tile_fixed(const tile_rect& rect, std::span<uint32_t> out) con
         throw std::invalid_argument("output span holds " + std::to_string(out.size()) +
                                     " values, the tile needs " +
                                     std::to_string(impl_->values_in(rect)));
-    impl_->implementation->fill_fixed(impl_->prepared, rect, {0, impl_->layout.spp}, out);
+    impl_->implementation->fill_fixed(impl_->prepared, rect, {0, impl_->layout.spp}, out.data(),
+                                      impl_->values_in(rect) / impl_->layout.columns.size());
 }
 
 void engine::fill_tile(const tile_rect& rect, tile_buffer& out) const {
@@ -308,92 +309,124 @@ void engine::generate(const generate_options& options, const tile_consumer& cons
 
 namespace {
 
-/// Planes -> (pixel, sample, column) for D columns known at compile time: each output row of D
-/// values is written whole, which the compiler turns into shuffles instead of D strided passes.
-template <uint64_t D, class T>
-void scatter_fixed(const T* planes, uint64_t plane, uint64_t values, T* dst) {
-    for (uint64_t k = 0; k < values; ++k, dst += D)
-        for (uint64_t c = 0; c < D; ++c)
-            dst[c] = planes[c * plane + k];
-}
+/// The row segments of a film's rows [first_row, first_row + rows), for the whole-array layouts:
+/// segments of at most `budget` values, a pixel above it in sample chunks.  Item i is one segment
+/// of one row and one chunk of its pixels' samples.
+struct row_segments {
+    uint64_t width, spp, columns, segment, chunk, segments, chunks, items;
 
-/// Planes of `pixels` pixels x `count` samples into their interleaved place: pixel p's samples
-/// start at dst + p * stride.
-template <class T>
-void scatter_planes(const T* planes, uint64_t plane, uint64_t columns, uint64_t pixels,
-                    uint64_t count, uint64_t stride, T* dst) {
-    if (stride == count * columns) { // whole pixels: one contiguous run of the segment
-        switch (columns) {
-        case 2:
-            return scatter_fixed<2>(planes, plane, plane, dst);
-        case 3:
-            return scatter_fixed<3>(planes, plane, plane, dst);
-        case 4:
-            return scatter_fixed<4>(planes, plane, plane, dst);
-        case 5:
-            return scatter_fixed<5>(planes, plane, plane, dst);
-        default:
-            break;
+    row_segments(const film_config& film, const sample_layout& layout, uint32_t rows,
+                 uint64_t budget)
+        : width(film.width), spp(layout.spp), columns(layout.columns.size()) {
+        const uint64_t per_pixel = spp * columns;
+        segment = std::clamp<uint64_t>(budget / per_pixel, 1, width);
+        chunk = spp;
+        if (per_pixel > budget) {
+            chunk = std::max<uint64_t>(1, budget / columns);
+            if (chunk >= 64) chunk &= ~uint64_t{63};
         }
+        segments = (width + segment - 1) / segment;
+        chunks = (spp + chunk - 1) / chunk;
+        items = uint64_t{rows} * segments * chunks;
     }
-    for (uint64_t p = 0; p < pixels; ++p, dst += stride)
-        for (uint64_t s = 0; s < count; ++s)
-            for (uint64_t c = 0; c < columns; ++c)
-                dst[s * columns + c] = planes[c * plane + p * count + s];
-}
 
-/// Row segments of a film, each filled into one worker's planes and scattered into the
-/// interleaved output: segments of at most `budget` values, a pixel above it in sample chunks.
-template <class T, class Fill>
-void interleave(const film_config& film, const sample_layout& layout, uint32_t first_row,
-                uint32_t rows, std::span<T> out, uint32_t threads, const std::stop_token& stop,
-                Fill fill) {
-    const uint64_t spp = layout.spp, columns = layout.columns.size(), width = film.width;
+    /// Item `item`: its rectangle (one row), its samples, and the (row, x, first sample) offset
+    /// of its first value in a (rows, width, spp) plane.
+    void locate(uint64_t item, uint32_t first_row, tile_rect& rect, dispatch::sample_range& samples,
+                uint64_t& offset) const {
+        const uint64_t row = item / (segments * chunks), rest = item % (segments * chunks);
+        const uint64_t x0 = (rest / chunks) * segment, first = (rest % chunks) * chunk;
+        rect = tile_rect{static_cast<uint32_t>(x0), static_cast<uint32_t>(first_row + row),
+                         static_cast<uint32_t>(std::min(segment, width - x0)), 1};
+        samples = {static_cast<uint32_t>(first),
+                   static_cast<uint32_t>(std::min(chunk, spp - first))};
+        offset = (row * width + x0) * spp + first;
+    }
+};
+
+/// The checks of the whole-array layouts; returns the values the rows hold.
+uint64_t checked_rows(const film_config& film, const sample_layout& layout, uint32_t first_row,
+                      uint32_t rows, uint64_t out_size) {
     if (rows == 0 || uint64_t{first_row} + rows > film.height)
         throw std::invalid_argument("rows [" + std::to_string(first_row) + ", " +
                                     std::to_string(uint64_t{first_row} + rows) +
                                     ") must be non-empty and inside the film's " +
                                     std::to_string(film.height) + " rows");
-    const uint64_t needed = detail::checked_product(
-        {rows, width, spp, columns}, "the rows' values (rows x width x spp x columns)");
-    if (out.size() != needed)
-        throw std::invalid_argument("the output holds " + std::to_string(out.size()) +
+    const uint64_t needed =
+        detail::checked_product({rows, film.width, layout.spp, layout.columns.size()},
+                                "the rows' values (rows x width x spp x columns)");
+    if (out_size != needed)
+        throw std::invalid_argument("the output holds " + std::to_string(out_size) +
                                     " values, rows " + std::to_string(first_row) + "+" +
                                     std::to_string(rows) + " need " + std::to_string(needed));
-    // 2^17 values a segment: a stop is seen within one segment per worker (under 50 ms even for
-    // full Owen scrambling on the scalar reference; 2^20 took 0.4 s there), at no cost that the
-    // interleaved benchmark can tell from noise.
-    constexpr uint64_t budget = uint64_t{1} << 17;
-    const uint64_t per_pixel = spp * columns;
-    const uint64_t segment = std::clamp<uint64_t>(budget / per_pixel, 1, width);
-    uint64_t chunk = spp;
-    if (per_pixel > budget) {
-        chunk = std::max<uint64_t>(1, budget / columns);
-        if (chunk >= 64) chunk &= ~uint64_t{63};
-    }
-    const uint64_t segments = (width + segment - 1) / segment, chunks = (spp + chunk - 1) / chunk;
-    const uint64_t items = uint64_t{rows} * segments * chunks;
+    return needed;
+}
+
+// 2^17 values a segment: a stop is seen within one segment per worker (under 50 ms even for
+// full Owen scrambling on the scalar reference; 2^20 took 0.4 s there), at no cost that the
+// interleaved benchmark can tell from noise.
+constexpr uint64_t planes_budget = uint64_t{1} << 17;
+// The interleaved layout fills a segment into a worker's buffer, then interleaves it into the
+// array: 2^14 values (64 KiB) keep that buffer in L1/L2 between the two passes.
+constexpr uint64_t interleave_budget = uint64_t{1} << 14;
+
+/// Rows of a film in (column, row, x, sample) order: every segment's planes are filled where
+/// they belong in `out`, whose planes are rows * width * spp values apart.
+template <class T, class Fill>
+void fill_planes_of(const film_config& film, const sample_layout& layout, uint32_t first_row,
+                    uint32_t rows, std::span<T> out, uint32_t threads, const std::stop_token& stop,
+                    Fill fill) {
+    const uint64_t needed = checked_rows(film, layout, first_row, rows, out.size());
+    const row_segments walk(film, layout, rows, planes_budget);
+    const uint64_t plane_size = uint64_t{rows} * walk.width * walk.spp;
+    stop_check check(stop);
+    auto body = [&](const tbb::blocked_range<uint64_t>& range) {
+        for (uint64_t item = range.begin(); item != range.end(); ++item) {
+            if (check.stopped()) return;
+            tile_rect rect;
+            dispatch::sample_range samples;
+            uint64_t offset;
+            walk.locate(item, first_row, rect, samples, offset);
+            // One row segment with all its samples, or one pixel's chunk of them: either way
+            // the tile's (x, sample) order is the plane's, so it lands in place.
+            fill(rect, samples, out.data() + offset, plane_size);
+        }
+    };
+    run_items(walk.items, threads, needed, body);
+    check.finish();
+}
+
+/// Rows of a film in (row, x, sample, column) order: each segment is filled into one worker's
+/// planes and interleaved into `out` by the ISA's interleave.
+template <class T, class Fill>
+void interleave(const film_config& film, const sample_layout& layout,
+                const dispatch::implementation& isa, uint32_t first_row, uint32_t rows,
+                std::span<T> out, uint32_t threads, const std::stop_token& stop, Fill fill) {
+    static_assert(sizeof(T) == sizeof(uint32_t));
+    const uint64_t needed = checked_rows(film, layout, first_row, rows, out.size());
+    const row_segments walk(film, layout, rows, interleave_budget);
+    const auto columns = static_cast<uint32_t>(walk.columns);
     tbb::enumerable_thread_specific<std::vector<T>> planes;
     stop_check check(stop);
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
         std::vector<T>& buffer = planes.local();
         for (uint64_t item = range.begin(); item != range.end(); ++item) {
             if (check.stopped()) return;
-            const uint64_t row = item / (segments * chunks), rest = item % (segments * chunks);
-            const uint64_t x0 = (rest / chunks) * segment, first = (rest % chunks) * chunk;
-            const tile_rect rect{static_cast<uint32_t>(x0), static_cast<uint32_t>(first_row + row),
-                                 static_cast<uint32_t>(std::min(segment, width - x0)), 1};
-            const uint64_t count = std::min(chunk, spp - first);
-            const uint64_t plane = rect.width * count;
+            tile_rect rect;
+            dispatch::sample_range samples;
+            uint64_t offset;
+            walk.locate(item, first_row, rect, samples, offset);
+            const uint64_t plane = uint64_t{rect.width} * samples.count;
             buffer.resize(plane * columns);
-            fill(rect,
-                 dispatch::sample_range{static_cast<uint32_t>(first), static_cast<uint32_t>(count)},
-                 std::span<T>(buffer.data(), buffer.size()));
-            T* dst = out.data() + (row * width + x0) * per_pixel + first * columns;
-            scatter_planes(buffer.data(), plane, columns, rect.width, count, per_pixel, dst);
+            fill(rect, samples, buffer.data(), plane);
+            const auto* from = reinterpret_cast<const uint32_t*>(buffer.data());
+            auto* to = reinterpret_cast<uint32_t*>(out.data() + offset * columns);
+            // Whole pixels of one row segment, or one pixel's chunk of samples: either way the
+            // segment's values are one contiguous run of the array.
+            isa.interleave(from, plane, columns, plane, to);
         }
     };
-    run_items(items, threads, needed, body);
+    run_items(walk.items, threads, needed, body);
     check.finish();
 }
 
@@ -403,9 +436,11 @@ void engine::fill_interleaved(uint32_t first_row, uint32_t rows, std::span<float
                               uint32_t threads, std::stop_token stop) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
-    interleave(self.film, self.layout, first_row, rows, out, threads, stop,
-               [&](const tile_rect& rect, dispatch::sample_range samples, std::span<float> planes) {
-                   self.implementation->fill_float(self.prepared, rect, samples, planes);
+    interleave(self.film, self.layout, *self.implementation, first_row, rows, out, threads, stop,
+               [&](const tile_rect& rect, dispatch::sample_range samples, float* planes,
+                   uint64_t plane_size) {
+                   self.implementation->fill_float(self.prepared, rect, samples, planes,
+                                                   plane_size);
                });
 }
 
@@ -413,11 +448,35 @@ void engine::fill_interleaved_fixed(uint32_t first_row, uint32_t rows, std::span
                                     uint32_t threads, std::stop_token stop) const {
     if (!impl_) used_after_move();
     const impl& self = *impl_;
-    interleave(
+    interleave(self.film, self.layout, *self.implementation, first_row, rows, out, threads, stop,
+               [&](const tile_rect& rect, dispatch::sample_range samples, uint32_t* planes,
+                   uint64_t plane_size) {
+                   self.implementation->fill_fixed(self.prepared, rect, samples, planes,
+                                                   plane_size);
+               });
+}
+
+void engine::fill_planes(uint32_t first_row, uint32_t rows, std::span<float> out, uint32_t threads,
+                         std::stop_token stop) const {
+    if (!impl_) used_after_move();
+    const impl& self = *impl_;
+    fill_planes_of(
         self.film, self.layout, first_row, rows, out, threads, stop,
-        [&](const tile_rect& rect, dispatch::sample_range samples, std::span<uint32_t> planes) {
-            self.implementation->fill_fixed(self.prepared, rect, samples, planes);
+        [&](const tile_rect& rect, dispatch::sample_range samples, float* at, uint64_t plane_size) {
+            self.implementation->fill_float(self.prepared, rect, samples, at, plane_size);
         });
+}
+
+void engine::fill_planes_fixed(uint32_t first_row, uint32_t rows, std::span<uint32_t> out,
+                               uint32_t threads, std::stop_token stop) const {
+    if (!impl_) used_after_move();
+    const impl& self = *impl_;
+    fill_planes_of(self.film, self.layout, first_row, rows, out, threads, stop,
+                   [&](const tile_rect& rect, dispatch::sample_range samples, uint32_t* at,
+                       uint64_t plane_size) {
+                       self.implementation->fill_fixed(self.prepared, rect, samples, at,
+                                                       plane_size);
+                   });
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include "reference/exact_fraction.hpp"
 #include "reference/radical_inverse.hpp"
 #include "reference/sobol.hpp"
+#include "strata/convert.hpp"
 #include "strata/sequences.hpp"
 
 #include <stdexcept>
@@ -149,6 +150,23 @@ void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<
             break;
         }
     }
+}
+
+void to_unit_floats(std::span<const uint32_t> fractions, std::span<float> out,
+                    std::string_view isa) {
+    if (fractions.size() != out.size())
+        throw std::invalid_argument("to_unit_floats: out holds " + std::to_string(out.size()) +
+                                    " values for " + std::to_string(fractions.size()) +
+                                    " fractions");
+    const auto* in = reinterpret_cast<const unsigned char*>(fractions.data());
+    const auto* at = reinterpret_cast<const unsigned char*>(out.data());
+    const size_t bytes = out.size_bytes();
+    // Lane i of a vector is loaded before lane i is stored, so the same memory is safe; a shifted
+    // overlap would read values already converted.
+    if (in != at && bytes != 0 && in < at + bytes && at < in + bytes)
+        throw std::invalid_argument("to_unit_floats: out overlaps the fractions other than in "
+                                    "place");
+    dispatch::select(isa).convert(fractions.data(), out.data(), out.size());
 }
 
 } // namespace strata

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The uint -> float conversion: [0, 1), round toward zero, exact on dyadics, monotone.
-#include "common/points.hpp"
 #include "strata/convert.hpp"
+#include "strata/isa.hpp"
 
 #include <gtest/gtest.h>
 
@@ -116,10 +116,10 @@ TEST(Convert, IndependentOfRoundingMode) {
 
 } // namespace
 
-TEST(Convert, PointsVectorizableConversionIsToUnitFloat) {
-    // apps/common/points.hpp's unit_float_of is to_unit_float by another route (round to
-    // nearest, then one ulp toward zero): equal on every value below 2^20, around every power of
-    // two and every 2^k - 1, on a stride through the whole range, in every rounding mode.
+TEST(Convert, BatchConversionIsToUnitFloatOnEveryIsaAndInPlace) {
+    // to_unit_floats is to_unit_float value by value on every ISA: every value below 2^20,
+    // around every power of two, a stride through the whole range, in lengths that leave every
+    // vector tail; in place too.  Mismatched sizes and shifted overlaps are refused.
     std::vector<uint32_t> values;
     for (uint32_t v = 0; v < (1u << 20); ++v)
         values.push_back(v);
@@ -129,13 +129,27 @@ TEST(Convert, PointsVectorizableConversionIsToUnitFloat) {
     for (uint64_t v = 0; v < (uint64_t{1} << 32); v += 4099)
         values.push_back(static_cast<uint32_t>(v));
     values.push_back(0xffffffffu);
-    const int saved = std::fegetround();
-    for (int mode : {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
-        std::fesetround(mode);
-        for (uint32_t v : values)
-            ASSERT_EQ(std::bit_cast<uint32_t>(strata::apps::unit_float_of(v)),
-                      std::bit_cast<uint32_t>(strata::to_unit_float(v)))
-                << std::hex << v << " rounding mode " << mode;
+    for (const strata::isa_info& isa : strata::list_isas()) {
+        if (!isa.supported) continue;
+        for (size_t length : {values.size(), size_t{1}, size_t{15}, size_t{17}, size_t{33}}) {
+            const std::span<const uint32_t> in(values.data(), length);
+            std::vector<float> out(length);
+            strata::to_unit_floats(in, out, isa.name);
+            std::vector<uint32_t> same(in.begin(), in.end());
+            strata::to_unit_floats(same, std::span(reinterpret_cast<float*>(same.data()), length),
+                                   isa.name);
+            for (size_t i = 0; i < length; ++i) {
+                ASSERT_EQ(std::bit_cast<uint32_t>(out[i]),
+                          std::bit_cast<uint32_t>(strata::to_unit_float(values[i])))
+                    << isa.name << " " << std::hex << values[i];
+                ASSERT_EQ(same[i], std::bit_cast<uint32_t>(out[i])) << isa.name << " in place";
+            }
+        }
     }
-    std::fesetround(saved);
+    std::vector<uint32_t> in(40);
+    std::vector<float> short_out(39);
+    EXPECT_THROW(strata::to_unit_floats(in, short_out), std::invalid_argument);
+    EXPECT_THROW(strata::to_unit_floats(std::span<const uint32_t>(in.data() + 1, 20),
+                                        std::span(reinterpret_cast<float*>(in.data()), 20)),
+                 std::invalid_argument);
 }

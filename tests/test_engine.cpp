@@ -5,6 +5,7 @@
 
 #include "samplers/film_plan.hpp"
 #include "strata/convert.hpp"
+#include "strata/isa.hpp"
 
 #include <gtest/gtest.h>
 
@@ -256,34 +257,60 @@ namespace {
 using namespace strata;
 using test::film_of;
 
-TEST(Engine, InterleavedRowsEqualTheTilesValues) {
-    // fill_interleaved is (row, x, sample, column) of the same values fill_tile gives, for any
-    // row range, thread count and segmenting (a pixel of 2^20 x 5 values goes in sample chunks).
-    for (auto [kind, spp, w, h] : {std::tuple{sampler_kind::zero_two, 16u, 37u, 5u},
-                                   std::tuple{sampler_kind::stratified, 7u, 3u, 4u},
-                                   std::tuple{sampler_kind::zsobol, 1u << 20, 1u, 1u}}) {
-        scene_request camera;
-        camera.lens = camera.time = true;
-        const engine e(film_of(kind, spp, w, h, 3), camera);
-        const uint32_t n = e.layout().spp, columns = 5;
-        tile_buffer whole;
-        e.fill_tile({0, 0, w, h}, whole);
-        for (uint32_t threads : {1u, 2u})
-            for (auto [first, rows] : {std::pair{0u, h}, std::pair{h - 1, 1u}}) {
-                std::vector<float> out(uint64_t{rows} * w * n * columns);
-                e.fill_interleaved(first, rows, out, threads);
-                std::vector<uint32_t> fixed(out.size());
-                e.fill_interleaved_fixed(first, rows, fixed, threads);
-                for (uint32_t y = 0; y < rows; ++y)
-                    for (uint32_t x = 0; x < w; ++x)
-                        for (uint32_t s = 0; s < n; s += (n > 64 ? 997 : 1))
-                            for (uint32_t c = 0; c < columns; ++c) {
-                                const uint64_t k = ((uint64_t{y} * w + x) * n + s) * columns + c;
-                                ASSERT_EQ(out[k], whole.at(x, first + y, s, c))
-                                    << sampler_name(kind) << " " << x << "," << y << " s " << s;
-                                ASSERT_EQ(to_unit_float(fixed[k]), out[k]);
-                            }
-            }
+TEST(Engine, InterleavedAndPlanesRowsEqualTheTilesValues) {
+    // fill_interleaved is (row, x, sample, column) and fill_planes (column, row, x, sample) of
+    // the same values fill_tile gives, on every ISA, for any row range, thread count and
+    // segmenting (a pixel of 2^20 x 5 values goes in sample chunks), for column counts on both
+    // sides of a vector's 16 lanes (arrays add columns).
+    scene_request camera;
+    camera.lens = camera.time = true;
+    scene_request wide = camera; // 5 + 13 = 18 columns
+    wide.arrays_1d = {3, 1};
+    wide.arrays_2d = {4};
+    scene_request sixteen = camera; // 5 + 11
+    sixteen.arrays_1d = {11};
+    for (const isa_info& isa : list_isas()) {
+        if (!isa.supported) continue;
+        for (auto [kind, spp, w, h, request] :
+             {std::tuple{sampler_kind::zero_two, 16u, 37u, 5u, camera},
+              std::tuple{sampler_kind::stratified, 7u, 3u, 4u, camera},
+              std::tuple{sampler_kind::halton, 3u, 29u, 3u, wide},
+              std::tuple{sampler_kind::sobol, 4u, 33u, 2u, sixteen},
+              std::tuple{sampler_kind::zsobol, 1u << 20, 1u, 1u, camera}}) {
+            if (spp > 1024 && isa.name != "avx512icl" && isa.name != "scalar") continue;
+            const engine e(film_of(kind, spp, w, h, 3), request, isa.name);
+            const uint32_t n = e.layout().spp;
+            const auto columns = static_cast<uint32_t>(e.layout().columns.size());
+            tile_buffer whole;
+            e.fill_tile({0, 0, w, h}, whole);
+            for (uint32_t threads : {1u, 2u})
+                for (auto [first, rows] : {std::pair{0u, h}, std::pair{h - 1, 1u}}) {
+                    const uint64_t size = uint64_t{rows} * w * n * columns;
+                    std::vector<float> out(size), planes(size);
+                    std::vector<uint32_t> fixed(size), planes_fixed(size);
+                    e.fill_interleaved(first, rows, out, threads);
+                    e.fill_interleaved_fixed(first, rows, fixed, threads);
+                    e.fill_planes(first, rows, planes, threads);
+                    e.fill_planes_fixed(first, rows, planes_fixed, threads);
+                    for (uint32_t y = 0; y < rows; ++y)
+                        for (uint32_t x = 0; x < w; ++x)
+                            for (uint32_t s = 0; s < n; s += (n > 64 ? 997 : 1))
+                                for (uint32_t c = 0; c < columns; ++c) {
+                                    const uint64_t pixel = (uint64_t{y} * w + x) * n + s;
+                                    const uint64_t k = pixel * columns + c;
+                                    const uint64_t p = c * (uint64_t{rows} * w * n) + pixel;
+                                    const float expected = whole.at(x, first + y, s, c);
+                                    ASSERT_EQ(out[k], expected)
+                                        << isa.name << " " << sampler_name(kind) << " " << x << ","
+                                        << y << " s " << s << " column " << c;
+                                    ASSERT_EQ(to_unit_float(fixed[k]), expected);
+                                    ASSERT_EQ(planes[p], expected)
+                                        << isa.name << " planes " << sampler_name(kind) << " " << x
+                                        << "," << y << " s " << s << " column " << c;
+                                    ASSERT_EQ(to_unit_float(planes_fixed[p]), expected);
+                                }
+                }
+        }
     }
 }
 
@@ -295,6 +322,10 @@ TEST(Engine, InterleavedRefusesBadRowsAndSizes) {
     std::vector<float> small(out.size() - 1);
     EXPECT_THROW(e.fill_interleaved(0, 2, small), std::invalid_argument);
     EXPECT_NO_THROW(e.fill_interleaved(2, 2, out));
+    EXPECT_THROW(e.fill_planes(3, 2, out), std::invalid_argument);
+    EXPECT_THROW(e.fill_planes(0, 0, out), std::invalid_argument);
+    EXPECT_THROW(e.fill_planes(0, 2, small), std::invalid_argument);
+    EXPECT_NO_THROW(e.fill_planes(2, 2, out));
 }
 
 } // namespace

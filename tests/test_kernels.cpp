@@ -373,3 +373,30 @@ TEST(Conversion, EveryIsaMatchesReferenceOnAll32BitInputs) {
     }
     EXPECT_FALSE(isas.empty());
 }
+
+TEST(Interleave, EveryIsaPutsValueKOfColumnCAtKTimesColumnsPlusC) {
+    // Every column count 1-20 (the vector path covers 2-16; gcd(16, D) from 1 to 16 changes its
+    // period) and counts from 0 through several periods past a vector, on planes further apart
+    // than their length.  Expected from the definition itself: each value names its own
+    // (column, index), so a misplaced one says where it came from.
+    for (const dispatch::implementation& impl : dispatch::registry()) {
+        if (!impl.supported()) continue;
+        for (uint32_t columns = 1; columns <= 20; ++columns)
+            for (uint64_t count : {0u, 1u, 7u, 15u, 16u, 17u, 33u, 80u, 255u, 256u, 257u, 1000u}) {
+                const uint64_t plane_size = count + 5;
+                std::vector<uint32_t> planes(plane_size * columns, 0xdeadbeefu);
+                for (uint32_t c = 0; c < columns; ++c)
+                    for (uint64_t k = 0; k < count; ++k)
+                        planes[c * plane_size + k] = static_cast<uint32_t>(c << 24 | k);
+                std::vector<uint32_t> out(count * columns + 3, 0x5eed5eedu);
+                impl.interleave(planes.data(), plane_size, columns, count, out.data());
+                for (uint64_t k = 0; k < count; ++k)
+                    for (uint32_t c = 0; c < columns; ++c)
+                        ASSERT_EQ(out[k * columns + c], static_cast<uint32_t>(c << 24 | k))
+                            << impl.name << ": " << columns << " columns, " << count
+                            << " values, value " << k << " of column " << c;
+                for (uint64_t i = count * columns; i < out.size(); ++i)
+                    ASSERT_EQ(out[i], 0x5eed5eedu) << impl.name << " wrote past the rows";
+            }
+    }
+}

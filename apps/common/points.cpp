@@ -145,10 +145,10 @@ void fill_column(const coordinate_plan& plan, uint64_t j, uint64_t row0, uint64_
     if (batch) fill_sequence_fixed32(spec, index, fractions);
     // Where the 32-bit fractions are the value: one branch-free pass (vectorized by the compiler).
     if (batch && (sobol || (!single && plan.binary))) {
-        for (uint64_t r = 0; r < n; ++r)
-            if constexpr (single)
-                column[r] = unit_float_of(fractions[r]); // to_unit_float, vectorized
-            else
+        if constexpr (single)
+            to_unit_floats(fractions, std::span(column, n)); // the library's vector conversion
+        else
+            for (uint64_t r = 0; r < n; ++r)
                 column[r] = fractions[r] * 0x1p-32;
         return;
     }
@@ -247,11 +247,10 @@ void check_points(const points_request& r, std::string_view prefix) {
     if (r.total != 0) {
         require(is_hammersley(r.sequence),
                 p + "total is for the hammersley sequences, got sequence " + r.sequence);
-        require(r.total <= (uint64_t{1} << 40) && r.count <= r.total &&
-                    r.start <= r.total - r.count,
-                p + "total must be in [start + count, 2^40], got " + std::to_string(r.total) +
-                    " for start " + std::to_string(r.start) + " and count " +
-                    std::to_string(r.count));
+        require(
+            r.total <= (uint64_t{1} << 40) && r.count <= r.total && r.start <= r.total - r.count,
+            p + "total must be in [start + count, 2^40], got " + std::to_string(r.total) +
+                " for start " + std::to_string(r.start) + " and count " + std::to_string(r.count));
     }
     if (is_hammersley(r.sequence))
         require(r.start <= (uint64_t{1} << 40) - r.count,

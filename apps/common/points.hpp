@@ -28,17 +28,6 @@ struct points_request {
     uint64_t total = 0;
 };
 
-/// to_unit_float (strata/convert.hpp: the 24 leading bits, truncated, times 2^-32) without its
-/// bit_width, so that a loop of it vectorizes: the fraction converts exactly to double, rounds
-/// to the nearest float, and steps one ulp toward zero when that rounded up.  Truncation is the
-/// largest float at most the value, and round-to-nearest gives it or the float just above.
-inline float unit_float_of(uint32_t fraction) noexcept {
-    const double exact = static_cast<double>(fraction);
-    const float nearest = static_cast<float>(exact);
-    const uint32_t bits = std::bit_cast<uint32_t>(nearest) - (nearest > exact ? 1u : 0u);
-    return std::bit_cast<float>(bits) * 0x1p-32f;
-}
-
 /// vdc, sobol02, sobol, halton, hammersley, halton-zaremba, hammersley-zaremba.
 const std::vector<std::string>& point_sequences();
 /// The scrambles `sequence` takes (none first).

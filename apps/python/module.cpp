@@ -250,7 +250,13 @@ class film {
 
     /// generate(): the rows asked for, into `out` or a new array.
     py::array generate(const py::object& threads_object, const py::object& dtype,
-                       const py::object& rows, const py::object& out) const {
+                       const py::object& rows, const py::object& out,
+                       const std::string& layout_name) const {
+        if (layout_name != "interleaved" && layout_name != "planes")
+            throw py::value_error("layout must be 'interleaved' (rows, width, spp, columns) or "
+                                  "'planes' (columns, rows, width, spp), got '" +
+                                  layout_name.substr(0, 100) + "'");
+        const bool planes = layout_name == "planes";
         const auto threads = static_cast<uint32_t>(
             bounded_integer(threads_object, "threads", "must be an integer", 0, 1024));
         const bool fixed = wants_fixed(dtype);
@@ -269,22 +275,29 @@ class film {
             count = static_cast<uint32_t>(length);
         }
         const auto& layout = engine_.layout();
-        const std::vector<py::ssize_t> shape{count, f.width, layout.spp,
-                                             static_cast<py::ssize_t>(layout.columns.size())};
-        py::array target = output_array(out, fixed, shape, "(rows, width, spp, columns)");
+        const auto columns = static_cast<py::ssize_t>(layout.columns.size());
+        const std::vector<py::ssize_t> shape =
+            planes ? std::vector<py::ssize_t>{columns, count, f.width, layout.spp}
+                   : std::vector<py::ssize_t>{count, f.width, layout.spp, columns};
+        py::array target =
+            output_array(out, fixed, shape,
+                         planes ? "(columns, rows, width, spp)" : "(rows, width, spp, columns)");
         const size_t values = static_cast<size_t>(target.size());
         void* data = target.mutable_data();
-        run_interruptibly(
-            values, !out.is_none(), engine_.vectorized() ? fast_values : slow_values,
-            [&](std::stop_token stop) {
-                if (fixed)
-                    engine_.fill_interleaved_fixed(first, count,
-                                                   std::span(static_cast<uint32_t*>(data), values),
-                                                   threads, stop);
-                else
-                    engine_.fill_interleaved(
-                        first, count, std::span(static_cast<float*>(data), values), threads, stop);
-            });
+        run_interruptibly(values, !out.is_none(), engine_.vectorized() ? fast_values : slow_values,
+                          [&](std::stop_token stop) {
+                              const std::span floats(static_cast<float*>(data), values);
+                              const std::span fractions(static_cast<uint32_t*>(data), values);
+                              if (planes && fixed)
+                                  engine_.fill_planes_fixed(first, count, fractions, threads, stop);
+                              else if (planes)
+                                  engine_.fill_planes(first, count, floats, threads, stop);
+                              else if (fixed)
+                                  engine_.fill_interleaved_fixed(first, count, fractions, threads,
+                                                                 stop);
+                              else
+                                  engine_.fill_interleaved(first, count, floats, threads, stop);
+                          });
         return target;
     }
 
@@ -314,7 +327,7 @@ class film {
         const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(size),
                                              static_cast<py::ssize_t>(px.size())};
         py::array target = output_array(out, fixed, shape, "(size, rays)");
-        const std::vector<strata::draw_request> draws{{dimension, size}};
+        const std::vector<strata::draw_request> draws{{dimension, static_cast<uint32_t>(size)}};
         const size_t values = static_cast<size_t>(target.size());
         void* data = target.mutable_data();
         {
@@ -548,8 +561,12 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                 py::arg("threads") = py::int_(0),
                 py::arg("dtype") = py::module_::import("numpy").attr("float32"),
                 py::arg("rows") = py::none(), py::arg("out") = py::none(),
+                py::arg("layout") = "interleaved",
                 R"(Fill the film (or rows=slice(a, b) of it) into an array of shape (rows, W, spp, D).
 
+layout "interleaved" gives (rows, W, spp, D): a sample's columns side by side.  layout "planes"
+gives (D, rows, W, spp): each column one plane, which the kernels store in place with no second
+pass, the fastest way to a whole film in one array (docs/python.md has the figures).
 dtype numpy.float32 (the library's floats, never 1.0) or numpy.uint32 (the 32-bit fractions).
 out: an array of that shape and dtype, C-contiguous and writeable, filled in place.  The GIL is
 released while the engine runs on `threads` workers (0: all cores); Ctrl-C stops it within

@@ -24,6 +24,8 @@
 
 #include <bit>
 #include <cstdint>
+#include <span>
+#include <string_view>
 
 namespace strata {
 
@@ -69,6 +71,16 @@ constexpr double to_unit_double(uint64_t fraction) noexcept {
 constexpr double to_unit_double(uint32_t fraction) noexcept {
     return static_cast<double>(fraction) * 0x1p-32;
 }
+
+/// Convert a run of 32-bit fractions to floats: out[i] = to_unit_float(fractions[i]), bit for
+/// bit, on the dispatched ISA's vector conversion (see isa.hpp: list_isas).  For callers that
+/// hold a library's fractions (fill_sequence_fixed32, the `_fixed` fills) and want floats at the
+/// speed of the library's own stores; out may be the fractions' own memory (in place).
+/// @param isa "auto" or an implementation name.
+/// @throws std::invalid_argument if the sizes differ, the spans overlap other than exactly, or
+///         the ISA is unknown or unsupported.
+void to_unit_floats(std::span<const uint32_t> fractions, std::span<float> out,
+                    std::string_view isa = "auto");
 
 /// The largest float below 1: 1 - 2^-24 (bits 0x3f7fffff), the top of every strata output.
 inline constexpr float one_minus_epsilon_float = 0x1.fffffep-1f;

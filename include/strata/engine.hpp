@@ -127,6 +127,18 @@ class engine {
     void fill_interleaved_fixed(uint32_t first_row, uint32_t rows, std::span<uint32_t> out,
                                 uint32_t threads = 0, std::stop_token stop = {}) const;
 
+    /// Fill rows [first_row, first_row + rows) of the film into `out` as planes, (column, row,
+    /// x, sample): the memory of a C-ordered array of shape (columns, rows, width, spp), column
+    /// c's plane rows * width * spp values after column c - 1's.  The kernels store each
+    /// segment of a row where it belongs, with no second pass, so this is the fastest way to
+    /// put a whole film in one array.  Threads, cancellation, errors and values as
+    /// fill_interleaved.
+    void fill_planes(uint32_t first_row, uint32_t rows, std::span<float> out, uint32_t threads = 0,
+                     std::stop_token stop = {}) const;
+    /// fill_planes with the 32-bit fractions before conversion (see convert.hpp).
+    void fill_planes_fixed(uint32_t first_row, uint32_t rows, std::span<uint32_t> out,
+                           uint32_t threads = 0, std::stop_token stop = {}) const;
+
     /// Draw values for a batch of rays, as a path tracer consumes them (see draw_request and
     /// draw_dimension_image for the dimension map).  Ray i is sample samples[i] of the pixel
     /// with flat index pixels[i] = y * width + x; rays may come in any order, with duplicates.

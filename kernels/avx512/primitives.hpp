@@ -5,6 +5,9 @@
 
 #include "kernels/common/portable_primitives.hpp"
 
+#include <numeric>
+#include <utility>
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
@@ -47,6 +50,69 @@ STRATA_INLINE void store_tail(float* dst, fvec v, uint32_t count, avx512_tag) {
 
 STRATA_INLINE void store_tail(uint32_t* dst, vec v, uint32_t count, avx512_tag) {
     _mm512_mask_storeu_epi32(dst, static_cast<__mmask16>((1u << count) - 1u), v);
+}
+
+/// Planes -> interleaved rows for Columns in [2, 16] columns, one zero-masked vpermd per (output
+/// vector, column).  Output vector j of a period holds positions q = 16 j + l, each value q /
+/// Columns of column q mod Columns; those indices span at most 16 consecutive values of a
+/// column, so one unaligned load from the column at floor(16 j / Columns) and one permutation
+/// under the column's lane mask place them, and an OR joins the columns.  The pattern repeats
+/// every Columns / gcd(16, Columns) output vectors (16 / gcd(16, Columns) values of each column);
+/// its index vectors and masks are computed once per call.  The column count is a template
+/// argument so that the column loop unrolls and nothing goes through the stack.
+template <uint32_t Columns>
+STRATA_INLINE void interleave_columns(const uint32_t* planes, uint64_t plane_size, uint64_t count,
+                                      uint32_t* dst) {
+    constexpr uint32_t common = std::gcd(16u, Columns);
+    constexpr uint32_t period_vectors = Columns / common, period_values = 16 / common;
+    alignas(64) uint32_t index[period_vectors][Columns][16] = {};
+    __mmask16 lane_mask[period_vectors][Columns] = {};
+    uint32_t base[period_vectors];
+    // Position q = 16 j + l holds value `value` of column `column`, counted without a division.
+    for (uint32_t j = 0, column = 0, value = 0; j < period_vectors; ++j) {
+        base[j] = value;
+        for (uint32_t l = 0; l < 16; ++l) {
+            index[j][column][l] = value - base[j];
+            lane_mask[j][column] = static_cast<__mmask16>(lane_mask[j][column] | (1u << l));
+            if (++column == Columns) {
+                column = 0;
+                ++value;
+            }
+        }
+    }
+    uint64_t k = 0;
+    // A period's loads reach 16 values past its last base: stop while they stay in the planes.
+    for (; k + period_values + 16 <= count; k += period_values) {
+        uint32_t* out = dst + k * Columns;
+        for (uint32_t j = 0; j < period_vectors; ++j) {
+            const uint32_t* from = planes + k + base[j];
+            __m512i row = _mm512_maskz_permutexvar_epi32(
+                lane_mask[j][0], _mm512_load_si512(index[j][0]), _mm512_loadu_si512(from));
+#pragma GCC unroll 16
+            for (uint32_t c = 1; c < Columns; ++c)
+                row = _mm512_or_si512(row, _mm512_maskz_permutexvar_epi32(
+                                               lane_mask[j][c], _mm512_load_si512(index[j][c]),
+                                               _mm512_loadu_si512(from + c * plane_size)));
+            _mm512_storeu_si512(out + 16 * j, row);
+        }
+    }
+    for (; k < count; ++k) // the last period and a half: the portable order
+        for (uint32_t c = 0; c < Columns; ++c)
+            dst[k * Columns + c] = planes[c * plane_size + k];
+}
+
+/// Planes -> interleaved rows (the registry's interleave_fn) by interleave_columns for 2-16
+/// columns.  Above 16 a vector holds fewer values per column than there are columns, and the
+/// portable loop is as good.
+STRATA_INLINE void interleave_planes(const uint32_t* planes, uint64_t plane_size, uint32_t columns,
+                                     uint64_t count, uint32_t* dst, avx512_tag) {
+    auto run = [&]<uint32_t... D>(std::integer_sequence<uint32_t, D...>) {
+        return ((columns == D + 2 &&
+                 (interleave_columns<D + 2>(planes, plane_size, count, dst), true)) ||
+                ...);
+    };
+    if (!run(std::make_integer_sequence<uint32_t, 15>{}))
+        interleave_planes(planes, plane_size, columns, count, dst, generic_tag{});
 }
 
 } // namespace

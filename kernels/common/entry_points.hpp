@@ -8,7 +8,8 @@
 
 namespace strata::kernels::STRATA_KERNEL_NS {
 
-/// Convert `count` fractions to floats (see convert.hpp); `in` and `out` may not overlap.
+/// Convert `count` fractions to floats (see convert.hpp); `out` may be `in` itself, lane i of a
+/// vector being loaded before it is stored, but no other overlap.
 void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
     uint64_t i = 0;
     for (; i + lanes <= count; i += lanes)
@@ -39,6 +40,13 @@ uint32_t largest(const uint32_t* values, uint64_t count) {
     for (uint32_t v : lanes_top) // across the lanes
         result = v > result ? v : result;
     return result;
+}
+
+/// Interleave `columns` planes of `count` values into (value, column) rows (the registry's
+/// interleave_fn): the interleaved layout of engine::fill_interleaved.
+void interleave(const uint32_t* planes, uint64_t plane_size, uint32_t columns, uint64_t count,
+                uint32_t* dst) {
+    interleave_planes(planes, plane_size, columns, count, dst, tag{});
 }
 
 /// The store ceiling: fill dst[0, count) with `value` as fast as this ISA stores (4 vectors per

@@ -77,5 +77,39 @@ STRATA_INLINE void store_tail(T* dst, V v, uint32_t count, generic_tag) {
     std::memcpy(dst, lanes_out, count * sizeof(T));
 }
 
+/// Interleave for a column count known at compile time: each output row of Columns values is
+/// written whole, which the compiler turns into shuffles instead of Columns strided passes.
+template <uint32_t Columns>
+STRATA_INLINE void interleave_fixed(const uint32_t* planes, uint64_t plane_size, uint64_t count,
+                                    uint32_t* dst) {
+    for (uint64_t k = 0; k < count; ++k, dst += Columns)
+        for (uint32_t c = 0; c < Columns; ++c)
+            dst[c] = planes[c * plane_size + k];
+}
+
+/// Planes -> interleaved rows: value k of column c to dst[k * columns + c] (the registry's
+/// interleave_fn).
+STRATA_INLINE void interleave_planes(const uint32_t* planes, uint64_t plane_size, uint32_t columns,
+                                     uint64_t count, uint32_t* dst, generic_tag) {
+    switch (columns) {
+    case 1:
+        std::memcpy(dst, planes, count * sizeof(uint32_t));
+        return;
+    case 2:
+        return interleave_fixed<2>(planes, plane_size, count, dst);
+    case 3:
+        return interleave_fixed<3>(planes, plane_size, count, dst);
+    case 4:
+        return interleave_fixed<4>(planes, plane_size, count, dst);
+    case 5:
+        return interleave_fixed<5>(planes, plane_size, count, dst);
+    default:
+        break;
+    }
+    for (uint64_t k = 0; k < count; ++k, dst += columns)
+        for (uint32_t c = 0; c < columns; ++c)
+            dst[c] = planes[c * plane_size + k];
+}
+
 } // namespace
 } // namespace strata::kernels::STRATA_KERNEL_NS

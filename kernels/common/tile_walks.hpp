@@ -26,7 +26,7 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     const film_data film = *static_cast<const film_data*>(plan.film);
     const auto* columns = static_cast<const column_data*>(plan.columns);
     const uint32_t spp = tile.sample_count; // positions per pixel; plan.spp stays the film's
-    const uint64_t total = tile.plane_size;
+    const uint64_t total = uint64_t{tile.width} * tile.height * tile.sample_count;
     const uint32_t ds = lanes % spp, dp = lanes / spp;
     const uint32_t dpx = dp % tile.width, dpy = dp / tile.width;
     alignas(64) uint32_t s0[lanes], px0[lanes], py0[lanes];

@@ -64,6 +64,24 @@ def test_rows_and_out_fill_in_place():
     assert np.array_equal(to_unit_float(rows_out), whole[7:])
 
 
+def test_planes_layout_is_the_interleaved_array_with_the_column_axis_first():
+    film = strata.Film(sampler="halton", width=11, height=6, spp=3, lens=True, time=True,
+                       arrays_1d=(2,))
+    whole = film.generate()
+    planes = film.generate(layout="planes")
+    assert planes.shape == (len(film.columns), 6, 11, film.spp)
+    assert np.array_equal(planes.view(np.uint32), np.moveaxis(whole, 3, 0).view(np.uint32))
+    part = film.generate(rows=slice(2, 5), layout="planes", dtype=np.uint32, threads=1)
+    assert np.array_equal(to_unit_float(part), np.moveaxis(whole[2:5], 3, 0))
+    out = np.empty((len(film.columns), 6, 11, film.spp), dtype=np.float32)
+    film.generate(out=out, layout="planes")
+    assert np.array_equal(out, planes)
+    with pytest.raises(ValueError, match="out must have shape"):
+        film.generate(out=np.empty(film.shape, dtype=np.float32), layout="planes")
+    with pytest.raises(ValueError, match="layout must be"):
+        film.generate(layout="tiles")
+
+
 def test_four_python_threads_give_the_sequential_bits():
     film = strata.Film(sampler="zsobol", width=64, height=48, spp=16, lens=True, time=True)
     expected = film.generate(threads=1)

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Types of the native module strata._strata (apps/python/module.cpp); checked by
 # tests/python/test_typing.py with mypy --strict.
-from typing import Any, Optional, Sequence
+from typing import Any, Literal, Optional, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -84,6 +84,7 @@ class Film:
         dtype: npt.DTypeLike = np.float32,
         rows: Optional[slice] = None,
         out: Optional[npt.NDArray[Any]] = None,
+        layout: Literal["interleaved", "planes"] = "interleaved",
     ) -> npt.NDArray[Any]: ...
     def draw(
         self,
