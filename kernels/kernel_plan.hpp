@@ -102,13 +102,21 @@ struct sequence_plan {
     divisor radix;     ///< radical inverse: the prime base, 3 <= base < 65536.
     uint32_t folded;   ///< radical inverse: 1 for the Zaremba fold.
     uint32_t digits;   ///< radical inverse: base-b digits of the largest 32-bit index.
-    uint32_t tail;     ///< folded: floor(2^32 * the fold's tail after `digits` digits).
+    uint32_t tail;     ///< folded or tabulated: floor(2^32 * the tail after `digits` digits).
+    /// radical inverse with a digit randomization: `digits` tables of `radix.base` entries (and
+    /// 16 of padding), table k mapping digit k of the index to digit k of the fraction (fold
+    /// and randomization in one); nullptr without a randomization.
+    const uint32_t* digit_tables;
+    /// radical inverse at 64 bits: where the low words go (value i's at low_words[i], the high
+    /// words at out[i]); nullptr for 32 bits.
+    uint32_t* low_words;
+    uint32_t tail_low; ///< low_words: the low word of the tail's 64-bit floor.
     uint64_t total;    ///< hammersley_first: N (the first coordinate is i / N), <= 2^32.
     const uint32_t* sobol_columns; ///< sobol: the 52 generator-matrix columns of the dimension.
     /// sobol: the dimension's values of indices 0 .. 255 (sobol_block_entries), built once per
     /// process for every dimension, so that a short batch does not rebuild them.
     const uint32_t* sobol_block;
-    uint32_t sobol_fast_owen;      ///< sobol: 1 to apply the fast Owen scramble after the XOR.
+    uint32_t sobol_fast_owen; ///< sobol: 1 to apply the fast Owen scramble after the XOR.
 };
 
 } // namespace strata::kernels

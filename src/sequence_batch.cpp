@@ -40,9 +40,14 @@ const uint32_t* sobol_blocks() {
     return blocks.data();
 }
 
-/// The kernel plan, or false when the request needs the scalar reference.
+/// Tables of a digit randomization this large or smaller are built for any batch; a larger one
+/// only for a batch at least four times its size (each entry is one cycle-walking permutation).
+constexpr uint64_t small_digit_tables = 4096;
+
+/// The kernel plan, or false when the request needs the scalar reference.  `tables` holds the
+/// plan's digit tables, if any.
 bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
-               kernels::sequence_plan& plan) {
+               kernels::sequence_plan& plan, std::vector<uint32_t>& tables, bool wide = false) {
     plan = {};
     plan.scramble = spec.scramble;
     switch (spec.kind) {
@@ -69,26 +74,51 @@ bool make_plan(const sequence_spec& spec, uint64_t first, uint64_t count,
         break;
     }
     const radical_inverse_spec& r = spec.radical;
-    if (r.scramble != digit_scramble::none || !indices_below(first, count, uint64_t{1} << 32))
-        return false;
-    if (r.base == 2 && r.fold == digit_fold::none) { // base 2 is van der Corput
+    if (!indices_below(first, count, uint64_t{1} << 32)) return false;
+    const bool randomized = r.scramble != digit_scramble::none;
+    const uint32_t key = reference::digit_key(r);
+    if (r.base == 2 && (r.fold == digit_fold::none || randomized) && !wide) {
+        // Base 2 is van der Corput.  A fold or randomization maps each bit to itself or its
+        // complement, so it is an XOR with the fraction of index 0; the bits past 32 (the same
+        // for every index below 2^32) stay below the 32-bit floor unless all of them are ones,
+        // which the check against the reference would catch.
+        uint32_t mask = 0;
+        for (uint32_t k = 0; k < 32; ++k)
+            mask |= reference::fraction_digit(r, key, k, 0) << (31 - k);
+        if (mask != reference::radical_inverse_fixed32(r, 0)) return false;
         plan.kind = kernels::sequence_kind::van_der_corput;
+        plan.scramble = mask;
         return true;
     }
-    if (r.base >= 65536) return false; // the kernel's digit steps need b^2 < 2^32
+    // The kernel's digit steps need b^2 < 2^32; base 2 at 64 bits is fill_sequence_fixed64's.
+    if (r.base >= 65536 || r.base == 2) return false;
     plan.kind = kernels::sequence_kind::radical_inverse;
     plan.radix = make_divisor(r.base);
     plan.folded = r.fold == digit_fold::zaremba ? 1 : 0;
     for (uint64_t n = 0xFFFFFFFFull; n != 0; n /= r.base)
         ++plan.digits;
-    if (plan.folded) {
-        // The fold's digits past the index: (k mod b) for k >= digits, an infinite tail whose
-        // exact 32-bit floor the kernel starts from.
-        const uint32_t start = plan.digits, b = r.base;
-        auto tail_digit = [start, b](uint32_t j) {
-            return static_cast<uint32_t>((start + uint64_t{j}) % b);
+    const uint32_t start = plan.digits, b = r.base;
+    if (randomized) {
+        // Digit k's fold and randomization as one table per position (Faure and Tezuka's
+        // permutations are per position, so a batch shares them): lookups instead of a
+        // cycle-walking permutation per digit of every value.
+        const uint64_t entries = uint64_t{start} * b;
+        if (entries > small_digit_tables && entries * 4 > count) return false;
+        tables.assign(entries + 16, 0u); // 16 of padding: a vector lookup reads 16 entries
+        for (uint32_t k = 0; k < start; ++k)
+            for (uint32_t e = 0; e < b; ++e)
+                tables[uint64_t{k} * b + e] = reference::fraction_digit(r, key, k, e);
+        plan.digit_tables = tables.data();
+    }
+    if (plan.folded || randomized) {
+        // The digits past the index (index digit 0 at every position k >= digits): an infinite
+        // tail whose exact 32-bit floor the kernel starts from.
+        auto tail_digit = [&r, key, start](uint32_t j) {
+            return reference::fraction_digit(r, key, start + j, 0);
         };
-        plan.tail = reference::fraction_floor(b, tail_digit, 0, true, 1)[0];
+        const auto tail = reference::fraction_floor(b, tail_digit, 0, true, wide ? 2 : 1);
+        plan.tail = tail[0];
+        plan.tail_low = wide ? tail[1] : 0u;
     }
     return true;
 }
@@ -125,7 +155,8 @@ void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<
     }
     const dispatch::implementation& impl = dispatch::select(isa);
     kernels::sequence_plan plan;
-    if (impl.fill_sequence != nullptr && make_plan(spec, first, count, plan)) {
+    std::vector<uint32_t> tables;
+    if (impl.fill_sequence != nullptr && make_plan(spec, first, count, plan, tables)) {
         impl.fill_sequence(plan, first, out.data(), count);
         return;
     }
@@ -150,6 +181,48 @@ void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<
             break;
         }
     }
+}
+
+void fill_sequence_fixed64(const sequence_spec& spec, uint64_t first, std::span<uint64_t> out,
+                           std::string_view isa) {
+    const uint64_t count = out.size();
+    if (count > 0 && count - 1 > UINT64_MAX - first)
+        throw std::invalid_argument("first + count - 1, the last index, must be at most 2^64 - 1");
+    if (spec.kind != sequence_kind::radical_inverse)
+        throw std::invalid_argument("fill_sequence_fixed64 evaluates sequence_kind::"
+                                    "radical_inverse only (the others have 32-bit batches)");
+    const radical_inverse_spec& r = spec.radical;
+    reference::check_spec(r);
+    const dispatch::implementation& impl = dispatch::select(isa);
+    if (impl.fill_sequence != nullptr && indices_below(first, count, uint64_t{1} << 32)) {
+        if (r.base == 2) {
+            // Below 2^32 the index has no digits past 32: the low word is index 0's, and the
+            // high word the 32-bit batch (van der Corput and an XOR).
+            const uint64_t zero = reference::radical_inverse_fixed64(r, 0);
+            std::vector<uint32_t> high(count);
+            fill_sequence_fixed32(spec, first, high, isa);
+            for (uint64_t i = 0; i < count; ++i)
+                out[i] = uint64_t{high[i]} << 32 | (zero & 0xFFFFFFFFu);
+            return;
+        }
+        kernels::sequence_plan plan;
+        std::vector<uint32_t> tables;
+        if (make_plan(spec, first, count, plan, tables, true)) {
+            // In pieces: the kernel writes high and low words apart, and they are joined here.
+            constexpr uint64_t piece = 4096;
+            std::vector<uint32_t> high(std::min(piece, count)), low(high.size());
+            plan.low_words = low.data();
+            for (uint64_t done = 0; done < count; done += piece) {
+                const uint64_t n = std::min(piece, count - done);
+                impl.fill_sequence(plan, first + done, high.data(), n);
+                for (uint64_t i = 0; i < n; ++i)
+                    out[done + i] = uint64_t{high[i]} << 32 | low[i];
+            }
+            return;
+        }
+    }
+    for (uint64_t i = 0; i < count; ++i)
+        out[i] = reference::radical_inverse_fixed64(r, first + i);
 }
 
 void to_unit_floats(std::span<const uint32_t> fractions, std::span<float> out,

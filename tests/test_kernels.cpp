@@ -257,10 +257,31 @@ TEST_P(IsaMatchesReference, SequenceBatchesEveryBaseStartAndTail) {
                 expect_same(s, first, 37, "base " + std::to_string(b));
                 if (HasFatalFailure()) return;
             }
-    sequence_spec scrambled; // digit scrambles and 64-bit indices take the reference path
+    // Digit randomizations run on tabulated digits (base 2 as an XOR): every base above, both
+    // folds, both randomizations, three seeds, every start and tails; a table above 4096
+    // entries only for a long batch (base 8161: 3 digits).  Expected: the scalar ISA, which
+    // evaluates the reference's digits one value at a time.
+    for (uint32_t b : bases)
+        for (auto fold : {digit_fold::none, digit_fold::zaremba})
+            for (auto scramble : {digit_scramble::shift, digit_scramble::permutation})
+                for (uint64_t seed : {uint64_t{0}, uint64_t{7}, (uint64_t{1} << 63) + 5})
+                    for (uint64_t first : starts) {
+                        sequence_spec s;
+                        s.kind = sequence_kind::radical_inverse;
+                        s.radical = {b, fold, scramble, seed};
+                        const std::string what = "base " + std::to_string(b) + " scramble " +
+                                                 std::to_string(static_cast<int>(scramble)) +
+                                                 " seed " + std::to_string(seed);
+                        for (uint64_t count : {1u, 17u, 40u})
+                            expect_same(s, first, count, what);
+                        if (HasFatalFailure()) return;
+                    }
+    sequence_spec scrambled;
     scrambled.kind = sequence_kind::radical_inverse;
+    scrambled.radical = {8161, digit_fold::zaremba, digit_scramble::permutation, 3};
+    expect_same(scrambled, 12345, 100003, "base 8161, a long batch");
     scrambled.radical = {5, digit_fold::zaremba, digit_scramble::permutation, 7};
-    expect_same(scrambled, 0, 20, "scrambled");
+    expect_same(scrambled, 0, 20, "scrambled"); // 64-bit indices take the reference path
     scrambled.radical = {3};
     expect_same(scrambled, (uint64_t{1} << 32) - 8, 16, "crossing 2^32");
     for (uint64_t total : {uint64_t{1}, uint64_t{7}, uint64_t{1000}, (uint64_t{1} << 32) - 1,
@@ -272,6 +293,39 @@ TEST_P(IsaMatchesReference, SequenceBatchesEveryBaseStartAndTail) {
         expect_same(h, 0, count, "hammersley");
         expect_same(h, total - count, count, "hammersley tail");
     }
+}
+
+TEST_P(IsaMatchesReference, WideSequenceBatchesAreTheSixtyFourBitRadicalInverse) {
+    // fill_sequence_fixed64 against radical_inverse_fixed64 value by value: bases 2 to 65537
+    // (the kernel's long division below 65536, the reference above), both folds, every
+    // randomization, starts up to and across 2^32, counts across its 4096-value pieces and
+    // vector tails.
+    const std::vector<uint32_t> bases = {2, 3, 5, 7, 13, 19, 31, 1021, 8161, 65521, 65537};
+    for (uint32_t b : bases)
+        for (auto fold : {digit_fold::none, digit_fold::zaremba})
+            for (auto scramble :
+                 {digit_scramble::none, digit_scramble::shift, digit_scramble::permutation})
+                for (uint64_t first : {uint64_t{0}, uint64_t{777}, (uint64_t{1} << 32) - 21,
+                                       (uint64_t{1} << 40) + 3}) {
+                    sequence_spec s;
+                    s.kind = sequence_kind::radical_inverse;
+                    s.radical = {b, fold, scramble, 0x5eedull * b};
+                    const uint64_t count = b < 100 && first == 777 ? 9000 : 41;
+                    std::vector<uint64_t> got(count);
+                    fill_sequence_fixed64(s, first, got, GetParam());
+                    for (uint64_t i = 0; i < count; ++i)
+                        ASSERT_EQ(got[i], radical_inverse_fixed64(s.radical, first + i))
+                            << GetParam() << " base " << b << " fold " << static_cast<int>(fold)
+                            << " scramble " << static_cast<int>(scramble) << " index " << first + i;
+                }
+    sequence_spec sobol;
+    sobol.kind = sequence_kind::sobol;
+    std::vector<uint64_t> one(1);
+    EXPECT_THROW(fill_sequence_fixed64(sobol, 0, one, GetParam()), std::invalid_argument);
+    sequence_spec composite;
+    composite.kind = sequence_kind::radical_inverse;
+    composite.radical.base = 9;
+    EXPECT_THROW(fill_sequence_fixed64(composite, 0, one, GetParam()), std::invalid_argument);
 }
 
 TEST(SequenceBatch, RejectsIndicesOutsideTheDomain) {

@@ -116,7 +116,8 @@ struct coordinate_plan {
 /// Per-thread buffers of one chunk: a column's 32-bit fractions, and a block of columns of T.
 struct chunk_scratch {
     std::vector<uint32_t> fractions;
-    std::vector<double> block; ///< Room for block_columns x rows values of T (float or double).
+    std::vector<uint64_t> wide; ///< A column's 64-bit fractions (radical inverses in double).
+    std::vector<double> block;  ///< Room for block_columns x rows values of T (float or double).
 };
 
 /// Columns are computed contiguously, block_columns at a time, and each block is then written
@@ -130,7 +131,7 @@ constexpr uint64_t block_columns = 16;
 /// 2^-8 in float32).
 template <class T>
 void fill_column(const coordinate_plan& plan, uint64_t j, uint64_t row0, uint64_t n, T* column,
-                 std::vector<uint32_t>& fractions) {
+                 std::vector<uint32_t>& fractions, std::vector<uint64_t>& wide) {
     constexpr bool single = std::is_same_v<T, float>;
     const points_request& request = plan.request;
     const sequence_spec spec = plan.batch(j);
@@ -141,6 +142,19 @@ void fill_column(const coordinate_plan& plan, uint64_t j, uint64_t row0, uint64_
     // no small value needs the exact path.
     const bool sobol = spec.kind == sequence_kind::sobol;
     const bool batch = hammersley_column || sobol || (index < batch_end && n <= batch_end - index);
+    if constexpr (!single) {
+        if (spec.kind == sequence_kind::radical_inverse) {
+            // A double needs 53 bits: the 64-bit batch, whose truncation to 53 significant
+            // bits is the exact value's wherever it has them (F >= 2^53); below that, the
+            // exact function.
+            wide.resize(n);
+            fill_sequence_fixed64(spec, index, wide);
+            for (uint64_t r = 0; r < n; ++r)
+                column[r] = wide[r] >> 53 != 0 ? to_unit_double(wide[r])
+                                               : plan.template exact<T>(row0 + r, j);
+            return;
+        }
+    }
     fractions.resize(n);
     if (batch) fill_sequence_fixed32(spec, index, fractions);
     // Where the 32-bit fractions are the value: one branch-free pass (vectorized by the compiler).
@@ -174,7 +188,7 @@ void fill_chunk(const coordinate_plan& plan, uint64_t row0, uint64_t n, T* out,
         const uint64_t width = std::min(block_columns, dims - j0);
         for (uint64_t k = 0; k < width; ++k) {
             if (stop.stop_requested()) return; // a column is at most 2^15 values: milliseconds
-            fill_column(plan, j0 + k, row0, n, block + k * n, scratch.fractions);
+            fill_column(plan, j0 + k, row0, n, block + k * n, scratch.fractions, scratch.wide);
         }
         for (uint64_t r = 0; r < n; ++r) {
             T* row = out + r * dims + j0;

@@ -156,8 +156,9 @@ struct sequence_spec {
 /// the scalar functions above.  Runs on the dispatched ISA (see engine.hpp: list_isas) for van der
 /// Corput, Sobol', Hammersley's i / N and (folded) radical inverses in bases below 65536 of indices
 /// below 2^32, and the 1024-dimensional Sobol' (unscrambled, XOR or fast Owen) of indices below
-/// 2^52; digit-scrambled radical inverses, full Owen scrambling and larger bases or indices use the
-/// scalar reference.
+/// 2^52; full Owen scrambling, larger bases or indices, and digit randomizations of large bases
+/// in short batches (more than 4096 table entries, over a quarter of the batch) use the scalar
+/// reference.
 /// @param isa "auto" or an implementation name.
 /// @throws std::invalid_argument when an index leaves the sequence's domain (van der Corput and
 ///         Sobol': first + count <= 2^32; hammersley_first: first + count <= total; sobol:
@@ -165,6 +166,15 @@ struct sequence_spec {
 ///         one, first + count - 1, up to 2^64 - 1 included) or the base is not a prime below
 ///         131072.  An empty `out` is valid at any `first`.
 void fill_sequence_fixed32(const sequence_spec& spec, uint64_t first, std::span<uint32_t> out,
+                           std::string_view isa = "auto");
+
+/// Batch evaluation at 64 bits: out[i] = radical_inverse_fixed64(spec.radical, first + i), bit
+/// for bit, for spec.kind == sequence_kind::radical_inverse (what a double needs: 53 significant
+/// bits).  Runs on the dispatched ISA for bases below 65536 of indices below 2^32, folded and
+/// randomized ones included; other requests use the scalar reference.
+/// @throws std::invalid_argument for another kind, a base that is not a prime below 131072, or
+///         first + count - 1 past 2^64 - 1.
+void fill_sequence_fixed64(const sequence_spec& spec, uint64_t first, std::span<uint64_t> out,
                            std::string_view isa = "auto");
 
 } // namespace strata

@@ -109,7 +109,7 @@ void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uin
     const radix_lanes radix(plan.radix);
     for (uint64_t done = 0; done < count;
          done += lanes, index += vec(static_cast<uint32_t>(lanes))) {
-        vec v;
+        vec v, low(0u);
         switch (plan.kind) {
         case sequence_kind::van_der_corput:
             v = reverse_bits(index, tag{}) ^ vec(plan.scramble);
@@ -131,22 +131,36 @@ void fill_sequence(const sequence_plan& plan, uint64_t first, uint32_t* out, uin
                 digit[k] = n - q * radix.base;
                 n = q;
             }
-            vec f(plan.folded ? plan.tail : 0u);
+            vec f(plan.folded || plan.digit_tables ? plan.tail : 0u);
+            low = vec(plan.tail_low);
             for (uint32_t k = plan.digits; k-- > 0;) {
                 vec e = digit[k];
-                if (plan.folded) {
+                if (plan.digit_tables) { // fold and randomization, tabulated per position
+                    e = lookup(plan.digit_tables + uint64_t{k} * plan.radix.base, plan.radix.base,
+                               e, tag{});
+                } else if (plan.folded) {
                     e += vec(k % plan.radix.base);
                     e = xsimd::select(e >= radix.base, e - radix.base, e);
                 }
-                f = digit_step(e, f, radix);
+                if (plan.low_words) {
+                    // Long division of e 2^64 + f 2^32 + low by b: the high word's remainder
+                    // (below b, so exact modulo 2^32) is the next step's digit.
+                    const vec high = digit_step(e, f, radix);
+                    low = digit_step(f - high * radix.base, low, radix);
+                    f = high;
+                } else {
+                    f = digit_step(e, f, radix);
+                }
             }
             v = f;
             break;
         }
         }
         const uint64_t left = count - done;
-        store<false>(out, done, v,
-                     left < static_cast<uint64_t>(lanes) ? static_cast<uint32_t>(left) : lanes);
+        const uint32_t stored =
+            left < static_cast<uint64_t>(lanes) ? static_cast<uint32_t>(left) : lanes;
+        store<false>(out, done, v, stored);
+        if (plan.low_words) store<false>(plan.low_words, done, low, stored);
         if (plan.kind == sequence_kind::hammersley_first) {
             ham_value += vec(step_q);
             ham_rem += vec(step_r);

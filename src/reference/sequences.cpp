@@ -122,11 +122,10 @@ const std::vector<uint32_t>& draw_prime_table() {
 /// The digits e_k of a radical-inverse-family fraction, for one (spec, index).
 class fraction_digits {
   public:
-    fraction_digits(const radical_inverse_spec& spec, uint64_t index) : spec_(spec) {
+    fraction_digits(const radical_inverse_spec& spec, uint64_t index)
+        : spec_(spec), key_(reference::digit_key(spec)) {
         for (uint64_t n = index; n != 0; n /= spec.base)
             index_digits_[count_++] = static_cast<uint32_t>(n % spec.base);
-        if (spec.scramble != digit_scramble::none)
-            key_ = reference::absorb(reference::seed_key(spec.seed), spec.base);
     }
 
     /// Digits at positions >= known() are zero unless infinite().
@@ -136,21 +135,7 @@ class fraction_digits {
     }
 
     uint32_t operator()(uint32_t k) const noexcept {
-        const uint32_t b = spec_.base;
-        uint32_t e = k < count_ ? index_digits_[k] : 0u;
-        if (spec_.fold == digit_fold::zaremba) e = static_cast<uint32_t>((e + uint64_t{k}) % b);
-        switch (spec_.scramble) {
-        case digit_scramble::none:
-            break;
-        case digit_scramble::shift:
-            e = static_cast<uint32_t>(
-                (e + uint64_t{reference::reduce(reference::absorb(key_, k), b)}) % b);
-            break;
-        case digit_scramble::permutation:
-            e = reference::permute(e, b, reference::absorb(key_ ^ 0x9c4f0e6du, k));
-            break;
-        }
-        return e;
+        return reference::fraction_digit(spec_, key_, k, k < count_ ? index_digits_[k] : 0u);
     }
 
   private:
@@ -179,6 +164,29 @@ bool is_table_prime(uint32_t b) noexcept {
 }
 
 namespace reference {
+
+uint32_t digit_key(const radical_inverse_spec& spec) noexcept {
+    if (spec.scramble == digit_scramble::none) return 0;
+    return absorb(seed_key(spec.seed), spec.base);
+}
+
+uint32_t fraction_digit(const radical_inverse_spec& spec, uint32_t key, uint32_t k,
+                        uint32_t index_digit) noexcept {
+    const uint32_t b = spec.base;
+    uint32_t e = index_digit;
+    if (spec.fold == digit_fold::zaremba) e = static_cast<uint32_t>((e + uint64_t{k}) % b);
+    switch (spec.scramble) {
+    case digit_scramble::none:
+        break;
+    case digit_scramble::shift:
+        e = static_cast<uint32_t>((e + uint64_t{reduce(absorb(key, k), b)}) % b);
+        break;
+    case digit_scramble::permutation:
+        e = permute(e, b, absorb(key ^ 0x9c4f0e6du, k));
+        break;
+    }
+    return e;
+}
 
 uint32_t prime_at(uint32_t i) noexcept {
     return i < prime_table().size() ? prime_table()[i] : draw_prime_table()[i];
