@@ -25,7 +25,7 @@ target_link_libraries(strata_python PRIVATE strata strata_app_common strata_rend
 
 # The package's Python sources, its type stubs (checked by tests/python/test_typing.py with
 # mypy --strict) and the PEP 561 marker that tells type checkers to read them.
-set(strata_python_sources strata/__init__.py strata/qmc.py strata/__init__.pyi strata/qmc.pyi
+set(strata_python_sources strata/__init__.py strata/qmc.py strata/dask.py strata/dask.pyi strata/__init__.pyi strata/qmc.pyi
     strata/_strata.pyi strata/py.typed)
 foreach(file ${strata_python_sources})
   configure_file(${file} ${PROJECT_BINARY_DIR}/python/${file} COPYONLY)

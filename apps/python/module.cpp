@@ -192,7 +192,30 @@ py::array output_array(const py::object& out, bool fixed, const std::vector<py::
 class film {
   public:
     film(const film_config& config, const scene_request& request, const std::string& isa)
-        : engine_(config, request, isa), request_(request) {}
+        : engine_(config, request, isa), request_(request), isa_(isa) {}
+
+    /// What pickling keeps: the film's configuration and request as given, and the ISA asked
+    /// for ("auto" unless one was forced), so that a worker on another CPU picks its own.  The
+    /// values are a pure function of the rest, so they are the same wherever it is unpickled.
+    py::tuple state() const {
+        const film_config& f = engine_.film();
+        return py::make_tuple(pickle_version, std::string(strata::sampler_name(f.sampler)), f.seed,
+                              f.width, f.height, f.spp,
+                              std::string(strata::randomize_name(f.randomize)), f.jitter, f.frame,
+                              f.blue_noise, request_.lens, request_.time, request_.arrays_1d,
+                              request_.arrays_2d, isa_);
+    }
+
+    /// The film a state() describes, with every check of a new Film.
+    static film from_state(const py::tuple& t) {
+        if (t.size() != 15 || !py::isinstance<py::int_>(t[0]) || t[0].cast<int>() != pickle_version)
+            throw py::value_error("not a pickled strata.Film of this version (state " +
+                                  std::to_string(pickle_version) + " with 15 fields)");
+        const auto name = t[1].cast<std::string>(), mode = t[6].cast<std::string>();
+        return make(name, t[3], t[4], t[5], t[2], t[10].cast<bool>(), t[11].cast<bool>(), t[12],
+                    t[13], mode, t[7].cast<bool>(), t[8], t[9].cast<bool>(),
+                    t[14].cast<std::string>());
+    }
 
     static film make(const std::string& sampler, const py::object& width, const py::object& height,
                      const py::object& spp, const py::object& seed, bool lens, bool time,
@@ -372,8 +395,11 @@ class film {
         return out;
     }
 
+    static constexpr int pickle_version = 1;
+
     engine engine_;
     scene_request request_;
+    std::string isa_; ///< As asked for: "auto" or a name.
 };
 
 py::array points(const std::string& sequence, const py::object& count_object,
@@ -494,6 +520,8 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                  py::arg("randomize") = "default", py::arg("jitter") = true,
                  py::arg("frame") = py::int_(0), py::arg("blue_noise") = false,
                  py::arg("isa") = "auto")
+            .def(py::pickle([](const film& f) { return f.state(); },
+                            [](const py::tuple& t) { return film::from_state(t); }))
             .def_static("from_scene", &film::from_scene, py::arg("path"), py::arg("isa") = "auto",
                         "The film and the dimensions a scene file calls for.")
             .def_property_readonly("columns", on_film(&film::columns),

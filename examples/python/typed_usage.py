@@ -5,6 +5,7 @@ import numpy as np
 import numpy.typing as npt
 
 import strata
+import strata.dask
 import strata.qmc
 
 
@@ -34,11 +35,23 @@ def qmc_points(d: int) -> npt.NDArray[np.float64]:
     return np.concatenate([hammersley.random(10), hammersley.random(54)])
 
 
+def on_dask(chunks: int) -> float:
+    """A film as planes and points in chunks, through Dask's local scheduler."""
+    film = strata.Film(sampler="sobol", width=8, height=4, spp=4, lens=True)
+    planes = film.generate(layout="planes", threads=1)
+    lazy = film.to_dask(chunks, layout="planes")
+    assert np.array_equal(lazy.compute(scheduler="synchronous"), planes)
+    points = strata.dask.points("halton", 100, dims=2, scramble="digit-permutation", seed=1,
+                                chunks=chunks)
+    return float(points.mean().compute(scheduler="synchronous"))
+
+
 def main() -> None:
     names: list[str] = strata.samplers()
     assert "lattice" in names and strata.__version__ == strata.version
     print(f"{film_mean('lattice', True):.3f} {ray_draws().shape} {qmc_points(3).shape}")
     print(strata.points("halton", 4, dims=2, total=0).tolist())
+    print(f"{on_dask(3):.3f}")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Types of the strata package (strata/__init__.py); strata.qmc has its own stub.
+from . import dask as dask
 from . import qmc as qmc
 from ._strata import Film as Film
 from ._strata import isas as isas

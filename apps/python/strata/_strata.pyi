@@ -86,6 +86,16 @@ class Film:
         out: Optional[npt.NDArray[Any]] = None,
         layout: Literal["interleaved", "planes"] = "interleaved",
     ) -> npt.NDArray[Any]: ...
+    def to_dask(
+        self,
+        chunks: int = 64,
+        *,
+        dtype: npt.DTypeLike = ...,
+        layout: Literal["interleaved", "planes"] = "interleaved",
+        threads: int = 1,
+    ) -> Any: ...
+    def __getstate__(self) -> tuple[Any, ...]: ...
+    def __setstate__(self, state: tuple[Any, ...]) -> None: ...
     def draw(
         self,
         pixels: npt.ArrayLike,
