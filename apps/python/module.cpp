@@ -511,7 +511,43 @@ PYBIND11_MODULE(_strata, m) {
         py::class_<film>(m, "Film", R"(A film and its sampler: pixels x samples x dimensions.
 
 Only the dimensions the scene calls for become columns: image.x, image.y, then lens.u, lens.v
-(lens=True), time (time=True), then the integrator arrays in request order.)")
+(lens=True), time (time=True), then the integrator arrays in request order.
+
+Parameters
+----------
+sampler : str
+    One of strata.samplers() (default "zero-two").
+width, height : int
+    Film size in pixels, each in [1, 2^20] (default 64).
+spp : int
+    Samples per pixel in [1, 2^24]; samplers that need a power of two round it up (spp and
+    warnings say so).
+seed : int
+    Randomization seed in [0, 2^64 - 1].
+lens, time : bool
+    Whether the scene has a thin lens (lens.u, lens.v) and a shutter (time).
+arrays_1d, arrays_2d : sequence of int
+    Integrator arrays: one column per value, each size in [1, 2^16].
+randomize : str
+    One of strata.randomize_modes(); "default" is the sampler's own.
+jitter : bool
+    stratified and lhs: False puts each sample at its stratum's centre.
+frame : int
+    Animation frame in [0, 2^32 - 1]: an independent randomization per frame.
+blue_noise : bool
+    Pixel keys and ranks from the sampler's blue-noise table (lattice, pmj02, sobol).
+isa : str
+    "auto" or one of strata.isas(); the values are the same on every ISA.
+
+Raises
+------
+ValueError
+    A parameter out of its range, named with the range (also for integers past 64 bits).
+TypeError
+    A float or string where an integer belongs.
+
+Films pickle (their configuration, not their values), so they can be shipped to workers:
+see Film.to_dask and strata.dask.)")
             .def(py::init(&film::make), py::kw_only(), py::arg("sampler") = "zero-two",
                  py::arg("width") = py::int_(64), py::arg("height") = py::int_(64),
                  py::arg("spp") = py::int_(16), py::arg("seed") = py::int_(0),
@@ -523,7 +559,25 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
             .def(py::pickle([](const film& f) { return f.state(); },
                             [](const py::tuple& t) { return film::from_state(t); }))
             .def_static("from_scene", &film::from_scene, py::arg("path"), py::arg("isa") = "auto",
-                        "The film and the dimensions a scene file calls for.")
+                        R"(The film and the dimensions a scene file calls for.
+
+Parameters
+----------
+path : str
+    A scene file (docs/scenes.md).
+isa : str
+    As for Film().
+
+Returns
+-------
+Film
+
+Raises
+------
+ValueError
+    A key or value the scene format refuses, named with its place in the file.
+OSError
+    The file cannot be read.)")
             .def_property_readonly("columns", on_film(&film::columns),
                                    "Column names, in output order.")
             .def("column", on_film(+[](const film& f, const std::string& name) {
@@ -533,7 +587,21 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                          throw py::value_error(e.what());
                      }
                  }),
-                 py::arg("name"), "The index of a column (KeyError-free: ValueError when absent).")
+                 py::arg("name"), R"(The index of a column in the last axis of generate()'s array.
+
+Parameters
+----------
+name : str
+    A name from Film.columns, e.g. "lens.u".
+
+Returns
+-------
+int
+
+Raises
+------
+ValueError
+    The film has no such column (the message lists the columns).)")
             .def_property_readonly(
                 "spp", on_film(+[](const film& f) { return f.get().layout().spp; }),
                 "Effective samples per pixel (rounded up where a sampler needs).")
@@ -592,13 +660,36 @@ Only the dimensions the scene calls for become columns: image.x, image.y, then l
                 py::arg("layout") = "interleaved",
                 R"(Fill the film (or rows=slice(a, b) of it) into an array of shape (rows, W, spp, D).
 
-layout "interleaved" gives (rows, W, spp, D): a sample's columns side by side.  layout "planes"
-gives (D, rows, W, spp): each column one plane, which the kernels store in place with no second
-pass, the fastest way to a whole film in one array (docs/python.md has the figures).
-dtype numpy.float32 (the library's floats, never 1.0) or numpy.uint32 (the 32-bit fractions).
-out: an array of that shape and dtype, C-contiguous and writeable, filled in place.  The GIL is
-released while the engine runs on `threads` workers (0: all cores); Ctrl-C stops it within
-milliseconds (KeyboardInterrupt).)");
+Parameters
+----------
+threads : int
+    Worker threads in [0, 1024]; 0 uses every core.  The values never depend on it.
+dtype : numpy.float32 or numpy.uint32
+    The library's floats (round toward zero, never 1.0) or the 32-bit fractions they come from.
+rows : slice or None
+    A slice of the film's rows with step 1; None for all of them.
+out : numpy.ndarray or None
+    An array of the result's shape and dtype, C-contiguous and writeable, filled in place.
+layout : {"interleaved", "planes"}
+    "interleaved": (rows, W, spp, D), a sample's columns side by side.  "planes": (D, rows, W,
+    spp), each column one plane, which the kernels store in place with no second pass: the
+    fastest way to a whole film in one array (docs/python.md has the figures).
+
+Returns
+-------
+numpy.ndarray
+    `out` when given, else a new array.
+
+Raises
+------
+ValueError
+    threads out of range, a bad slice, a bad layout, or an out of the wrong shape, layout or
+    flags.
+TypeError
+    dtype is neither float32 nor uint32, out is not an ndarray of that dtype, or rows is not a
+    slice.
+KeyboardInterrupt
+    Ctrl-C: the engine stops within milliseconds (the GIL is released while it runs).)");
 
     film_class.def(
         "draw", on_film(&film::draw), py::arg("pixels"), py::arg("samples"), py::arg("dimension"),
@@ -607,19 +698,40 @@ milliseconds (KeyboardInterrupt).)");
         py::arg("out") = py::none(), py::arg("threads") = py::int_(0),
         R"(Draw the size-D values (1 or 2) at `dimension` for a batch of rays, shape (size, n).
 
-Ray i is sample samples[i] of the pixel with flat index pixels[i] = y * width + x: equal-length
-1-D integer arrays of any integer dtype, any order, duplicates allowed.  The values are a pure
-function of (sampler, seed, pixel, sample, dimension): the film's image is the 2D draw at 0,
-lens the 2D draw at 2, time the 1D draw at 4, and a path's own dimensions start at 5
-(pbrt-v4's wavefront integrator draws depth k from 6 + 7k).  Every dimension + size <= 65536 is
-defined for every film, whatever its effects.
+The values are a pure function of (sampler, seed, pixel, sample, dimension): the film's image
+is the 2D draw at 0, lens the 2D draw at 2, time the 1D draw at 4, and a path's own dimensions
+start at 5 (pbrt-v4's wavefront integrator draws depth k from 6 + 7k).  Every dimension + size
+<= 65536 is defined for every film, whatever its effects.
 
-dtype numpy.float32 or numpy.uint32 (the 32-bit fractions); out an array of that shape and dtype,
-C-contiguous and writeable.  The GIL is released while the engine runs on `threads` workers.
+Parameters
+----------
+pixels : array_like of int
+    Flat pixel indices y * width + x, 1-D, any integer dtype; any order, duplicates allowed.
+samples : array_like of int
+    Sample indices below Film.spp, the same length.
+dimension : int
+    The draw's first dimension, in [0, 65536 - size].
+size : int
+    1 or 2 (a 2D draw is one jointly stratified pattern).
+dtype : numpy.float32 or numpy.uint32
+    Floats or the 32-bit fractions.
+out : numpy.ndarray or None
+    An array of shape (size, n) and that dtype, C-contiguous and writeable.
+threads : int
+    Worker threads in [0, 1024]; 0 uses every core.  The GIL is released meanwhile.
 
-Raises ValueError naming the argument (a pixel or sample out of range, a dimension past the
-bound, a size not 1 or 2, lengths that differ, a bad out) and TypeError for non-integer indices
-or a wrong dtype, before anything is written.)");
+Returns
+-------
+numpy.ndarray
+    Shape (size, n): row j is component j of every ray's draw.
+
+Raises
+------
+ValueError
+    A pixel or sample out of range, a dimension past the bound, a size not 1 or 2, lengths
+    that differ, or a bad out, named, before anything is written.
+TypeError
+    Non-integer indices or a wrong dtype.)");
 
     // pybind11 ignores a second __init__ on a live object without a word: say so instead.
     const py::object native_init = film_class.attr("__init__");
@@ -642,7 +754,46 @@ or a wrong dtype, before anything is written.)");
           py::arg("total") = py::int_(0),
           R"(Points start .. start + count - 1 of a sequence, shape (count, dims).
 
-The values of `strata points` (float32 bit-identical to its .npy); float64 keeps the 32-bit
-fractions exactly.  The Hammersley sequences: `total` is the set's size N (first coordinate
-i / N; 0: start + count), so a set drawn in pieces equals the set drawn whole.)");
+The values of `strata points` (float32 bit-identical to its .npy).
+
+Parameters
+----------
+sequence : str
+    One of strata.sequences(): vdc, sobol02, sobol, halton, hammersley, halton-zaremba,
+    hammersley-zaremba.
+count : int
+    Points, in [1, 2^40].
+start : int
+    The first point's index; start + count - 1 stays below 2^64 (2^52 for sobol, 2^40 for the
+    Hammersley sets).
+dims : int
+    Coordinates per point, in [1, strata._strata.max_dims(sequence)] (vdc 1, sobol02 2).
+scramble : str
+    "none", "xor", and per sequence "fast-owen" and "owen" (sobol) or "digit-permutation"
+    (the Halton family).
+seed : int
+    The scramble's seed in [0, 2^64 - 1].
+scramble_seed : int or None
+    sobol only: the raw 32-bit seed of every dimension instead of one derived from `seed`.
+dtype : numpy.float64 or numpy.float32
+    float64 holds 53 bits of every radical inverse and the 32-bit Sobol' fractions exactly;
+    float32 is the library's round-toward-zero float.
+total : int
+    The Hammersley sets' size N (first coordinate i / N; 0: start + count), so a set drawn in
+    pieces equals the set drawn whole; 0 for the other sequences.
+
+Returns
+-------
+numpy.ndarray
+    Shape (count, dims).
+
+Raises
+------
+ValueError
+    A parameter out of its range or a scramble the sequence does not take, named with what is
+    allowed.
+TypeError
+    A float or string where an integer belongs, or another dtype.
+KeyboardInterrupt
+    Ctrl-C stops a long call within milliseconds.)");
 }

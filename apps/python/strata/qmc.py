@@ -95,7 +95,17 @@ class _StrataEngine(_scipy_qmc.QMCEngine):
         return self._points(n)
 
     def fast_forward(self, n):
-        """Skip ``n`` points (no points are computed)."""
+        """Skip ``n`` points (no points are computed).
+
+        Parameters
+        ----------
+        n : int
+            Points to skip.
+
+        Returns
+        -------
+        The engine itself.
+        """
         self.num_generated += int(n)
         return self
 
@@ -103,8 +113,26 @@ class _StrataEngine(_scipy_qmc.QMCEngine):
 class Sobol(_StrataEngine):
     """Sobol' points (Joe and Kuo's 1024 dimensions; pbrt-v4's matrices).
 
-    scramble=True: strata's fast Owen scramble per dimension (``strata points --sequence sobol
-    --scramble fast-owen --seed S``).
+    Parameters
+    ----------
+    d : int
+        Coordinates per point, in [0, 1024] (``MAXDIM``).
+    scramble : bool
+        True: strata's fast Owen scramble per dimension (``strata points --sequence sobol
+        --scramble fast-owen --seed S``); False: the plain sequence.
+    bits : int or None
+        Bits of every value, in [1, 32]; None is 32 (strata's fractions have 32 bits).
+    seed : None, int, numpy.random.Generator or numpy.random.RandomState
+        Where the scramble's 64-bit seed is drawn from, as scipy's engines take it.
+    optimization : None
+        scipy's post-processing of the points (None, "random-cd" or "lloyd").
+
+    Raises
+    ------
+    ValueError
+        d or bits out of range, named with the range.
+    TypeError
+        A non-integer d or bits.
     """
 
     _sequence = "sobol"
@@ -137,7 +165,23 @@ class Sobol(_StrataEngine):
         return super().random(n, workers=workers)
 
     def random_base2(self, m):
-        """Draw 2**m points; refused unless the points drawn in all stay a power of two."""
+        """Draw 2**m points; refused unless the points drawn in all stay a power of two.
+
+        Parameters
+        ----------
+        m : int
+            log2 of the points to draw.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (2**m, d).
+
+        Raises
+        ------
+        ValueError
+            num_generated + 2**m is not a power of two.
+        """
         n = 2 ** int(m)
         total = self.num_generated + n
         if total & (total - 1):
@@ -149,7 +193,25 @@ class Sobol(_StrataEngine):
 
 
 class Halton(_StrataEngine):
-    """Halton points, one prime per coordinate; scramble=True: random digit permutations."""
+    """Halton points, one prime per coordinate.
+
+    Parameters
+    ----------
+    d : int
+        Coordinates per point, in [0, the primes strata holds] (``strata._strata.max_dims``).
+    scramble : bool
+        True: a random permutation of each digit position (Faure and Tezuka), seeded from
+        ``seed``; False: the plain sequence.
+    seed : None, int, numpy.random.Generator or numpy.random.RandomState
+        As scipy's engines take it.
+    optimization : None
+        As scipy's engines take it.
+
+    Raises
+    ------
+    ValueError
+        d out of range, named with the range.
+    """
 
     _sequence = "halton"
 
@@ -161,7 +223,23 @@ class HaltonZaremba(_StrataEngine):
 
 
 class _FixedCountEngine(_StrataEngine):
-    """Hammersley sets: the first coordinate is i / n, so the set's size is fixed up front."""
+    """Hammersley sets: the first coordinate is i / n, so the set's size is fixed up front.
+
+    Parameters
+    ----------
+    d : int
+        Coordinates per point (the first is i / n).
+    n : int
+        The set's size, in [1, 2^40]; draws in any pieces are points of this one set, O(n) in
+        all.
+    scramble, seed, optimization
+        As for Halton.
+
+    Raises
+    ------
+    ValueError
+        d or n out of range, or more points drawn than the set has.
+    """
 
     def __init__(self, d, n, *, scramble=True, seed=None, optimization=None):
         n = _index(n, "n")
@@ -200,3 +278,23 @@ class VanDerCorput(_StrataEngine):
     _sequence = "vdc"
     _scramble_name = "xor"
     _max_dims = 1
+
+
+
+def _sections_of(engine):
+    """The Parameters / Raises sections of an engine's docstring, for its variants to share."""
+    doc = engine.__doc__
+    return doc[doc.index("    Parameters"):]
+
+
+HaltonZaremba.__doc__ = ("Halton points with Zaremba's folded radical inverse: digit k of each "
+                         "coordinate becomes\n    (d_k + k) mod b before the randomization.\n\n"
+                         + _sections_of(Halton))
+Hammersley.__doc__ = ("Hammersley points: (i / n, Halton coordinates), a set of n points fixed "
+                      "up front.\n\n" + _sections_of(_FixedCountEngine))
+HammersleyZaremba.__doc__ = ("Hammersley with Zaremba's folded radical inverse in the Halton "
+                             "coordinates.\n\n" + _sections_of(_FixedCountEngine))
+VanDerCorput.__doc__ = ("van der Corput points (d = 1); scramble=True: an XOR scramble (a random "
+                        "digital shift).\n\n" + _sections_of(Halton).replace(
+                            "in [0, the primes strata holds] (``strata._strata.max_dims``)",
+                            "0 or 1"))
