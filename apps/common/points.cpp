@@ -3,10 +3,10 @@
 
 #include "strata/strata.hpp"
 
-#include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 
@@ -117,7 +117,11 @@ struct coordinate_plan {
 struct chunk_scratch {
     std::vector<uint32_t> fractions;
     std::vector<uint64_t> wide; ///< A column's 64-bit fractions (radical inverses in double).
-    std::vector<double> block;  ///< Room for block_columns x rows values of T (float or double).
+    /// Room for min(block_columns, dims) x rows values of T (float or double); grown, never
+    /// cleared: every value is written before it is read, and zeroing megabytes a call cost
+    /// more than the points themselves at small dims.
+    std::unique_ptr<double[]> block;
+    uint64_t block_size = 0;
 };
 
 /// Columns are computed contiguously, block_columns at a time, and each block is then written
@@ -182,8 +186,12 @@ template <class T>
 void fill_chunk(const coordinate_plan& plan, uint64_t row0, uint64_t n, T* out,
                 chunk_scratch& scratch, const std::stop_token& stop) {
     const uint64_t dims = plan.request.dims;
-    scratch.block.resize(block_columns * n);
-    T* block = reinterpret_cast<T*>(scratch.block.data());
+    const uint64_t needed = std::min(block_columns, dims) * n;
+    if (scratch.block_size < needed) {
+        scratch.block.reset(new double[needed]);
+        scratch.block_size = needed;
+    }
+    T* block = reinterpret_cast<T*>(scratch.block.get());
     for (uint64_t j0 = 0; j0 < dims; j0 += block_columns) {
         const uint64_t width = std::min(block_columns, dims - j0);
         for (uint64_t k = 0; k < width; ++k) {
@@ -208,12 +216,14 @@ void fill(const points_request& request, uint64_t first, uint64_t rows, T* out,
     const uint64_t chunk_rows =
         std::clamp<uint64_t>((uint64_t{1} << 18) / dims, 64, uint64_t{1} << 15);
     const uint64_t chunks = (rows + chunk_rows - 1) / chunk_rows;
-    tbb::enumerable_thread_specific<chunk_scratch> scratch;
-    // Chunks in parallel (the output's pages are touched by the threads that fill them).
+    // Chunks in parallel (the output's pages are touched by the threads that fill them).  Each
+    // thread keeps its scratch (at most a few MiB) from call to call: fresh buffers were
+    // faulted in and cleared by the kernel on every call, a cost of the order of the points'.
     tbb::parallel_for(uint64_t{0}, chunks, [&](uint64_t c) {
+        thread_local chunk_scratch scratch;
         const uint64_t done = c * chunk_rows, n = std::min(chunk_rows, rows - done);
         if (stop.stop_requested()) return;
-        fill_chunk(plan, first + done, n, out + done * dims, scratch.local(), stop);
+        fill_chunk(plan, first + done, n, out + done * dims, scratch, stop);
     });
 }
 
