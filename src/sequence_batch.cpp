@@ -231,9 +231,9 @@ void to_unit_floats(std::span<const uint32_t> fractions, std::span<float> out,
         throw std::invalid_argument("to_unit_floats: out holds " + std::to_string(out.size()) +
                                     " values for " + std::to_string(fractions.size()) +
                                     " fractions");
-    const auto* in = reinterpret_cast<const unsigned char*>(fractions.data());
-    const auto* at = reinterpret_cast<const unsigned char*>(out.data());
-    const size_t bytes = out.size_bytes();
+    const auto in = reinterpret_cast<uintptr_t>(fractions.data());
+    const auto at = reinterpret_cast<uintptr_t>(out.data());
+    const uintptr_t bytes = out.size_bytes();
     // Lane i of a vector is loaded before lane i is stored, so the same memory is safe; a shifted
     // overlap would read values already converted.
     if (in != at && bytes != 0 && in < at + bytes && at < in + bytes)

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Differential fuzz target: a random film, layout, tile, seed and ISA, then a random ray batch
-// and list of draws; every vectorized ISA the CPU has must produce the scalar reference's bits.  A
-// mismatch aborts with the configuration.
+// and list of draws, a band of rows in both whole-array layouts, and a randomized radical
+// inverse's batches; every vectorized ISA the CPU has must produce the scalar reference's bits.
+// A mismatch aborts with the configuration.
 #include "strata/engine.hpp"
+#include "strata/sequences.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -136,6 +138,60 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                      isa, std::string(sampler_name(film.sampler)).c_str(),
                      std::string(randomize_name(film.randomize)).c_str(), film.spp, film.width,
                      film.height, rays, draws.size(), draws.front().dimension);
+        std::abort();
+    }
+    // A band of rows of the same film as one array, interleaved and as planes, against the
+    // reference's tile of those rows (plane order (column, y, x, sample)).
+    const uint32_t first_row = in.next(film.height);
+    const uint32_t rows = 1 + in.next(film.height - first_row);
+    const uint64_t columns = reference.layout().columns.size();
+    const uint64_t band = uint64_t{rows} * film.width * spp * columns;
+    if (band <= max_values) {
+        std::vector<uint32_t> tile(band), interleaved(band), planes(band);
+        reference.fill_tile_fixed({0, first_row, film.width, rows}, tile);
+        const uint32_t threads = 1 + in.next(2);
+        vectorized.fill_interleaved_fixed(first_row, rows, interleaved, threads);
+        vectorized.fill_planes_fixed(first_row, rows, planes, threads);
+        const uint64_t plane = band / columns;
+        for (uint64_t c = 0; c < columns; ++c)
+            for (uint64_t k = 0; k < plane; ++k)
+                if (planes[c * plane + k] != tile[c * plane + k] ||
+                    interleaved[k * columns + c] != tile[c * plane + k]) {
+                    std::fprintf(stderr,
+                                 "rows mismatch: isa %s sampler %s spp %u film %ux%u rows %u+%u "
+                                 "column %llu value %llu\n",
+                                 isa, std::string(sampler_name(film.sampler)).c_str(), film.spp,
+                                 film.width, film.height, first_row, rows,
+                                 static_cast<unsigned long long>(c),
+                                 static_cast<unsigned long long>(k));
+                    std::abort();
+                }
+    }
+    // A radical inverse's batches at 32 and 64 bits: any table prime, fold and randomization,
+    // starts near 0 and near 2^32, any count up to a few vectors past 4096.
+    sequence_spec spec;
+    spec.kind = sequence_kind::radical_inverse;
+    spec.radical.base = prime(in.next(in.next(2) != 0 ? 64 : prime_count()));
+    spec.radical.fold = in.next(2) != 0 ? digit_fold::zaremba : digit_fold::none;
+    spec.radical.scramble = static_cast<digit_scramble>(in.next(3));
+    spec.radical.seed = in.next64();
+    const uint64_t first = in.next(2) != 0 ? in.next(60000) : (uint64_t{1} << 32) - in.next(5000);
+    const uint64_t count = 1 + in.next(5000);
+    std::vector<uint32_t> narrow(count), narrow_expected(count);
+    std::vector<uint64_t> wide(count), wide_expected(count);
+    fill_sequence_fixed32(spec, first, narrow, isa);
+    fill_sequence_fixed32(spec, first, narrow_expected, "scalar");
+    fill_sequence_fixed64(spec, first, wide, isa);
+    fill_sequence_fixed64(spec, first, wide_expected, "scalar");
+    if (narrow != narrow_expected || wide != wide_expected) {
+        std::fprintf(stderr,
+                     "sequence mismatch: isa %s base %u fold %d scramble %d seed %llu first %llu "
+                     "count %llu (%s)\n",
+                     isa, spec.radical.base, static_cast<int>(spec.radical.fold),
+                     static_cast<int>(spec.radical.scramble),
+                     static_cast<unsigned long long>(spec.radical.seed),
+                     static_cast<unsigned long long>(first), static_cast<unsigned long long>(count),
+                     narrow != narrow_expected ? "32 bits" : "64 bits");
         std::abort();
     }
     return 0;
