@@ -14,7 +14,9 @@
    scrambled (their defaults), d in {2, 8, 64, 1024}, n = 2^20 (2^16 at d = 1024): the target is
    >= 3x.  For scale, numpy's own np.empty((n, d)).fill(0.5): every fresh array's floor (its
    pages are faulted in and cleared by the kernel), which both libraries pay.  float32 against
-   float64 (strata.points, same points): the target is float32 no slower.
+   float64 (strata.points, same points): the target is float32 no slower.  And
+   strata.points(out=...) into one reused array: the same points without a fresh array's
+   page faults.
 3. Scrambled Halton.  strata.qmc.Halton(d).random(2^16) against scipy's, both scrambled, d = 2
    and 8: the target is >= 3x.
 
@@ -110,8 +112,9 @@ def main():
 
     print("\nSobol', scrambled, ms (best of runs):\n")
     print("| d | n | strata.qmc | scipy | scipy / strata | target | numpy fresh array | "
-          "strata / fresh array | points float32 | float64 | float32 no slower |")
-    print("|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|")
+          "strata / fresh array | points float32 | float64 | float32 no slower | "
+          "points(out=) reused, float64 | scipy / that |")
+    print("|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|")
     warnings.simplefilter("ignore")
     for d, n in [(2, 2**20), (8, 2**20), (64, 2**20), (1024, 2**16)]:
         ours = best_of(args.runs, lambda: strata.qmc.Sobol(d, seed=1).random(n))
@@ -121,11 +124,14 @@ def main():
                                                        seed=3, dtype=np.float32))
         f64 = best_of(args.runs, lambda: strata.points("sobol", n, dims=d, scramble="fast-owen",
                                                        seed=3, dtype=np.float64))
+        reused = np.empty((n, d))
+        into = best_of(args.runs, lambda: strata.points("sobol", n, dims=d, scramble="fast-owen",
+                                                        seed=3, out=reused))
         ratio = theirs / ours
         print(f"| {d} | 2^{n.bit_length() - 1} | {1e3 * ours:.1f} | {1e3 * theirs:.1f} | "
               f"{ratio:.2f}x | >= 3x: {yes(ratio, 3)} | {1e3 * fresh:.1f} | "
               f"{ours / fresh:.2f} | {1e3 * f32:.1f} | {1e3 * f64:.1f} | "
-              f"{'yes' if f32 <= f64 else 'no'} |")
+              f"{'yes' if f32 <= f64 else 'no'} | {1e3 * into:.1f} | {theirs / into:.1f}x |")
 
     print("\nHalton, scrambled, n = 2^16, ms:\n")
     print("| d | strata.qmc | scipy | scipy / strata | target |")

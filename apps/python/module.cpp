@@ -10,6 +10,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <oneapi/tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -161,9 +163,8 @@ void run_interruptibly(uint64_t values, bool caller_output, uint64_t inline_valu
 /// The array a call fills: a new one of `shape`, or `out` once its type, dtype (float32, or
 /// uint32 when `fixed`), shape (`axes` names its axes in the message), contiguity, alignment and
 /// writeability are checked.
-py::array output_array(const py::object& out, bool fixed, const std::vector<py::ssize_t>& shape,
-                       const std::string& axes) {
-    const py::dtype expected = fixed ? py::dtype::of<uint32_t>() : py::dtype::of<float>();
+py::array output_array(const py::object& out, const py::dtype& expected,
+                       const std::vector<py::ssize_t>& shape, const std::string& axes) {
     if (out.is_none()) return py::array(expected, shape);
     if (!py::isinstance<py::array>(out))
         throw py::type_error("out must be a numpy.ndarray or None");
@@ -303,7 +304,7 @@ class film {
             planes ? std::vector<py::ssize_t>{columns, count, f.width, layout.spp}
                    : std::vector<py::ssize_t>{count, f.width, layout.spp, columns};
         py::array target =
-            output_array(out, fixed, shape,
+            output_array(out, fixed ? py::dtype::of<uint32_t>() : py::dtype::of<float>(), shape,
                          planes ? "(columns, rows, width, spp)" : "(rows, width, spp, columns)");
         const size_t values = static_cast<size_t>(target.size());
         void* data = target.mutable_data();
@@ -349,7 +350,8 @@ class film {
                                   std::to_string(px.size()) + " and " + std::to_string(sx.size()));
         const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(size),
                                              static_cast<py::ssize_t>(px.size())};
-        py::array target = output_array(out, fixed, shape, "(size, rays)");
+        py::array target = output_array(
+            out, fixed ? py::dtype::of<uint32_t>() : py::dtype::of<float>(), shape, "(size, rays)");
         const std::vector<strata::draw_request> draws{{dimension, static_cast<uint32_t>(size)}};
         const size_t values = static_cast<size_t>(target.size());
         void* data = target.mutable_data();
@@ -405,8 +407,11 @@ class film {
 py::array points(const std::string& sequence, const py::object& count_object,
                  const py::object& start, const py::object& dims, const std::string& scramble,
                  const py::object& seed, const py::object& scramble_seed, const py::object& dtype,
-                 const py::object& total) {
+                 const py::object& total, const py::object& out_object,
+                 const py::object& threads_object) {
     constexpr const char* integer = "must be an integer";
+    const auto threads =
+        static_cast<int>(bounded_integer(threads_object, "threads", integer, 0, 1024));
     strata::apps::points_request r;
     r.sequence = sequence;
     r.count = bounded_integer(count_object, "count", integer, 1, uint64_t{1} << 40, "",
@@ -431,17 +436,21 @@ py::array points(const std::string& sequence, const py::object& count_object,
                               std::to_string(count) + " x " + std::to_string(r.dims));
     const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(count),
                                          static_cast<py::ssize_t>(r.dims)};
-    py::array out = single ? py::array(py::dtype::of<float>(), shape)
-                           : py::array(py::dtype::of<double>(), shape);
+    py::array out = output_array(out_object, d, shape, "(count, dims)");
     void* data = out.mutable_data();
     // Full Owen scrambling is the one scramble whose points the scalar reference computes.
     run_interruptibly(
-        count * r.dims, false, scramble == "owen" ? slow_values : fast_values,
+        count * r.dims, !out_object.is_none(), scramble == "owen" ? slow_values : fast_values,
         [&](std::stop_token stop) {
-            if (single)
-                strata::apps::fill_points(r, 0, count, static_cast<float*>(data), stop);
-            else
-                strata::apps::fill_points(r, 0, count, static_cast<double*>(data), stop);
+            auto fill = [&] {
+                if (single)
+                    strata::apps::fill_points(r, 0, count, static_cast<float*>(data), stop);
+                else
+                    strata::apps::fill_points(r, 0, count, static_cast<double*>(data), stop);
+            };
+            if (threads == 0) return fill();
+            tbb::task_arena arena(threads);
+            arena.execute(fill);
         });
     return out;
 }
@@ -751,7 +760,8 @@ TypeError
           py::arg("dims") = py::int_(1), py::arg("scramble") = "none",
           py::arg("seed") = py::int_(0), py::arg("scramble_seed") = py::none(),
           py::arg("dtype") = py::module_::import("numpy").attr("float64"),
-          py::arg("total") = py::int_(0),
+          py::arg("total") = py::int_(0), py::kw_only(), py::arg("out") = py::none(),
+          py::arg("threads") = py::int_(0),
           R"(Points start .. start + count - 1 of a sequence, shape (count, dims).
 
 The values of `strata points` (float32 bit-identical to its .npy).
@@ -781,11 +791,16 @@ dtype : numpy.float64 or numpy.float32
 total : int
     The Hammersley sets' size N (first coordinate i / N; 0: start + count), so a set drawn in
     pieces equals the set drawn whole; 0 for the other sequences.
+out : numpy.ndarray or None
+    An array of shape (count, dims) and the dtype, C-contiguous and writeable, filled in place:
+    reusing one spares a fresh array's page faults, which at 512 MB cost more than the points.
+threads : int
+    Worker threads in [0, 1024]; 0 uses every core.  The values never depend on it.
 
 Returns
 -------
 numpy.ndarray
-    Shape (count, dims).
+    Shape (count, dims): `out` when given.
 
 Raises
 ------

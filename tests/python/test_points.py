@@ -108,3 +108,24 @@ def test_many_dimensions_are_each_dimensions_own_column(dims, dtype):
         big = strata.points("halton", 5000, dims=dims if dims < 1024 else 40, dtype=dtype)
         rows = strata.points("halton", 1, start=4321, dims=big.shape[1], dtype=dtype)
         assert np.array_equal(big[4321], rows[0])
+
+
+def test_points_fill_out_in_place_on_any_thread_count():
+    expected = strata.points("halton", 1000, dims=5, scramble="digit-permutation", seed=4)
+    out = np.full((1000, 5), 7.0)
+    for threads in (1, 2, 0):
+        returned = strata.points("halton", 1000, dims=5, scramble="digit-permutation", seed=4,
+                                 out=out, threads=threads)
+        assert returned is out or np.shares_memory(returned, out)
+        assert np.array_equal(out, expected)
+    single = np.empty((1000, 5), dtype=np.float32)
+    strata.points("sobol", 1000, dims=5, dtype=np.float32, out=single)
+    assert np.array_equal(single, strata.points("sobol", 1000, dims=5, dtype=np.float32))
+    with pytest.raises(ValueError, match="out must have shape"):
+        strata.points("sobol", 1000, dims=4, out=out)
+    with pytest.raises(TypeError, match="out must have dtype"):
+        strata.points("sobol", 1000, dims=5, dtype=np.float32, out=out)
+    with pytest.raises(ValueError, match="out must be C-contiguous"):
+        strata.points("sobol", 1000, dims=5, out=np.empty((5, 1000)).T)
+    with pytest.raises(ValueError, match="threads must be in"):
+        strata.points("sobol", 10, threads=2000)

@@ -23,6 +23,9 @@ def points(
     scramble_seed: Optional[int] = None,
     dtype: npt.DTypeLike = np.float64,
     total: int = 0,
+    *,
+    out: Optional[npt.NDArray[Any]] = None,
+    threads: int = 0,
 ) -> npt.NDArray[Any]: ...
 
 class Film:
