@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <type_traits>
 
@@ -124,6 +125,43 @@ struct chunk_scratch {
     uint64_t block_size = 0;
 };
 
+/// The chunk scratch of the process, kept from call to call: fresh buffers (a few MiB for a
+/// 16-column block) were faulted in and cleared by the kernel on every call, a cost of the order
+/// of the points'.  A pool rather than thread_local storage, because callers come and go (the
+/// Python binding runs each call on a thread of its own).  It holds at most as many scratches
+/// as chunks ever ran at once.
+class scratch_lease {
+  public:
+    scratch_lease() {
+        const std::lock_guard lock(mutex());
+        auto& free = pool();
+        if (free.empty()) {
+            scratch_ = std::make_unique<chunk_scratch>();
+        } else {
+            scratch_ = std::move(free.back());
+            free.pop_back();
+        }
+    }
+    ~scratch_lease() {
+        const std::lock_guard lock(mutex());
+        pool().push_back(std::move(scratch_));
+    }
+    scratch_lease(const scratch_lease&) = delete;
+    scratch_lease& operator=(const scratch_lease&) = delete;
+    chunk_scratch& operator*() const { return *scratch_; }
+
+  private:
+    static std::mutex& mutex() {
+        static std::mutex m;
+        return m;
+    }
+    static std::vector<std::unique_ptr<chunk_scratch>>& pool() {
+        static std::vector<std::unique_ptr<chunk_scratch>> free;
+        return free;
+    }
+    std::unique_ptr<chunk_scratch> scratch_;
+};
+
 /// Columns are computed contiguously, block_columns at a time, and each block is then written
 /// row by row (block_columns consecutive values: one or two cache lines per row).  Writing each
 /// column straight into the (rows, dims) array instead strides by dims values per store, which
@@ -216,14 +254,12 @@ void fill(const points_request& request, uint64_t first, uint64_t rows, T* out,
     const uint64_t chunk_rows =
         std::clamp<uint64_t>((uint64_t{1} << 18) / dims, 64, uint64_t{1} << 15);
     const uint64_t chunks = (rows + chunk_rows - 1) / chunk_rows;
-    // Chunks in parallel (the output's pages are touched by the threads that fill them).  Each
-    // thread keeps its scratch (at most a few MiB) from call to call: fresh buffers were
-    // faulted in and cleared by the kernel on every call, a cost of the order of the points'.
+    // Chunks in parallel (the output's pages are touched by the threads that fill them).
     tbb::parallel_for(uint64_t{0}, chunks, [&](uint64_t c) {
-        thread_local chunk_scratch scratch;
         const uint64_t done = c * chunk_rows, n = std::min(chunk_rows, rows - done);
         if (stop.stop_requested()) return;
-        fill_chunk(plan, first + done, n, out + done * dims, scratch, stop);
+        const scratch_lease scratch;
+        fill_chunk(plan, first + done, n, out + done * dims, *scratch, stop);
     });
 }
 
