@@ -203,9 +203,11 @@ void fill_column(const coordinate_plan& plan, uint64_t j, uint64_t row0, uint64_
     if (batch && (sobol || (!single && plan.binary))) {
         if constexpr (single)
             to_unit_floats(fractions, std::span(column, n)); // the library's vector conversion
-        else
+        else // u / 2^32 exactly; through a signed conversion, which SSE2 has for vectors
             for (uint64_t r = 0; r < n; ++r)
-                column[r] = fractions[r] * 0x1p-32;
+                column[r] = (static_cast<double>(static_cast<int32_t>(fractions[r] ^ 0x80000000u)) +
+                             0x1p31) *
+                            0x1p-32;
         return;
     }
     for (uint64_t r = 0; r < n; ++r) {
