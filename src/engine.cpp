@@ -370,30 +370,48 @@ constexpr uint64_t planes_budget = uint64_t{1} << 17;
 // array: 2^14 values (64 KiB) keep that buffer in L1/L2 between the two passes.
 constexpr uint64_t interleave_budget = uint64_t{1} << 14;
 
-/// Rows of a film in (column, row, x, sample) order: every segment's planes are filled where
-/// they belong in `out`, whose planes are rows * width * spp values apart.
-template <class T, class Fill>
-void fill_planes_of(const film_config& film, const sample_layout& layout, uint32_t first_row,
-                    uint32_t rows, std::span<T> out, uint32_t threads, const std::stop_token& stop,
-                    Fill fill) {
-    const uint64_t needed = checked_rows(film, layout, first_row, rows, out.size());
-    const row_segments walk(film, layout, rows, planes_budget);
-    const uint64_t plane_size = uint64_t{rows} * walk.width * walk.spp;
+/// The whole-array walk both layouts share: the checks, then each row segment of rows
+/// [first_row, first_row + rows) handed to `segment(rect, samples, offset, state)` on a worker,
+/// with that worker's `State` (a buffer, or nothing) and the segment's (row, x, first sample)
+/// offset in a (rows, width, spp) plane.
+template <class State, class Segment>
+void for_each_segment(const film_config& film, const sample_layout& layout, uint32_t first_row,
+                      uint32_t rows, uint64_t out_size, uint64_t budget, uint32_t threads,
+                      const std::stop_token& stop, Segment segment) {
+    const uint64_t needed = checked_rows(film, layout, first_row, rows, out_size);
+    const row_segments walk(film, layout, rows, budget);
+    tbb::enumerable_thread_specific<State> states;
     stop_check check(stop);
     auto body = [&](const tbb::blocked_range<uint64_t>& range) {
+        State& state = states.local();
         for (uint64_t item = range.begin(); item != range.end(); ++item) {
             if (check.stopped()) return;
             tile_rect rect;
             dispatch::sample_range samples;
             uint64_t offset;
             walk.locate(item, first_row, rect, samples, offset);
-            // One row segment with all its samples, or one pixel's chunk of them: either way
-            // the tile's (x, sample) order is the plane's, so it lands in place.
-            fill(rect, samples, out.data() + offset, plane_size);
+            segment(rect, samples, offset, state);
         }
     };
     run_items(walk.items, threads, needed, body);
     check.finish();
+}
+
+/// Rows of a film in (column, row, x, sample) order: every segment's planes are filled where
+/// they belong in `out`, whose planes are rows * width * spp values apart.
+template <class T, class Fill>
+void fill_planes_of(const film_config& film, const sample_layout& layout, uint32_t first_row,
+                    uint32_t rows, std::span<T> out, uint32_t threads, const std::stop_token& stop,
+                    Fill fill) {
+    const uint64_t plane_size = uint64_t{rows} * film.width * layout.spp;
+    struct no_state {};
+    for_each_segment<no_state>(
+        film, layout, first_row, rows, out.size(), planes_budget, threads, stop,
+        [&](const tile_rect& rect, dispatch::sample_range samples, uint64_t offset, no_state&) {
+            // One row segment with all its samples, or one pixel's chunk of them: either way
+            // the tile's (x, sample) order is the plane's, so it lands in place.
+            fill(rect, samples, out.data() + offset, plane_size);
+        });
 }
 
 /// Rows of a film in (row, x, sample, column) order: each segment is filled into one worker's
@@ -403,31 +421,19 @@ void interleave(const film_config& film, const sample_layout& layout,
                 const dispatch::implementation& isa, uint32_t first_row, uint32_t rows,
                 std::span<T> out, uint32_t threads, const std::stop_token& stop, Fill fill) {
     static_assert(sizeof(T) == sizeof(uint32_t));
-    const uint64_t needed = checked_rows(film, layout, first_row, rows, out.size());
-    const row_segments walk(film, layout, rows, interleave_budget);
-    const auto columns = static_cast<uint32_t>(walk.columns);
-    tbb::enumerable_thread_specific<std::vector<T>> planes;
-    stop_check check(stop);
-    auto body = [&](const tbb::blocked_range<uint64_t>& range) {
-        std::vector<T>& buffer = planes.local();
-        for (uint64_t item = range.begin(); item != range.end(); ++item) {
-            if (check.stopped()) return;
-            tile_rect rect;
-            dispatch::sample_range samples;
-            uint64_t offset;
-            walk.locate(item, first_row, rect, samples, offset);
+    const auto columns = static_cast<uint32_t>(layout.columns.size());
+    for_each_segment<std::vector<T>>(
+        film, layout, first_row, rows, out.size(), interleave_budget, threads, stop,
+        [&](const tile_rect& rect, dispatch::sample_range samples, uint64_t offset,
+            std::vector<T>& buffer) {
             const uint64_t plane = uint64_t{rect.width} * samples.count;
             buffer.resize(plane * columns);
             fill(rect, samples, buffer.data(), plane);
-            const auto* from = reinterpret_cast<const uint32_t*>(buffer.data());
-            auto* to = reinterpret_cast<uint32_t*>(out.data() + offset * columns);
             // Whole pixels of one row segment, or one pixel's chunk of samples: either way the
             // segment's values are one contiguous run of the array.
-            isa.interleave(from, plane, columns, plane, to);
-        }
-    };
-    run_items(walk.items, threads, needed, body);
-    check.finish();
+            isa.interleave(reinterpret_cast<const uint32_t*>(buffer.data()), plane, columns, plane,
+                           reinterpret_cast<uint32_t*>(out.data() + offset * columns));
+        });
 }
 
 } // namespace
