@@ -27,8 +27,10 @@ struct column_shape {
     uint32_t two_d;        ///< 1 for components of 2D dimensions.
     uint32_t column_index; ///< Its position: the layout's index, or a draw's dimension + component.
     uint32_t path;         ///< 1 for a path draw (a dimension past the camera's; never a film's).
-    /// Blue-noise films: where the column's dimension reads the table (blue_noise_placement).
-    uint32_t blue_noise_placement;
+    /// Blue-noise films: where the column's dimension reads the table, its blue_noise_placement
+    /// (oy, ox) as oy << 7 | ox, the offset in the kernels' table of doubled 128-entry rows
+    /// (kernels/common/body_support.hpp).
+    uint32_t blue_noise_offset;
 };
 
 /// What every kernel body may read of the film (its family's film data starts with it).
@@ -36,10 +38,16 @@ struct film_shape {
     uint32_t spp;    ///< The film's samples per pixel.
     uint32_t width;  ///< The film's width in pixels.
     uint32_t height; ///< The film's height in pixels.
-    /// Blue-noise films: the table's keys and ranks (64 x 64 entries each); null otherwise.
-    const uint32_t* blue_noise_keys;
-    const uint32_t* blue_noise_ranks; ///< See blue_noise_keys.
+    /// Blue-noise films: the table's 64 rows, each twice in a row of 128 entries (see
+    /// blue_noise_offset), each entry its key then its rank (one read for both:
+    /// lookup_pairs_near); null otherwise.
+    const uint32_t* blue_noise_pairs;
 };
+
+/// Zero entries every kernel table holds past its end (kernel_builder::store), so that a
+/// windowed read of one vector of entries, or of pairs, from any index inside stays in bounds
+/// (lookup_near, lookup_pairs_near in kernels/*/primitives.hpp).
+inline constexpr uint32_t table_padding = 32;
 
 /// The per-film plan of the tile walks.  `film` and `columns` point to the data of the film's
 /// family (kernels/samplers/<family>/plan.hpp): one film struct, column_count column structs.

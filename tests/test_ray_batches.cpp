@@ -112,6 +112,36 @@ TEST_P(RayBatches, EqualTheReferenceForEverySamplerAndMode) {
         }
 }
 
+TEST_P(RayBatches, CoherentQueuesEqualTheReference) {
+    // Pixels in scanline order, as a wavefront's first depths hold them: the walks read
+    // pixel-indexed tables (blue-noise keys and ranks, zsobol's top digits) as one window when a
+    // vector's entries are neighbours, and gather otherwise.  Queues starting at pixel 0 and 5,
+    // and one with every seventh pixel gone; a film wider than the 64-pixel blue-noise tile and
+    // not a multiple of 16 wide, so windows cross the tile's wrap and rows end mid-vector.
+    const std::vector<draw_request> draws = {{0, 2}, {4, 1}, {7, 2}, {100, 2}};
+    for (const film_config& variant : test::every_sampler_mode_and_tables()) {
+        film_config f = test::film_of(variant.sampler, 16, 150, 40);
+        f.randomize = variant.randomize;
+        f.blue_noise = variant.blue_noise;
+        f.seed = 31;
+        const engine e(f, {}, GetParam());
+        for (uint32_t queue = 0; queue < 3; ++queue) {
+            batch b;
+            for (uint32_t p = queue == 1 ? 5 : 0; p < 150 * 40; ++p) {
+                if (queue == 2 && p % 7 == 3) continue;
+                b.pixels.push_back(p);
+                b.samples.push_back(queue == 0 ? 3 : (p * 5) % 16);
+            }
+            const std::vector<uint32_t> expected = reference_planes(e, b, draws);
+            std::vector<uint32_t> got(expected.size(), 0xDEADBEEFu);
+            e.draw_fixed(b.pixels, b.samples, draws, got);
+            ASSERT_EQ(got, expected) << GetParam() << " " << sampler_name(f.sampler) << " "
+                                     << randomize_name(f.randomize)
+                                     << (f.blue_noise ? " blue-noise" : "") << " queue " << queue;
+        }
+    }
+}
+
 TEST_P(RayBatches, SplitFlatIndicesOfWideFilmsExactly) {
     // The walk splits y * width + x by one multiply-shift division: films wider than 2^16 and of
     // odd widths, pixels at the ends of rows and at the last one.

@@ -28,6 +28,49 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t size, vec index, avx2_t
     return _mm256_i32gather_epi32(reinterpret_cast<const int*>(table), index, 4);
 }
 
+/// Lane i's index less lane 0's, and whether every lane's lies in [0, 8) (lookup_near's window).
+STRATA_INLINE bool window_offsets(vec index, vec& offset, avx2_tag) {
+    offset = index - vec(static_cast<uint32_t>(_mm256_cvtsi256_si32(index)));
+    const __m256i inside =
+        _mm256_cmpeq_epi32(_mm256_min_epu32(offset, _mm256_set1_epi32(7)), offset);
+    return _mm256_movemask_ps(_mm256_castsi256_ps(inside)) == 0xff;
+}
+
+STRATA_INLINE vec lookup_near(const uint32_t* table, uint32_t size, vec index, avx2_tag) {
+    vec offset;
+    if (size > 8 && window_offsets(index, offset, avx2_tag{}))
+        return _mm256_permutevar8x32_epi32(
+            vec::load_unaligned(table + static_cast<uint32_t>(_mm256_cvtsi256_si32(index))),
+            offset);
+    return lookup(table, size, index, avx2_tag{});
+}
+
+/// Eight (first, second) pairs, as two vectors of four each, into the firsts and the seconds.
+STRATA_INLINE void split_pairs(__m256i low, __m256i high, vec& first, vec& second) {
+    const __m256i order = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7);
+    const __m256i a = _mm256_permutevar8x32_epi32(low, order),
+                  b = _mm256_permutevar8x32_epi32(high, order);
+    first = _mm256_permute2x128_si256(a, b, 0x20);
+    second = _mm256_permute2x128_si256(a, b, 0x31);
+}
+
+/// One window of eight pairs (two loads), or two gathers of 64-bit pairs.
+STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second,
+                                     avx2_tag) {
+    vec offset;
+    if (window_offsets(index, offset, avx2_tag{})) {
+        const uint32_t* from = pairs + 2 * static_cast<uint32_t>(_mm256_cvtsi256_si32(index));
+        vec a, b;
+        split_pairs(vec::load_unaligned(from), vec::load_unaligned(from + 8), a, b);
+        first = _mm256_permutevar8x32_epi32(a, offset);
+        second = _mm256_permutevar8x32_epi32(b, offset);
+        return;
+    }
+    const auto* wide = reinterpret_cast<const long long*>(pairs);
+    split_pairs(_mm256_i32gather_epi64(wide, _mm256_castsi256_si128(index), 8),
+                _mm256_i32gather_epi64(wide, _mm256_extracti128_si256(index, 1), 8), first, second);
+}
+
 /// 16 entries: a vpermd of each half (index bits 0-2), the half chosen by bit 3 (shifted into the
 /// sign bit that blendv reads), so no gather.
 STRATA_INLINE vec lookup16(const uint32_t* table, vec index, avx2_tag) {

@@ -30,10 +30,27 @@ namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
 /// The pixels of a vector's lanes: their key, absorb(absorb(seed key, x), y), and film
-/// coordinates (the Sobol' samplers place samples by coordinates).
+/// coordinates (the Sobol' samplers place samples by coordinates); for bodies that read a
+/// blue-noise table, their entry in it before a dimension's offset (blue_noise_base).
 struct pixel_lanes {
     vec key, x, y;
+    vec blue_noise_base = vec(0u);
 };
+
+/// The kernels' blue-noise table has rows of 128 entries, row r holding the table's row r
+/// twice, so that a pixel's entry is one add and one mask away from its base for any column's
+/// offset (column_shape::blue_noise_offset): ((y mod 64) << 7 | (x mod 64)) + offset, masked to
+/// 13 bits, is row (y + oy) mod 64 and column (x mod 64) + ox < 128 of the doubled rows.  The 16
+/// pixels of a coherent vector (x a multiple of 16 up to x + 15) then read 16 neighbouring
+/// entries, which lookup_pairs_near reads as one window, wrap or not.
+inline constexpr uint32_t blue_noise_row = 2 * blue_noise_tile;
+inline constexpr uint32_t blue_noise_mask = blue_noise_tile * blue_noise_row - 1;
+static_assert(blue_noise_tile == 64, "offsets hold 6-bit coordinates");
+
+/// A pixel's blue-noise base: (y mod 64) << 7 | (x mod 64).
+STRATA_INLINE vec blue_noise_base_of(vec x, vec y) {
+    return ((y & vec(blue_noise_tile - 1)) << 7) | (x & vec(blue_noise_tile - 1));
+}
 
 /// The ray walk's pixels, for path forms: also absorb(key, Body::ray_key_purpose), once per ray,
 /// where a body keys every path draw of a ray by the same purpose (0 elsewhere).
@@ -130,19 +147,16 @@ struct dimension_lanes {
     vec key, rank;
 };
 
-/// The film's blue-noise table entry each lane's pixel reads for column `col` (placed at its
-/// blue_noise_placement), or the pixel key absorbing the dimension (rank 0) without tables.
-/// Lanes past a tile's last pixel hold any coordinates: the entry is masked into the tile.
+/// The film's blue-noise table entry each lane's pixel reads for column `col` (at its
+/// blue_noise_offset), or the pixel key absorbing the dimension (rank 0) without tables.
 STRATA_INLINE dimension_lanes dimension_randomization(const film_shape& film,
                                                       const column_shape& col,
                                                       const pixel_lanes& pixel) {
-    if (film.blue_noise_keys == nullptr) return {absorb(pixel.key, col.dimension_id), vec(0u)};
-    constexpr uint32_t side = blue_noise_tile, mask = side - 1;
-    static_assert(side == 64, "placements hold 6-bit offsets");
-    const vec entry = (((pixel.y + vec(col.blue_noise_placement >> 6)) & vec(mask)) << 6) |
-                      ((pixel.x + vec(col.blue_noise_placement)) & vec(mask));
-    return {lookup(film.blue_noise_keys, side * side, entry, tag{}),
-            lookup(film.blue_noise_ranks, side * side, entry, tag{})};
+    if (film.blue_noise_pairs == nullptr) return {absorb(pixel.key, col.dimension_id), vec(0u)};
+    const vec entry = (pixel.blue_noise_base + vec(col.blue_noise_offset)) & vec(blue_noise_mask);
+    dimension_lanes d;
+    lookup_pairs_near(film.blue_noise_pairs, entry, d.key, d.rank, tag{});
+    return d;
 }
 
 /// Which of its dimension's samples a lane's value is: s, or s n + k for element k of an array

@@ -49,6 +49,28 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t, vec index, generic_tag
     return vec::load_aligned(out);
 }
 
+/// table[index] per lane, for tables read at the entries of neighbouring pixels: the lanes of a
+/// coherent ray queue or of a film row often index within one vector's width of lane 0's entry,
+/// and ISAs with in-register permutations then read that window instead of gathering (their
+/// overloads).  Tables hold kernels::table_padding entries past their end.
+STRATA_INLINE vec lookup_near(const uint32_t* table, uint32_t size, vec index, generic_tag) {
+    return lookup(table, size, index, generic_tag{});
+}
+
+/// pairs[2 index] and pairs[2 index + 1] per lane: two tables read at the same indices, stored
+/// interleaved so that one read fetches both (lookup_near's windows apply).
+STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second,
+                                     generic_tag) {
+    alignas(64) uint32_t idx[lanes], a[lanes], b[lanes];
+    index.store_aligned(idx);
+    for (int i = 0; i < lanes; ++i) {
+        a[i] = pairs[2 * idx[i]];
+        b[i] = pairs[2 * idx[i] + 1];
+    }
+    first = vec::load_aligned(a);
+    second = vec::load_aligned(b);
+}
+
 /// table[index & 15] per lane, for a table of 16 entries: only the low 4 bits of an index count.
 STRATA_INLINE vec lookup16(const uint32_t* table, vec index, generic_tag) {
     return lookup(table, 16, index & vec(15u), generic_tag{});

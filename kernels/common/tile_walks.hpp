@@ -13,6 +13,31 @@
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
+/// Whether a body reads the pixel key (pixel_lanes::key); the Sobol' samplers place samples by
+/// coordinates only and say so (`static constexpr bool reads_pixel_key = false`), which spares
+/// the walks two hashes per pixel (the ray walk: per ray).
+template <class Body>
+constexpr bool reads_pixel_key = [] {
+    if constexpr (requires { Body::reads_pixel_key; }) return Body::reads_pixel_key;
+    return true;
+}();
+
+/// Whether a body reads the film's blue-noise table (pixel_lanes::blue_noise_base): bodies say so
+/// (`static constexpr bool reads_blue_noise`) for their tables' policies.
+template <class Body>
+constexpr bool reads_blue_noise = [] {
+    if constexpr (requires { Body::reads_blue_noise; }) return Body::reads_blue_noise;
+    return false;
+}();
+
+/// The pixels (x, y) of a vector's lanes, with what Body reads of them.
+template <class Body>
+STRATA_INLINE pixel_lanes pixel_lanes_of(vec seed, vec x, vec y) {
+    pixel_lanes p{reads_pixel_key<Body> ? absorb(absorb(seed, x), y) : vec(0u), x, y};
+    if constexpr (reads_blue_noise<Body>) p.blue_noise_base = blue_noise_base_of(x, y);
+    return p;
+}
+
 /// Any spp or sample range: walk the tile's (pixel, sample) pairs `lanes` at a time in output
 /// order, with keys per lane.  Pixel coordinates and sample positions advance by constant steps
 /// with one conditional wrap each, so no lane needs a division.  A lane's sample index is its
@@ -42,7 +67,7 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     for (uint64_t first = 0; first < total; first += lanes) {
         const auto count = static_cast<uint32_t>(
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
-        const pixel_lanes pixel{absorb(absorb(seed, x0 + px), y0 + py), x0 + px, y0 + py};
+        const pixel_lanes pixel = pixel_lanes_of<Body>(seed, x0 + px, y0 + py);
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data col = columns[c];
             typename Body::pixel_keys k;
@@ -63,15 +88,6 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
         py = xsimd::select(wrap, py + vec(1u), py);
     }
 }
-
-/// Whether a body reads the pixel key (pixel_lanes::key); the Sobol' samplers place samples by
-/// coordinates only and say so (`static constexpr bool reads_pixel_key = false`), which spares
-/// the walks two hashes per pixel (the ray walk: per ray).
-template <class Body>
-constexpr bool reads_pixel_key = [] {
-    if constexpr (requires { Body::reads_pixel_key; }) return Body::reads_pixel_key;
-    return true;
-}();
 
 /// Whether a body computes both components of a 2D dimension at once.
 template <class Body>
@@ -138,7 +154,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
         const uint32_t used_batches = (count + lanes - 1) / lanes;
         for (uint32_t b = 0; b < used_batches; ++b) { // lanes past the tile: never stored
             const vec px = x0 + local_x, py = y0 + local_y;
-            pixel[b] = {reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u), px, py};
+            pixel[b] = pixel_lanes_of<Body>(seed, px, py);
             local_x += vec(step_x);
             local_y += vec(step_y);
             const mask wrap = local_x >= width_v;
@@ -292,11 +308,11 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             }
             const vec py = single_column ? flat : divide(flat, width);
             const vec px = flat - py * width_v;
-            const vec key = reads_pixel_key<Body> ? absorb(absorb(seed, px), py) : vec(0u);
+            const pixel_lanes lanes_pixel = pixel_lanes_of<Body>(seed, px, py);
             vec purpose_key(0u);
             if constexpr (has_path_form<Body> && requires { Body::ray_key_purpose; })
-                purpose_key = absorb(key, Body::ray_key_purpose);
-            pixel[b] = {{key, px, py}, purpose_key};
+                purpose_key = absorb(lanes_pixel.key, Body::ray_key_purpose);
+            pixel[b] = {lanes_pixel, purpose_key};
         }
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data cx = columns[c];

@@ -5,9 +5,14 @@ namespace strata::samplers {
 
 namespace {
 
-constexpr size_t min_table_entries = 16; // the widest vector: 16 lanes
 /// The builder's own table keys sit above every family's.
 constexpr uint64_t builder_keys = uint64_t{0xffff} << 40;
+
+/// A placement as the kernels' table offset (kernels::column_shape::blue_noise_offset).
+constexpr uint32_t blue_noise_offset(uint32_t placement) {
+    constexpr uint32_t mask = blue_noise_tile - 1;
+    return ((placement >> 6) & mask) << 7 | (placement & mask);
+}
 
 } // namespace
 
@@ -21,8 +26,9 @@ bool kernel_builder::room_for(uint64_t entries) {
 }
 
 const uint32_t* kernel_builder::store(std::vector<uint32_t> table) {
-    // Kernels may load a whole vector of a short table (see lookup in kernels/*/primitives.hpp).
-    if (table.size() < min_table_entries) table.resize(min_table_entries, 0);
+    // Kernels may load a whole vector of a short table (lookup in kernels/*/primitives.hpp), or
+    // a vector of entries or pairs from any index (lookup_near, lookup_pairs_near).
+    table.resize(table.size() + kernels::table_padding, 0);
     tables_.push_back(std::move(table));
     return tables_.back().data();
 }
@@ -42,12 +48,29 @@ kernels::column_shape kernel_builder::shape_of(uint32_t index) const {
             is_two_d(col) ? 1u : 0u,
             position,
             path ? 1u : 0u,
-            blue_noise_placement(film_.seed_key, col.dimension_id)};
+            blue_noise_offset(blue_noise_placement(film_.seed_key, col.dimension_id))};
+}
+
+kernels::film_shape kernel_builder::film_shape() {
+    if (film_.blue_noise != nullptr && blue_noise_pairs_ == nullptr) {
+        // Row r twice over 128 entries, (key, rank) pairs (kernels::film_shape::blue_noise_pairs).
+        std::vector<uint32_t> pairs(4 * blue_noise_entries);
+        for (uint32_t r = 0; r < blue_noise_tile; ++r)
+            for (uint32_t c = 0; c < 2 * blue_noise_tile; ++c) {
+                const uint32_t from = r * blue_noise_tile + c % blue_noise_tile;
+                const uint32_t to = r * 2 * blue_noise_tile + c;
+                pairs[2 * to] = film_.blue_noise->keys[from];
+                pairs[2 * to + 1] = film_.blue_noise->ranks[from];
+            }
+        blue_noise_pairs_ = store(std::move(pairs));
+    }
+    return {film_.layout.spp, film_.film.width, film_.film.height, blue_noise_pairs_};
 }
 
 void kernel_builder::release() {
     tables_.clear();
     shared_.clear();
+    blue_noise_pairs_ = nullptr;
     data_.reset();
     plan_.film = nullptr;
     plan_.columns = nullptr;

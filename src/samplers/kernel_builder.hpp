@@ -39,7 +39,7 @@ class kernel_builder {
 
     /// Reserve `entries` table entries; false (and the film runs the reference) past the bound.
     bool room_for(uint64_t entries);
-    /// Keep a table for the film's lifetime (padded to a whole vector of the widest ISA).
+    /// Keep a table for the film's lifetime (followed by kernels::table_padding zero entries).
     const uint32_t* store(std::vector<uint32_t> table);
     /// The table under `key`, built once per film by fill(index) for index < size; nullptr when
     /// there is no room.  Keys are the family's own (one film has one family).
@@ -62,12 +62,9 @@ class kernel_builder {
     const std::vector<placed_column>& columns() const noexcept { return columns_; }
     /// The shape of column `index` of columns() (what every body reads of a column).
     kernels::column_shape shape_of(uint32_t index) const;
-    /// What every body reads of the film.
-    kernels::film_shape film_shape() const noexcept {
-        return {film_.layout.spp, film_.film.width, film_.film.height,
-                film_.blue_noise ? film_.blue_noise->keys : nullptr,
-                film_.blue_noise ? film_.blue_noise->ranks : nullptr};
-    }
+    /// What every body reads of the film (a blue-noise film's table is stored as pairs on the
+    /// first call).
+    kernels::film_shape film_shape();
 
     /// Publish the family's kernel data: its film constants and one entry per column, in the
     /// order of columns().  The kernel plan points into them for the builder's lifetime.
@@ -102,6 +99,7 @@ class kernel_builder {
     kernels::kernel_plan plan_{};
     std::string reason_;
     uint64_t table_entries_ = 0;
+    const uint32_t* blue_noise_pairs_ = nullptr;
 };
 
 } // namespace strata::samplers

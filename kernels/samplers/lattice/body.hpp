@@ -19,6 +19,8 @@ struct lattice_body {
     using pixel_keys = key_slots<slot_count>;
     static constexpr bool randomized = Policy::randomized;
     static constexpr bool tables = Policy::blue_noise_tables;
+    static constexpr bool reads_blue_noise = tables;
+    static constexpr bool reads_pixel_key = randomized && !tables; ///< Tables key instead.
 
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {

@@ -32,6 +32,8 @@ struct pmj_body {
     static constexpr bool randomized = Policy::randomized;
     static constexpr bool bn_sets = Policy::bn_sets;
     static constexpr bool tables = Policy::blue_noise_tables;
+    static constexpr bool reads_blue_noise = tables;
+    static constexpr bool reads_pixel_key = randomized && !tables; ///< Tables key instead.
 
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {

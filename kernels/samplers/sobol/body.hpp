@@ -20,6 +20,7 @@ struct sobol_body {
     /// The pixel's two entries, XORed; blue-noise films: the scramble seed and the rank.
     enum slot : int { pixel_part = 0, seed = 0, rank = 1 };
     static constexpr bool tables = Policy::blue_noise_tables;
+    static constexpr bool reads_blue_noise = tables;
     using pixel_keys = key_slots<tables ? 2 : 1>;
     static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr sobol_randomizer R = Policy::randomizer;
