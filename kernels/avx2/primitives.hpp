@@ -81,5 +81,14 @@ STRATA_INLINE vec lookup16(const uint32_t* table, vec index, avx2_tag) {
         _mm256_blendv_ps(_mm256_castsi256_ps(low), _mm256_castsi256_ps(high), upper));
 }
 
+/// 32 entries: the 16-entry lookups of each half, the half chosen by bit 4 of the index.
+STRATA_INLINE vec lookup32(const uint32_t* table, vec index, avx2_tag) {
+    const __m256i low = lookup16(table, index, avx2_tag{}),
+                  high = lookup16(table + 16, index, avx2_tag{});
+    const __m256 upper = _mm256_castsi256_ps(_mm256_slli_epi32(index, 27));
+    return _mm256_castps_si256(
+        _mm256_blendv_ps(_mm256_castsi256_ps(low), _mm256_castsi256_ps(high), upper));
+}
+
 } // namespace
 } // namespace strata::kernels::STRATA_KERNEL_NS

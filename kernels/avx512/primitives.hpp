@@ -71,6 +71,12 @@ STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& firs
     second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
 }
 
+/// vpermi2d reads the low 5 bits of each index across two registers: one instruction.
+STRATA_INLINE vec lookup32(const uint32_t* table, vec index, avx512_tag) {
+    return _mm512_permutex2var_epi32(vec::load_unaligned(table), index,
+                                     vec::load_unaligned(table + 16));
+}
+
 /// vpermd reads the low 4 bits of each index: one instruction.
 STRATA_INLINE vec lookup16(const uint32_t* table, vec index, avx512_tag) {
     return _mm512_permutexvar_epi32(index, vec::load_unaligned(table));

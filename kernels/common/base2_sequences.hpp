@@ -9,15 +9,10 @@ namespace {
 
 /// Sobol' second dimension.  Column k has bit 31 - j set iff binomial(k, j) is odd iff j is a
 /// submask of k (Lucas), so the bit-reversed result is the superset-XOR (zeta) transform of the
-/// index: five shift/mask/xor stages and one bit reversal replace the 32-step column loop.
+/// index (superset_xor in kernels/*/primitives.hpp) and one bit reversal: a few stages instead of
+/// the 32-step column loop.
 STRATA_INLINE vec superset_xor(vec index) {
-    vec z = index;
-    z ^= (z >> 1) & vec(0x55555555u);
-    z ^= (z >> 2) & vec(0x33333333u);
-    z ^= (z >> 4) & vec(0x0f0f0f0fu);
-    z ^= (z >> 8) & vec(0x00ff00ffu);
-    z ^= (z >> 16) & vec(0x0000ffffu);
-    return z;
+    return superset_xor(index, tag{});
 }
 
 STRATA_INLINE vec sobol2(vec index) {

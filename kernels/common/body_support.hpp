@@ -13,6 +13,9 @@
 //   path_value(film, column, ray, s), path_pair
 //                                   the ray walk's path form: path draws straight from the ray
 //                                   (see has_path_form in tile_walks.hpp)
+//   path_block(film, cx, cy, pair, rays, samples, used, emit)
+//                                   the same for a whole block of ray vectors at once
+//                                   (has_path_block)
 //   rows(film, column), row_key, finish_key, finish(point, key)
 //                                   a column whose pixel values are one run of a table row,
 //                                   finished by one key (the walk then loads instead of computing)
@@ -57,6 +60,11 @@ STRATA_INLINE vec blue_noise_base_of(vec x, vec y) {
 struct ray_lanes : pixel_lanes {
     vec purpose_key;
 };
+
+/// Rays per block of the ray walk, and vectors per block: each column runs over a block's
+/// vectors before the next column.
+inline constexpr uint32_t ray_block = 256;
+inline constexpr int ray_block_vectors = static_cast<int>(ray_block) / lanes;
 
 /// What a body derives per (pixel, column): `count` keys, which the body names (an enum of its
 /// own), derived once per pixel and read by every sample.

@@ -24,6 +24,23 @@ STRATA_INLINE vec absorb(vec key, uint32_t word) {
     return mix32(key ^ vec(word * 0x9e3779b9u + 0x7f4a7c15u));
 }
 
+/// absorb(key, word) of words below 16: where a 16-entry lookup is one instruction, the word's
+/// term word * 0x9e3779b9 + 0x7f4a7c15 is read from a table instead of computed.
+struct small_word_terms {
+    alignas(64) uint32_t terms[16] = {};
+    constexpr small_word_terms() {
+        for (uint32_t w = 0; w < 16; ++w)
+            terms[w] = w * 0x9e3779b9u + 0x7f4a7c15u;
+    }
+};
+constexpr small_word_terms small_words{};
+
+STRATA_INLINE vec absorb_small(vec key, vec word) {
+    if constexpr (register_table_entries(tag{}) >= 16)
+        return mix32(key ^ lookup16(small_words.terms, word, tag{}));
+    return absorb(key, word);
+}
+
 /// The round keys of one hash permutation, derived once from its key (reference: permute).
 struct permutation_keys {
     vec k0, odd1, k2, k1s, odd0;

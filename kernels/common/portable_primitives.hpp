@@ -49,6 +49,23 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t, vec index, generic_tag
     return vec::load_aligned(out);
 }
 
+/// table[index & 31] per lane, for a table of 32 entries.
+STRATA_INLINE vec lookup32(const uint32_t* table, vec index, generic_tag) {
+    return lookup(table, 32, index & vec(31u), generic_tag{});
+}
+
+/// The superset-XOR (zeta) transform of every lane: bit i of the result is the XOR of the bits
+/// j whose positions are supersets of i's (j & i == i), in five shift/mask/XOR stages.
+STRATA_INLINE vec superset_xor(vec index, generic_tag) {
+    vec z = index;
+    z ^= (z >> 1) & vec(0x55555555u);
+    z ^= (z >> 2) & vec(0x33333333u);
+    z ^= (z >> 4) & vec(0x0f0f0f0fu);
+    z ^= (z >> 8) & vec(0x00ff00ffu);
+    z ^= (z >> 16) & vec(0x0000ffffu);
+    return z;
+}
+
 /// table[index] per lane, for tables read at the entries of neighbouring pixels: the lanes of a
 /// coherent ray queue or of a film row often index within one vector's width of lane 0's entry,
 /// and ISAs with in-register permutations then read that window instead of gathering (their

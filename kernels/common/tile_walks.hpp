@@ -266,6 +266,16 @@ constexpr bool has_path_form = requires(const Body& b, const typename Body::film
     b.path_value(f, c, p, s);
 };
 
+/// Whether a body has a block path form: the values of a path draw (or 2D pair) for a whole
+/// block of ray vectors, handed to emit(b, x, y) vector by vector, for bodies whose values are
+/// chains of dependent steps, which they take over the block's vectors in turn.
+template <class Body>
+constexpr bool has_path_block = requires(const Body& b, const typename Body::film& f,
+                                         const typename Body::column& c, const ray_lanes* p,
+                                         const vec* s) {
+    b.path_block(f, c, c, false, p, s, 0u, [](uint32_t, vec, vec) {});
+};
+
 /// A list of rays, in blocks of 256: first each vector's pixels (the flat indices split by one
 /// exact division), pixel keys and samples, lanes rays per vector; then one column (or 2D pair)
 /// after the other over the block's vectors, each lane deriving its keys and its value by the
@@ -283,7 +293,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
     const bool single_column = rays.width.base == 1; // no divisor exists for 1
     const radix_lanes width(rays.width);
     const vec width_v(rays.width.base), seed(plan.seed_key);
-    constexpr uint32_t block = 256, batches = block / lanes;
+    constexpr uint32_t block = ray_block, batches = ray_block_vectors;
     ray_lanes pixel[batches];
     vec samples[batches];
     for (uint32_t block_first = 0; block_first < rays.count; block_first += block) {
@@ -310,7 +320,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             const vec px = flat - py * width_v;
             const pixel_lanes lanes_pixel = pixel_lanes_of<Body>(seed, px, py);
             vec purpose_key(0u);
-            if constexpr (has_path_form<Body> && requires { Body::ray_key_purpose; })
+            if constexpr (requires { Body::ray_key_purpose; })
                 purpose_key = absorb(lanes_pixel.key, Body::ray_key_purpose);
             pixel[b] = {lanes_pixel, purpose_key};
         }
@@ -326,6 +336,17 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                            ? in_block - b * lanes
                            : static_cast<uint32_t>(lanes);
             };
+            if constexpr (has_path_block<Body>) {
+                if (cx.path) {
+                    body.path_block(
+                        film, cx, cy, pair, pixel, samples, used, [&](uint32_t b, vec x, vec y) {
+                            store<to_float>(rays.out, out_x + b * lanes, x, count_of(b));
+                            if (pair) store<to_float>(rays.out, out_y + b * lanes, y, count_of(b));
+                        });
+                    if (pair) ++c;
+                    continue;
+                }
+            }
             if constexpr (has_path_form<Body>) {
                 if (cx.path) { // straight-line code: one loop per shape, no column choice inside
                     if (pair) {

@@ -10,41 +10,40 @@ namespace {
 
 /// zsobol's digit permutations (reference: permute_digit) are d -> A d + c over GF(2)^2: a
 /// key's choice in [0, 24) picks the matrix A (choice / 4, one of six) and the offset c
-/// (choice % 4).  Per matrix, the images A d of the digits d = 0, 1, 2, 3, 2 bits each, read by
-/// one 16-entry lookup (one vpermd on AVX-512) instead of the matrix columns' arithmetic.
-struct digit_matrix_images {
-    alignas(64) uint32_t images[16] = {};
-    constexpr digit_matrix_images() {
+/// (choice % 4).  Per choice, the images of the digits 0, 1, 2, 3, 2 bits each (digit d's at bit
+/// 2d), read by one 32-entry lookup (one vpermi2d on AVX-512) instead of the matrix's arithmetic.
+struct digit_permutations {
+    alignas(64) uint32_t packed[32] = {};
+    constexpr digit_permutations() {
         constexpr uint32_t matrix_columns = 0x1 | 0x2 << 2 | 0x2 << 4 | 0x1 << 6 | 0x1 << 8 |
                                             0x3 << 10 | 0x3 << 12 | 0x1 << 14 | 0x2 << 16 |
                                             0x3 << 18 | 0x3 << 20 | 0x2 << 22;
-        for (uint32_t m = 0; m < 6; ++m) {
-            const uint32_t a = (matrix_columns >> (4 * m)) & 3,
-                           b = (matrix_columns >> (4 * m + 2)) & 3;
-            images[m] = a << 2 | b << 4 | (a ^ b) << 6;
+        for (uint32_t choice = 0; choice < 24; ++choice) {
+            const uint32_t a = matrix_columns >> (4 * (choice >> 2));
+            for (uint32_t d = 0; d < 4; ++d) {
+                const uint32_t image =
+                    ((d & 1) ? a & 3 : 0) ^ ((d & 2) ? (a >> 2) & 3 : 0) ^ (choice & 3);
+                packed[choice] |= image << (2 * d);
+            }
         }
     }
 };
-constexpr digit_matrix_images digit_matrices{};
+constexpr digit_permutations digit_images{};
 
 /// The choice in [0, 24) of `key`'s permutation.
 STRATA_INLINE vec permutation_choice(vec key) {
     return ((key >> 8) * vec(24u)) >> 24;
 }
 
-/// One digit through the permutation of `key`.
-STRATA_INLINE vec permute_digit(vec key, vec digit) {
-    const vec choice = permutation_choice(key);
-    const vec images = lookup16(digit_matrices.images, choice >> 2, tag{});
-    return ((images >> (digit << 1)) & vec(3u)) ^ (choice & vec(3u));
-}
-
 /// The images of digits 0, 1, 2, 3 under the permutation of `key`, 2 bits each: the permuted
 /// digit d is then (packed >> 2d) & 3.
 STRATA_INLINE vec packed_digit_permutation(vec key) {
-    const vec choice = permutation_choice(key);
-    const vec images = lookup16(digit_matrices.images, choice >> 2, tag{});
-    return images ^ ((choice & vec(3u)) * vec(0x55u)); // c in all four slots
+    return lookup32(digit_images.packed, permutation_choice(key), tag{});
+}
+
+/// One digit through the permutation of `key`.
+STRATA_INLINE vec permute_digit(vec key, vec digit) {
+    return (packed_digit_permutation(key) >> (digit << 1)) & vec(3u);
 }
 
 /// zsobol.  Per pixel: the digit key below the pixel's digits, the pixel's part of the dimension 0
@@ -69,34 +68,42 @@ struct zsobol_body {
     static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr bool permuted = Policy::permuted;
     static constexpr sobol_randomizer R = Policy::randomizer;
-    /// The pixel's part of keys(): the digit key below the pixel's digits and the pixel's parts
-    /// of the dimension 0 and 1 values.
-    STRATA_INLINE static void pixel_chain(const film& plan, const column& col,
-                                          const pixel_lanes& pixel, pixel_keys& k) {
-        vec key(col.digit_key), prefix(0u);
+    /// The pixel's digits, permuted from the top (the top digits' chain tabulated, one read per
+    /// value), and the digit key below them in `key`.
+    STRATA_INLINE static vec pixel_prefix(const film& plan, const column& col,
+                                          const pixel_lanes& pixel, vec& key) {
+        vec prefix(0u);
+        key = vec(col.digit_key);
         int below = static_cast<int>(plan.extent_bits);
         if constexpr (permuted) {
-            if (col.top_digits != 0) { // the top digits' chain, tabulated (one read per value)
+            if (col.top_digits != 0) {
                 below -= static_cast<int>(col.top_digits);
                 const uint32_t size = 1u << (2 * col.top_digits);
-                // Masked: lanes past the tile may hold coordinates past the film's extent, and
-                // their gather must stay inside the table (their values are never stored).
+                // Masked: lanes past a tile's last pixel may hold coordinates past the film's
+                // extent, and their read must stay inside the table (their values are never
+                // stored).  Neighbouring pixels read neighbouring entries: one window.
                 const vec top =
                     (((pixel.y >> below) << col.top_digits) | (pixel.x >> below)) & vec(size - 1);
-                key = lookup(col.top_keys, size, top, tag{});
-                prefix = lookup(col.top_prefix, size, top, tag{});
+                lookup_pairs_near(col.top_chain, top, key, prefix, tag{});
             }
         }
         for (int j = below - 1; j >= 0; --j) {
             const vec digit = (((pixel.y >> j) & vec(1u)) << 1) | ((pixel.x >> j) & vec(1u));
             if constexpr (permuted) {
                 prefix = (prefix << 2) | permute_digit(key, digit);
-                key = absorb(key, digit);
+                key = absorb_small(key, digit);
             } else {
                 prefix = (prefix << 2) | digit;
             }
         }
-        const vec high = prefix << col.sample_bits;
+        return prefix;
+    }
+    /// The pixel's part of keys(): the digit key below the pixel's digits and the pixel's parts
+    /// of the dimension 0 and 1 values.
+    STRATA_INLINE static void pixel_chain(const film& plan, const column& col,
+                                          const pixel_lanes& pixel, pixel_keys& k) {
+        vec key;
+        const vec high = pixel_prefix(plan, col, pixel, key) << col.sample_bits;
         k.v[below_pixel] = key;
         if constexpr (R == sobol_randomizer::fast_owen) { // the bit-reversed values (see value)
             k.v[pixel_x] = high;
@@ -123,7 +130,7 @@ struct zsobol_body {
             k.v[top_digit] = packed_digit_permutation(key);
             k.v[next_digit] = vec(0u);
             for (uint32_t d = 0; d < 4; ++d) {
-                const vec below = absorb(key, d);
+                const vec below = absorb(key, d); // d is a constant here: folded
                 k.v[next_digit] |= col.sample_bits == 4 ? packed_digit_permutation(below) << (8 * d)
                                                         : (below & vec(1u)) << d;
             }
@@ -166,14 +173,20 @@ struct zsobol_body {
     /// The sample's digits permuted one after the other down the chain of keys from `key`, the
     /// key below the pixel's digits (what keys() tabulates for at most 4 sample bits).
     STRATA_INLINE static vec chained_sample_index(const column& col, vec key, vec f) {
-        const uint32_t bits = col.sample_bits, lowest = bits & 1u;
+        return chained_digits(key, f, col.sample_bits);
+    }
+    /// The digits of the `bits`-bit number `low`, from the top, each through the permutation of
+    /// the key chain from `key` (each digit absorbed into the key below it); an odd last bit is
+    /// flipped by the last key's low bit (reference: zsobol_index).
+    STRATA_INLINE static vec chained_digits(vec key, vec low, uint32_t bits) {
+        const uint32_t lowest = bits & 1u;
         vec out(0u);
         for (uint32_t shift = bits; shift >= lowest + 2; shift -= 2) {
-            const vec digit = (f >> (shift - 2)) & vec(3u);
+            const vec digit = (low >> (shift - 2)) & vec(3u);
             out |= permute_digit(key, digit) << (shift - 2);
-            if (shift > 2) key = absorb(key, digit); // the last digit's key is never used
+            if (shift > 2) key = absorb_small(key, digit); // the last digit's key is never used
         }
-        if (lowest) out |= (f & vec(1u)) ^ (key & vec(1u));
+        if (lowest) out |= (low & vec(1u)) ^ (key & vec(1u));
         return out;
     }
     STRATA_INLINE static vec first(const column& col, vec index) {
@@ -216,27 +229,71 @@ struct zsobol_body {
         y = point_y(cy, kx, index);
     }
     /// The ray walk's path form: one sample per ray, so the sample's own digits are permuted down
-    /// the key chain instead of tabulating the permutations of all of a pixel's samples.
-    template <class K>
-    STRATA_INLINE static vec ray_sample_index(const column& col, const K& k, vec s) {
-        const vec f = sobol_sample_of(col, s);
-        if constexpr (!permuted) return f;
-        return chained_sample_index(col, k[below_pixel], f);
+    /// the key chain instead of tabulating the permutations of all of a pixel's samples, and the
+    /// values come from the whole Morton index at once: dimension 0 is linear in it and
+    /// dimension 1 its superset XOR, so the pixel's and the sample's parts need no separate
+    /// transforms.  Below the tabulated top digits, the pixel's remaining digits and the
+    /// sample's are one number whose digits go down one chain.  Each step of the chain waits on
+    /// the one before (a hash, then a permutation), so the block's vectors take each step in
+    /// turn: their chains overlap instead of one vector's latency stalling the next.
+    template <class Emit>
+    STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair,
+                                  const ray_lanes* pixel, const vec* samples, uint32_t used,
+                                  Emit emit) const {
+        vec key[ray_block_vectors], prefix[ray_block_vectors], low[ray_block_vectors];
+        uint32_t below = plan.extent_bits;
+        if (permuted && cx.top_digits != 0) below -= cx.top_digits;
+        const uint32_t bits = 2 * below + cx.sample_bits, lowest = bits & 1u;
+        for (uint32_t b = 0; b < used; ++b) {
+            key[b] = vec(cx.digit_key);
+            prefix[b] = vec(0u);
+            if constexpr (permuted) {
+                if (cx.top_digits != 0) { // as pixel_prefix
+                    const uint32_t size = 1u << (2 * cx.top_digits);
+                    const vec top =
+                        (((pixel[b].y >> below) << cx.top_digits) | (pixel[b].x >> below)) &
+                        vec(size - 1);
+                    lookup_pairs_near(cx.top_chain, top, key[b], prefix[b], tag{});
+                }
+            }
+            vec v(0u);
+            for (uint32_t j = below; j-- > 0;)
+                v = (v << 2) | (((pixel[b].y >> j) & vec(1u)) << 1) | ((pixel[b].x >> j) & vec(1u));
+            low[b] = (v << cx.sample_bits) | sobol_sample_of(cx, samples[b]);
+        }
+        if constexpr (permuted) { // prefix << bits | chained_digits(key, low, bits), step by step
+            for (uint32_t b = 0; b < used; ++b)
+                prefix[b] = prefix[b] << bits;
+            for (uint32_t shift = bits; shift >= lowest + 2; shift -= 2)
+                for (uint32_t b = 0; b < used; ++b) {
+                    const vec digit = (low[b] >> (shift - 2)) & vec(3u);
+                    prefix[b] |= permute_digit(key[b], digit) << (shift - 2);
+                    if (shift > 2) key[b] = absorb_small(key[b], digit);
+                }
+            if (lowest)
+                for (uint32_t b = 0; b < used; ++b)
+                    prefix[b] |= (low[b] & vec(1u)) ^ (key[b] & vec(1u));
+        }
+        for (uint32_t b = 0; b < used; ++b) {
+            const vec index = permuted ? prefix[b] : low[b];
+            if (pair)
+                emit(b, index_x(cx, index), index_y(cy, index));
+            else
+                emit(b, (cx.two_d && cx.component == 1) ? index_y(cx, index) : index_x(cx, index),
+                     vec(0u));
+        }
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
-                                 vec s) const {
-        pixel_keys k;
-        pixel_chain(plan, col, pixel, k);
-        const vec index = ray_sample_index(col, k, s);
-        return (col.two_d && col.component == 1) ? point_y(col, k, index) : point_x(col, k, index);
+    /// Dimension 0 and 1 values of a whole index (point_x and point_y with the pixel's parts 0).
+    STRATA_INLINE static vec index_x(const column& col, vec index) {
+        if constexpr (R == sobol_randomizer::fast_owen)
+            return reverse_bits(fast_owen_reversed(index, vec(col.scramble_seed)), tag{});
+        return sobol_randomize<R>(reverse_bits(index, tag{}), col);
     }
-    STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
-        pixel_keys k;
-        pixel_chain(plan, cx, pixel, k);
-        const vec index = ray_sample_index(cx, k, s);
-        x = point_x(cx, k, index);
-        y = point_y(cy, k, index);
+    STRATA_INLINE static vec index_y(const column& col, vec index) {
+        if constexpr (R == sobol_randomizer::fast_owen)
+            return reverse_bits(fast_owen_reversed(superset_xor(index), vec(col.scramble_seed)),
+                                tag{});
+        return sobol_randomize<R>(sobol2(index), col);
     }
 };
 

@@ -24,16 +24,15 @@ constexpr uint32_t max_top_digits = 7;
 /// permuted digits.  Depth first, so every prefix is hashed once.
 struct top_chain {
     uint32_t digits;
-    std::vector<uint32_t> keys, prefix;
+    std::vector<uint32_t> pairs; ///< (key, prefix) per top pixel: one read for both
 
-    top_chain(uint32_t digit_key, uint32_t d)
-        : digits(d), keys(size_t{1} << (2 * d)), prefix(size_t{1} << (2 * d)) {
+    top_chain(uint32_t digit_key, uint32_t d) : digits(d), pairs(size_t{2} << (2 * d)) {
         visit(0, digit_key, 0, 0, 0);
     }
     void visit(uint32_t level, uint32_t key, uint32_t permuted, uint32_t tx, uint32_t ty) {
         if (level == digits) {
-            keys[(ty << digits) | tx] = key;
-            prefix[(ty << digits) | tx] = permuted;
+            pairs[2 * ((ty << digits) | tx)] = key;
+            pairs[2 * ((ty << digits) | tx) + 1] = permuted;
             return;
         }
         for (uint32_t digit = 0; digit < 4; ++digit)
@@ -59,13 +58,10 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
         const uint32_t digits = std::min(p.extent_bits, max_top_digits);
         if (film.film.randomize != randomize_mode::none && digits != 0) {
             if (!columns.empty() && columns.back().digit_key == k.digit_key) { // a 2D pair
-                k.top_keys = columns.back().top_keys;
-                k.top_prefix = columns.back().top_prefix;
+                k.top_chain = columns.back().top_chain;
                 k.top_digits = digits;
             } else if (builder.room_for(uint64_t{2} << (2 * digits))) {
-                top_chain chain(k.digit_key, digits);
-                k.top_keys = builder.store(std::move(chain.keys));
-                k.top_prefix = builder.store(std::move(chain.prefix));
+                k.top_chain = builder.store(top_chain(k.digit_key, digits).pairs);
                 k.top_digits = digits;
             }
         }
