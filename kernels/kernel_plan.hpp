@@ -39,14 +39,16 @@ struct film_shape {
     uint32_t width;  ///< The film's width in pixels.
     uint32_t height; ///< The film's height in pixels.
     /// Blue-noise films: the table's 64 rows, each twice in a row of 128 entries (see
-    /// blue_noise_offset), each entry its key then its rank (one read for both:
-    /// lookup_pairs_near); null otherwise.
+    /// blue_noise_offset), each entry its key then its rank (one read for both: window_pairs);
+    /// null otherwise.
     const uint32_t* blue_noise_pairs;
+    /// The same table's 64 x 64 entries as (key, rank) pairs, row-major: where rays gather.
+    const uint32_t* blue_noise_table_pairs;
 };
 
 /// Zero entries every kernel table holds past its end (kernel_builder::store), so that a
 /// windowed read of one vector of entries, or of pairs, from any index inside stays in bounds
-/// (lookup_near, lookup_pairs_near in kernels/*/primitives.hpp).
+/// (window_pairs in kernels/*/primitives.hpp).
 inline constexpr uint32_t table_padding = 32;
 
 /// The per-film plan of the tile walks.  `film` and `columns` point to the data of the film's

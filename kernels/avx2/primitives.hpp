@@ -28,21 +28,16 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t size, vec index, avx2_t
     return _mm256_i32gather_epi32(reinterpret_cast<const int*>(table), index, 4);
 }
 
-/// Lane i's index less lane 0's, and whether every lane's lies in [0, 8) (lookup_near's window).
+STRATA_INLINE uint32_t first_lane(vec v, avx2_tag) {
+    return static_cast<uint32_t>(_mm256_cvtsi256_si32(v));
+}
+
+/// Lane i's index less lane 0's, and whether every lane's lies in [0, 8) (a window of pairs).
 STRATA_INLINE bool window_offsets(vec index, vec& offset, avx2_tag) {
-    offset = index - vec(static_cast<uint32_t>(_mm256_cvtsi256_si32(index)));
+    offset = index - vec(first_lane(index, avx2_tag{}));
     const __m256i inside =
         _mm256_cmpeq_epi32(_mm256_min_epu32(offset, _mm256_set1_epi32(7)), offset);
     return _mm256_movemask_ps(_mm256_castsi256_ps(inside)) == 0xff;
-}
-
-STRATA_INLINE vec lookup_near(const uint32_t* table, uint32_t size, vec index, avx2_tag) {
-    vec offset;
-    if (size > 8 && window_offsets(index, offset, avx2_tag{}))
-        return _mm256_permutevar8x32_epi32(
-            vec::load_unaligned(table + static_cast<uint32_t>(_mm256_cvtsi256_si32(index))),
-            offset);
-    return lookup(table, size, index, avx2_tag{});
 }
 
 /// Eight (first, second) pairs, as two vectors of four each, into the firsts and the seconds.
@@ -54,18 +49,19 @@ STRATA_INLINE void split_pairs(__m256i low, __m256i high, vec& first, vec& secon
     second = _mm256_permute2x128_si256(a, b, 0x31);
 }
 
-/// One window of eight pairs (two loads), or two gathers of 64-bit pairs.
-STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second,
-                                     avx2_tag) {
-    vec offset;
-    if (window_offsets(index, offset, avx2_tag{})) {
-        const uint32_t* from = pairs + 2 * static_cast<uint32_t>(_mm256_cvtsi256_si32(index));
-        vec a, b;
-        split_pairs(vec::load_unaligned(from), vec::load_unaligned(from + 8), a, b);
-        first = _mm256_permutevar8x32_epi32(a, offset);
-        second = _mm256_permutevar8x32_epi32(b, offset);
-        return;
-    }
+/// One window of eight pairs: two loads and the split, then a vpermd each.
+STRATA_INLINE void window_pairs(const uint32_t* pairs, uint32_t first_index, vec offset, vec& first,
+                                vec& second, avx2_tag) {
+    const uint32_t* from = pairs + 2 * first_index;
+    vec a, b;
+    split_pairs(vec::load_unaligned(from), vec::load_unaligned(from + 8), a, b);
+    first = _mm256_permutevar8x32_epi32(a, offset);
+    second = _mm256_permutevar8x32_epi32(b, offset);
+}
+
+/// Two gathers of 64-bit pairs and the split.
+STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, vec& second,
+                                avx2_tag) {
     const auto* wide = reinterpret_cast<const long long*>(pairs);
     split_pairs(_mm256_i32gather_epi64(wide, _mm256_castsi256_si128(index), 8),
                 _mm256_i32gather_epi64(wide, _mm256_extracti128_si256(index, 1), 8), first, second);

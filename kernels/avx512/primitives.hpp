@@ -32,41 +32,34 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t size, vec index, avx512
     return _mm512_i32gather_epi32(index, table, 4);
 }
 
-STRATA_INLINE uint32_t first_lane(vec v) {
+STRATA_INLINE uint32_t first_lane(vec v, avx512_tag) {
     return static_cast<uint32_t>(_mm_cvtsi128_si32(_mm512_castsi512_si128(v)));
 }
 
-/// Lane i's index less lane 0's, and whether every lane's lies in [0, 16) (lookup_near's window).
+/// Lane i's index less lane 0's, and whether every lane's lies in [0, 16) (a window of pairs).
 STRATA_INLINE bool window_offsets(vec index, vec& offset, avx512_tag) {
-    offset = index - vec(first_lane(index));
+    offset = index - vec(first_lane(index, avx512_tag{}));
     return _mm512_cmpge_epu32_mask(offset, _mm512_set1_epi32(16)) == 0;
 }
 
-/// One load of the window at lane 0's index and one vpermd, or a gather.
-STRATA_INLINE vec lookup_near(const uint32_t* table, uint32_t size, vec index, avx512_tag) {
-    vec offset;
-    if (size > 16 && window_offsets(index, offset, avx512_tag{}))
-        return _mm512_permutexvar_epi32(offset, vec::load_unaligned(table + first_lane(index)));
-    return lookup(table, size, index, avx512_tag{});
+/// One window of 16 pairs: two loads, then one two-source permutation each for the firsts and
+/// the seconds.
+STRATA_INLINE void window_pairs(const uint32_t* pairs, uint32_t first_index, vec offset, vec& first,
+                                vec& second, avx512_tag) {
+    const uint32_t* from = pairs + 2 * first_index;
+    const __m512i low = _mm512_loadu_si512(from), high = _mm512_loadu_si512(from + 16);
+    const vec even = offset + offset;
+    first = _mm512_permutex2var_epi32(low, even, high);
+    second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
 }
 
-/// One window of 16 pairs (two loads) or two gathers of 64-bit pairs, then one two-source
-/// permutation each for the firsts and the seconds.  A 16-lane gather of 32-bit entries costs
-/// about as much as two of 64-bit ones here (Zen 4), so the pairs halve the gathers' cost.
-STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second,
-                                     avx512_tag) {
-    vec offset, even;
-    __m512i low, high;
-    if (window_offsets(index, offset, avx512_tag{})) {
-        const uint32_t* from = pairs + 2 * first_lane(index);
-        low = _mm512_loadu_si512(from);
-        high = _mm512_loadu_si512(from + 16);
-        even = offset + offset;
-    } else {
-        low = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), pairs, 8);
-        high = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), pairs, 8);
-        even = vec(_mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30));
-    }
+/// Two gathers of 64-bit pairs, then the same permutations.  A 16-lane gather of 32-bit entries
+/// costs about as much as two of 64-bit ones here (Zen 4), so the pairs halve the gathers' cost.
+STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, vec& second,
+                                avx512_tag) {
+    const __m512i low = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), pairs, 8);
+    const __m512i high = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), pairs, 8);
+    const vec even(_mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30));
     first = _mm512_permutex2var_epi32(low, even, high);
     second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
 }

@@ -20,40 +20,53 @@ STRATA_INLINE vec sobol2(vec index) {
 }
 
 /// The hash of the fast Owen scramble on the bit-reversed value: callers that hold a value
-/// reversed already (van der Corput is the reversed index) skip one reversal.
-STRATA_INLINE vec fast_owen_reversed(vec v, vec seed) {
-    v ^= v * vec(0x3d20adeau);
-    v += seed;
+/// reversed already (van der Corput is the reversed index) skip one reversal.  Its first step
+/// depends on the value alone (fast_owen_start), so a ray's draws of one sample share it.
+STRATA_INLINE vec fast_owen_start(vec v) {
+    return v ^ v * vec(0x3d20adeau);
+}
+STRATA_INLINE vec fast_owen_finish(vec started, vec seed) {
+    vec v = started + seed;
     v *= (seed >> 16) | vec(1u);
     v ^= v * vec(0x05526c56u);
     v ^= v * vec(0x53a22864u);
     return v;
+}
+STRATA_INLINE vec fast_owen_reversed(vec v, vec seed) {
+    return fast_owen_finish(fast_owen_start(v), seed);
 }
 
 /// The nested shuffle of [0, n), n a power of two (reference: nested_shuffle), bit-reversed over
 /// 32 bits: the Laine-Karras hash of the k-bit reversed index, its low k bits moved to the top.
 /// Reversed, the shuffled index is its own van der Corput point, so a first component needs no
 /// reversal back.  Up to 2^16 only the products' low 16 bits reach the result, so 16-bit
-/// multiplies (one micro-op each, against two for 32-bit lanes) give the same bits.
-STRATA_INLINE vec nested_shuffle_reversed(vec index, uint32_t n, vec seed) {
+/// multiplies (one micro-op each, against two for 32-bit lanes) give the same bits.  The steps
+/// before the seed depend on the index alone (nested_shuffle_start), so a ray's draws of one
+/// sample share them.
+STRATA_INLINE vec nested_shuffle_start(vec index, uint32_t n) {
     if (n == 1) return vec(0u);
     const int shift = 32 - __builtin_ctz(n);
-    vec v = reverse_bits(index, tag{}) >> shift;
+    const vec v = reverse_bits(index, tag{}) >> shift;
+    return v ^ (n <= 65536 ? mullo16(v, vec(0x3d20adeau), tag{}) : v * vec(0x3d20adeau));
+}
+STRATA_INLINE vec nested_shuffle_finish(vec started, uint32_t n, vec seed) {
+    if (n == 1) return vec(0u);
+    const int shift = 32 - __builtin_ctz(n);
     const vec odd = (seed >> 16) | vec(1u);
+    vec v = started + seed;
     if (n <= 65536) {
-        v ^= mullo16(v, vec(0x3d20adeau), tag{});
-        v += seed;
         v = mullo16(v, odd, tag{});
         v ^= mullo16(v, vec(0x05526c56u), tag{});
         v ^= mullo16(v, vec(0x53a22864u), tag{});
     } else {
-        v ^= v * vec(0x3d20adeau);
-        v += seed;
         v *= odd;
         v ^= v * vec(0x05526c56u);
         v ^= v * vec(0x53a22864u);
     }
     return v << shift;
+}
+STRATA_INLINE vec nested_shuffle_reversed(vec index, uint32_t n, vec seed) {
+    return nested_shuffle_finish(nested_shuffle_start(index, n), n, seed);
 }
 
 /// The nested shuffle itself: the reversal of the above, back to k bits.

@@ -45,7 +45,9 @@ struct pixel_lanes {
 /// offset (column_shape::blue_noise_offset): ((y mod 64) << 7 | (x mod 64)) + offset, masked to
 /// 13 bits, is row (y + oy) mod 64 and column (x mod 64) + ox < 128 of the doubled rows.  The 16
 /// pixels of a coherent vector (x a multiple of 16 up to x + 15) then read 16 neighbouring
-/// entries, which lookup_pairs_near reads as one window, wrap or not.
+/// entries, which one window reads, wrap or not (window_pairs); scattered pixels gather from
+/// the table's own 64 x 64 pairs (film_shape::blue_noise_table_pairs), which hold half as many
+/// cache lines.
 inline constexpr uint32_t blue_noise_row = 2 * blue_noise_tile;
 inline constexpr uint32_t blue_noise_mask = blue_noise_tile * blue_noise_row - 1;
 static_assert(blue_noise_tile == 64, "offsets hold 6-bit coordinates");
@@ -56,9 +58,12 @@ STRATA_INLINE vec blue_noise_base_of(vec x, vec y) {
 }
 
 /// The ray walk's pixels, for path forms: also absorb(key, Body::ray_key_purpose), once per ray,
-/// where a body keys every path draw of a ray by the same purpose (0 elsewhere).
+/// where a body keys every path draw of a ray by the same purpose, and
+/// Body::ray_sample_term(film, s), once per ray, where every path draw of a ray starts with the
+/// same steps on its sample (0 elsewhere).
 struct ray_lanes : pixel_lanes {
     vec purpose_key;
+    vec sample_term = vec(0u);
 };
 
 /// Rays per block of the ray walk, and vectors per block: each column runs over a block's
@@ -150,21 +155,44 @@ STRATA_INLINE vec linear_lookup(const uint32_t* nibble_tables, uint32_t nibbles,
     return image;
 }
 
+/// pairs[2 index] and pairs[2 index + 1] per lane: one window when the lanes' indices are
+/// neighbours, else a gather (kernels/*/primitives.hpp).
+STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second) {
+    vec offset;
+    if (window_offsets(index, offset, tag{}))
+        window_pairs(pairs, first_lane(index, tag{}), offset, first, second, tag{});
+    else
+        gather_pairs(pairs, index, first, second, tag{});
+}
+
 /// A dimension's key and rank in the lanes' pixels (reference: samplers::randomization_of).
 struct dimension_lanes {
     vec key, rank;
 };
 
 /// The film's blue-noise table entry each lane's pixel reads for column `col` (at its
-/// blue_noise_offset), or the pixel key absorbing the dimension (rank 0) without tables.
+/// blue_noise_offset), or the pixel key absorbing the dimension (rank 0) without tables.  A
+/// policy reads tables or not (`tables`): the choice is made at compile time.
+template <bool tables>
 STRATA_INLINE dimension_lanes dimension_randomization(const film_shape& film,
                                                       const column_shape& col,
                                                       const pixel_lanes& pixel) {
-    if (film.blue_noise_pairs == nullptr) return {absorb(pixel.key, col.dimension_id), vec(0u)};
-    const vec entry = (pixel.blue_noise_base + vec(col.blue_noise_offset)) & vec(blue_noise_mask);
-    dimension_lanes d;
-    lookup_pairs_near(film.blue_noise_pairs, entry, d.key, d.rank, tag{});
-    return d;
+    if constexpr (!tables) {
+        return {absorb(pixel.key, col.dimension_id), vec(0u)};
+    } else {
+        const vec entry =
+            (pixel.blue_noise_base + vec(col.blue_noise_offset)) & vec(blue_noise_mask);
+        dimension_lanes d;
+        vec offset;
+        if (window_offsets(entry, offset, tag{})) {
+            window_pairs(film.blue_noise_pairs, first_lane(entry, tag{}), offset, d.key, d.rank,
+                         tag{});
+        } else { // scattered pixels gather from the table itself, half the size (cache)
+            const vec dense = ((entry >> 7) << 6) | (entry & vec(blue_noise_tile - 1));
+            gather_pairs(film.blue_noise_table_pairs, dense, d.key, d.rank, tag{});
+        }
+        return d;
+    }
 }
 
 /// Which of its dimension's samples a lane's value is: s, or s n + k for element k of an array

@@ -66,18 +66,23 @@ STRATA_INLINE vec superset_xor(vec index, generic_tag) {
     return z;
 }
 
-/// table[index] per lane, for tables read at the entries of neighbouring pixels: the lanes of a
-/// coherent ray queue or of a film row often index within one vector's width of lane 0's entry,
-/// and ISAs with in-register permutations then read that window instead of gathering (their
-/// overloads).  Tables hold kernels::table_padding entries past their end.
-STRATA_INLINE vec lookup_near(const uint32_t* table, uint32_t size, vec index, generic_tag) {
-    return lookup(table, size, index, generic_tag{});
+/// Reads of two tables at the same indices, stored interleaved as pairs (pairs[2 i] and
+/// pairs[2 i + 1]) so that one read fetches both: for tables read at the entries of
+/// neighbouring pixels, whose lanes often index within one vector's width of lane 0's entry.
+/// window_offsets says whether they all do (and gives each lane's offset from lane 0's):
+/// ISAs with in-register permutations then read that window (window_pairs) instead of gathering
+/// (gather_pairs); the portable code always gathers.  Tables hold kernels::table_padding entries
+/// past their end.
+STRATA_INLINE bool window_offsets(vec, vec&, generic_tag) {
+    return false;
 }
-
-/// pairs[2 index] and pairs[2 index + 1] per lane: two tables read at the same indices, stored
-/// interleaved so that one read fetches both (lookup_near's windows apply).
-STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second,
-                                     generic_tag) {
+STRATA_INLINE uint32_t first_lane(vec v, generic_tag) {
+    alignas(64) uint32_t lanes_out[lanes];
+    v.store_aligned(lanes_out);
+    return lanes_out[0];
+}
+STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, vec& second,
+                                generic_tag) {
     alignas(64) uint32_t idx[lanes], a[lanes], b[lanes];
     index.store_aligned(idx);
     for (int i = 0; i < lanes; ++i) {
@@ -86,6 +91,10 @@ STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& firs
     }
     first = vec::load_aligned(a);
     second = vec::load_aligned(b);
+}
+STRATA_INLINE void window_pairs(const uint32_t* pairs, uint32_t first_index, vec offset, vec& first,
+                                vec& second, generic_tag) {
+    gather_pairs(pairs, vec(first_index) + offset, first, second, generic_tag{});
 }
 
 /// table[index & 15] per lane, for a table of 16 entries: only the low 4 bits of an index count.

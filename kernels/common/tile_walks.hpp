@@ -290,7 +290,8 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
     const kernel_rays rays = shared_rays;
     const film_data film = *static_cast<const film_data*>(plan.film);
     const auto* columns = static_cast<const column_data*>(plan.columns);
-    const bool single_column = rays.width.base == 1; // no divisor exists for 1
+    const uint32_t w = rays.width.base;
+    const int width_bits = (w & (w - 1)) == 0 ? __builtin_ctz(w) : -1; // 1 included: no divisor
     const radix_lanes width(rays.width);
     const vec width_v(rays.width.base), seed(plan.seed_key);
     constexpr uint32_t block = ray_block, batches = ray_block_vectors;
@@ -316,13 +317,21 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                 flat = vec::load_aligned(tail_pixels);
                 samples[b] = vec::load_aligned(tail_samples);
             }
-            const vec py = single_column ? flat : divide(flat, width);
-            const vec px = flat - py * width_v;
+            vec px, py;
+            if (width_bits >= 0) { // a power-of-two width: a shift and a mask
+                py = flat >> width_bits;
+                px = flat & vec(rays.width.base - 1);
+            } else {
+                py = divide(flat, width);
+                px = flat - py * width_v;
+            }
             const pixel_lanes lanes_pixel = pixel_lanes_of<Body>(seed, px, py);
             vec purpose_key(0u);
             if constexpr (requires { Body::ray_key_purpose; })
                 purpose_key = absorb(lanes_pixel.key, Body::ray_key_purpose);
             pixel[b] = {lanes_pixel, purpose_key};
+            if constexpr (requires { Body::ray_sample_term(film, samples[b]); })
+                pixel[b].sample_term = Body::ray_sample_term(film, samples[b]);
         }
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data cx = columns[c];

@@ -27,7 +27,7 @@ bool kernel_builder::room_for(uint64_t entries) {
 
 const uint32_t* kernel_builder::store(std::vector<uint32_t> table) {
     // Kernels may load a whole vector of a short table (lookup in kernels/*/primitives.hpp), or
-    // a vector of entries or pairs from any index (lookup_near, lookup_pairs_near).
+    // a vector of pairs from any index (window_pairs).
     table.resize(table.size() + kernels::table_padding, 0);
     tables_.push_back(std::move(table));
     return tables_.back().data();
@@ -63,14 +63,21 @@ kernels::film_shape kernel_builder::film_shape() {
                 pairs[2 * to + 1] = film_.blue_noise->ranks[from];
             }
         blue_noise_pairs_ = store(std::move(pairs));
+        std::vector<uint32_t> table_pairs(2 * blue_noise_entries);
+        for (uint32_t i = 0; i < blue_noise_entries; ++i) {
+            table_pairs[2 * i] = film_.blue_noise->keys[i];
+            table_pairs[2 * i + 1] = film_.blue_noise->ranks[i];
+        }
+        blue_noise_table_pairs_ = store(std::move(table_pairs));
     }
-    return {film_.layout.spp, film_.film.width, film_.film.height, blue_noise_pairs_};
+    return {film_.layout.spp, film_.film.width, film_.film.height, blue_noise_pairs_,
+            blue_noise_table_pairs_};
 }
 
 void kernel_builder::release() {
     tables_.clear();
     shared_.clear();
-    blue_noise_pairs_ = nullptr;
+    blue_noise_pairs_ = blue_noise_table_pairs_ = nullptr;
     data_.reset();
     plan_.film = nullptr;
     plan_.columns = nullptr;

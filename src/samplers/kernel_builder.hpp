@@ -100,6 +100,7 @@ class kernel_builder {
     std::string reason_;
     uint64_t table_entries_ = 0;
     const uint32_t* blue_noise_pairs_ = nullptr;
+    const uint32_t* blue_noise_table_pairs_ = nullptr;
 };
 
 } // namespace strata::samplers

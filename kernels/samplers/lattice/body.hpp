@@ -25,7 +25,7 @@ struct lattice_body {
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (!randomized) return;
-        const dimension_lanes d = dimension_randomization(plan, col, pixel);
+        const dimension_lanes d = dimension_randomization<tables>(plan, col, pixel);
         const vec dim_key = d.key;
         k.v[key] = dim_key;
         k.v[rank] = d.rank;
@@ -67,6 +67,37 @@ struct lattice_body {
         const vec p = point(cx, kx, s);
         x = component_value(cx, kx, p);
         y = component_value(cy, kx, p);
+    }
+    /// The ray walk's path form.  A path draw's index is the ray's sample itself (never an array,
+    /// always scrambled), so without tables every draw of a ray starts its scramble from the same
+    /// reversed sample: its reversal and the scramble's first step are taken once per ray.
+    static constexpr bool shared_sample = randomized && !tables;
+    STRATA_INLINE static vec ray_sample_term(const film&, vec s) {
+        if constexpr (shared_sample) return fast_owen_start(reverse_bits(s, tag{}));
+        return vec(0u);
+    }
+    STRATA_INLINE static bool shares_sample(const column& col) {
+        return shared_sample && col.scrambled_index && !col.is_array;
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
+                                 vec s) const {
+        pixel_keys k;
+        keys(plan, col, pixel, k);
+        if (shares_sample(col))
+            return component_value(col, k, fast_owen_finish(pixel.sample_term, k[key]));
+        return value(plan, col, k, s);
+    }
+    STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
+                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
+        pixel_keys k;
+        keys(plan, cx, pixel, k);
+        if (shares_sample(cx)) { // a 2D draw: x takes generator 1, y generator[1]
+            const vec p = fast_owen_finish(pixel.sample_term, k[key]);
+            x = p + k[shift_x];
+            y = p * vec(kernels::lattice::generator[1]) + k[shift_y];
+            return;
+        }
+        pair(plan, cx, cy, k, k, s, x, y);
     }
 };
 

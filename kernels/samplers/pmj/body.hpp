@@ -38,7 +38,7 @@ struct pmj_body {
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (!randomized) return;
-        const dimension_lanes d = dimension_randomization(plan, col, pixel);
+        const dimension_lanes d = dimension_randomization<tables>(plan, col, pixel);
         const vec dim_key = d.key;
         k.v[key] = dim_key;
         k.v[rank] = d.rank;
@@ -127,6 +127,37 @@ struct pmj_body {
         const vec reversed = reversed_index(cx, kx, s);
         x = point(cx, kx, reversed);
         y = point(cy, kx, reversed);
+    }
+    /// The ray walk's path form.  A path draw's index is the ray's sample itself (never an array,
+    /// always shuffled, over the film's spp), so without tables every pmj02 draw of a ray starts
+    /// its nested shuffle with the same steps on the sample: they are taken once per ray.
+    static constexpr bool shared_sample = randomized && !bn_sets && !tables;
+    STRATA_INLINE static vec ray_sample_term(const film& plan, vec s) {
+        if constexpr (shared_sample) return nested_shuffle_start(s, plan.spp);
+        return vec(0u);
+    }
+    STRATA_INLINE static bool shares_sample(const film& plan, const column& col) {
+        return shared_sample && col.shuffled && !col.is_array && col.samples == plan.spp;
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
+                                 vec s) const {
+        pixel_keys k;
+        keys(plan, col, pixel, k);
+        if (shares_sample(plan, col))
+            return point(col, k, nested_shuffle_finish(pixel.sample_term, plan.spp, k[key]));
+        return value(plan, col, k, s);
+    }
+    STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
+                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
+        pixel_keys k;
+        keys(plan, cx, pixel, k);
+        if (shares_sample(plan, cx)) {
+            const vec reversed = nested_shuffle_finish(pixel.sample_term, plan.spp, k[key]);
+            x = point(cx, k, reversed);
+            y = point(cy, k, reversed);
+            return;
+        }
+        pair(plan, cx, cy, k, k, s, x, y);
     }
 };
 

@@ -27,7 +27,7 @@ struct sobol_body {
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (tables) {
-            const dimension_lanes d = dimension_randomization(plan, col, pixel);
+            const dimension_lanes d = dimension_randomization<tables>(plan, col, pixel);
             k.v[seed] = d.key * vec(kernels::sobol::blue_noise_seed_multiplier[col.component]);
             k.v[rank] = d.rank;
             return;

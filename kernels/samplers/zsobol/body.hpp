@@ -84,7 +84,7 @@ struct zsobol_body {
                 // stored).  Neighbouring pixels read neighbouring entries: one window.
                 const vec top =
                     (((pixel.y >> below) << col.top_digits) | (pixel.x >> below)) & vec(size - 1);
-                lookup_pairs_near(col.top_chain, top, key, prefix, tag{});
+                lookup_pairs_near(col.top_chain, top, key, prefix);
             }
         }
         for (int j = below - 1; j >= 0; --j) {
@@ -253,7 +253,7 @@ struct zsobol_body {
                     const vec top =
                         (((pixel[b].y >> below) << cx.top_digits) | (pixel[b].x >> below)) &
                         vec(size - 1);
-                    lookup_pairs_near(cx.top_chain, top, key[b], prefix[b], tag{});
+                    lookup_pairs_near(cx.top_chain, top, key[b], prefix[b]);
                 }
             }
             vec v(0u);
