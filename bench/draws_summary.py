@@ -3,16 +3,18 @@
 """Ray batches against the film walk and a scalar per-ray loop, one table per run.
 
   python3 bench/draws_summary.py [--bench build/bench/strata_bench] [--isa avx512icl]
-                                 [--repetitions 5] [--markdown docs/bench/draws.md]
+                                 [--repetitions 5] [--statistic best|median]
+                                 [--markdown docs/bench/draws.md]
 
 Runs the draws/<sampler>/<isa>/{film,coherent,scattered} and draws/<sampler>/reference/...
-benchmarks (bench/bench_draws.cpp) in one process, takes each one's median over the repetitions,
+benchmarks (bench/bench_draws.cpp) in one process, takes each one's best (or median) repetition,
 and divides figures of the same run: coherent and scattered queues over the film walk of the
 same sampler, and over the scalar loop that calls the reference once per ray and draw component.
 """
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 
@@ -36,21 +38,28 @@ def main():
     parser.add_argument("--isa", default=None)
     parser.add_argument("--repetitions", type=int, default=5)
     parser.add_argument("--min-time", default="0.2")
+    parser.add_argument("--statistic", choices=["best", "median"], default="best",
+                        help="of each benchmark's repetitions (default: best)")
     parser.add_argument("--markdown", default=None)
     args = parser.parse_args()
     isa = args.isa or best_isa(args.bench)
     pattern = f"^draws/[^/]+/({isa}|reference)/"
     run = subprocess.run([args.bench, f"--benchmark_filter={pattern}",
                           f"--benchmark_repetitions={args.repetitions}",
-                          "--benchmark_report_aggregates_only=true",
                           "--benchmark_enable_random_interleaving=true",
                           f"--benchmark_min_time={args.min_time}", "--benchmark_format=json"],
                          capture_output=True, text=True, check=True)
     data = json.loads(run.stdout)
-    median = {}
+    # Every repetition of every benchmark, interleaved at random.  The machine is shared: a
+    # neighbour's load slows some repetitions of some benchmarks (the film walk, which streams
+    # 21 MB a fill, more than the ray batches), so a median of few repetitions moves a ratio by
+    # tens of percent between runs.  The best repetition is what each loop can do on this machine.
+    samples = {}
     for b in data["benchmarks"]:
-        if b.get("aggregate_name") == "median":
-            median[b["run_name"]] = b["items_per_second"]
+        if b.get("run_type") == "iteration":
+            samples.setdefault(b["run_name"], []).append(b["items_per_second"])
+    pick = max if args.statistic == "best" else statistics.median
+    figure = {name: pick(values) for name, values in samples.items()}
     # The sampler table's order, as the suite registers them.
     listed = subprocess.run([args.bench, "--benchmark_list_tests=true",
                              f"--benchmark_filter={pattern}"], capture_output=True, text=True,
@@ -60,9 +69,10 @@ def main():
         s = name.split("/")[1]
         if s not in samplers:
             samplers.append(s)
+    what = "the best" if args.statistic == "best" else "the median"
     lines = [f"`python3 bench/draws_summary.py --repetitions {args.repetitions}` on {isa}, one "
-             "thread, medians of repetitions interleaved at random with the other benchmarks; every "
-             "ratio divides two figures of this run.  Film: fill_tile of a "
+             f"thread, {what} of {args.repetitions} repetitions interleaved at random with the "
+             "other benchmarks; every ratio divides two figures of this run.  Film: fill_tile of a "
              "256x256 camera film at 16 spp.  Coherent: every pixel of that film at one sample "
              "index, the seven dimensions of one depth (pbrt-v4's 6 + 7k: 1D, 2D, 1D, 2D, 1D) in "
              "one engine::draw.  Scattered: the same rays in a random order with random sample "
@@ -76,7 +86,7 @@ def main():
                 "both >= 10x the scalar loop": []}
     for s in samplers:
         def get(kind, where=isa):
-            return median.get(f"draws/{s}/{where}/{kind}/threads:1", float("nan"))
+            return figure.get(f"draws/{s}/{where}/{kind}/threads:1", float("nan"))
         film, coherent, scattered = get("film"), get("coherent"), get("scattered")
         scalar = get("coherent", "reference")
         scalar_scattered = get("scattered", "reference")

@@ -45,9 +45,9 @@ struct pmj_body {
         if constexpr (bn_sets) {
             const vec choice = dim_key * vec(kernels::pmj::bn_multiplier);
             const vec swap = (choice >> 26) & vec(1u);
-            const vec set_start = (choice >> 27) << 13; // 2 x bn_set_points per set
-            k.v[seed_x] = set_start | (swap << 12);
-            k.v[seed_y] = set_start | ((swap ^ vec(1u)) << 12);
+            const vec set_start = (choice >> 27) * vec(2 * kernels::pmj::bn_run_stride);
+            k.v[seed_x] = set_start + swap * vec(kernels::pmj::bn_run_stride);
+            k.v[seed_y] = set_start + (swap ^ vec(1u)) * vec(kernels::pmj::bn_run_stride);
             k.v[flip_x] = flip_of(choice >> 24);
             k.v[flip_y] = flip_of(choice >> 22);
             return;
@@ -102,10 +102,10 @@ struct pmj_body {
     }
     template <class K>
     STRATA_INLINE static vec stored_point(const column& col, const K& k, vec index, bool second) {
-        constexpr uint32_t size = 2 * kernels::pmj::bn_sets * kernels::pmj::bn_set_points;
+        constexpr uint32_t size = 2 * kernels::pmj::bn_sets * kernels::pmj::bn_run_stride;
         if constexpr (!randomized)
             return lookup(col.bn_points, size,
-                          second ? index + vec(kernels::pmj::bn_set_points) : index, tag{});
+                          second ? index + vec(kernels::pmj::bn_run_stride) : index, tag{});
         return lookup(col.bn_points, size, (second ? k[seed_y] : k[seed_x]) + index, tag{}) ^
                (second ? k[flip_y] : k[flip_x]);
     }

@@ -25,6 +25,11 @@ inline constexpr uint32_t bn_multiplier = 0x165667b1u; // xxHash's PRIME32_5
 inline constexpr uint32_t bn_flips[4] = {0u, 0x80000000u, 0x7fffffffu, 0xffffffffu};
 inline constexpr uint32_t bn_set_points = 4096; ///< Points per set: the bound on spp x n.
 inline constexpr uint32_t bn_sets = 32;
+/// Entries from one set's x (or y) to the next run: the points and one cache line more.  Runs
+/// 16 KiB apart would all map to the same sets of a 32 KiB 8-way L1 cache, and a batch of rays
+/// that reads the first points of many sets would then miss it on every read; one line of
+/// padding spreads the runs over the cache's sets.
+inline constexpr uint32_t bn_run_stride = bn_set_points + 16;
 
 struct film : film_shape {};
 
@@ -36,7 +41,7 @@ struct column : column_shape {
     uint32_t nibbles{};  ///< Nibbles of an index below spp x n (at least 1).
     uint32_t samples{};  ///< spp x n, the dimension's samples per pixel (a power of two).
     uint32_t shuffled{}; ///< 1: the samples are shuffled (every dimension but the image).
-    /// pmj02bn: the sets, set s at [2 s, 2 s + 2) x bn_set_points: its x, then its y.
+    /// pmj02bn: the sets, set s's x at 2 s x bn_run_stride and its y one run later.
     const uint32_t* bn_points{};
 };
 

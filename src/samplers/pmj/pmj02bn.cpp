@@ -125,13 +125,13 @@ void generate_pmj02bn(uint32_t seed, uint32_t count, uint32_t candidates, uint32
 const pmj02bn_sets& pmj02bn_tables() {
     static const pmj02bn_sets sets = [] {
         pmj02bn_sets s;
-        s.points.resize(size_t{2} * pmj02bn_set_count * pmj02bn_points);
+        s.points.resize(size_t{2} * pmj02bn_set_count * pmj02bn_sets::run);
         // Isolated: a thread waiting in this loop must not pick up an outer task (a tile that
         // asks for the sets too) and re-enter this initialization.
         tbb::this_task_arena::isolate([&] {
             tbb::parallel_for(uint32_t{0}, pmj02bn_set_count, [&](uint32_t set) {
-                uint32_t* x = s.points.data() + size_t{2} * set * pmj02bn_points;
-                generate_pmj02bn(set, pmj02bn_points, pmj02bn_candidates, x, x + pmj02bn_points);
+                uint32_t* x = s.points.data() + size_t{2} * set * pmj02bn_sets::run;
+                generate_pmj02bn(set, pmj02bn_points, pmj02bn_candidates, x, x + pmj02bn_sets::run);
             });
         });
         return s;

@@ -30,16 +30,13 @@ uint32_t pmj02_xor_value(uint32_t component, uint32_t level) noexcept;
 /// Pharr 2019 for the grid that finds the nearest point).  Deterministic from `seed`.
 void generate_pmj02bn(uint32_t seed, uint32_t count, uint32_t candidates, uint32_t* x, uint32_t* y);
 
-/// The library's sets, as the kernels read them: set s at [2 s, 2 s + 2) x pmj02bn_points, its
-/// x then its y.
+/// The library's sets, as the kernels read them: set s's x at 2 s x kernels::pmj::bn_run_stride
+/// (pmj02bn_points values and padding), its y one run later.
 struct pmj02bn_sets {
+    static constexpr size_t run = kernels::pmj::bn_run_stride;
     std::vector<uint32_t> points;
-    uint32_t x(uint32_t set, uint32_t i) const {
-        return points[(size_t{2} * set) * pmj02bn_points + i];
-    }
-    uint32_t y(uint32_t set, uint32_t i) const {
-        return points[(size_t{2} * set + 1) * pmj02bn_points + i];
-    }
+    uint32_t x(uint32_t set, uint32_t i) const { return points[(size_t{2} * set) * run + i]; }
+    uint32_t y(uint32_t set, uint32_t i) const { return points[(size_t{2} * set + 1) * run + i]; }
 };
 /// The sets, generated on first use (thread-safe, sets in parallel) from seeds 0 .. 31.
 const pmj02bn_sets& pmj02bn_tables();
