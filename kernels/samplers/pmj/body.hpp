@@ -151,10 +151,10 @@ struct pmj_body {
                                  const ray_lanes& pixel, vec s, vec& x, vec& y) const {
         pixel_keys k;
         keys(plan, cx, pixel, k);
-        if (shares_sample(plan, cx)) {
+        if (shares_sample(plan, cx)) { // a 2D draw: x scrambled by seed_x, y by seed_y
             const vec reversed = nested_shuffle_finish(pixel.sample_term, plan.spp, k[key]);
-            x = point(cx, k, reversed);
-            y = point(cy, k, reversed);
+            x = reverse_bits(fast_owen_reversed(reversed_point(cx, reversed), k[seed_x]), tag{});
+            y = reverse_bits(fast_owen_reversed(reversed_point(cy, reversed), k[seed_y]), tag{});
             return;
         }
         pair(plan, cx, cy, k, k, s, x, y);
