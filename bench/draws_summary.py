@@ -70,7 +70,12 @@ def main():
         if s not in samplers:
             samplers.append(s)
     what = "the best" if args.statistic == "best" else "the median"
-    lines = [f"`python3 bench/draws_summary.py --repetitions {args.repetitions}` on {isa}, one "
+    command = f"python3 bench/draws_summary.py --repetitions {args.repetitions}"
+    if args.min_time != "0.2":
+        command += f" --min-time {args.min_time}"
+    if args.statistic != "best":
+        command += f" --statistic {args.statistic}"
+    lines = [f"`{command}` on {isa}, one "
              f"thread, {what} of {args.repetitions} repetitions interleaved at random with the "
              "other benchmarks; every ratio divides two figures of this run.  Film: fill_tile of a "
              "256x256 camera film at 16 spp.  Coherent: every pixel of that film at one sample "
