@@ -156,13 +156,19 @@ STRATA_INLINE vec linear_lookup(const uint32_t* nibble_tables, uint32_t nibbles,
 }
 
 /// pairs[2 index] and pairs[2 index + 1] per lane: one window when the lanes' indices are
-/// neighbours, else a gather (kernels/*/primitives.hpp).
-STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second) {
+/// neighbours, else a gather (kernels/*/primitives.hpp), from `gathered` at gather_index(index)
+/// (a denser copy of the same pairs) or from `pairs` itself.
+template <class GatherIndex>
+STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second,
+                                     const uint32_t* gathered, GatherIndex gather_index) {
     vec offset;
     if (window_offsets(index, offset, tag{}))
         window_pairs(pairs, first_lane(index, tag{}), offset, first, second, tag{});
     else
-        gather_pairs(pairs, index, first, second, tag{});
+        gather_pairs(gathered, gather_index(index), first, second, tag{});
+}
+STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second) {
+    lookup_pairs_near(pairs, index, first, second, pairs, [](vec i) { return i; });
 }
 
 /// A dimension's key and rank in the lanes' pixels (reference: samplers::randomization_of).
@@ -183,14 +189,9 @@ STRATA_INLINE dimension_lanes dimension_randomization(const film_shape& film,
         const vec entry =
             (pixel.blue_noise_base + vec(col.blue_noise_offset)) & vec(blue_noise_mask);
         dimension_lanes d;
-        vec offset;
-        if (window_offsets(entry, offset, tag{})) {
-            window_pairs(film.blue_noise_pairs, first_lane(entry, tag{}), offset, d.key, d.rank,
-                         tag{});
-        } else { // scattered pixels gather from the table itself, half the size (cache)
-            const vec dense = ((entry >> 7) << 6) | (entry & vec(blue_noise_tile - 1));
-            gather_pairs(film.blue_noise_table_pairs, dense, d.key, d.rank, tag{});
-        }
+        // Scattered pixels gather from the table's own 64 x 64 pairs: half the cache lines.
+        lookup_pairs_near(film.blue_noise_pairs, entry, d.key, d.rank, film.blue_noise_table_pairs,
+                          [](vec e) { return ((e >> 7) << 6) | (e & vec(blue_noise_tile - 1)); });
         return d;
     }
 }

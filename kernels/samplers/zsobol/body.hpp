@@ -68,27 +68,34 @@ struct zsobol_body {
     static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr bool permuted = Policy::permuted;
     static constexpr sobol_randomizer R = Policy::randomizer;
-    /// The pixel's digits, permuted from the top (the top digits' chain tabulated, one read per
-    /// value), and the digit key below them in `key`.
+    /// The tabulated top digits' chain of the lanes' pixels: the key below them in `key`, their
+    /// permuted digits in `prefix` (none tabulated: digit_key and 0); returns how many of the
+    /// pixel's digits lie below them.
+    STRATA_INLINE static uint32_t top_chain(const film& plan, const column& col,
+                                            const pixel_lanes& pixel, vec& key, vec& prefix) {
+        key = vec(col.digit_key);
+        prefix = vec(0u);
+        if (!permuted || col.top_digits == 0) return plan.extent_bits;
+        const uint32_t below = plan.extent_bits - col.top_digits;
+        const uint32_t size = 1u << (2 * col.top_digits);
+        // Masked: lanes past a tile's last pixel may hold coordinates past the film's extent, and
+        // their read must stay inside the table (their values are never stored).  Neighbouring
+        // pixels read neighbouring entries: one window.
+        const vec top =
+            (((pixel.y >> below) << col.top_digits) | (pixel.x >> below)) & vec(size - 1);
+        lookup_pairs_near(col.top_chain, top, key, prefix);
+        return below;
+    }
+    /// Base-4 digit j of the pixel's Morton index: (bit j of y, bit j of x).
+    STRATA_INLINE static vec pixel_digit(const pixel_lanes& pixel, uint32_t j) {
+        return (((pixel.y >> j) & vec(1u)) << 1) | ((pixel.x >> j) & vec(1u));
+    }
+    /// The pixel's digits, permuted from the top, and the digit key below them in `key`.
     STRATA_INLINE static vec pixel_prefix(const film& plan, const column& col,
                                           const pixel_lanes& pixel, vec& key) {
-        vec prefix(0u);
-        key = vec(col.digit_key);
-        int below = static_cast<int>(plan.extent_bits);
-        if constexpr (permuted) {
-            if (col.top_digits != 0) {
-                below -= static_cast<int>(col.top_digits);
-                const uint32_t size = 1u << (2 * col.top_digits);
-                // Masked: lanes past a tile's last pixel may hold coordinates past the film's
-                // extent, and their read must stay inside the table (their values are never
-                // stored).  Neighbouring pixels read neighbouring entries: one window.
-                const vec top =
-                    (((pixel.y >> below) << col.top_digits) | (pixel.x >> below)) & vec(size - 1);
-                lookup_pairs_near(col.top_chain, top, key, prefix);
-            }
-        }
-        for (int j = below - 1; j >= 0; --j) {
-            const vec digit = (((pixel.y >> j) & vec(1u)) << 1) | ((pixel.x >> j) & vec(1u));
+        vec prefix;
+        for (uint32_t j = top_chain(plan, col, pixel, key, prefix); j-- > 0;) {
+            const vec digit = pixel_digit(pixel, j);
             if constexpr (permuted) {
                 prefix = (prefix << 2) | permute_digit(key, digit);
                 key = absorb_small(key, digit);
@@ -242,25 +249,14 @@ struct zsobol_body {
                                   Emit emit) const {
         vec key[ray_block_vectors], prefix[ray_block_vectors], low[ray_block_vectors];
         uint32_t below = plan.extent_bits;
-        if (permuted && cx.top_digits != 0) below -= cx.top_digits;
-        const uint32_t bits = 2 * below + cx.sample_bits, lowest = bits & 1u;
         for (uint32_t b = 0; b < used; ++b) {
-            key[b] = vec(cx.digit_key);
-            prefix[b] = vec(0u);
-            if constexpr (permuted) {
-                if (cx.top_digits != 0) { // as pixel_prefix
-                    const uint32_t size = 1u << (2 * cx.top_digits);
-                    const vec top =
-                        (((pixel[b].y >> below) << cx.top_digits) | (pixel[b].x >> below)) &
-                        vec(size - 1);
-                    lookup_pairs_near(cx.top_chain, top, key[b], prefix[b]);
-                }
-            }
+            below = top_chain(plan, cx, pixel[b], key[b], prefix[b]);
             vec v(0u);
             for (uint32_t j = below; j-- > 0;)
-                v = (v << 2) | (((pixel[b].y >> j) & vec(1u)) << 1) | ((pixel[b].x >> j) & vec(1u));
+                v = (v << 2) | pixel_digit(pixel[b], j);
             low[b] = (v << cx.sample_bits) | sobol_sample_of(cx, samples[b]);
         }
+        const uint32_t bits = 2 * below + cx.sample_bits, lowest = bits & 1u;
         if constexpr (permuted) { // prefix << bits | chained_digits(key, low, bits), step by step
             for (uint32_t b = 0; b < used; ++b)
                 prefix[b] = prefix[b] << bits;
