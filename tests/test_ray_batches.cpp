@@ -82,10 +82,12 @@ class RayBatches : public ::testing::TestWithParam<std::string> {
 
 TEST_P(RayBatches, EqualTheReferenceForEverySamplerAndMode) {
     // Batch sizes around the vector widths (tails shorter than a vector, one past it) and past one
-    // 4096-ray chunk; a film whose width is not a power of two and one of width 1.
+    // 4096-ray chunk; a film whose width is not a power of two and one of width 1, and films
+    // with at most 16 samples per pixel (in-register tables) and with more.
     for (const film_config& variant : test::every_sampler_mode_and_tables())
         for (const auto& [width, height, spp] :
-             {std::tuple{13u, 5u, 16u}, std::tuple{1u, 9u, 7u}, std::tuple{70u, 2u, 4u}}) {
+             {std::tuple{13u, 5u, 16u}, std::tuple{1u, 9u, 7u}, std::tuple{70u, 2u, 4u},
+              std::tuple{9u, 3u, 64u}}) {
             const sampler_kind kind = variant.sampler;
             const randomize_mode mode = variant.randomize;
             film_config f = test::film_of(kind, spp, width, height);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// AVX-512 + GFNI + VBMI primitives (avx512icl_tag): the bit reversal and the superset-XOR
-// transform of the base-2 sequences, by affine transforms of bytes.
+// AVX-512 + GFNI + VBMI primitives (avx512icl_tag): the bit reversal and the superset- and
+// subset-XOR transforms of the base-2 sequences, by affine transforms of bytes.
 #pragma once
 
 #include "kernels/avx512/primitives.hpp"
@@ -32,6 +32,23 @@ STRATA_INLINE vec superset_xor(vec index, avx512icl_tag) {
     vec z = _mm512_gf2p8affine_epi64_epi8(index, _mm512_set1_epi64(superset_matrix()), 0);
     z ^= (z >> 8) & vec(0x00ff00ffu);
     z ^= (z >> 16) & vec(0x0000ffffu);
+    return z;
+}
+
+/// The same for the subset-XOR transform: row i of the matrix holds the bits j that are subsets
+/// of i.
+constexpr uint64_t subset_matrix() {
+    uint64_t m = 0;
+    for (uint32_t i = 0; i < 8; ++i)
+        for (uint32_t j = 0; j < 8; ++j)
+            if ((j & i) == j) m |= uint64_t{1} << (8 * (7 - i) + j);
+    return m;
+}
+
+STRATA_INLINE vec subset_xor(vec index, avx512icl_tag) {
+    vec z = _mm512_gf2p8affine_epi64_epi8(index, _mm512_set1_epi64(subset_matrix()), 0);
+    z ^= (z << 8) & vec(0xff00ff00u);
+    z ^= (z << 16) & vec(0xffff0000u);
     return z;
 }
 

@@ -19,6 +19,13 @@ STRATA_INLINE vec sobol2(vec index) {
     return reverse_bits(superset_xor(index), tag{});
 }
 
+/// Sobol' second dimension of the index whose van der Corput point is `point` (the bit-reversed
+/// index): sobol2(reverse(point)), which is the subset-XOR transform of the point itself
+/// (subset_xor in kernels/*/primitives.hpp), with no reversal at all.
+STRATA_INLINE vec sobol2_of_reversed(vec point) {
+    return subset_xor(point, tag{});
+}
+
 /// The hash of the fast Owen scramble on the bit-reversed value: callers that hold a value
 /// reversed already (van der Corput is the reversed index) skip one reversal.  Its first step
 /// depends on the value alone (fast_owen_start), so a ray's draws of one sample share it.

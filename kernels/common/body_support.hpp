@@ -32,11 +32,13 @@
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
-/// The pixels of a vector's lanes: their key, absorb(absorb(seed key, x), y), and film
-/// coordinates (the Sobol' samplers place samples by coordinates); for bodies that read a
-/// blue-noise table, their entry in it before a dimension's offset (blue_noise_base).
+/// The pixels of a vector's lanes: their key, absorb(absorb(seed key, x), y), which bodies only
+/// ever absorb words into (so it is kept premixed), and film coordinates (the Sobol' samplers
+/// place samples by coordinates); for bodies that read a blue-noise table, their entry in it
+/// before a dimension's offset (blue_noise_base).
 struct pixel_lanes {
-    vec key, x, y;
+    absorbing_key key;
+    vec x, y;
     vec blue_noise_base = vec(0u);
 };
 
@@ -62,7 +64,7 @@ STRATA_INLINE vec blue_noise_base_of(vec x, vec y) {
 /// Body::ray_sample_term(film, s), once per ray, where every path draw of a ray starts with the
 /// same steps on its sample (0 elsewhere).
 struct ray_lanes : pixel_lanes {
-    vec purpose_key;
+    absorbing_key purpose_key;
     vec sample_term = vec(0u);
 };
 

@@ -7,8 +7,18 @@
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
-STRATA_INLINE vec mix32(vec x) {
-    x ^= x >> 16;
+/// mix32's first step, x ^ x >> 16.  It is linear over XOR, so the first step of
+/// mix32(key ^ term) is premix(key) ^ premix(term): a key that absorbs many words can be premixed
+/// once (absorbing_key), and a constant term is premixed at compile time.
+STRATA_INLINE vec premix(vec x) {
+    return x ^ (x >> 16);
+}
+constexpr uint32_t premix(uint32_t x) {
+    return x ^ (x >> 16);
+}
+
+/// mix32 after its first step.
+STRATA_INLINE vec mix32_premixed(vec x) {
     x *= vec(0x7feb352du);
     x ^= x >> 15;
     x *= vec(0x846ca68bu);
@@ -16,12 +26,38 @@ STRATA_INLINE vec mix32(vec x) {
     return x;
 }
 
+STRATA_INLINE vec mix32(vec x) {
+    return mix32_premixed(premix(x));
+}
+
+constexpr uint32_t word_term(uint32_t word) {
+    return word * 0x9e3779b9u + 0x7f4a7c15u;
+}
+
 STRATA_INLINE vec absorb(vec key, vec word) {
     return mix32(key ^ (word * vec(0x9e3779b9u) + vec(0x7f4a7c15u)));
 }
 
 STRATA_INLINE vec absorb(vec key, uint32_t word) {
-    return mix32(key ^ vec(word * 0x9e3779b9u + 0x7f4a7c15u));
+    return mix32(key ^ vec(word_term(word)));
+}
+
+/// A key kept premixed, for keys that absorb one word after another (a ray's pixel key absorbs
+/// every draw's dimension): absorb(k, word) is then the same hash, two instructions shorter.
+struct absorbing_key {
+    vec premixed;
+};
+
+STRATA_INLINE absorbing_key absorbing(vec key) {
+    return {premix(key)};
+}
+
+STRATA_INLINE vec absorb(absorbing_key key, uint32_t word) {
+    return mix32_premixed(key.premixed ^ vec(premix(word_term(word))));
+}
+
+STRATA_INLINE vec absorb(absorbing_key key, vec word) {
+    return mix32_premixed(key.premixed ^ premix(word * vec(0x9e3779b9u) + vec(0x7f4a7c15u)));
 }
 
 /// absorb(key, word) of words below 16: where a 16-entry lookup is one instruction, the word's
@@ -30,7 +66,7 @@ struct small_word_terms {
     alignas(64) uint32_t terms[16] = {};
     constexpr small_word_terms() {
         for (uint32_t w = 0; w < 16; ++w)
-            terms[w] = w * 0x9e3779b9u + 0x7f4a7c15u;
+            terms[w] = word_term(w);
     }
 };
 constexpr small_word_terms small_words{};

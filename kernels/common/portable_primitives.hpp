@@ -66,6 +66,20 @@ STRATA_INLINE vec superset_xor(vec index, generic_tag) {
     return z;
 }
 
+/// The subset-XOR (Moebius) transform: bit i of the result is the XOR of the bits j whose
+/// positions are subsets of i's (j & i == j).  Reversing bit positions maps a position p to its
+/// complement 31 - p = ~p, which turns supersets into subsets, so this is the superset-XOR
+/// transform conjugated by the bit reversal: reverse(superset_xor(reverse(v))).
+STRATA_INLINE vec subset_xor(vec index, generic_tag) {
+    vec z = index;
+    z ^= (z << 1) & vec(0xaaaaaaaau);
+    z ^= (z << 2) & vec(0xccccccccu);
+    z ^= (z << 4) & vec(0xf0f0f0f0u);
+    z ^= (z << 8) & vec(0xff00ff00u);
+    z ^= (z << 16) & vec(0xffff0000u);
+    return z;
+}
+
 /// Reads of two tables at the same indices, stored interleaved as pairs (pairs[2 i] and
 /// pairs[2 i + 1]) so that one read fetches both: for tables read at the entries of
 /// neighbouring pixels, whose lanes often index within one vector's width of lane 0's entry.

@@ -33,7 +33,7 @@ constexpr bool reads_blue_noise = [] {
 /// The pixels (x, y) of a vector's lanes, with what Body reads of them.
 template <class Body>
 STRATA_INLINE pixel_lanes pixel_lanes_of(vec seed, vec x, vec y) {
-    pixel_lanes p{reads_pixel_key<Body> ? absorb(absorb(seed, x), y) : vec(0u), x, y};
+    pixel_lanes p{absorbing(reads_pixel_key<Body> ? absorb(absorb(seed, x), y) : vec(0u)), x, y};
     if constexpr (reads_blue_noise<Body>) p.blue_noise_base = blue_noise_base_of(x, y);
     return p;
 }
@@ -326,9 +326,9 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                 px = flat - py * width_v;
             }
             const pixel_lanes lanes_pixel = pixel_lanes_of<Body>(seed, px, py);
-            vec purpose_key(0u);
+            absorbing_key purpose_key{vec(0u)};
             if constexpr (requires { Body::ray_key_purpose; })
-                purpose_key = absorb(lanes_pixel.key, Body::ray_key_purpose);
+                purpose_key = absorbing(absorb(lanes_pixel.key, Body::ray_key_purpose));
             pixel[b] = {lanes_pixel, purpose_key};
             if constexpr (requires { Body::ray_sample_term(film, samples[b]); })
                 pixel[b].sample_term = Body::ray_sample_term(film, samples[b]);

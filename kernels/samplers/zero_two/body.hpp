@@ -14,6 +14,21 @@ STRATA_INLINE bool small_index_space(const kernels::zero_two::film& plan,
     return uint64_t{plan.spp} * col.array_size <= register_table_entries(tag{});
 }
 
+/// Sobol' second dimension of the indices below 16 by their 4-bit reversal (the top nibble of
+/// their van der Corput point).
+struct reversed_sobol_table {
+    alignas(64) uint32_t sobol[16];
+};
+constexpr reversed_sobol_table make_reversed_sobol_table() {
+    reversed_sobol_table t{};
+    for (uint32_t r = 0; r < 16; ++r) {
+        const uint32_t index = ((r & 1) << 3) | ((r & 2) << 1) | ((r & 4) >> 1) | ((r & 8) >> 3);
+        t.sobol[r] = first_points.sobol[index];
+    }
+    return t;
+}
+constexpr reversed_sobol_table sobol_by_reversed_index = make_reversed_sobol_table();
+
 /// zero-two.  The randomization is the policy (kernels/samplers/zero_two/plan.hpp), so that the
 /// hot loops carry no test for it.
 template <class Policy>
@@ -41,8 +56,8 @@ struct zero_two_body {
     STRATA_INLINE static bool small_blocks(const film& plan) {
         return plan.spp <= small_shuffle_limit;
     }
-    STRATA_INLINE static vec shared_keys(const film& plan, const column& col, vec pixel_key,
-                                         pixel_keys& k) {
+    STRATA_INLINE static vec shared_keys(const film& plan, const column& col,
+                                         absorbing_key pixel_key, pixel_keys& k) {
         const vec dim_key = absorb(pixel_key, col.dimension_id);
         if (!shuffles(plan, col)) return dim_key;
         const vec shuffle_key = absorb(dim_key, purpose_shuffle);
@@ -163,17 +178,31 @@ struct zero_two_body {
     }
     /// Path draws (plan.hpp: one dimension key per draw, the nested shuffle), for the ray walk's
     /// path form: straight-line code without the film columns' choices.  Shuffled, the sample is
-    /// kept bit-reversed (nested_shuffle_reversed), which is its first component's point itself.
+    /// kept bit-reversed (nested_shuffle_reversed), which is its first component's point itself,
+    /// and the steps of the shuffle before its seed depend on the sample alone, so they are taken
+    /// once per ray (ray_sample_term) for all its draws.
+    STRATA_INLINE static vec ray_sample_term(const film& plan, vec s) {
+        if constexpr (shuffled) return nested_shuffle_start(s, plan.spp);
+        return vec(0u);
+    }
     STRATA_INLINE static vec path_dimension_key(const column& col, const ray_lanes& pixel) {
         return absorb(pixel.key, col.dimension_id);
     }
-    STRATA_INLINE static vec path_first(const film& plan, const column& col, vec dim_key, vec s) {
-        if constexpr (shuffled) return nested_shuffle_reversed(s, plan.spp, dim_key);
+    STRATA_INLINE static vec path_first(const film& plan, const column& col, vec dim_key,
+                                        const ray_lanes& pixel, vec s) {
+        if constexpr (shuffled) return nested_shuffle_finish(pixel.sample_term, plan.spp, dim_key);
         return first(plan, col, s);
     }
+    /// The second component from the first's point, the reversed index: in a small index space
+    /// a table read by the point's top nibble, else the subset-XOR transform of the point
+    /// (sobol2_of_reversed); neither reverses it back.
     STRATA_INLINE static vec path_second(const film& plan, const column& col, vec first_point,
                                          vec s) {
-        if constexpr (shuffled) return second(plan, col, reverse_bits(first_point, tag{}));
+        if constexpr (shuffled) {
+            if (small_index_space(plan, col))
+                return lookup16(sobol_by_reversed_index.sobol, first_point >> 28, tag{});
+            return sobol2_of_reversed(first_point);
+        }
         return second(plan, col, s);
     }
     STRATA_INLINE static vec path_scramble_x(vec dim_key) {
@@ -184,7 +213,7 @@ struct zero_two_body {
         if constexpr (!scrambled)
             return col.component == 1 ? second(plan, col, s) : first(plan, col, s);
         const vec dim_key = path_dimension_key(col, pixel);
-        const vec x = path_first(plan, col, dim_key, s);
+        const vec x = path_first(plan, col, dim_key, pixel, s);
         if (col.component == 1)
             return scramble(path_second(plan, col, x, s), absorb(dim_key, purpose_scramble_y));
         return scramble(x, path_scramble_x(dim_key));
@@ -197,7 +226,7 @@ struct zero_two_body {
             return;
         }
         const vec dim_key = path_dimension_key(cx, pixel);
-        const vec first_point = path_first(plan, cx, dim_key, s);
+        const vec first_point = path_first(plan, cx, dim_key, pixel, s);
         y = scramble(path_second(plan, cy, first_point, s), absorb(dim_key, purpose_scramble_y));
         x = scramble(first_point, path_scramble_x(dim_key));
     }
