@@ -35,11 +35,15 @@ namespace {
 /// The pixels of a vector's lanes: their key, absorb(absorb(seed key, x), y), which bodies only
 /// ever absorb words into (so it is kept premixed), and film coordinates (the Sobol' samplers
 /// place samples by coordinates); for bodies that read a blue-noise table, their entry in it
-/// before a dimension's offset (blue_noise_base).
+/// before a dimension's offset (blue_noise_base) and whether the lanes read it as one window
+/// for every dimension (blue_noise_window_of).
 struct pixel_lanes {
     absorbing_key key;
     vec x, y;
     vec blue_noise_base = vec(0u);
+    vec blue_noise_offsets = vec(0u); ///< Each lane's base less lane 0's, in a window.
+    uint32_t blue_noise_first = 0;    ///< Lane 0's base, in a window.
+    bool blue_noise_window = false;   ///< Every dimension's entries are one window.
 };
 
 /// The kernels' blue-noise table has rows of 128 entries, row r holding the table's row r
@@ -57,6 +61,18 @@ static_assert(blue_noise_tile == 64, "offsets hold 6-bit coordinates");
 /// A pixel's blue-noise base: (y mod 64) << 7 | (x mod 64).
 STRATA_INLINE vec blue_noise_base_of(vec x, vec y) {
     return ((y & vec(blue_noise_tile - 1)) << 7) | (x & vec(blue_noise_tile - 1));
+}
+
+/// The lanes' blue-noise bases, and whether every dimension's entries are one window (decided
+/// once per vector of pixels, not once per dimension).  They are when every lane's base lies in
+/// [b0, b0 + 16) for lane 0's b0: then the lanes share a row (another row's base differs by at
+/// least 128 - 63) and their columns x0 + d, d < 16, stay below 64, so with a column's offset
+/// (oy << 7) + ox each entry is ((row + oy) mod 64) << 7 plus x0 + d + ox < 128, with no carry
+/// into the row: lane d's entry is lane 0's plus d for every offset, inside lane 0's doubled row.
+STRATA_INLINE void blue_noise_window_of(pixel_lanes& p, vec x, vec y) {
+    p.blue_noise_base = blue_noise_base_of(x, y);
+    p.blue_noise_first = first_lane(p.blue_noise_base, tag{});
+    p.blue_noise_window = window_offsets(p.blue_noise_base, p.blue_noise_offsets, tag{});
 }
 
 /// The ray walk's pixels, for path forms: also absorb(key, Body::ray_key_purpose), once per ray,
@@ -158,19 +174,13 @@ STRATA_INLINE vec linear_lookup(const uint32_t* nibble_tables, uint32_t nibbles,
 }
 
 /// pairs[2 index] and pairs[2 index + 1] per lane: one window when the lanes' indices are
-/// neighbours, else a gather (kernels/*/primitives.hpp), from `gathered` at gather_index(index)
-/// (a denser copy of the same pairs) or from `pairs` itself.
-template <class GatherIndex>
-STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second,
-                                     const uint32_t* gathered, GatherIndex gather_index) {
+/// neighbours, else a gather (kernels/*/primitives.hpp).
+STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second) {
     vec offset;
     if (window_offsets(index, offset, tag{}))
         window_pairs(pairs, first_lane(index, tag{}), offset, first, second, tag{});
     else
-        gather_pairs(gathered, gather_index(index), first, second, tag{});
-}
-STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second) {
-    lookup_pairs_near(pairs, index, first, second, pairs, [](vec i) { return i; });
+        gather_pairs(pairs, index, first, second, tag{});
 }
 
 /// A dimension's key and rank in the lanes' pixels (reference: samplers::randomization_of).
@@ -188,12 +198,19 @@ STRATA_INLINE dimension_lanes dimension_randomization(const film_shape& film,
     if constexpr (!tables) {
         return {absorb(pixel.key, col.dimension_id), vec(0u)};
     } else {
+        dimension_lanes d;
+        if (pixel.blue_noise_window) {
+            window_pairs(film.blue_noise_pairs,
+                         (pixel.blue_noise_first + col.blue_noise_offset) & blue_noise_mask,
+                         pixel.blue_noise_offsets, d.key, d.rank, tag{});
+            return d;
+        }
+        // Scattered pixels gather from the table's own 64 x 64 pairs: half the cache lines.
         const vec entry =
             (pixel.blue_noise_base + vec(col.blue_noise_offset)) & vec(blue_noise_mask);
-        dimension_lanes d;
-        // Scattered pixels gather from the table's own 64 x 64 pairs: half the cache lines.
-        lookup_pairs_near(film.blue_noise_pairs, entry, d.key, d.rank, film.blue_noise_table_pairs,
-                          [](vec e) { return ((e >> 7) << 6) | (e & vec(blue_noise_tile - 1)); });
+        gather_pairs(film.blue_noise_table_pairs,
+                     ((entry >> 7) << 6) | (entry & vec(blue_noise_tile - 1)), d.key, d.rank,
+                     tag{});
         return d;
     }
 }

@@ -30,12 +30,16 @@ constexpr bool reads_blue_noise = [] {
     return false;
 }();
 
-/// The pixels (x, y) of a vector's lanes, with what Body reads of them.
+/// The pixels (x, y) of a vector's lanes, with what Body reads of them, set in place member by
+/// member: a copy of the struct would also copy its padding, whose bytes share a load with the
+/// small members just stored (a store-forwarding stall per vector), and a braced initializer
+/// zeroes it whole first (a rep stos per vector).
 template <class Body>
-STRATA_INLINE pixel_lanes pixel_lanes_of(vec seed, vec x, vec y) {
-    pixel_lanes p{absorbing(reads_pixel_key<Body> ? absorb(absorb(seed, x), y) : vec(0u)), x, y};
-    if constexpr (reads_blue_noise<Body>) p.blue_noise_base = blue_noise_base_of(x, y);
-    return p;
+STRATA_INLINE void set_pixel_lanes(pixel_lanes& p, vec seed, vec x, vec y) {
+    p.key = absorbing(reads_pixel_key<Body> ? absorb(absorb(seed, x), y) : vec(0u));
+    p.x = x;
+    p.y = y;
+    if constexpr (reads_blue_noise<Body>) blue_noise_window_of(p, x, y);
 }
 
 /// Any spp or sample range: walk the tile's (pixel, sample) pairs `lanes` at a time in output
@@ -67,7 +71,8 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
     for (uint64_t first = 0; first < total; first += lanes) {
         const auto count = static_cast<uint32_t>(
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
-        const pixel_lanes pixel = pixel_lanes_of<Body>(seed, x0 + px, y0 + py);
+        pixel_lanes pixel;
+        set_pixel_lanes<Body>(pixel, seed, x0 + px, y0 + py);
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data col = columns[c];
             typename Body::pixel_keys k;
@@ -154,7 +159,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
         const uint32_t used_batches = (count + lanes - 1) / lanes;
         for (uint32_t b = 0; b < used_batches; ++b) { // lanes past the tile: never stored
             const vec px = x0 + local_x, py = y0 + local_y;
-            pixel[b] = pixel_lanes_of<Body>(seed, px, py);
+            set_pixel_lanes<Body>(pixel[b], seed, px, py);
             local_x += vec(step_x);
             local_y += vec(step_y);
             const mask wrap = local_x >= width_v;
@@ -325,11 +330,10 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                 py = divide(flat, width);
                 px = flat - py * width_v;
             }
-            const pixel_lanes lanes_pixel = pixel_lanes_of<Body>(seed, px, py);
-            absorbing_key purpose_key{vec(0u)};
+            set_pixel_lanes<Body>(pixel[b], seed, px, py);
+            pixel[b].purpose_key = absorbing(vec(0u));
             if constexpr (requires { Body::ray_key_purpose; })
-                purpose_key = absorbing(absorb(lanes_pixel.key, Body::ray_key_purpose));
-            pixel[b] = {lanes_pixel, purpose_key};
+                pixel[b].purpose_key = absorbing(absorb(pixel[b].key, Body::ray_key_purpose));
             if constexpr (requires { Body::ray_sample_term(film, samples[b]); })
                 pixel[b].sample_term = Body::ray_sample_term(film, samples[b]);
         }
