@@ -34,17 +34,41 @@ namespace {
 
 /// The pixels of a vector's lanes: their key, absorb(absorb(seed key, x), y), which bodies only
 /// ever absorb words into (so it is kept premixed), and film coordinates (the Sobol' samplers
-/// place samples by coordinates); for bodies that read a blue-noise table, their entry in it
-/// before a dimension's offset (blue_noise_base) and whether the lanes read it as one window
-/// for every dimension (blue_noise_window_of).
+/// place samples by coordinates); for bodies that read a table indexed by pixel (the film's
+/// blue-noise table, or one of their own), the lanes' index into it and whether they read it as
+/// one window (pixel_table_window).
 struct pixel_lanes {
     absorbing_key key;
     vec x, y;
-    vec blue_noise_base = vec(0u);
-    vec blue_noise_offsets = vec(0u); ///< Each lane's base less lane 0's, in a window.
-    uint32_t blue_noise_first = 0;    ///< Lane 0's base, in a window.
-    bool blue_noise_window = false;   ///< Every dimension's entries are one window.
+    vec table_index = vec(0u);
+    vec table_offsets = vec(0u); ///< Each lane's index less lane 0's, in a window.
+    uint32_t table_first = 0;    ///< Lane 0's index, in a window.
+    bool table_window = false;   ///< Every lane's index lies in [table_first, table_first + 16).
 };
+
+/// The lanes' index into a pixel-indexed table, and whether they read it as one window: decided
+/// once per vector of pixels, not once per read, for the reads of every dimension.
+STRATA_INLINE void pixel_table_window(pixel_lanes& p, vec index) {
+    p.table_index = index;
+    p.table_first = first_lane(index, tag{});
+    p.table_window = window_offsets(index, p.table_offsets, tag{});
+}
+
+/// pairs[2 (i + table_index)] and pairs[2 (i + table_index) + 1] per lane, for every lane's
+/// table_index + i: one window when the lanes' indices are one (pixel_table_window) and adding
+/// i keeps them so, else a gather at gather_index(table_index + i).
+template <class GatherIndex>
+STRATA_INLINE void pixel_table_pairs(const uint32_t* pairs, const pixel_lanes& pixel, uint32_t i,
+                                     uint32_t index_mask, vec& first, vec& second,
+                                     const uint32_t* gathered, GatherIndex gather_index) {
+    if (pixel.table_window) {
+        window_pairs(pairs, (pixel.table_first + i) & index_mask, pixel.table_offsets, first,
+                     second, tag{});
+        return;
+    }
+    gather_pairs(gathered, gather_index((pixel.table_index + vec(i)) & vec(index_mask)), first,
+                 second, tag{});
+}
 
 /// The kernels' blue-noise table has rows of 128 entries, row r holding the table's row r
 /// twice, so that a pixel's entry is one add and one mask away from its base for any column's
@@ -63,22 +87,24 @@ STRATA_INLINE vec blue_noise_base_of(vec x, vec y) {
     return ((y & vec(blue_noise_tile - 1)) << 7) | (x & vec(blue_noise_tile - 1));
 }
 
-/// The lanes' blue-noise bases, and whether every dimension's entries are one window (decided
-/// once per vector of pixels, not once per dimension).  They are when every lane's base lies in
-/// [b0, b0 + 16) for lane 0's b0: then the lanes share a row (another row's base differs by at
+/// A blue-noise reader's pixel table index (pixel_lanes::table_index) is its base.  Its lanes
+/// read every dimension's entries as one window when their bases are one: every lane's base in
+/// [b0, b0 + 16) for lane 0's b0 means the lanes share a row (another row's base differs by at
 /// least 128 - 63) and their columns x0 + d, d < 16, stay below 64, so with a column's offset
 /// (oy << 7) + ox each entry is ((row + oy) mod 64) << 7 plus x0 + d + ox < 128, with no carry
 /// into the row: lane d's entry is lane 0's plus d for every offset, inside lane 0's doubled row.
-STRATA_INLINE void blue_noise_window_of(pixel_lanes& p, vec x, vec y) {
-    p.blue_noise_base = blue_noise_base_of(x, y);
-    p.blue_noise_first = first_lane(p.blue_noise_base, tag{});
-    p.blue_noise_window = window_offsets(p.blue_noise_base, p.blue_noise_offsets, tag{});
-}
+/// Bodies derive from it and say whether a policy reads (reads_pixel_table).
+struct blue_noise_reader {
+    template <class Film>
+    STRATA_INLINE static vec pixel_table_index(const Film&, vec x, vec y) {
+        return blue_noise_base_of(x, y);
+    }
+};
 
 /// The ray walk's pixels, for path forms: also absorb(key, Body::ray_key_purpose), once per ray,
 /// where a body keys every path draw of a ray by the same purpose, and
-/// Body::ray_sample_term(film, s), once per ray, where every path draw of a ray starts with the
-/// same steps on its sample (0 elsewhere).
+/// Body::ray_sample_term(film, pixel, s), once per ray, where every path draw of a ray starts
+/// with the same steps on its pixel and sample (0 elsewhere).
 struct ray_lanes : pixel_lanes {
     absorbing_key purpose_key;
     vec sample_term = vec(0u);
@@ -199,18 +225,10 @@ STRATA_INLINE dimension_lanes dimension_randomization(const film_shape& film,
         return {absorb(pixel.key, col.dimension_id), vec(0u)};
     } else {
         dimension_lanes d;
-        if (pixel.blue_noise_window) {
-            window_pairs(film.blue_noise_pairs,
-                         (pixel.blue_noise_first + col.blue_noise_offset) & blue_noise_mask,
-                         pixel.blue_noise_offsets, d.key, d.rank, tag{});
-            return d;
-        }
         // Scattered pixels gather from the table's own 64 x 64 pairs: half the cache lines.
-        const vec entry =
-            (pixel.blue_noise_base + vec(col.blue_noise_offset)) & vec(blue_noise_mask);
-        gather_pairs(film.blue_noise_table_pairs,
-                     ((entry >> 7) << 6) | (entry & vec(blue_noise_tile - 1)), d.key, d.rank,
-                     tag{});
+        pixel_table_pairs(film.blue_noise_pairs, pixel, col.blue_noise_offset, blue_noise_mask,
+                          d.key, d.rank, film.blue_noise_table_pairs,
+                          [](vec e) { return ((e >> 7) << 6) | (e & vec(blue_noise_tile - 1)); });
         return d;
     }
 }

@@ -22,11 +22,12 @@ constexpr bool reads_pixel_key = [] {
     return true;
 }();
 
-/// Whether a body reads the film's blue-noise table (pixel_lanes::blue_noise_base): bodies say so
-/// (`static constexpr bool reads_blue_noise`) for their tables' policies.
+/// Whether a body reads a table indexed by pixel (pixel_lanes::table_index): bodies say so
+/// (`static constexpr bool reads_pixel_table`, for the policies that do) and give the index
+/// (`pixel_table_index(film, x, y)`).
 template <class Body>
-constexpr bool reads_blue_noise = [] {
-    if constexpr (requires { Body::reads_blue_noise; }) return Body::reads_blue_noise;
+constexpr bool reads_pixel_table = [] {
+    if constexpr (requires { Body::reads_pixel_table; }) return Body::reads_pixel_table;
     return false;
 }();
 
@@ -34,12 +35,13 @@ constexpr bool reads_blue_noise = [] {
 /// member: a copy of the struct would also copy its padding, whose bytes share a load with the
 /// small members just stored (a store-forwarding stall per vector), and a braced initializer
 /// zeroes it whole first (a rep stos per vector).
-template <class Body>
-STRATA_INLINE void set_pixel_lanes(pixel_lanes& p, vec seed, vec x, vec y) {
+template <class Body, class Film>
+STRATA_INLINE void set_pixel_lanes(pixel_lanes& p, const Film& film, vec seed, vec x, vec y) {
     p.key = absorbing(reads_pixel_key<Body> ? absorb(absorb(seed, x), y) : vec(0u));
     p.x = x;
     p.y = y;
-    if constexpr (reads_blue_noise<Body>) blue_noise_window_of(p, x, y);
+    if constexpr (reads_pixel_table<Body>)
+        pixel_table_window(p, Body::pixel_table_index(film, x, y));
 }
 
 /// Any spp or sample range: walk the tile's (pixel, sample) pairs `lanes` at a time in output
@@ -72,7 +74,7 @@ void walk_lanes(const kernel_plan& shared_plan, const kernel_tile& shared_tile, 
         const auto count = static_cast<uint32_t>(
             total - first < static_cast<uint64_t>(lanes) ? total - first : lanes);
         pixel_lanes pixel;
-        set_pixel_lanes<Body>(pixel, seed, x0 + px, y0 + py);
+        set_pixel_lanes<Body>(pixel, film, seed, x0 + px, y0 + py);
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data col = columns[c];
             typename Body::pixel_keys k;
@@ -159,7 +161,7 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
         const uint32_t used_batches = (count + lanes - 1) / lanes;
         for (uint32_t b = 0; b < used_batches; ++b) { // lanes past the tile: never stored
             const vec px = x0 + local_x, py = y0 + local_y;
-            set_pixel_lanes<Body>(pixel[b], seed, px, py);
+            set_pixel_lanes<Body>(pixel[b], film, seed, px, py);
             local_x += vec(step_x);
             local_y += vec(step_y);
             const mask wrap = local_x >= width_v;
@@ -330,12 +332,12 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                 py = divide(flat, width);
                 px = flat - py * width_v;
             }
-            set_pixel_lanes<Body>(pixel[b], seed, px, py);
+            set_pixel_lanes<Body>(pixel[b], film, seed, px, py);
             pixel[b].purpose_key = absorbing(vec(0u));
             if constexpr (requires { Body::ray_key_purpose; })
                 pixel[b].purpose_key = absorbing(absorb(pixel[b].key, Body::ray_key_purpose));
-            if constexpr (requires { Body::ray_sample_term(film, samples[b]); })
-                pixel[b].sample_term = Body::ray_sample_term(film, samples[b]);
+            if constexpr (requires { Body::ray_sample_term(film, pixel[b], samples[b]); })
+                pixel[b].sample_term = Body::ray_sample_term(film, pixel[b], samples[b]);
         }
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data cx = columns[c];

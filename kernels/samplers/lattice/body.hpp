@@ -12,14 +12,14 @@ namespace {
 /// constant, gives each component's shift; per value a bit reversal, the hash and one multiply
 /// by the generator (none for component 0).  Both components of a 2D dimension share the point.
 template <class Policy>
-struct lattice_body {
+struct lattice_body : blue_noise_reader {
     using film = kernels::lattice::film;
     using column = kernels::lattice::column;
     enum slot : int { key = 0, shift_x = 1, shift_y = 2, rank = 3, slot_count = 4 };
     using pixel_keys = key_slots<slot_count>;
     static constexpr bool randomized = Policy::randomized;
     static constexpr bool tables = Policy::blue_noise_tables;
-    static constexpr bool reads_blue_noise = tables;
+    static constexpr bool reads_pixel_table = tables; ///< The blue-noise table (blue_noise_reader).
     static constexpr bool reads_pixel_key = randomized && !tables; ///< Tables key instead.
 
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
@@ -72,7 +72,7 @@ struct lattice_body {
     /// always scrambled), so without tables every draw of a ray starts its scramble from the same
     /// reversed sample: its reversal and the scramble's first step are taken once per ray.
     static constexpr bool shared_sample = randomized && !tables;
-    STRATA_INLINE static vec ray_sample_term(const film&, vec s) {
+    STRATA_INLINE static vec ray_sample_term(const film&, const pixel_lanes&, vec s) {
         if constexpr (shared_sample) return fast_owen_start(reverse_bits(s, tag{}));
         return vec(0u);
     }

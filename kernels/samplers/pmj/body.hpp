@@ -13,7 +13,7 @@ namespace {
 /// up to 16 samples) and the fast Owen hash.  Both components of a 2D dimension share the
 /// shuffled index.
 template <class Policy>
-struct pmj_body {
+struct pmj_body : blue_noise_reader {
     using film = kernels::pmj::film;
     using column = kernels::pmj::column;
     /// pmj02: the shuffle's key and the scrambles' seeds.  pmj02bn: the shuffle's key, then where
@@ -32,7 +32,7 @@ struct pmj_body {
     static constexpr bool randomized = Policy::randomized;
     static constexpr bool bn_sets = Policy::bn_sets;
     static constexpr bool tables = Policy::blue_noise_tables;
-    static constexpr bool reads_blue_noise = tables;
+    static constexpr bool reads_pixel_table = tables; ///< The blue-noise table (blue_noise_reader).
     static constexpr bool reads_pixel_key = randomized && !tables; ///< Tables key instead.
 
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
@@ -132,7 +132,7 @@ struct pmj_body {
     /// always shuffled, over the film's spp), so without tables every pmj02 draw of a ray starts
     /// its nested shuffle with the same steps on the sample: they are taken once per ray.
     static constexpr bool shared_sample = randomized && !bn_sets && !tables;
-    STRATA_INLINE static vec ray_sample_term(const film& plan, vec s) {
+    STRATA_INLINE static vec ray_sample_term(const film& plan, const pixel_lanes&, vec s) {
         if constexpr (shared_sample) return nested_shuffle_start(s, plan.spp);
         return vec(0u);
     }

@@ -14,13 +14,13 @@ namespace {
 /// in-register tables: a ray batch derives a pixel's parts per value, and gathers would cost it
 /// most of its time.
 template <class Policy>
-struct sobol_body {
+struct sobol_body : blue_noise_reader {
     using film = kernels::sobol::film;
     using column = kernels::sobol::column;
     /// The pixel's two entries, XORed; blue-noise films: the scramble seed and the rank.
     enum slot : int { pixel_part = 0, seed = 0, rank = 1 };
     static constexpr bool tables = Policy::blue_noise_tables;
-    static constexpr bool reads_blue_noise = tables;
+    static constexpr bool reads_pixel_table = tables; ///< The blue-noise table (blue_noise_reader).
     using pixel_keys = key_slots<tables ? 2 : 1>;
     static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr sobol_randomizer R = Policy::randomizer;

@@ -181,7 +181,7 @@ struct zero_two_body {
     /// kept bit-reversed (nested_shuffle_reversed), which is its first component's point itself,
     /// and the steps of the shuffle before its seed depend on the sample alone, so they are taken
     /// once per ray (ray_sample_term) for all its draws.
-    STRATA_INLINE static vec ray_sample_term(const film& plan, vec s) {
+    STRATA_INLINE static vec ray_sample_term(const film& plan, const pixel_lanes&, vec s) {
         if constexpr (shuffled) return nested_shuffle_start(s, plan.spp);
         return vec(0u);
     }

@@ -68,23 +68,34 @@ struct zsobol_body {
     static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr bool permuted = Policy::permuted;
     static constexpr sobol_randomizer R = Policy::randomizer;
+    /// The tabulated chains are read by the pixel's top digits, the same entry for every column
+    /// (pixel_lanes::table_index), so whether a vector's pixels read one window is decided once.
+    static constexpr bool reads_pixel_table = permuted;
+    /// The entry of the pixel's top `top_digits` digits in a chain table, masked: lanes past a
+    /// tile's last pixel may hold coordinates past the film's extent, and their read must stay
+    /// inside the table (their values are never stored).
+    STRATA_INLINE static vec top_entry(const film& plan, uint32_t top_digits, vec x, vec y) {
+        const uint32_t below = plan.extent_bits - top_digits;
+        return (((y >> below) << top_digits) | (x >> below)) & vec((1u << (2 * top_digits)) - 1);
+    }
+    STRATA_INLINE static vec pixel_table_index(const film& plan, vec x, vec y) {
+        return top_entry(plan, plan.top_digits, x, y);
+    }
     /// The tabulated top digits' chain of the lanes' pixels: the key below them in `key`, their
     /// permuted digits in `prefix` (none tabulated: digit_key and 0); returns how many of the
-    /// pixel's digits lie below them.
+    /// pixel's digits lie below them.  Neighbouring pixels read neighbouring entries: one window.
     STRATA_INLINE static uint32_t top_chain(const film& plan, const column& col,
                                             const pixel_lanes& pixel, vec& key, vec& prefix) {
         key = vec(col.digit_key);
         prefix = vec(0u);
         if (!permuted || col.top_digits == 0) return plan.extent_bits;
-        const uint32_t below = plan.extent_bits - col.top_digits;
-        const uint32_t size = 1u << (2 * col.top_digits);
-        // Masked: lanes past a tile's last pixel may hold coordinates past the film's extent, and
-        // their read must stay inside the table (their values are never stored).  Neighbouring
-        // pixels read neighbouring entries: one window.
-        const vec top =
-            (((pixel.y >> below) << col.top_digits) | (pixel.x >> below)) & vec(size - 1);
-        lookup_pairs_near(col.top_chain, top, key, prefix);
-        return below;
+        if (col.top_digits == plan.top_digits)
+            pixel_table_pairs(col.top_chain, pixel, 0, ~0u, key, prefix, col.top_chain,
+                              [](vec e) { return e; });
+        else
+            lookup_pairs_near(col.top_chain, top_entry(plan, col.top_digits, pixel.x, pixel.y), key,
+                              prefix);
+        return plan.extent_bits - col.top_digits;
     }
     /// Base-4 digit j of the pixel's Morton index: (bit j of y, bit j of x).
     STRATA_INLINE static vec pixel_digit(const pixel_lanes& pixel, uint32_t j) {
@@ -243,18 +254,37 @@ struct zsobol_body {
     /// sample's are one number whose digits go down one chain.  Each step of the chain waits on
     /// the one before (a hash, then a permutation), so the block's vectors take each step in
     /// turn: their chains overlap instead of one vector's latency stalling the next.
+    /// The number that goes down a ray's chain below the tabulated digits: the pixel's digits
+    /// below them, then the sample's `sample_bits` bits.
+    STRATA_INLINE static vec chain_low(uint32_t below, const pixel_lanes& pixel, vec sample,
+                                       uint32_t sample_bits) {
+        vec v(0u);
+        for (uint32_t j = below; j-- > 0;)
+            v = (v << 2) | pixel_digit(pixel, j);
+        return (v << sample_bits) | sample;
+    }
+    /// A ray's path draws all take the film's spp bits, and those with tables the film's top
+    /// digits: their number below the tables is the same for every draw (ray_lanes::sample_term).
+    STRATA_INLINE static uint32_t path_sample_bits(const film& plan) {
+        return plan.spp <= 1 ? 0u : 32u - static_cast<uint32_t>(__builtin_clz(plan.spp - 1));
+    }
+    STRATA_INLINE static vec ray_sample_term(const film& plan, const pixel_lanes& pixel, vec s) {
+        if constexpr (!permuted) return vec(0u);
+        return chain_low(plan.extent_bits - plan.top_digits, pixel, s, path_sample_bits(plan));
+    }
     template <class Emit>
     STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair,
                                   const ray_lanes* pixel, const vec* samples, uint32_t used,
                                   Emit emit) const {
         vec key[ray_block_vectors], prefix[ray_block_vectors], low[ray_block_vectors];
         uint32_t below = plan.extent_bits;
+        const bool shared = permuted && cx.top_digits == plan.top_digits && cx.array_size == 1 &&
+                            cx.sample_bits == path_sample_bits(plan);
         for (uint32_t b = 0; b < used; ++b) {
             below = top_chain(plan, cx, pixel[b], key[b], prefix[b]);
-            vec v(0u);
-            for (uint32_t j = below; j-- > 0;)
-                v = (v << 2) | pixel_digit(pixel[b], j);
-            low[b] = (v << cx.sample_bits) | sobol_sample_of(cx, samples[b]);
+            low[b] = shared ? pixel[b].sample_term
+                            : chain_low(below, pixel[b], sobol_sample_of(cx, samples[b]),
+                                        cx.sample_bits);
         }
         const uint32_t bits = 2 * below + cx.sample_bits, lowest = bits & 1u;
         if constexpr (permuted) { // prefix << bits | chained_digits(key, low, bits), step by step

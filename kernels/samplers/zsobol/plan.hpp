@@ -11,6 +11,9 @@ namespace strata::kernels::zsobol {
 
 struct film : film_shape {
     uint32_t extent_bits{}; ///< log2 of the film's power-of-two extent.
+    /// The top digits a tabulated column's chain covers (column::top_digits, the same for every
+    /// column with a table), 0 when none is tabulated.
+    uint32_t top_digits{};
 };
 
 struct column : column_shape {

@@ -46,6 +46,7 @@ struct top_chain {
 
 void family::prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p) {
     std::vector<kernels::zsobol::column> columns;
+    uint32_t tabulated_digits = 0;
     for (uint32_t c = 0; c < builder.columns().size(); ++c) {
         const column& col = builder.columns()[c].col;
         kernels::zsobol::column k{builder.shape_of(c)};
@@ -64,10 +65,12 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
                 k.top_chain = builder.store(top_chain(k.digit_key, digits).pairs);
                 k.top_digits = digits;
             }
+            if (k.top_digits != 0) tabulated_digits = digits;
         }
         columns.push_back(k);
     }
-    builder.publish(kernels::zsobol::film{builder.film_shape(), p.extent_bits}, std::move(columns));
+    builder.publish(kernels::zsobol::film{builder.film_shape(), p.extent_bits, tabulated_digits},
+                    std::move(columns));
 }
 
 } // namespace strata::samplers::zsobol
