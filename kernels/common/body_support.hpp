@@ -19,6 +19,11 @@
 //   rows(film, column), row_key, finish_key, finish(point, key)
 //                                   a column whose pixel values are one run of a table row,
 //                                   finished by one key (the walk then loads instead of computing)
+//   reads_pixel_key = false         the walks skip the pixel key's two hashes
+//   reads_pixel_table, pixel_table_index(film, x, y)
+//                                   a pixel-indexed table, its window decided once per vector
+//   ray_key_purpose, ray_sample_term(film, pixel, s)
+//                                   what every path draw of a ray shares, taken once per ray
 // The film walk calls keys() per pixel (or per lane) and value() per sample vector; a walk over a
 // list of (pixel, sample) pairs calls keys() per lane with that lane's pixel and value() with
 // that lane's sample, so one body serves both.
