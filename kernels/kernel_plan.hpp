@@ -38,10 +38,11 @@ struct film_shape {
     uint32_t spp;    ///< The film's samples per pixel.
     uint32_t width;  ///< The film's width in pixels.
     uint32_t height; ///< The film's height in pixels.
-    /// Blue-noise films: the table's 64 rows, each twice in a row of 128 entries (see
-    /// blue_noise_offset), each entry its key then its rank (one read for both: window_pairs);
-    /// null otherwise.
-    const uint32_t* blue_noise_pairs;
+    /// Blue-noise films: the table's keys in 64 rows, each twice in a row of 128 entries (see
+    /// blue_noise_offset), so that neighbouring pixels read one vector of them; null otherwise.
+    const uint32_t* blue_noise_key_rows;
+    /// The same of the table's ranks.
+    const uint32_t* blue_noise_rank_rows;
     /// The same table's 64 x 64 entries as (key, rank) pairs, row-major: where rays gather.
     const uint32_t* blue_noise_table_pairs;
 };

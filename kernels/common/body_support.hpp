@@ -46,9 +46,10 @@ struct pixel_lanes {
     absorbing_key key;
     vec x, y;
     vec table_index = vec(0u);
-    vec table_offsets = vec(0u); ///< Each lane's index less lane 0's, in a window.
-    uint32_t table_first = 0;    ///< Lane 0's index, in a window.
-    bool table_window = false;   ///< Every lane's index lies in [table_first, table_first + 16).
+    vec table_offsets = vec(0u);    ///< Each lane's index less lane 0's, in a window.
+    uint32_t table_first = 0;       ///< Lane 0's index, in a window.
+    bool table_window = false;      ///< Every lane's index lies in [table_first, table_first + 16).
+    bool table_consecutive = false; ///< In a window, lane i's index is table_first + i.
 };
 
 /// The lanes' index into a pixel-indexed table, and whether they read it as one window: decided
@@ -57,6 +58,31 @@ STRATA_INLINE void pixel_table_window(pixel_lanes& p, vec index) {
     p.table_index = index;
     p.table_first = first_lane(index, tag{});
     p.table_window = window_offsets(index, p.table_offsets, tag{});
+    p.table_consecutive = p.table_window && xsimd::all(p.table_offsets == lane_indices());
+}
+
+/// first_table[table_index + i] and second_table[table_index + i] per lane, for two tables
+/// stored apart: in a window one vector load of each (pixels in scanline order read their
+/// entries in lane order), or a permutation of it by the lanes' offsets; else a gather of the
+/// pairs at gather_index(table_index + i) from `gathered`, both tables interleaved.
+template <class GatherIndex>
+STRATA_INLINE void pixel_table_read(const uint32_t* first_table, const uint32_t* second_table,
+                                    const pixel_lanes& pixel, uint32_t i, uint32_t index_mask,
+                                    vec& first, vec& second, const uint32_t* gathered,
+                                    GatherIndex gather_index) {
+    if (pixel.table_window) {
+        const uint32_t at = (pixel.table_first + i) & index_mask;
+        if (pixel.table_consecutive) {
+            first = vec::load_unaligned(first_table + at);
+            second = vec::load_unaligned(second_table + at);
+        } else {
+            first = lookup(first_table + at, lanes, pixel.table_offsets, tag{});
+            second = lookup(second_table + at, lanes, pixel.table_offsets, tag{});
+        }
+        return;
+    }
+    gather_pairs(gathered, gather_index((pixel.table_index + vec(i)) & vec(index_mask)), first,
+                 second, tag{});
 }
 
 /// pairs[2 (i + table_index)] and pairs[2 (i + table_index) + 1] per lane, for every lane's
@@ -80,9 +106,9 @@ STRATA_INLINE void pixel_table_pairs(const uint32_t* pairs, const pixel_lanes& p
 /// offset (column_shape::blue_noise_offset): ((y mod 64) << 7 | (x mod 64)) + offset, masked to
 /// 13 bits, is row (y + oy) mod 64 and column (x mod 64) + ox < 128 of the doubled rows.  The 16
 /// pixels of a coherent vector (x a multiple of 16 up to x + 15) then read 16 neighbouring
-/// entries, which one window reads, wrap or not (window_pairs); scattered pixels gather from
-/// the table's own 64 x 64 pairs (film_shape::blue_noise_table_pairs), which hold half as many
-/// cache lines.
+/// entries, one vector load of the keys and one of the ranks, wrap or not (pixel_table_read);
+/// scattered pixels gather from the table's own 64 x 64 pairs
+/// (film_shape::blue_noise_table_pairs), which hold half as many cache lines as the doubled rows.
 inline constexpr uint32_t blue_noise_row = 2 * blue_noise_tile;
 inline constexpr uint32_t blue_noise_mask = blue_noise_tile * blue_noise_row - 1;
 static_assert(blue_noise_tile == 64, "offsets hold 6-bit coordinates");
@@ -231,9 +257,10 @@ STRATA_INLINE dimension_lanes dimension_randomization(const film_shape& film,
     } else {
         dimension_lanes d;
         // Scattered pixels gather from the table's own 64 x 64 pairs: half the cache lines.
-        pixel_table_pairs(film.blue_noise_pairs, pixel, col.blue_noise_offset, blue_noise_mask,
-                          d.key, d.rank, film.blue_noise_table_pairs,
-                          [](vec e) { return ((e >> 7) << 6) | (e & vec(blue_noise_tile - 1)); });
+        pixel_table_read(film.blue_noise_key_rows, film.blue_noise_rank_rows, pixel,
+                         col.blue_noise_offset, blue_noise_mask, d.key, d.rank,
+                         film.blue_noise_table_pairs,
+                         [](vec e) { return ((e >> 7) << 6) | (e & vec(blue_noise_tile - 1)); });
         return d;
     }
 }

@@ -52,17 +52,18 @@ kernels::column_shape kernel_builder::shape_of(uint32_t index) const {
 }
 
 kernels::film_shape kernel_builder::film_shape() {
-    if (film_.blue_noise != nullptr && blue_noise_pairs_ == nullptr) {
-        // Row r twice over 128 entries, (key, rank) pairs (kernels::film_shape::blue_noise_pairs).
-        std::vector<uint32_t> pairs(4 * blue_noise_entries);
+    if (film_.blue_noise != nullptr && blue_noise_key_rows_ == nullptr) {
+        // Row r twice over 128 entries, keys and ranks apart (kernels::film_shape).
+        std::vector<uint32_t> key_rows(2 * blue_noise_entries), rank_rows(2 * blue_noise_entries);
         for (uint32_t r = 0; r < blue_noise_tile; ++r)
             for (uint32_t c = 0; c < 2 * blue_noise_tile; ++c) {
                 const uint32_t from = r * blue_noise_tile + c % blue_noise_tile;
                 const uint32_t to = r * 2 * blue_noise_tile + c;
-                pairs[2 * to] = film_.blue_noise->keys[from];
-                pairs[2 * to + 1] = film_.blue_noise->ranks[from];
+                key_rows[to] = film_.blue_noise->keys[from];
+                rank_rows[to] = film_.blue_noise->ranks[from];
             }
-        blue_noise_pairs_ = store(std::move(pairs));
+        blue_noise_key_rows_ = store(std::move(key_rows));
+        blue_noise_rank_rows_ = store(std::move(rank_rows));
         std::vector<uint32_t> table_pairs(2 * blue_noise_entries);
         for (uint32_t i = 0; i < blue_noise_entries; ++i) {
             table_pairs[2 * i] = film_.blue_noise->keys[i];
@@ -70,14 +71,14 @@ kernels::film_shape kernel_builder::film_shape() {
         }
         blue_noise_table_pairs_ = store(std::move(table_pairs));
     }
-    return {film_.layout.spp, film_.film.width, film_.film.height, blue_noise_pairs_,
-            blue_noise_table_pairs_};
+    return {film_.layout.spp,     film_.film.width,      film_.film.height,
+            blue_noise_key_rows_, blue_noise_rank_rows_, blue_noise_table_pairs_};
 }
 
 void kernel_builder::release() {
     tables_.clear();
     shared_.clear();
-    blue_noise_pairs_ = blue_noise_table_pairs_ = nullptr;
+    blue_noise_key_rows_ = blue_noise_rank_rows_ = blue_noise_table_pairs_ = nullptr;
     data_.reset();
     plan_.film = nullptr;
     plan_.columns = nullptr;

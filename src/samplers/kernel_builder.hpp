@@ -99,7 +99,8 @@ class kernel_builder {
     kernels::kernel_plan plan_{};
     std::string reason_;
     uint64_t table_entries_ = 0;
-    const uint32_t* blue_noise_pairs_ = nullptr;
+    const uint32_t* blue_noise_key_rows_ = nullptr;
+    const uint32_t* blue_noise_rank_rows_ = nullptr;
     const uint32_t* blue_noise_table_pairs_ = nullptr;
 };
 
