@@ -17,36 +17,27 @@ STRATA_INLINE vec reverse_bits(vec v, avx512icl_tag) {
                                _mm512_set4_epi32(0x0c0d0e0f, 0x08090a0b, 0x04050607, 0x00010203));
 }
 
-/// The superset-XOR transform is separable over the 5 bits of a position: the 3 within a byte
-/// are one affine transform over GF(2) (row i, byte 7 - i of the matrix, holds the bits j that
-/// are supersets of i), the 2 across bytes the last two shift/mask/XOR stages.
-constexpr uint64_t superset_matrix() {
+/// The superset- and subset-XOR transforms are separable over the 5 bits of a position: the 3
+/// within a byte are one affine transform over GF(2) (row i, byte 7 - i of the matrix, holds the
+/// bits j that are supersets of i, or subsets), the 2 across bytes the last two shift/mask/XOR
+/// stages.
+constexpr uint64_t position_matrix(bool subsets) {
     uint64_t m = 0;
     for (uint32_t i = 0; i < 8; ++i)
         for (uint32_t j = 0; j < 8; ++j)
-            if ((j & i) == i) m |= uint64_t{1} << (8 * (7 - i) + j);
+            if ((j & i) == (subsets ? j : i)) m |= uint64_t{1} << (8 * (7 - i) + j);
     return m;
 }
 
 STRATA_INLINE vec superset_xor(vec index, avx512icl_tag) {
-    vec z = _mm512_gf2p8affine_epi64_epi8(index, _mm512_set1_epi64(superset_matrix()), 0);
+    vec z = _mm512_gf2p8affine_epi64_epi8(index, _mm512_set1_epi64(position_matrix(false)), 0);
     z ^= (z >> 8) & vec(0x00ff00ffu);
     z ^= (z >> 16) & vec(0x0000ffffu);
     return z;
 }
 
-/// The same for the subset-XOR transform: row i of the matrix holds the bits j that are subsets
-/// of i.
-constexpr uint64_t subset_matrix() {
-    uint64_t m = 0;
-    for (uint32_t i = 0; i < 8; ++i)
-        for (uint32_t j = 0; j < 8; ++j)
-            if ((j & i) == j) m |= uint64_t{1} << (8 * (7 - i) + j);
-    return m;
-}
-
 STRATA_INLINE vec subset_xor(vec index, avx512icl_tag) {
-    vec z = _mm512_gf2p8affine_epi64_epi8(index, _mm512_set1_epi64(subset_matrix()), 0);
+    vec z = _mm512_gf2p8affine_epi64_epi8(index, _mm512_set1_epi64(position_matrix(true)), 0);
     z ^= (z << 8) & vec(0xff00ff00u);
     z ^= (z << 16) & vec(0xffff0000u);
     return z;

@@ -85,20 +85,14 @@ STRATA_INLINE void pixel_table_read(const uint32_t* first_table, const uint32_t*
                  second, tag{});
 }
 
-/// pairs[2 (i + table_index)] and pairs[2 (i + table_index) + 1] per lane, for every lane's
-/// table_index + i: one window when the lanes' indices are one (pixel_table_window) and adding
-/// i keeps them so, else a gather at gather_index(table_index + i).
-template <class GatherIndex>
-STRATA_INLINE void pixel_table_pairs(const uint32_t* pairs, const pixel_lanes& pixel, uint32_t i,
-                                     uint32_t index_mask, vec& first, vec& second,
-                                     const uint32_t* gathered, GatherIndex gather_index) {
-    if (pixel.table_window) {
-        window_pairs(pairs, (pixel.table_first + i) & index_mask, pixel.table_offsets, first,
-                     second, tag{});
-        return;
-    }
-    gather_pairs(gathered, gather_index((pixel.table_index + vec(i)) & vec(index_mask)), first,
-                 second, tag{});
+/// pairs[2 table_index] and pairs[2 table_index + 1] per lane: one window when the lanes'
+/// indices are one (pixel_table_window), else a gather.
+STRATA_INLINE void pixel_table_pairs(const uint32_t* pairs, const pixel_lanes& pixel, vec& first,
+                                     vec& second) {
+    if (pixel.table_window)
+        window_pairs(pairs, pixel.table_first, pixel.table_offsets, first, second, tag{});
+    else
+        gather_pairs(pairs, pixel.table_index, first, second, tag{});
 }
 
 /// The kernels' blue-noise table has rows of 128 entries, row r holding the table's row r
@@ -228,16 +222,6 @@ STRATA_INLINE vec linear_lookup(const uint32_t* nibble_tables, uint32_t nibbles,
     for (uint32_t j = 1; j < nibbles; ++j)
         image ^= lookup16(nibble_tables + 16 * j, v >> (4 * j), tag{});
     return image;
-}
-
-/// pairs[2 index] and pairs[2 index + 1] per lane: one window when the lanes' indices are
-/// neighbours, else a gather (kernels/*/primitives.hpp).
-STRATA_INLINE void lookup_pairs_near(const uint32_t* pairs, vec index, vec& first, vec& second) {
-    vec offset;
-    if (window_offsets(index, offset, tag{}))
-        window_pairs(pairs, first_lane(index, tag{}), offset, first, second, tag{});
-    else
-        gather_pairs(pairs, index, first, second, tag{});
 }
 
 /// A dimension's key and rank in the lanes' pixels (reference: samplers::randomization_of).

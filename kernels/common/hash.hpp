@@ -56,10 +56,6 @@ STRATA_INLINE vec absorb(absorbing_key key, uint32_t word) {
     return mix32_premixed(key.premixed ^ vec(premix(word_term(word))));
 }
 
-STRATA_INLINE vec absorb(absorbing_key key, vec word) {
-    return mix32_premixed(key.premixed ^ premix(word * vec(0x9e3779b9u) + vec(0x7f4a7c15u)));
-}
-
 /// absorb(key, word) of words below 16: where a 16-entry lookup is one instruction, the word's
 /// term word * 0x9e3779b9 + 0x7f4a7c15 is read from a table instead of computed.
 struct small_word_terms {

@@ -21,10 +21,8 @@ struct reversed_sobol_table {
 };
 constexpr reversed_sobol_table make_reversed_sobol_table() {
     reversed_sobol_table t{};
-    for (uint32_t r = 0; r < 16; ++r) {
-        const uint32_t index = ((r & 1) << 3) | ((r & 2) << 1) | ((r & 4) >> 1) | ((r & 8) >> 3);
-        t.sobol[r] = first_points.sobol[index];
-    }
+    for (uint32_t i = 0; i < 16; ++i) // vdc[i] >> 28: the 4-bit reversal of i
+        t.sobol[first_points.vdc[i] >> 28] = first_points.sobol[i];
     return t;
 }
 constexpr reversed_sobol_table sobol_by_reversed_index = make_reversed_sobol_table();

@@ -71,31 +71,24 @@ struct zsobol_body {
     /// The tabulated chains are read by the pixel's top digits, the same entry for every column
     /// (pixel_lanes::table_index), so whether a vector's pixels read one window is decided once.
     static constexpr bool reads_pixel_table = permuted;
-    /// The entry of the pixel's top `top_digits` digits in a chain table, masked: lanes past a
+    /// The entry of the pixel's top film.top_digits digits in a chain table, masked: lanes past a
     /// tile's last pixel may hold coordinates past the film's extent, and their read must stay
     /// inside the table (their values are never stored).
-    STRATA_INLINE static vec top_entry(const film& plan, uint32_t top_digits, vec x, vec y) {
-        const uint32_t below = plan.extent_bits - top_digits;
-        return (((y >> below) << top_digits) | (x >> below)) & vec((1u << (2 * top_digits)) - 1);
-    }
     STRATA_INLINE static vec pixel_table_index(const film& plan, vec x, vec y) {
-        return top_entry(plan, plan.top_digits, x, y);
+        const uint32_t top = plan.top_digits, below = plan.extent_bits - top;
+        return (((y >> below) << top) | (x >> below)) & vec((1u << (2 * top)) - 1);
     }
     /// The tabulated top digits' chain of the lanes' pixels: the key below them in `key`, their
     /// permuted digits in `prefix` (none tabulated: digit_key and 0); returns how many of the
-    /// pixel's digits lie below them.  Neighbouring pixels read neighbouring entries: one window.
+    /// pixel's digits lie below them.  A tabulated column covers the film's top digits (the
+    /// plan tabulates every column alike, or leaves it untabulated when the tables are full).
     STRATA_INLINE static uint32_t top_chain(const film& plan, const column& col,
                                             const pixel_lanes& pixel, vec& key, vec& prefix) {
         key = vec(col.digit_key);
         prefix = vec(0u);
         if (!permuted || col.top_digits == 0) return plan.extent_bits;
-        if (col.top_digits == plan.top_digits)
-            pixel_table_pairs(col.top_chain, pixel, 0, ~0u, key, prefix, col.top_chain,
-                              [](vec e) { return e; });
-        else
-            lookup_pairs_near(col.top_chain, top_entry(plan, col.top_digits, pixel.x, pixel.y), key,
-                              prefix);
-        return plan.extent_bits - col.top_digits;
+        pixel_table_pairs(col.top_chain, pixel, key, prefix);
+        return plan.extent_bits - plan.top_digits;
     }
     /// Base-4 digit j of the pixel's Morton index: (bit j of y, bit j of x).
     STRATA_INLINE static vec pixel_digit(const pixel_lanes& pixel, uint32_t j) {
