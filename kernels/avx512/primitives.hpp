@@ -64,6 +64,11 @@ STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, ve
     second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
 }
 
+/// One vpternlogd: 0xca is the truth table of "mask ? if_set : if_clear" bit by bit.
+STRATA_INLINE vec bit_select(vec mask, vec if_set, vec if_clear, avx512_tag) {
+    return _mm512_ternarylogic_epi32(mask, if_set, if_clear, 0xca);
+}
+
 /// vpermi2d reads the low 5 bits of each index across two registers: one instruction.
 STRATA_INLINE vec lookup32(const uint32_t* table, vec index, avx512_tag) {
     return _mm512_permutex2var_epi32(vec::load_unaligned(table), index,

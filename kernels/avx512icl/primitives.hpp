@@ -43,5 +43,17 @@ STRATA_INLINE vec subset_xor(vec index, avx512icl_tag) {
     return z;
 }
 
+constexpr bool has_byte_table128(avx512icl_tag) {
+    return true;
+}
+
+/// table[index & 127] per lane for a table of 128 bytes, read by each lane's low byte: one
+/// vpermi2b (it reads the low 7 bits of each byte's index across two registers), zero-masked to
+/// the low byte of every lane, so the other three bytes are 0 whatever their index bits.
+STRATA_INLINE vec lookup128_low_byte(const uint8_t* table, vec index, avx512icl_tag) {
+    return _mm512_maskz_permutex2var_epi8(0x1111111111111111ull, _mm512_loadu_si512(table), index,
+                                          _mm512_loadu_si512(table + 64));
+}
+
 } // namespace
 } // namespace strata::kernels::STRATA_KERNEL_NS

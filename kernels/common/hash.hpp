@@ -17,13 +17,19 @@ constexpr uint32_t premix(uint32_t x) {
     return x ^ (x >> 16);
 }
 
-/// mix32 after its first step.
-STRATA_INLINE vec mix32_premixed(vec x) {
+/// mix32 after its first step, and before its last: premix(mix32(x)) when x is premixed.  mix32
+/// ends with premix, which undoes itself (x ^ x >> 16 twice is x), so a key that goes on
+/// absorbing words can be kept in this form and skip both (a chain of keys, chain_link).
+STRATA_INLINE vec mix32_premixed_kept(vec x) {
     x *= vec(0x7feb352du);
     x ^= x >> 15;
     x *= vec(0x846ca68bu);
-    x ^= x >> 16;
     return x;
+}
+
+/// mix32 after its first step.
+STRATA_INLINE vec mix32_premixed(vec x) {
+    return premix(mix32_premixed_kept(x));
 }
 
 STRATA_INLINE vec mix32(vec x) {
@@ -34,8 +40,12 @@ constexpr uint32_t word_term(uint32_t word) {
     return word * 0x9e3779b9u + 0x7f4a7c15u;
 }
 
+STRATA_INLINE vec word_term(vec word) {
+    return word * vec(0x9e3779b9u) + vec(0x7f4a7c15u);
+}
+
 STRATA_INLINE vec absorb(vec key, vec word) {
-    return mix32(key ^ (word * vec(0x9e3779b9u) + vec(0x7f4a7c15u)));
+    return mix32(key ^ word_term(word));
 }
 
 STRATA_INLINE vec absorb(vec key, uint32_t word) {
@@ -54,23 +64,6 @@ STRATA_INLINE absorbing_key absorbing(vec key) {
 
 STRATA_INLINE vec absorb(absorbing_key key, uint32_t word) {
     return mix32_premixed(key.premixed ^ vec(premix(word_term(word))));
-}
-
-/// absorb(key, word) of words below 16: where a 16-entry lookup is one instruction, the word's
-/// term word * 0x9e3779b9 + 0x7f4a7c15 is read from a table instead of computed.
-struct small_word_terms {
-    alignas(64) uint32_t terms[16] = {};
-    constexpr small_word_terms() {
-        for (uint32_t w = 0; w < 16; ++w)
-            terms[w] = word_term(w);
-    }
-};
-constexpr small_word_terms small_words{};
-
-STRATA_INLINE vec absorb_small(vec key, vec word) {
-    if constexpr (register_table_entries(tag{}) >= 16)
-        return mix32(key ^ lookup16(small_words.terms, word, tag{}));
-    return absorb(key, word);
 }
 
 /// The round keys of one hash permutation, derived once from its key (reference: permute).

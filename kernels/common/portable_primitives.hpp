@@ -49,6 +49,26 @@ STRATA_INLINE vec lookup(const uint32_t* table, uint32_t, vec index, generic_tag
     return vec::load_aligned(out);
 }
 
+/// The bits of `if_set` where `mask` has a 1, of `if_clear` elsewhere.
+STRATA_INLINE vec bit_select(vec mask, vec if_set, vec if_clear, generic_tag) {
+    return (if_set & mask) | (if_clear & ~mask);
+}
+
+/// Whether lookup128_low_byte is one instruction (VBMI's two-source byte permutation); where it
+/// is not, callers compute what it would read.
+constexpr bool has_byte_table128(generic_tag) {
+    return false;
+}
+
+/// table[index & 127] per lane, for a table of 128 bytes.
+STRATA_INLINE vec lookup128_low_byte(const uint8_t* table, vec index, generic_tag) {
+    alignas(64) uint32_t idx[lanes], out[lanes];
+    index.store_aligned(idx);
+    for (int i = 0; i < lanes; ++i)
+        out[i] = table[idx[i] & 127u];
+    return vec::load_aligned(out);
+}
+
 /// table[index & 31] per lane, for a table of 32 entries.
 STRATA_INLINE vec lookup32(const uint32_t* table, vec index, generic_tag) {
     return lookup(table, 32, index & vec(31u), generic_tag{});

@@ -38,12 +38,18 @@ class sobol_pixel_grid {
     uint32_t inverse_[20] = {};
 };
 
+/// zsobol: which of the 24 permutations of a base-4 digit `key` picks (permute_digit): uniform
+/// in [0, 24), with a bias below 2^-19.
+constexpr uint32_t digit_permutation_choice(uint32_t key) noexcept {
+    return ((key >> 8) * 24) >> 24;
+}
+
 /// zsobol: one base-4 digit permuted by `key`.  The 24 permutations of {0, 1, 2, 3} are exactly
 /// the 24 affine bijections d -> A d + c of GF(2)^2 (6 invertible 2 x 2 matrices A times 4
 /// offsets c), so one uniform choice among 24 picks A (the high part) and c (the low two bits).
 /// @pre digit < 4.
 constexpr uint32_t permute_digit(uint32_t key, uint32_t digit) noexcept {
-    const uint32_t choice = ((key >> 8) * 24) >> 24; // uniform in [0, 24), bias below 2^-19
+    const uint32_t choice = digit_permutation_choice(key);
     // The images of 1 and 2 (A's columns), 2 bits each, for the six matrices.
     constexpr uint32_t columns = 0x1 | 0x2 << 2 | 0x2 << 4 | 0x1 << 6 | 0x1 << 8 | 0x3 << 10 |
                                  0x3 << 12 | 0x1 << 14 | 0x2 << 16 | 0x3 << 18 | 0x3 << 20 |

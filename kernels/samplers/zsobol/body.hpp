@@ -11,7 +11,8 @@ namespace {
 /// zsobol's digit permutations (reference: permute_digit) are d -> A d + c over GF(2)^2: a
 /// key's choice in [0, 24) picks the matrix A (choice / 4, one of six) and the offset c
 /// (choice % 4).  Per choice, the images of the digits 0, 1, 2, 3, 2 bits each (digit d's at bit
-/// 2d), read by one 32-entry lookup (one vpermi2d on AVX-512) instead of the matrix's arithmetic.
+/// 2d), read by one 32-entry lookup (one vpermi2d on AVX-512) instead of the matrix's arithmetic;
+/// with VBMI, a digit's image is one byte lookup instead (digit_image_table).
 struct digit_permutations {
     alignas(64) uint32_t packed[32] = {};
     constexpr digit_permutations() {
@@ -41,9 +42,86 @@ STRATA_INLINE vec packed_digit_permutation(vec key) {
     return lookup32(digit_images.packed, permutation_choice(key), tag{});
 }
 
-/// One digit through the permutation of `key`.
-STRATA_INLINE vec permute_digit(vec key, vec digit) {
-    return (packed_digit_permutation(key) >> (digit << 1)) & vec(3u);
+/// The same images one byte each, at byte 4 choice + d, for the 128-byte lookup of VBMI: the
+/// choice and the digit then make one index, and the image needs no shift and mask out of a
+/// packed word.
+struct digit_image_table {
+    alignas(64) uint8_t bytes[128] = {};
+    constexpr digit_image_table() {
+        for (uint32_t choice = 0; choice < 24; ++choice)
+            for (uint32_t d = 0; d < 4; ++d)
+                bytes[4 * choice + d] =
+                    static_cast<uint8_t>((digit_images.packed[choice] >> (2 * d)) & 3u);
+    }
+};
+constexpr digit_image_table digit_image_bytes{};
+
+/// 4 permutation_choice(key) in bits 2-6, with two more bits below it: ((key >> 8) 24) >> 24
+/// is ((key >> 8) 3) >> 21.
+STRATA_INLINE vec choice_index(vec key) {
+    return ((key >> 8) * vec(3u)) >> 19;
+}
+
+/// Digit terms premixed (absorbing_key): entry i holds premix(word_term(i mod 4)), so that a
+/// 16-entry lookup reads a digit from the low two bits of a value with any bits above them.
+struct premixed_digit_terms {
+    alignas(64) uint32_t terms[16] = {};
+    constexpr premixed_digit_terms() {
+        for (uint32_t i = 0; i < 16; ++i)
+            terms[i] = premix(word_term(i & 3u));
+    }
+};
+constexpr premixed_digit_terms digit_terms{};
+
+/// A link of a digit chain (reference: zsobol_index): each digit goes through the permutation
+/// of the link's key, which then absorbs it.  The key only ever absorbs digits, so it is kept
+/// premixed (mix32_premixed_kept): an absorb is then a lookup, an XOR and mix32's middle.
+struct chain_link {
+    vec premixed; ///< premix(key); premix undoes itself, so the key is premix(premixed).
+    vec choice;   ///< Bits 2-6: permutation_choice(key); bits 0-1 and 7 up: anything.
+};
+
+STRATA_INLINE chain_link link_of(vec key) {
+    return {premix(key), choice_index(key)};
+}
+
+/// The image of the digit in bits 0-1 of `digit` (its bits above: anything) under the
+/// permutation of the link's key.
+STRATA_INLINE vec permuted_digit(const chain_link& link, vec digit) {
+    if constexpr (has_byte_table128(tag{}))
+        return lookup128_low_byte(digit_image_bytes.bytes,
+                                  bit_select(vec(3u), digit, link.choice, tag{}), tag{});
+    return (lookup32(digit_images.packed, link.choice >> 2, tag{}) >> ((digit & vec(3u)) << 1)) &
+           vec(3u);
+}
+
+/// The premixed key of the link's key with the digit in bits 0-1 of `digit` absorbed.
+STRATA_INLINE vec absorbed_premixed(vec premixed, vec digit) {
+    vec term;
+    if constexpr (register_table_entries(tag{}) >= 16)
+        term = lookup16(digit_terms.terms, digit, tag{});
+    else
+        term = premix(word_term(digit & vec(3u)));
+    return mix32_premixed_kept(premixed ^ term);
+}
+
+/// The next link: the digit in bits 0-1 of `digit` absorbed.
+STRATA_INLINE chain_link absorbed(const chain_link& link, vec digit) {
+    const vec premixed = absorbed_premixed(link.premixed, digit);
+    return {premixed, choice_index(premix(premixed))};
+}
+
+/// One step down a chain: the digit of `low` at bit `shift` through the link's permutation,
+/// ORed into `out` at the same bits; the link absorbs it when a digit follows (`more`).
+STRATA_INLINE void chain_step(chain_link& link, vec low, uint32_t shift, bool more, vec& out) {
+    const vec digit = low >> shift;
+    out |= permuted_digit(link, digit) << shift;
+    if (more) link = absorbed(link, digit);
+}
+
+/// An odd number's last bit, flipped by the low bit of the last link's key.
+STRATA_INLINE vec chain_last_bit(const chain_link& link, vec low) {
+    return (low ^ premix(link.premixed)) & vec(1u);
 }
 
 /// zsobol.  Per pixel: the digit key below the pixel's digits, the pixel's part of the dimension 0
@@ -78,44 +156,54 @@ struct zsobol_body {
         const uint32_t top = plan.top_digits, below = plan.extent_bits - top;
         return (((y >> below) << top) | (x >> below)) & vec((1u << (2 * top)) - 1);
     }
-    /// The tabulated top digits' chain of the lanes' pixels: the key below them in `key`, their
-    /// permuted digits in `prefix` (none tabulated: digit_key and 0); returns how many of the
-    /// pixel's digits lie below them.  A tabulated column covers the film's top digits (the
-    /// plan tabulates every column alike, or leaves it untabulated when the tables are full).
+    /// The tabulated top digits' chain of the lanes' pixels: the link below them in `link`,
+    /// their permuted digits in `prefix` (none tabulated: digit_key's link and 0); returns how
+    /// many of the pixel's digits lie below them.  A tabulated column covers the film's top
+    /// digits (the plan tabulates every column alike, or leaves it untabulated when the tables
+    /// are full).  An entry's second word holds the link's choice in its low byte (plan.hpp).
     STRATA_INLINE static uint32_t top_chain(const film& plan, const column& col,
-                                            const pixel_lanes& pixel, vec& key, vec& prefix) {
-        key = vec(col.digit_key);
-        prefix = vec(0u);
-        if (!permuted || col.top_digits == 0) return plan.extent_bits;
-        pixel_table_pairs(col.top_chain, pixel, key, prefix);
-        return plan.extent_bits - plan.top_digits;
+                                            const pixel_lanes& pixel, chain_link& link,
+                                            vec& prefix) {
+        if (!permuted || col.top_digits == 0) {
+            link = link_of(vec(col.digit_key));
+            prefix = vec(0u);
+        } else {
+            pixel_table_pairs(col.top_chain, pixel, link.premixed, link.choice);
+            prefix = link.choice >> 8;
+        }
+        return digits_below_table(plan, col);
+    }
+    /// How many of a pixel's digits lie below the column's tabulated top digits.
+    STRATA_INLINE static uint32_t digits_below_table(const film& plan, const column& col) {
+        return permuted && col.top_digits != 0 ? plan.extent_bits - plan.top_digits
+                                               : plan.extent_bits;
     }
     /// Base-4 digit j of the pixel's Morton index: (bit j of y, bit j of x).
     STRATA_INLINE static vec pixel_digit(const pixel_lanes& pixel, uint32_t j) {
         return (((pixel.y >> j) & vec(1u)) << 1) | ((pixel.x >> j) & vec(1u));
     }
-    /// The pixel's digits, permuted from the top, and the digit key below them in `key`.
+    /// The pixel's digits, permuted from the top, and the link below them in `link`.
     STRATA_INLINE static vec pixel_prefix(const film& plan, const column& col,
-                                          const pixel_lanes& pixel, vec& key) {
+                                          const pixel_lanes& pixel, chain_link& link) {
         vec prefix;
-        for (uint32_t j = top_chain(plan, col, pixel, key, prefix); j-- > 0;) {
+        for (uint32_t j = top_chain(plan, col, pixel, link, prefix); j-- > 0;) {
             const vec digit = pixel_digit(pixel, j);
             if constexpr (permuted) {
-                prefix = (prefix << 2) | permute_digit(key, digit);
-                key = absorb_small(key, digit);
+                prefix = (prefix << 2) | permuted_digit(link, digit);
+                link = absorbed(link, digit);
             } else {
                 prefix = (prefix << 2) | digit;
             }
         }
         return prefix;
     }
-    /// The pixel's part of keys(): the digit key below the pixel's digits and the pixel's parts
-    /// of the dimension 0 and 1 values.
+    /// The pixel's part of keys(): the digit key below the pixel's digits (premixed) and the
+    /// pixel's parts of the dimension 0 and 1 values.
     STRATA_INLINE static void pixel_chain(const film& plan, const column& col,
                                           const pixel_lanes& pixel, pixel_keys& k) {
-        vec key;
-        const vec high = pixel_prefix(plan, col, pixel, key) << col.sample_bits;
-        k.v[below_pixel] = key;
+        chain_link link;
+        const vec high = pixel_prefix(plan, col, pixel, link) << col.sample_bits;
+        k.v[below_pixel] = link.premixed;
         if constexpr (R == sobol_randomizer::fast_owen) { // the bit-reversed values (see value)
             k.v[pixel_x] = high;
             k.v[pixel_y] = superset_xor(high);
@@ -127,8 +215,8 @@ struct zsobol_body {
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         pixel_chain(plan, col, pixel, k);
-        const vec key = k[below_pixel];
         if (!permuted || col.sample_bits > 4) return;
+        const vec key = premix(k[below_pixel]);
         switch (col.sample_bits) {
         case 1:
             k.v[top_digit] = key & vec(1u);
@@ -141,7 +229,8 @@ struct zsobol_body {
             k.v[top_digit] = packed_digit_permutation(key);
             k.v[next_digit] = vec(0u);
             for (uint32_t d = 0; d < 4; ++d) {
-                const vec below = absorb(key, d); // d is a constant here: folded
+                const vec below = // d is a constant here: its term is folded
+                    premix(mix32_premixed_kept(k[below_pixel] ^ vec(premix(word_term(d)))));
                 k.v[next_digit] |= col.sample_bits == 4 ? packed_digit_permutation(below) << (8 * d)
                                                         : (below & vec(1u)) << d;
             }
@@ -181,23 +270,21 @@ struct zsobol_body {
         }
         return chained_sample_index(col, k[below_pixel], f);
     }
-    /// The sample's digits permuted one after the other down the chain of keys from `key`, the
-    /// key below the pixel's digits (what keys() tabulates for at most 4 sample bits).
-    STRATA_INLINE static vec chained_sample_index(const column& col, vec key, vec f) {
-        return chained_digits(key, f, col.sample_bits);
+    /// The sample's digits permuted one after the other down the chain of keys from the key
+    /// below the pixel's digits, `premixed` (what keys() tabulates for at most 4 sample bits).
+    STRATA_INLINE static vec chained_sample_index(const column& col, vec premixed, vec f) {
+        chain_link link{premixed, choice_index(premix(premixed))};
+        return chained_digits(link, f, col.sample_bits);
     }
     /// The digits of the `bits`-bit number `low`, from the top, each through the permutation of
-    /// the key chain from `key` (each digit absorbed into the key below it); an odd last bit is
-    /// flipped by the last key's low bit (reference: zsobol_index).
-    STRATA_INLINE static vec chained_digits(vec key, vec low, uint32_t bits) {
+    /// the chain's link from `link` (each digit absorbed into the link below it); an odd last bit
+    /// is flipped by the last key's low bit (reference: zsobol_index).
+    STRATA_INLINE static vec chained_digits(chain_link link, vec low, uint32_t bits) {
         const uint32_t lowest = bits & 1u;
         vec out(0u);
-        for (uint32_t shift = bits; shift >= lowest + 2; shift -= 2) {
-            const vec digit = (low >> (shift - 2)) & vec(3u);
-            out |= permute_digit(key, digit) << (shift - 2);
-            if (shift > 2) key = absorb_small(key, digit); // the last digit's key is never used
-        }
-        if (lowest) out |= (low & vec(1u)) ^ (key & vec(1u));
+        for (uint32_t shift = bits; shift >= lowest + 2; shift -= 2)
+            chain_step(link, low, shift - 2, shift > 2, out); // the last digit's key is unused
+        if (lowest) out |= chain_last_bit(link, low);
         return out;
     }
     STRATA_INLINE static vec first(const column& col, vec index) {
@@ -239,14 +326,6 @@ struct zsobol_body {
         x = point_x(cx, kx, index);
         y = point_y(cy, kx, index);
     }
-    /// The ray walk's path form: one sample per ray, so the sample's own digits are permuted down
-    /// the key chain instead of tabulating the permutations of all of a pixel's samples, and the
-    /// values come from the whole Morton index at once: dimension 0 is linear in it and
-    /// dimension 1 its superset XOR, so the pixel's and the sample's parts need no separate
-    /// transforms.  Below the tabulated top digits, the pixel's remaining digits and the
-    /// sample's are one number whose digits go down one chain.  Each step of the chain waits on
-    /// the one before (a hash, then a permutation), so the block's vectors take each step in
-    /// turn: their chains overlap instead of one vector's latency stalling the next.
     /// The number that goes down a ray's chain below the tabulated digits: the pixel's digits
     /// below them, then the sample's `sample_bits` bits.
     STRATA_INLINE static vec chain_low(uint32_t below, const pixel_lanes& pixel, vec sample,
@@ -265,33 +344,42 @@ struct zsobol_body {
         if constexpr (!permuted) return vec(0u);
         return chain_low(plan.extent_bits - plan.top_digits, pixel, s, path_sample_bits(plan));
     }
+    /// The ray walk's path form: one sample per ray, so the sample's own digits are permuted down
+    /// the key chain instead of tabulating the permutations of all of a pixel's samples, and the
+    /// values come from the whole Morton index at once: dimension 0 is linear in it and
+    /// dimension 1 its superset XOR, so the pixel's and the sample's parts need no separate
+    /// transforms.  Below the tabulated top digits, the pixel's remaining digits and the
+    /// sample's are one number whose digits go down one chain.  Each step of the chain waits on
+    /// the one before (a hash, then a permutation), so the block's vectors take each step in
+    /// turn: their chains overlap instead of one vector's latency stalling the next.  (Measured
+    /// on Zen 5: taking groups of 4 or 8 vectors down their whole chains in registers, or
+    /// joining the first step to the table read and the last to the values, ran 6-36 % slower
+    /// than these separate passes over the block.)
     template <class Emit>
     STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair,
                                   const ray_lanes* pixel, const vec* samples, uint32_t used,
                                   Emit emit) const {
-        vec key[ray_block_vectors], prefix[ray_block_vectors], low[ray_block_vectors];
-        uint32_t below = plan.extent_bits;
+        chain_link link[ray_block_vectors];
+        vec prefix[ray_block_vectors], low[ray_block_vectors];
         const bool shared = permuted && cx.top_digits == plan.top_digits && cx.array_size == 1 &&
                             cx.sample_bits == path_sample_bits(plan);
+        const uint32_t below = digits_below_table(plan, cx), bits = 2 * below + cx.sample_bits;
         for (uint32_t b = 0; b < used; ++b) {
-            below = top_chain(plan, cx, pixel[b], key[b], prefix[b]);
+            top_chain(plan, cx, pixel[b], link[b], prefix[b]);
             low[b] = shared ? pixel[b].sample_term
                             : chain_low(below, pixel[b], sobol_sample_of(cx, samples[b]),
                                         cx.sample_bits);
         }
-        const uint32_t bits = 2 * below + cx.sample_bits, lowest = bits & 1u;
-        if constexpr (permuted) { // prefix << bits | chained_digits(key, low, bits), step by step
+        if constexpr (permuted) { // prefix << bits | chained_digits(link, low, bits), interleaved
+            const uint32_t lowest = bits & 1u;
             for (uint32_t b = 0; b < used; ++b)
                 prefix[b] = prefix[b] << bits;
             for (uint32_t shift = bits; shift >= lowest + 2; shift -= 2)
-                for (uint32_t b = 0; b < used; ++b) {
-                    const vec digit = (low[b] >> (shift - 2)) & vec(3u);
-                    prefix[b] |= permute_digit(key[b], digit) << (shift - 2);
-                    if (shift > 2) key[b] = absorb_small(key[b], digit);
-                }
+                for (uint32_t b = 0; b < used; ++b)
+                    chain_step(link[b], low[b], shift - 2, shift > 2, prefix[b]);
             if (lowest)
                 for (uint32_t b = 0; b < used; ++b)
-                    prefix[b] |= (low[b] & vec(1u)) ^ (key[b] & vec(1u));
+                    prefix[b] |= chain_last_bit(link[b], low[b]);
         }
         for (uint32_t b = 0; b < used; ++b) {
             const vec index = permuted ? prefix[b] : low[b];

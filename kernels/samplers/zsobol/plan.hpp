@@ -21,8 +21,9 @@ struct column : column_shape {
     uint32_t digit_key{};     ///< The key of the dimension's top digit.
     uint32_t sample_bits{};   ///< log2 of spp x n, the dimension's samples.
     /// The key chain through the pixel's top `top_digits` digits, tabulated per dimension by
-    /// the top bits (ty << top_digits) | tx of the pixel: pairs of the key below them and the
-    /// permuted digits (0 digits: no table, the chain starts at digit_key).
+    /// the top bits (ty << top_digits) | tx of the pixel, two words each: the key below them
+    /// premixed, k ^ k >> 16 (the kernels' chain_link), and the permuted digits << 8 |
+    /// digit_permutation_choice(k) << 2 (0 digits: no table, the chain starts at digit_key).
     const uint32_t* top_chain{};
     uint32_t top_digits{};
 };

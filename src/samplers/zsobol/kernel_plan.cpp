@@ -21,18 +21,20 @@ constexpr uint32_t max_top_digits = 7;
 
 /// The key chain of the reference (zsobol_index) through `digits` top digits, for every top
 /// pixel (tx, ty) < 2^digits, at index (ty << digits) | tx: the key below them and their
-/// permuted digits.  Depth first, so every prefix is hashed once.
+/// permuted digits, in the form the kernels go on with (kernels::zsobol::column::top_chain).
+/// Depth first, so every prefix is hashed once.
 struct top_chain {
     uint32_t digits;
-    std::vector<uint32_t> pairs; ///< (key, prefix) per top pixel: one read for both
+    std::vector<uint32_t> pairs; ///< Two words per top pixel: one read for both
 
     top_chain(uint32_t digit_key, uint32_t d) : digits(d), pairs(size_t{2} << (2 * d)) {
         visit(0, digit_key, 0, 0, 0);
     }
     void visit(uint32_t level, uint32_t key, uint32_t permuted, uint32_t tx, uint32_t ty) {
         if (level == digits) {
-            pairs[2 * ((ty << digits) | tx)] = key;
-            pairs[2 * ((ty << digits) | tx) + 1] = permuted;
+            pairs[2 * ((ty << digits) | tx)] = key ^ (key >> 16);
+            pairs[2 * ((ty << digits) | tx) + 1] =
+                (permuted << 8) | (reference::digit_permutation_choice(key) << 2);
             return;
         }
         for (uint32_t digit = 0; digit < 4; ++digit)
