@@ -25,13 +25,15 @@ struct lattice_body : blue_noise_reader {
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (!randomized) return;
-        const dimension_lanes d = dimension_randomization<tables>(plan, col, pixel);
-        const vec dim_key = d.key;
-        k.v[key] = dim_key;
+        keys_of(col, dimension_randomization<tables>(plan, col, pixel), k);
+    }
+    /// The keys of a (pixel, dimension) from its key and rank.
+    STRATA_INLINE static void keys_of(const column& col, const dimension_lanes& d, pixel_keys& k) {
+        k.v[key] = d.key;
         k.v[rank] = d.rank;
-        k.v[shift_x] = dim_key * vec(kernels::lattice::shift_multiplier[0]);
+        k.v[shift_x] = d.key * vec(kernels::lattice::shift_multiplier[0]);
         if (col.two_d)
-            k.v[shift_y] = dim_key * vec(kernels::lattice::shift_multiplier[1]); // 1D: unused
+            k.v[shift_y] = d.key * vec(kernels::lattice::shift_multiplier[1]); // 1D: unused
     }
     STRATA_INLINE void pair_keys(const film& plan, const column& cx, const pixel_lanes& pixel,
                                  pixel_keys& kx, pixel_keys& ky) const {
@@ -98,6 +100,29 @@ struct lattice_body : blue_noise_reader {
             return;
         }
         pair(plan, cx, cy, k, k, s, x, y);
+    }
+    /// With blue-noise tables, the block form: every vector's (key, rank) entries first, then
+    /// the values, so that scattered rays' gathers overlap one another instead of each waiting
+    /// inside its vector's arithmetic (measured: scattered rays a fifth faster, coherent rays,
+    /// whose windows are two loads, within the noise).
+    template <class Emit>
+    STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair_,
+                                  const ray_lanes* pixel, const vec* samples, uint32_t used,
+                                  Emit emit) const requires(tables) {
+        dimension_lanes entry[ray_block_vectors];
+        for (uint32_t b = 0; b < used; ++b)
+            entry[b] = dimension_randomization<tables>(plan, cx, pixel[b]);
+        for (uint32_t b = 0; b < used; ++b) {
+            pixel_keys k;
+            keys_of(cx, entry[b], k);
+            if (pair_) {
+                vec x, y;
+                pair(plan, cx, cy, k, k, samples[b], x, y);
+                emit(b, x, y);
+            } else {
+                emit(b, value(plan, cx, k, samples[b]), vec(0u));
+            }
+        }
     }
 };
 
