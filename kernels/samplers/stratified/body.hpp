@@ -120,9 +120,21 @@ struct strata_body {
         if constexpr (!Policy::randomized) return s;
         if (col.sample_slots == nullptr)
             return permute(s, col.set_size, absorb(dim_key, permutation_tag(col)));
+        const uint32_t m0 = reference::path_shuffle_multiplier[2 * c],
+                       m1 = reference::path_shuffle_multiplier[2 * c + 1];
+        if (const uint32_t count = col.set_size; count >= 2 && (count & (count - 1)) == 0) {
+            // n = 2^k <= 16: ((x >> 4) n) >> 28 is x >> (32 - k) (the product stays below 2^32),
+            // and a sum below 2n wraps by a mask.
+            const int top = 32 - __builtin_ctz(count);
+            const vec mask(count - 1);
+            const vec t =
+                lookup16(col.sample_slots, (s + ((dim_key * vec(m0)) >> top)) & mask, tag{}) +
+                ((dim_key * vec(m1)) >> top);
+            return lookup16(col.sample_slots, t & mask, tag{});
+        }
         const vec n(col.set_size);
-        const vec a = path_offset(dim_key, reference::path_shuffle_multiplier[2 * c], n);
-        const vec b = path_offset(dim_key, reference::path_shuffle_multiplier[2 * c + 1], n);
+        const vec a = path_offset(dim_key, m0, n);
+        const vec b = path_offset(dim_key, m1, n);
         vec t = s + a;
         t = xsimd::select(t >= n, t - n, t);
         t = lookup16(col.sample_slots, t, tag{}) + b;
