@@ -60,7 +60,8 @@ constexpr bool has_byte_table128(generic_tag) {
     return false;
 }
 
-/// table[index & 127] per lane, for a table of 128 bytes.
+/// table[index & 127] per lane, for a table of 128 bytes.  Where has_byte_table128 is false no
+/// caller runs it: it is here so that their `if constexpr` branch compiles on every ISA.
 STRATA_INLINE vec lookup128_low_byte(const uint8_t* table, vec index, generic_tag) {
     alignas(64) uint32_t idx[lanes], out[lanes];
     index.store_aligned(idx);

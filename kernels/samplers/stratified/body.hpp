@@ -122,23 +122,20 @@ struct strata_body {
             return permute(s, col.set_size, absorb(dim_key, permutation_tag(col)));
         const uint32_t m0 = reference::path_shuffle_multiplier[2 * c],
                        m1 = reference::path_shuffle_multiplier[2 * c + 1];
-        if (const uint32_t count = col.set_size; count >= 2 && (count & (count - 1)) == 0) {
-            // n = 2^k <= 16: ((x >> 4) n) >> 28 is x >> (32 - k) (the product stays below 2^32),
-            // and a sum below 2n wraps by a mask.
-            const int top = 32 - __builtin_ctz(count);
-            const vec mask(count - 1);
-            const vec t =
-                lookup16(col.sample_slots, (s + ((dim_key * vec(m0)) >> top)) & mask, tag{}) +
-                ((dim_key * vec(m1)) >> top);
-            return lookup16(col.sample_slots, t & mask, tag{});
-        }
-        const vec n(col.set_size);
-        const vec a = path_offset(dim_key, m0, n);
-        const vec b = path_offset(dim_key, m1, n);
-        vec t = s + a;
-        t = xsimd::select(t >= n, t - n, t);
-        t = lookup16(col.sample_slots, t, tag{}) + b;
-        t = xsimd::select(t >= n, t - n, t);
+        // For n = 2^k the offset ((x >> 4) n) >> 28 is x >> (32 - k) (the product stays below
+        // 2^32), and a sum below 2n wraps by a mask instead of a compare and select.
+        const uint32_t count = col.set_size;
+        const bool power_of_two = count >= 2 && (count & (count - 1)) == 0;
+        const int top = power_of_two ? 32 - __builtin_ctz(count) : 0;
+        const vec n(count), mask(count - 1);
+        auto offset = [&](uint32_t multiplier) {
+            return power_of_two ? (dim_key * vec(multiplier)) >> top
+                                : path_offset(dim_key, multiplier, n);
+        };
+        auto wrap = [&](vec t) {
+            return power_of_two ? t & mask : xsimd::select(t >= n, t - n, t);
+        };
+        const vec t = wrap(lookup16(col.sample_slots, wrap(s + offset(m0)), tag{}) + offset(m1));
         return lookup16(col.sample_slots, t, tag{});
     }
     STRATA_INLINE static vec path_jitter(const film& plan, vec dim_key, uint32_t component, vec s) {

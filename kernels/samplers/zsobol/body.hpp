@@ -31,9 +31,15 @@ struct digit_permutations {
 };
 constexpr digit_permutations digit_images{};
 
-/// The choice in [0, 24) of `key`'s permutation.
+/// 4 permutation_choice(key) in bits 2-6, with two more bits below it: the reference's
+/// ((key >> 8) 24) >> 24 is ((key >> 8) 3) >> 21.
+STRATA_INLINE vec choice_index(vec key) {
+    return ((key >> 8) * vec(3u)) >> 19;
+}
+
+/// The choice in [0, 24) of `key`'s permutation (reference: digit_permutation_choice).
 STRATA_INLINE vec permutation_choice(vec key) {
-    return ((key >> 8) * vec(24u)) >> 24;
+    return choice_index(key) >> 2;
 }
 
 /// The images of digits 0, 1, 2, 3 under the permutation of `key`, 2 bits each: the permuted
@@ -55,12 +61,6 @@ struct digit_image_table {
     }
 };
 constexpr digit_image_table digit_image_bytes{};
-
-/// 4 permutation_choice(key) in bits 2-6, with two more bits below it: ((key >> 8) 24) >> 24
-/// is ((key >> 8) 3) >> 21.
-STRATA_INLINE vec choice_index(vec key) {
-    return ((key >> 8) * vec(3u)) >> 19;
-}
 
 /// Digit terms premixed (absorbing_key): entry i holds premix(word_term(i mod 4)), so that a
 /// 16-entry lookup reads a digit from the low two bits of a value with any bits above them.
