@@ -351,36 +351,49 @@ struct zsobol_body {
     /// transforms.  Below the tabulated top digits, the pixel's remaining digits and the
     /// sample's are one number whose digits go down one chain.  Each step of the chain waits on
     /// the one before (a hash, then a permutation), so the block's vectors take each step in
-    /// turn: their chains overlap instead of one vector's latency stalling the next.  (Measured
-    /// on Zen 5: taking groups of 4 or 8 vectors down their whole chains in registers, or
-    /// joining the first step to the table read and the last to the values, ran 6-36 % slower
-    /// than these separate passes over the block.)
+    /// turn: their chains overlap instead of one vector's latency stalling the next.  Between
+    /// passes only the premixed keys and the digits so far are stored: the first step, taken
+    /// with the table read, uses the tabulated choice, and each later pass derives its choice
+    /// at the step's start, which keeps the passes' loads and stores (what bounds them on Zen 5)
+    /// down to three and two per vector.  (Measured on Zen 5: the same passes with the choices
+    /// stored between them and the table read a pass of its own ran 13 % slower in the coherent
+    /// queue; groups of 4 or 8 vectors down their whole chains in registers 9-14 % slower, and
+    /// a form that also joined the last step to the values 22-32 % slower.)
     template <class Emit>
     STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair,
                                   const ray_lanes* pixel, const vec* samples, uint32_t used,
                                   Emit emit) const {
-        chain_link link[ray_block_vectors];
-        vec prefix[ray_block_vectors], low[ray_block_vectors];
+        vec premixed[ray_block_vectors], prefix[ray_block_vectors], low[ray_block_vectors];
         const bool shared = permuted && cx.top_digits == plan.top_digits && cx.array_size == 1 &&
                             cx.sample_bits == path_sample_bits(plan);
         const uint32_t below = digits_below_table(plan, cx), bits = 2 * below + cx.sample_bits;
+        const uint32_t lowest = bits & 1u;
+        const bool steps = permuted && bits >= lowest + 2;
+        // The first pass reads the tables and takes the first step with the tabulated choice;
+        // later ones derive their choice from the premixed key at the step's start, so that
+        // only the keys and the digits so far are stored between passes.
         for (uint32_t b = 0; b < used; ++b) {
-            top_chain(plan, cx, pixel[b], link[b], prefix[b]);
+            chain_link link;
+            top_chain(plan, cx, pixel[b], link, prefix[b]);
             low[b] = shared ? pixel[b].sample_term
                             : chain_low(below, pixel[b], sobol_sample_of(cx, samples[b]),
                                         cx.sample_bits);
+            if (!permuted) continue;
+            prefix[b] = prefix[b] << bits;
+            if (steps) chain_step(link, low[b], bits - 2, bits > 2, prefix[b]);
+            premixed[b] = link.premixed;
         }
-        if constexpr (permuted) { // prefix << bits | chained_digits(link, low, bits), interleaved
-            const uint32_t lowest = bits & 1u;
+        if (steps) { // prefix << bits | chained_digits(link, low, bits), interleaved
+            for (uint32_t shift = bits - 2; shift >= lowest + 2; shift -= 2)
+                for (uint32_t b = 0; b < used; ++b) {
+                    chain_link link{premixed[b], choice_index(premix(premixed[b]))};
+                    chain_step(link, low[b], shift - 2, shift > 2, prefix[b]);
+                    premixed[b] = link.premixed;
+                }
+        }
+        if (permuted && lowest)
             for (uint32_t b = 0; b < used; ++b)
-                prefix[b] = prefix[b] << bits;
-            for (uint32_t shift = bits; shift >= lowest + 2; shift -= 2)
-                for (uint32_t b = 0; b < used; ++b)
-                    chain_step(link[b], low[b], shift - 2, shift > 2, prefix[b]);
-            if (lowest)
-                for (uint32_t b = 0; b < used; ++b)
-                    prefix[b] |= chain_last_bit(link[b], low[b]);
-        }
+                prefix[b] |= chain_last_bit(chain_link{premixed[b], vec(0u)}, low[b]);
         for (uint32_t b = 0; b < used; ++b) {
             const vec index = permuted ? prefix[b] : low[b];
             if (pair)
