@@ -112,6 +112,23 @@ struct lattice_body : blue_noise_reader {
         dimension_lanes entry[ray_block_vectors];
         for (uint32_t b = 0; b < used; ++b)
             entry[b] = dimension_randomization<tables>(plan, cx, pixel[b]);
+        // Path draws are scrambled and never arrays (see the path form above), so their values
+        // need none of point()'s and keys_of()'s tests per vector: measured 6 % faster coherent.
+        if (cx.scrambled_index && !cx.is_array) {
+            const vec m0(kernels::lattice::shift_multiplier[0]),
+                m1(kernels::lattice::shift_multiplier[1]), g1(kernels::lattice::generator[1]);
+            const bool second = cx.two_d && cx.component == 1;
+            for (uint32_t b = 0; b < used; ++b) {
+                const vec key = entry[b].key;
+                const vec p =
+                    fast_owen_reversed(reverse_bits(samples[b] ^ entry[b].rank, tag{}), key);
+                if (pair_)
+                    emit(b, p + key * m0, p * g1 + key * m1);
+                else
+                    emit(b, second ? p * g1 + key * m1 : p + key * m0, vec(0u));
+            }
+            return;
+        }
         for (uint32_t b = 0; b < used; ++b) {
             pixel_keys k;
             keys_of(cx, entry[b], k);
