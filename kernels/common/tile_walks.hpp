@@ -273,6 +273,15 @@ constexpr bool has_path_form = requires(const Body& b, const typename Body::film
     b.path_value(f, c, p, s);
 };
 
+/// Whether a body pairs a 2D path draw's components (path_pair), which bodies without a film
+/// pair form may too: their components share the draw's dimension key.
+template <class Body>
+constexpr bool has_path_pair = requires(const Body& b, const typename Body::film& f,
+                                        const typename Body::column& c, const ray_lanes& p, vec s,
+                                        vec& out) {
+    b.path_pair(f, c, c, p, s, out, out);
+};
+
 /// Whether a body has a block path form: the values of a path draw (or 2D pair) for a whole
 /// block of ray vectors, handed to emit(b, x, y) vector by vector, for bodies whose values are
 /// chains of dependent steps, which they take over the block's vectors in turn.
@@ -293,6 +302,8 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
     using film_data = typename Body::film;
     using column_data = typename Body::column;
     using keys = typename Body::pixel_keys;
+    static_assert(!(has_path_form<Body> && has_pair<Body>) || has_path_pair<Body>,
+                  "a body that pairs film columns and has a path form pairs path draws too");
     const kernel_plan plan = shared_plan; // local copies, as in walk_pixels
     const kernel_rays rays = shared_rays;
     const film_data film = *static_cast<const film_data*>(plan.film);
@@ -342,7 +353,10 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
         for (uint32_t c = 0; c < plan.column_count; ++c) {
             const column_data cx = columns[c];
             bool pair = false;
-            if constexpr (has_pair<Body>) pair = pairs_with_next(columns, plan.column_count, c);
+            if constexpr (has_pair<Body>)
+                pair = pairs_with_next(columns, plan.column_count, c);
+            else if constexpr (has_path_pair<Body>) // only the path form pairs
+                pair = cx.path && pairs_with_next(columns, plan.column_count, c);
             const column_data cy = columns[pair ? c + 1 : c];
             uint64_t out_x = c * rays.plane_size + block_first;
             uint64_t out_y = (pair ? c + 1 : c) * rays.plane_size + block_first;
@@ -365,7 +379,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             if constexpr (has_path_form<Body>) {
                 if (cx.path) { // straight-line code: one loop per shape, no column choice inside
                     if (pair) {
-                        if constexpr (has_pair<Body>) {
+                        if constexpr (has_path_pair<Body>) {
 #pragma GCC unroll 1
                             for (uint32_t b = 0; b < used; ++b, out_x += lanes, out_y += lanes) {
                                 vec x, y;

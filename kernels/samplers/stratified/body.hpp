@@ -142,19 +142,29 @@ struct strata_body {
         if (!(Policy::randomized && plan.jitter)) return vec(0x80000000u); // the stratum's centre
         return absorb(dim_key * vec(reference::path_jitter_multiplier[component]), s);
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
-                                 vec s) const {
-        const vec dim_key = absorb(pixel.key, col.dimension_id);
+    /// One component of a path draw from the draw's dimension key.
+    STRATA_INLINE static vec path_component(const film& plan, const column& col, vec dim_key,
+                                            vec s) {
         const vec stratum = path_stratum(col, dim_key, latin ? col.component : 0, s);
         const vec along = (!latin && col.index_along != nullptr)
                               ? lookup(col.index_along, col.set_size, stratum, tag{})
                               : stratum;
         return stratum_value(col, along, path_jitter(plan, dim_key, col.component, s));
     }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
+                                 vec s) const {
+        return path_component(plan, col, absorb(pixel.key, col.dimension_id), s);
+    }
+    /// Both components of a 2D path draw from one dimension key: lhs permutes each component's
+    /// strata by its own multipliers, stratified shares the stratum.
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const
-        requires(!latin) {
+                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
         const vec dim_key = absorb(pixel.key, cx.dimension_id);
+        if constexpr (latin) {
+            x = path_component(plan, cx, dim_key, s);
+            y = path_component(plan, cy, dim_key, s);
+            return;
+        }
         const vec stratum = path_stratum(cx, dim_key, 0, s);
         x = stratum_value(cx, lookup(cx.index_along, cx.set_size, stratum, tag{}),
                           path_jitter(plan, dim_key, 0, s));
