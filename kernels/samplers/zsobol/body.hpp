@@ -369,9 +369,6 @@ struct zsobol_body {
         const uint32_t below = digits_below_table(plan, cx), bits = 2 * below + cx.sample_bits;
         const uint32_t lowest = bits & 1u;
         const bool steps = permuted && bits >= lowest + 2;
-        // The first pass reads the tables and takes the first step with the tabulated choice;
-        // later ones derive their choice from the premixed key at the step's start, so that
-        // only the keys and the digits so far are stored between passes.
         for (uint32_t b = 0; b < used; ++b) {
             chain_link link;
             top_chain(plan, cx, pixel[b], link, prefix[b]);
