@@ -229,6 +229,22 @@ struct dimension_lanes {
     vec key, rank;
 };
 
+/// The blue-noise entries of the lanes' pixels for column `col` (at its blue_noise_offset):
+/// the film's keys, and the ranks of `rank_rows` and `table_pairs`, which hold the film's ranks
+/// (film_shape) or a body's transform of them in the same layouts.
+STRATA_INLINE dimension_lanes blue_noise_entry_lanes(const film_shape& film,
+                                                     const uint32_t* rank_rows,
+                                                     const uint32_t* table_pairs,
+                                                     const column_shape& col,
+                                                     const pixel_lanes& pixel) {
+    dimension_lanes d;
+    // Scattered pixels gather from the table's own 64 x 64 pairs: half the cache lines.
+    pixel_table_read(film.blue_noise_key_rows, rank_rows, pixel, col.blue_noise_offset,
+                     blue_noise_mask, d.key, d.rank, table_pairs,
+                     [](vec e) { return ((e >> 7) << 6) | (e & vec(blue_noise_tile - 1)); });
+    return d;
+}
+
 /// The film's blue-noise table entry each lane's pixel reads for column `col` (at its
 /// blue_noise_offset), or the pixel key absorbing the dimension (rank 0) without tables.  A
 /// policy reads tables or not (`tables`): the choice is made at compile time.
@@ -239,13 +255,8 @@ STRATA_INLINE dimension_lanes dimension_randomization(const film_shape& film,
     if constexpr (!tables) {
         return {absorb(pixel.key, col.dimension_id), vec(0u)};
     } else {
-        dimension_lanes d;
-        // Scattered pixels gather from the table's own 64 x 64 pairs: half the cache lines.
-        pixel_table_read(film.blue_noise_key_rows, film.blue_noise_rank_rows, pixel,
-                         col.blue_noise_offset, blue_noise_mask, d.key, d.rank,
-                         film.blue_noise_table_pairs,
-                         [](vec e) { return ((e >> 7) << 6) | (e & vec(blue_noise_tile - 1)); });
-        return d;
+        return blue_noise_entry_lanes(film, film.blue_noise_rank_rows, film.blue_noise_table_pairs,
+                                      col, pixel);
     }
 }
 

@@ -76,6 +76,7 @@ struct lattice_body : blue_noise_reader {
     static constexpr bool shared_sample = randomized && !tables;
     STRATA_INLINE static vec ray_sample_term(const film&, const pixel_lanes&, vec s) {
         if constexpr (shared_sample) return fast_owen_start(reverse_bits(s, tag{}));
+        if constexpr (tables) return reverse_bits(s, tag{}); // path_block's reversed ranks
         return vec(0u);
     }
     STRATA_INLINE static bool shares_sample(const column& col) {
@@ -110,18 +111,22 @@ struct lattice_body : blue_noise_reader {
                                   const ray_lanes* pixel, const vec* samples, uint32_t used,
                                   Emit emit) const requires(tables) {
         dimension_lanes entry[ray_block_vectors];
-        for (uint32_t b = 0; b < used; ++b)
-            entry[b] = dimension_randomization<tables>(plan, cx, pixel[b]);
         // Path draws are scrambled and never arrays (see the path form above), so their values
-        // need none of point()'s and keys_of()'s tests per vector: measured 6 % faster coherent.
-        if (cx.scrambled_index && !cx.is_array) {
+        // need none of point()'s and keys_of()'s tests per vector (measured 6 % faster coherent),
+        // and their reversed index is the ray's reversed sample XOR the reversed rank
+        // (film::reversed_rank_rows; measured 7 % faster coherent).
+        const bool plain = cx.scrambled_index && !cx.is_array;
+        for (uint32_t b = 0; b < used; ++b)
+            entry[b] = plain ? blue_noise_entry_lanes(plan, plan.reversed_rank_rows,
+                                                      plan.reversed_table_pairs, cx, pixel[b])
+                             : dimension_randomization<tables>(plan, cx, pixel[b]);
+        if (plain) {
             const vec m0(kernels::lattice::shift_multiplier[0]),
                 m1(kernels::lattice::shift_multiplier[1]), g1(kernels::lattice::generator[1]);
             const bool second = cx.two_d && cx.component == 1;
             for (uint32_t b = 0; b < used; ++b) {
                 const vec key = entry[b].key;
-                const vec p =
-                    fast_owen_reversed(reverse_bits(samples[b] ^ entry[b].rank, tag{}), key);
+                const vec p = fast_owen_reversed(pixel[b].sample_term ^ entry[b].rank, key);
                 if (pair_)
                     emit(b, p + key * m0, p * g1 + key * m1);
                 else

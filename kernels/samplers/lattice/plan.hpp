@@ -23,7 +23,13 @@ inline constexpr uint32_t generator[2] = {1u, 364981u};
 /// instead of a hash: a ray batch derives the keys of every value.
 inline constexpr uint32_t shift_multiplier[2] = {0xc2b2ae3du, 0x85ebca6bu};
 
-struct film : film_shape {};
+/// With blue-noise tables, also the film's rank tables with every rank bit-reversed, in the
+/// same layouts (film_shape): a path draw's reversed index, reverse(s ^ rank), is then
+/// reverse(s) ^ reversed rank, and reverse(s) is taken once per ray for all its draws.
+struct film : film_shape {
+    const uint32_t* reversed_rank_rows{};
+    const uint32_t* reversed_table_pairs{}; ///< Keys as the film's, ranks reversed.
+};
 struct column : column_shape {
     uint32_t
         scrambled_index{}; ///< 1: the index is scrambled per pixel (every column but the image).
