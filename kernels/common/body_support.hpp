@@ -13,6 +13,9 @@
 //   path_value(film, column, ray, s), path_pair
 //                                   the ray walk's path form: path draws straight from the ray
 //                                   (see has_path_form in tile_walks.hpp)
+//   path_key(film, column, ray), path_value(film, column, ray, s, key), path_pair(..., key, x, y)
+//                                   the same in two steps, a block's keys before its values
+//                                   (has_path_key)
 //   path_block(film, cx, cy, pair, rays, samples, used, emit)
 //                                   the same for a whole block of ray vectors at once
 //                                   (has_path_block)

@@ -82,24 +82,35 @@ struct lattice_body : blue_noise_reader {
     STRATA_INLINE static bool shares_sample(const column& col) {
         return shared_sample && col.scrambled_index && !col.is_array;
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
-                                 vec s) const {
+    /// A path draw's key is its dimension key (has_path_key; with tables, path_block reads it).
+    STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
+        if constexpr (shared_sample) return absorb(pixel.key, col.dimension_id);
+        return vec(0u);
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel, vec s,
+                                 vec key) const {
+        if (shares_sample(col)) {
+            const vec p = fast_owen_finish(pixel.sample_term, key);
+            return col.two_d && col.component == 1
+                       ? p * vec(kernels::lattice::generator[1]) +
+                             key * vec(kernels::lattice::shift_multiplier[1])
+                       : p + key * vec(kernels::lattice::shift_multiplier[0]);
+        }
         pixel_keys k;
         keys(plan, col, pixel, k);
-        if (shares_sample(col))
-            return component_value(col, k, fast_owen_finish(pixel.sample_term, k[key]));
         return value(plan, col, k, s);
     }
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
-        pixel_keys k;
-        keys(plan, cx, pixel, k);
+                                 const ray_lanes& pixel, vec s, vec key, vec& x, vec& y) const {
         if (shares_sample(cx)) { // a 2D draw: x takes generator 1, y generator[1]
-            const vec p = fast_owen_finish(pixel.sample_term, k[key]);
-            x = p + k[shift_x];
-            y = p * vec(kernels::lattice::generator[1]) + k[shift_y];
+            const vec p = fast_owen_finish(pixel.sample_term, key);
+            x = p + key * vec(kernels::lattice::shift_multiplier[0]);
+            y = p * vec(kernels::lattice::generator[1]) +
+                key * vec(kernels::lattice::shift_multiplier[1]);
             return;
         }
+        pixel_keys k;
+        keys(plan, cx, pixel, k);
         pair(plan, cx, cy, k, k, s, x, y);
     }
     /// With blue-noise tables, the block form: every vector's (key, rank) entries first, then

@@ -38,7 +38,10 @@ struct pmj_body : blue_noise_reader {
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (!randomized) return;
-        const dimension_lanes d = dimension_randomization<tables>(plan, col, pixel);
+        keys_of(col, dimension_randomization<tables>(plan, col, pixel), k);
+    }
+    /// The keys of a (pixel, dimension) from its key and rank.
+    STRATA_INLINE static void keys_of(const column& col, const dimension_lanes& d, pixel_keys& k) {
         const vec dim_key = d.key;
         k.v[key] = dim_key;
         k.v[rank] = d.rank;
@@ -139,18 +142,29 @@ struct pmj_body : blue_noise_reader {
     STRATA_INLINE static bool shares_sample(const film& plan, const column& col) {
         return shared_sample && col.shuffled && !col.is_array && col.samples == plan.spp;
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
-                                 vec s) const {
+    /// A path draw's key is its dimension's key and rank (has_path_key): with tables, a
+    /// block's table reads then overlap one another.
+    STRATA_INLINE static dimension_lanes path_key(const film& plan, const column& col,
+                                                  const ray_lanes& pixel) {
+        if constexpr (!randomized) return {vec(0u), vec(0u)};
+        return dimension_randomization<tables>(plan, col, pixel);
+    }
+    STRATA_INLINE static pixel_keys path_keys(const column& col, const dimension_lanes& d) {
         pixel_keys k;
-        keys(plan, col, pixel, k);
+        if constexpr (randomized) keys_of(col, d, k);
+        return k;
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel, vec s,
+                                 const dimension_lanes& d) const {
+        const pixel_keys k = path_keys(col, d);
         if (shares_sample(plan, col))
             return point(col, k, nested_shuffle_finish(pixel.sample_term, plan.spp, k[key]));
         return value(plan, col, k, s);
     }
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
-        pixel_keys k;
-        keys(plan, cx, pixel, k);
+                                 const ray_lanes& pixel, vec s, const dimension_lanes& d, vec& x,
+                                 vec& y) const {
+        const pixel_keys k = path_keys(cx, d);
         if (shares_sample(plan, cx)) { // a 2D draw: x scrambled by seed_x, y by seed_y
             const vec reversed = nested_shuffle_finish(pixel.sample_term, plan.spp, k[key]);
             x = reverse_bits(fast_owen_reversed(reversed_point(cx, reversed), k[seed_x]), tag{});

@@ -151,15 +151,19 @@ struct strata_body {
                               : stratum;
         return stratum_value(col, along, path_jitter(plan, dim_key, col.component, s));
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
-                                 vec s) const {
-        return path_component(plan, col, absorb(pixel.key, col.dimension_id), s);
+    /// A path draw's key is its dimension key (has_path_key).
+    STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
+        if constexpr (!Policy::randomized) return vec(0u);
+        return absorb(pixel.key, col.dimension_id);
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes&, vec s,
+                                 vec dim_key) const {
+        return path_component(plan, col, dim_key, s);
     }
     /// Both components of a 2D path draw from one dimension key: lhs permutes each component's
     /// strata by its own multipliers, stratified shares the stratum.
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
-        const vec dim_key = absorb(pixel.key, cx.dimension_id);
+                                 const ray_lanes&, vec s, vec dim_key, vec& x, vec& y) const {
         if constexpr (latin) {
             x = path_component(plan, cx, dim_key, s);
             y = path_component(plan, cy, dim_key, s);

@@ -183,9 +183,6 @@ struct zero_two_body {
         if constexpr (shuffled) return nested_shuffle_start(s, plan.spp);
         return vec(0u);
     }
-    STRATA_INLINE static vec path_dimension_key(const column& col, const ray_lanes& pixel) {
-        return absorb(pixel.key, col.dimension_id);
-    }
     STRATA_INLINE static vec path_first(const film& plan, const column& col, vec dim_key,
                                         const ray_lanes& pixel, vec s) {
         if constexpr (shuffled) return nested_shuffle_finish(pixel.sample_term, plan.spp, dim_key);
@@ -206,24 +203,27 @@ struct zero_two_body {
     STRATA_INLINE static vec path_scramble_x(vec dim_key) {
         return dim_key * vec(kernels::zero_two::path_scramble_x_multiplier);
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
-                                 vec s) const {
+    /// A path draw's key is its dimension key (has_path_key).
+    STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
+        if constexpr (!scrambled) return vec(0u);
+        return absorb(pixel.key, col.dimension_id);
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel, vec s,
+                                 vec dim_key) const {
         if constexpr (!scrambled)
             return col.component == 1 ? second(plan, col, s) : first(plan, col, s);
-        const vec dim_key = path_dimension_key(col, pixel);
         const vec x = path_first(plan, col, dim_key, pixel, s);
         if (col.component == 1)
             return scramble(path_second(plan, col, x, s), absorb(dim_key, purpose_scramble_y));
         return scramble(x, path_scramble_x(dim_key));
     }
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const ray_lanes& pixel, vec s, vec& x, vec& y) const {
+                                 const ray_lanes& pixel, vec s, vec dim_key, vec& x, vec& y) const {
         if constexpr (!scrambled) {
             x = first(plan, cx, s);
             y = second(plan, cy, s);
             return;
         }
-        const vec dim_key = path_dimension_key(cx, pixel);
         const vec first_point = path_first(plan, cx, dim_key, pixel, s);
         y = scramble(path_second(plan, cy, first_point, s), absorb(dim_key, purpose_scramble_y));
         x = scramble(first_point, path_scramble_x(dim_key));
