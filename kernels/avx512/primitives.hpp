@@ -5,6 +5,7 @@
 
 #include "kernels/common/portable_primitives.hpp"
 
+#include <cstring>
 #include <numeric>
 #include <utility>
 
@@ -53,12 +54,24 @@ STRATA_INLINE void window_pairs(const uint32_t* pairs, uint32_t first_index, vec
     second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
 }
 
-/// Two gathers of 64-bit pairs, then the same permutations.  A 16-lane gather of 32-bit entries
-/// costs about as much as two of 64-bit ones here (Zen 4), so the pairs halve the gathers' cost.
+/// The 16 pairs by scalar 64-bit loads, then the same permutations.  g++ 12 keeps the lanes in
+/// registers (index lanes extracted, pairs loaded and inserted), which here (Zen 5) beats two
+/// vpgatherdq: measured on scattered rays, zsobol 1.41 -> 1.64 G values/s and pmj02 with
+/// blue-noise tables 1.37 -> 1.46; lattice's and sobol's tables within the noise.  (Forcing the
+/// arrays through memory instead made the same rays 1.5-2.5x slower: each vector load waits
+/// for eight scalar stores it cannot forward from.  Scalar loads for lookup()'s 16-lane gathers
+/// were slower too: halton's ray batches by 12 %.)
 STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, vec& second,
                                 avx512_tag) {
-    const __m512i low = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), pairs, 8);
-    const __m512i high = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), pairs, 8);
+    alignas(64) uint64_t at[lanes / 2];
+    alignas(64) uint64_t entry[lanes];
+    _mm512_store_si512(at, index);
+    for (int l = 0; l < lanes / 2; ++l) {
+        const uint64_t two = at[l];
+        std::memcpy(&entry[2 * l], pairs + 2 * static_cast<uint32_t>(two), sizeof(uint64_t));
+        std::memcpy(&entry[2 * l + 1], pairs + 2 * (two >> 32), sizeof(uint64_t));
+    }
+    const __m512i low = _mm512_load_si512(entry), high = _mm512_load_si512(entry + lanes / 2);
     const vec even(_mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30));
     first = _mm512_permutex2var_epi32(low, even, high);
     second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
