@@ -113,10 +113,10 @@ struct lattice_body : blue_noise_reader {
         keys(plan, cx, pixel, k);
         pair(plan, cx, cy, k, k, s, x, y);
     }
-    /// With blue-noise tables, the block form: every vector's (key, rank) entries first, then
-    /// the values, so that scattered rays' gathers overlap one another instead of each waiting
-    /// inside its vector's arithmetic (measured: scattered rays a fifth faster, coherent rays,
-    /// whose windows are two loads, within the noise).
+    /// With blue-noise tables, the block form: where a block gathers, every vector's (key, rank)
+    /// entries first, then the values, so that scattered rays' gathers overlap one another
+    /// instead of each waiting inside its vector's arithmetic (measured: scattered rays a fifth
+    /// faster); where every vector reads a window, each in place.
     template <class Emit>
     STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair_,
                                   const ray_lanes* pixel, const vec* samples, uint32_t used,
@@ -127,24 +127,47 @@ struct lattice_body : blue_noise_reader {
         // and their reversed index is the ray's reversed sample XOR the reversed rank
         // (film::reversed_rank_rows; measured 7 % faster coherent).
         const bool plain = cx.scrambled_index && !cx.is_array;
-        for (uint32_t b = 0; b < used; ++b)
-            entry[b] = plain ? blue_noise_entry_lanes(plan, plan.reversed_rank_rows,
-                                                      plan.reversed_table_pairs, cx, pixel[b])
-                             : dimension_randomization<tables>(plan, cx, pixel[b]);
         if (plain) {
             const vec m0(kernels::lattice::shift_multiplier[0]),
                 m1(kernels::lattice::shift_multiplier[1]), g1(kernels::lattice::generator[1]);
             const bool second = cx.two_d && cx.component == 1;
-            for (uint32_t b = 0; b < used; ++b) {
-                const vec key = entry[b].key;
-                const vec p = fast_owen_reversed(pixel[b].sample_term ^ entry[b].rank, key);
+            auto entry_of = [&](uint32_t b) {
+                return blue_noise_entry_lanes(plan, plan.reversed_rank_rows,
+                                              plan.reversed_table_pairs, cx, pixel[b]);
+            };
+            auto emit_values = [&](uint32_t b, const dimension_lanes& e) {
+                const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
                 if (pair_)
-                    emit(b, p + key * m0, p * g1 + key * m1);
+                    emit(b, p + e.key * m0, p * g1 + e.key * m1);
                 else
-                    emit(b, second ? p * g1 + key * m1 : p + key * m0, vec(0u));
+                    emit(b, second ? p * g1 + e.key * m1 : p + e.key * m0, vec(0u));
+            };
+            // A block whose vectors all read windows (coherent rays) reads each entry where its
+            // values use it; one that gathers reads every entry first, so that the gathers
+            // overlap (measured: coherent rays 14 % faster read in place, scattered 6 % slower).
+            bool windows = true;
+            for (uint32_t b = 0; b < used; ++b)
+                windows &= pixel[b].table_window;
+            if (windows) { // written out: through emit_values measured 3 % slower
+                for (uint32_t b = 0; b < used; ++b) {
+                    const dimension_lanes e = blue_noise_entry_lanes(
+                        plan, plan.reversed_rank_rows, plan.reversed_table_pairs, cx, pixel[b]);
+                    const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
+                    if (pair_)
+                        emit(b, p + e.key * m0, p * g1 + e.key * m1);
+                    else
+                        emit(b, second ? p * g1 + e.key * m1 : p + e.key * m0, vec(0u));
+                }
+                return;
             }
+            for (uint32_t b = 0; b < used; ++b)
+                entry[b] = entry_of(b);
+            for (uint32_t b = 0; b < used; ++b)
+                emit_values(b, entry[b]);
             return;
         }
+        for (uint32_t b = 0; b < used; ++b)
+            entry[b] = dimension_randomization<tables>(plan, cx, pixel[b]);
         for (uint32_t b = 0; b < used; ++b) {
             pixel_keys k;
             keys_of(cx, entry[b], k);
