@@ -82,7 +82,8 @@ struct lattice_body : blue_noise_reader {
     STRATA_INLINE static bool shares_sample(const column& col) {
         return shared_sample && col.scrambled_index && !col.is_array;
     }
-    /// A path draw's key is its dimension key (has_path_key; with tables, path_block reads it).
+    /// A path draw's key is its dimension key (has_path_key; with tables path_block reads the
+    /// table instead).
     STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
         if constexpr (shared_sample) return absorb(pixel.key, col.dimension_id);
         return vec(0u);
