@@ -56,11 +56,10 @@ STRATA_INLINE void window_pairs(const uint32_t* pairs, uint32_t first_index, vec
 
 /// The 16 pairs by scalar 64-bit loads, then the same permutations.  g++ 12 keeps the lanes in
 /// registers (index lanes extracted, pairs loaded and inserted), which here (Zen 5) beats two
-/// vpgatherdq: measured on scattered rays, zsobol 1.41 -> 1.64 G values/s and pmj02 with
-/// blue-noise tables 1.37 -> 1.46; lattice's and sobol's tables within the noise.  (Forcing the
-/// arrays through memory instead made the same rays 1.5-2.5x slower: each vector load waits
-/// for eight scalar stores it cannot forward from.  Scalar loads for lookup()'s 16-lane gathers
-/// were slower too: halton's ray batches by 12 %.)
+/// vpgatherdq: scattered rays of the table-reading samplers up to 16 % faster, none slower
+/// (docs/design.md).  Forcing the arrays through memory, as the portable gather_pairs does,
+/// made them 1.4-2.5x slower: each vector load waits for scalar stores it cannot forward from.
+/// Scalar loads for lookup()'s 16-lane gathers were slower too (up to 13 %).
 STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, vec& second,
                                 avx512_tag) {
     alignas(64) uint64_t at[lanes / 2];

@@ -10,12 +10,10 @@
 //   value(film, column, k, s)       per sample: the 32-bit fraction of samples s
 // and optionally
 //   pair_keys / pair                both components of a 2D dimension at once
-//   path_value(film, column, ray, s), path_pair
-//                                   the ray walk's path form: path draws straight from the ray
-//                                   (see has_path_form in tile_walks.hpp)
 //   path_key(film, column, ray), path_value(film, column, ray, s, key), path_pair(..., key, x, y)
-//                                   the same in two steps, a block's keys before its values
-//                                   (has_path_key)
+//                                   the ray walk's path form: path draws straight from the ray,
+//                                   a block's keys before its values (see has_path_form in
+//                                   tile_walks.hpp)
 //   path_block(film, cx, cy, pair, rays, samples, used, emit)
 //                                   the same for a whole block of ray vectors at once
 //                                   (has_path_block)
@@ -137,6 +135,10 @@ struct ray_lanes : pixel_lanes {
     absorbing_key purpose_key;
     vec sample_term = vec(0u);
 };
+
+/// The key of a path form whose draws gain nothing from a key pass of their own (the walk then
+/// stores nothing between the passes).
+struct no_path_key {};
 
 /// Rays per block of the ray walk, and vectors per block: each column runs over a block's
 /// vectors before the next column.

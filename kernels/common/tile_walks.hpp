@@ -264,75 +264,28 @@ void walk_pixels(const kernel_plan& shared_plan, const kernel_tile& shared_tile,
     }
 }
 
-/// Whether a body splits a path draw into a key, path_key(film, column, ray), and the values
-/// from that key: path_value(film, column, ray, s, key) (with pair(), also
-/// path_pair(film, cx, cy, ray, s, key, x, y)).  The ray walk then derives a whole block's keys
-/// before their values: each vector is two short chains of dependent steps instead of one long
-/// one, so the out-of-order window holds more vectors at once (measured on coherent rays:
-/// zero-two and stratified 11-12 % faster, lattice 8 %, pmj02 7 %, lhs 5 %; a blue-noise
-/// table's gathers overlap too: pmj02's scattered rays 16 % faster).
-template <class Body>
-constexpr bool has_path_key = requires(const Body& b, const typename Body::film& f,
-                                       const typename Body::column& c, const ray_lanes& p) {
-    b.path_key(f, c, p);
-};
-
-/// A body's path key (none without has_path_key), and the path form's calls with it.
-struct no_path_key {};
-template <class Body>
-STRATA_INLINE auto path_key_of(const Body& body, const typename Body::film& f,
-                               const typename Body::column& c, const ray_lanes& p) {
-    if constexpr (has_path_key<Body>)
-        return body.path_key(f, c, p);
-    else
-        return no_path_key{};
-}
-template <class Body, class Key>
-STRATA_INLINE vec path_value_of(const Body& body, const typename Body::film& f,
-                                const typename Body::column& c, const ray_lanes& p, vec s,
-                                const Key& key) {
-    if constexpr (has_path_key<Body>)
-        return body.path_value(f, c, p, s, key);
-    else
-        return body.path_value(f, c, p, s);
-}
-template <class Body, class Key>
-STRATA_INLINE void path_pair_of(const Body& body, const typename Body::film& f,
-                                const typename Body::column& cx, const typename Body::column& cy,
-                                const ray_lanes& p, vec s, const Key& key, vec& x, vec& y) {
-    if constexpr (has_path_key<Body>)
-        body.path_pair(f, cx, cy, p, s, key, x, y);
-    else
-        body.path_pair(f, cx, cy, p, s, x, y);
-}
-
 /// Whether a body has a path form: values of path draws (column_shape::path) straight from the
-/// ray, for the ray walk, which then runs a loop of its own for those columns:
-/// path_value(film, column, ray, s) (with pair(), also path_pair(film, cx, cy, ray, s, x, y)),
-/// or the same with a key (has_path_key).
+/// ray, for the ray walk, which then runs a loop of its own for those columns.  A path draw comes
+/// in two steps, a key, path_key(film, column, ray), and the values from it,
+/// path_value(film, column, ray, s, key) (with pair(), also path_pair(film, cx, cy, ray, s, key,
+/// x, y)).  The walk derives a whole block's keys before their values: each vector is two short
+/// chains of dependent steps instead of one long one, so the out-of-order window holds more
+/// vectors at once (measured: coherent rays 5-12 % faster for the bodies that split their
+/// draws; docs/design.md has the figures).
 template <class Body>
-constexpr bool has_path_form = has_path_key<Body> ||
-                               requires(const Body& b, const typename Body::film& f,
+constexpr bool has_path_form = requires(const Body& b, const typename Body::film& f,
                                         const typename Body::column& c, const ray_lanes& p, vec s) {
-    b.path_value(f, c, p, s);
+    b.path_value(f, c, p, s, b.path_key(f, c, p));
 };
 
 /// Whether a body pairs a 2D path draw's components (path_pair), which bodies without a film
 /// pair form may too: their components share the draw's dimension key.
 template <class Body>
-constexpr bool has_plain_path_pair = requires(const Body& b, const typename Body::film& f,
-                                              const typename Body::column& c, const ray_lanes& p,
-                                              vec s, vec& out) {
-    b.path_pair(f, c, c, p, s, out, out);
-};
-template <class Body>
-constexpr bool has_keyed_path_pair = requires(const Body& b, const typename Body::film& f,
-                                              const typename Body::column& c, const ray_lanes& p,
-                                              vec s, vec& out) {
+constexpr bool has_path_pair = requires(const Body& b, const typename Body::film& f,
+                                        const typename Body::column& c, const ray_lanes& p, vec s,
+                                        vec& out) {
     b.path_pair(f, c, c, p, s, b.path_key(f, c, p), out, out);
 };
-template <class Body>
-constexpr bool has_path_pair = has_plain_path_pair<Body> || has_keyed_path_pair<Body>;
 
 /// Whether a body has a block path form: the values of a path draw (or 2D pair) for a whole
 /// block of ray vectors, handed to emit(b, x, y) vector by vector, for bodies whose values are
@@ -430,19 +383,16 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             }
             if constexpr (has_path_form<Body>) {
                 if (cx.path) { // straight-line code: one loop per shape, no column choice inside
-                    decltype(path_key_of(body, film, cx, pixel[0])) key[batches];
-                    if constexpr (has_path_key<Body>) {
+                    decltype(body.path_key(film, cx, pixel[0])) key[batches];
 #pragma GCC unroll 1
-                        for (uint32_t b = 0; b < used; ++b)
-                            key[b] = body.path_key(film, cx, pixel[b]);
-                    }
+                    for (uint32_t b = 0; b < used; ++b)
+                        key[b] = body.path_key(film, cx, pixel[b]);
                     if (pair) {
                         if constexpr (has_path_pair<Body>) {
 #pragma GCC unroll 1
                             for (uint32_t b = 0; b < used; ++b, out_x += lanes, out_y += lanes) {
                                 vec x, y;
-                                path_pair_of(body, film, cx, cy, pixel[b], samples[b], key[b], x,
-                                             y);
+                                body.path_pair(film, cx, cy, pixel[b], samples[b], key[b], x, y);
                                 store<to_float>(rays.out, out_x, x, count_of(b));
                                 store<to_float>(rays.out, out_y, y, count_of(b));
                             }
@@ -450,10 +400,9 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                     } else {
 #pragma GCC unroll 1
                         for (uint32_t b = 0; b < used; ++b, out_x += lanes)
-                            store<to_float>(
-                                rays.out, out_x,
-                                path_value_of(body, film, cx, pixel[b], samples[b], key[b]),
-                                count_of(b));
+                            store<to_float>(rays.out, out_x,
+                                            body.path_value(film, cx, pixel[b], samples[b], key[b]),
+                                            count_of(b));
                     }
                     if (pair) ++c;
                     continue;

@@ -23,9 +23,12 @@ struct random_body {
         return absorb(absorb(k[hash], s), col.element);
     }
     /// The ray walk's path form: one hash for the draw's key, one for the value (plan.hpp:
-    /// path_word), no element.
-    STRATA_INLINE vec path_value(const film&, const column& col, const ray_lanes& pixel,
-                                 vec s) const {
+    /// path_word), no element, in one step (a key pass of its own measured 1-4 % slower).
+    STRATA_INLINE static no_path_key path_key(const film&, const column&, const ray_lanes&) {
+        return {};
+    }
+    STRATA_INLINE vec path_value(const film&, const column& col, const ray_lanes& pixel, vec s,
+                                 no_path_key) const {
         return absorb(
             absorb(pixel.key, kernels::independent::path_word(col.dimension_id, col.component)), s);
     }

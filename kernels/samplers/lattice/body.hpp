@@ -82,7 +82,14 @@ struct lattice_body : blue_noise_reader {
     STRATA_INLINE static bool shares_sample(const column& col) {
         return shared_sample && col.scrambled_index && !col.is_array;
     }
-    /// A path draw's key is its dimension key (has_path_key; with tables path_block reads the
+    /// A path draw's component from its scrambled point p and its key: x = p plus the key's
+    /// first shift, y = p times generator[1] plus the second.
+    STRATA_INLINE static vec path_component(bool second, vec p, vec key) {
+        return second ? p * vec(kernels::lattice::generator[1]) +
+                            key * vec(kernels::lattice::shift_multiplier[1])
+                      : p + key * vec(kernels::lattice::shift_multiplier[0]);
+    }
+    /// A path draw's key is its dimension key (has_path_form; with tables path_block reads the
     /// table instead).
     STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
         if constexpr (shared_sample) return absorb(pixel.key, col.dimension_id);
@@ -90,13 +97,9 @@ struct lattice_body : blue_noise_reader {
     }
     STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel, vec s,
                                  vec key) const {
-        if (shares_sample(col)) {
-            const vec p = fast_owen_finish(pixel.sample_term, key);
-            return col.two_d && col.component == 1
-                       ? p * vec(kernels::lattice::generator[1]) +
-                             key * vec(kernels::lattice::shift_multiplier[1])
-                       : p + key * vec(kernels::lattice::shift_multiplier[0]);
-        }
+        if (shares_sample(col))
+            return path_component(col.two_d && col.component == 1,
+                                  fast_owen_finish(pixel.sample_term, key), key);
         pixel_keys k;
         keys(plan, col, pixel, k);
         return value(plan, col, k, s);
@@ -105,9 +108,8 @@ struct lattice_body : blue_noise_reader {
                                  const ray_lanes& pixel, vec s, vec key, vec& x, vec& y) const {
         if (shares_sample(cx)) { // a 2D draw: x takes generator 1, y generator[1]
             const vec p = fast_owen_finish(pixel.sample_term, key);
-            x = p + key * vec(kernels::lattice::shift_multiplier[0]);
-            y = p * vec(kernels::lattice::generator[1]) +
-                key * vec(kernels::lattice::shift_multiplier[1]);
+            x = path_component(false, p, key);
+            y = path_component(true, p, key);
             return;
         }
         pixel_keys k;
@@ -129,35 +131,33 @@ struct lattice_body : blue_noise_reader {
         // (film::reversed_rank_rows; measured 7 % faster coherent).
         const bool plain = cx.scrambled_index && !cx.is_array;
         if (plain) {
-            const vec m0(kernels::lattice::shift_multiplier[0]),
-                m1(kernels::lattice::shift_multiplier[1]), g1(kernels::lattice::generator[1]);
             const bool second = cx.two_d && cx.component == 1;
+            auto emit_values = [&](uint32_t b, const dimension_lanes& e) {
+                const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
+                if (pair_)
+                    emit(b, path_component(false, p, e.key), path_component(true, p, e.key));
+                else
+                    emit(b, path_component(second, p, e.key), vec(0u));
+            };
             auto entry_of = [&](uint32_t b) {
                 return blue_noise_entry_lanes(plan, plan.reversed_rank_rows,
                                               plan.reversed_table_pairs, cx, pixel[b]);
             };
-            auto emit_values = [&](uint32_t b, const dimension_lanes& e) {
-                const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
-                if (pair_)
-                    emit(b, p + e.key * m0, p * g1 + e.key * m1);
-                else
-                    emit(b, second ? p * g1 + e.key * m1 : p + e.key * m0, vec(0u));
-            };
             // A block whose vectors all read windows (coherent rays) reads each entry where its
             // values use it; one that gathers reads every entry first, so that the gathers
-            // overlap (measured: coherent rays 14 % faster read in place, scattered 6 % slower).
+            // overlap (measured: coherent rays 10 % faster read in place, scattered 6 % slower).
             bool windows = true;
             for (uint32_t b = 0; b < used; ++b)
                 windows &= pixel[b].table_window;
-            if (windows) { // written out: through emit_values measured 3 % slower
+            if (windows) { // written out: through the lambdas measured 3-5 % slower
                 for (uint32_t b = 0; b < used; ++b) {
                     const dimension_lanes e = blue_noise_entry_lanes(
                         plan, plan.reversed_rank_rows, plan.reversed_table_pairs, cx, pixel[b]);
                     const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
                     if (pair_)
-                        emit(b, p + e.key * m0, p * g1 + e.key * m1);
+                        emit(b, path_component(false, p, e.key), path_component(true, p, e.key));
                     else
-                        emit(b, second ? p * g1 + e.key * m1 : p + e.key * m0, vec(0u));
+                        emit(b, path_component(second, p, e.key), vec(0u));
                 }
                 return;
             }

@@ -142,7 +142,7 @@ struct pmj_body : blue_noise_reader {
     STRATA_INLINE static bool shares_sample(const film& plan, const column& col) {
         return shared_sample && col.shuffled && !col.is_array && col.samples == plan.spp;
     }
-    /// A path draw's key is its dimension's key and rank (has_path_key): with tables, a
+    /// A path draw's key is its dimension's key and rank (has_path_form): with tables, a
     /// block's table reads then overlap one another.
     STRATA_INLINE static dimension_lanes path_key(const film& plan, const column& col,
                                                   const ray_lanes& pixel) {

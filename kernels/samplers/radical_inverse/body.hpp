@@ -92,8 +92,13 @@ struct radical_inverse_body {
     /// rotation by the same purpose, so the walk absorbs it once per ray (ray_lanes::purpose_key)
     /// and a draw adds one hash, not two.  The other modes take the walk's general loop.
     static constexpr uint32_t ray_key_purpose = purpose_rotation;
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel,
-                                 vec s) const requires(Policy::rotated && !scrambled) {
+    /// In one step: a key pass of its own measured 13-20 % slower (its value is one lookup).
+    STRATA_INLINE static no_path_key
+    path_key(const film&, const column&, const ray_lanes&) requires(Policy::rotated && !scrambled) {
+        return {};
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel, vec s,
+                                 no_path_key) const requires(Policy::rotated && !scrambled) {
         return lookup(col.raw, plan.spp, s, tag{}) + absorb(pixel.purpose_key, col.column_index);
     }
 };

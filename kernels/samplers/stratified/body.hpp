@@ -151,7 +151,7 @@ struct strata_body {
                               : stratum;
         return stratum_value(col, along, path_jitter(plan, dim_key, col.component, s));
     }
-    /// A path draw's key is its dimension key (has_path_key).
+    /// A path draw's key is its dimension key (has_path_form).
     STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
         if constexpr (!Policy::randomized) return vec(0u);
         return absorb(pixel.key, col.dimension_id);

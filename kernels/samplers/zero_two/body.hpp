@@ -203,7 +203,7 @@ struct zero_two_body {
     STRATA_INLINE static vec path_scramble_x(vec dim_key) {
         return dim_key * vec(kernels::zero_two::path_scramble_x_multiplier);
     }
-    /// A path draw's key is its dimension key (has_path_key).
+    /// A path draw's key is its dimension key (has_path_form).
     STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
         if constexpr (!scrambled) return vec(0u);
         return absorb(pixel.key, col.dimension_id);
