@@ -25,8 +25,15 @@ void convert_to_float(const uint32_t* in, float* out, uint64_t count) {
 
 /// The largest of values[0, count) (0 for none): a ray batch's range check, before any output.
 uint32_t largest(const uint32_t* values, uint64_t count) {
-    vec top(0u);
+    vec top(0u), top1(0u), top2(0u), top3(0u); // four chains: loads, not maxima, bound the pass
     uint64_t i = 0;
+    for (; i + 4 * lanes <= count; i += 4 * lanes) {
+        top = xsimd::max(top, vec::load_unaligned(values + i));
+        top1 = xsimd::max(top1, vec::load_unaligned(values + i + lanes));
+        top2 = xsimd::max(top2, vec::load_unaligned(values + i + 2 * lanes));
+        top3 = xsimd::max(top3, vec::load_unaligned(values + i + 3 * lanes));
+    }
+    top = xsimd::max(xsimd::max(top, top1), xsimd::max(top2, top3));
     for (; i + lanes <= count; i += lanes)
         top = xsimd::max(top, vec::load_unaligned(values + i));
     if (i < count) { // the tail, padded with zeros (which never raise a maximum)
