@@ -72,15 +72,14 @@ struct lattice_body : blue_noise_reader {
     }
     /// The ray walk's path form.  A path draw's index is the ray's sample itself (never an array,
     /// always scrambled), so without tables every draw of a ray starts its scramble from the same
-    /// reversed sample: its reversal and the scramble's first step are taken once per ray.
+    /// reversed sample: its reversal and the scramble's first step are taken once per ray.  That
+    /// holds for every path column, so the path form tests the policy only, at compile time
+    /// (measured: a test of the column per vector cost the coherent queue 11 %).
     static constexpr bool shared_sample = randomized && !tables;
     STRATA_INLINE static vec ray_sample_term(const film&, const pixel_lanes&, vec s) {
         if constexpr (shared_sample) return fast_owen_start(reverse_bits(s, tag{}));
         if constexpr (tables) return reverse_bits(s, tag{}); // path_block's reversed ranks
         return vec(0u);
-    }
-    STRATA_INLINE static bool shares_sample(const column& col) {
-        return shared_sample && col.scrambled_index && !col.is_array;
     }
     /// A path draw's component from its scrambled point p and its key: x = p plus the key's
     /// first shift, y = p times generator[1] plus the second.
@@ -97,7 +96,7 @@ struct lattice_body : blue_noise_reader {
     }
     STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel, vec s,
                                  vec key) const {
-        if (shares_sample(col))
+        if constexpr (shared_sample)
             return path_component(col.two_d && col.component == 1,
                                   fast_owen_finish(pixel.sample_term, key), key);
         pixel_keys k;
@@ -106,7 +105,7 @@ struct lattice_body : blue_noise_reader {
     }
     STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
                                  const ray_lanes& pixel, vec s, vec key, vec& x, vec& y) const {
-        if (shares_sample(cx)) { // a 2D draw: x takes generator 1, y generator[1]
+        if constexpr (shared_sample) { // a 2D draw: x takes generator 1, y generator[1]
             const vec p = fast_owen_finish(pixel.sample_term, key);
             x = path_component(false, p, key);
             y = path_component(true, p, key);
