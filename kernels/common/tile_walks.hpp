@@ -398,11 +398,16 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                             }
                         }
                     } else {
+                        // A body with path pairs draws every 2D draw in pairs, so an unpaired
+                        // path column is a 1D draw's: said as constants, its tests fold away.
+                        column_data col = cx;
+                        if constexpr (has_path_pair<Body>) col.two_d = col.component = 0;
 #pragma GCC unroll 1
                         for (uint32_t b = 0; b < used; ++b, out_x += lanes)
-                            store<to_float>(rays.out, out_x,
-                                            body.path_value(film, cx, pixel[b], samples[b], key[b]),
-                                            count_of(b));
+                            store<to_float>(
+                                rays.out, out_x,
+                                body.path_value(film, col, pixel[b], samples[b], key[b]),
+                                count_of(b));
                     }
                     if (pair) ++c;
                     continue;
