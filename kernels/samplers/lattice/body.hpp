@@ -5,6 +5,8 @@
 #include "kernels/common/body_support.hpp"
 #include "kernels/samplers/lattice/plan.hpp"
 
+#include <type_traits>
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
@@ -130,13 +132,14 @@ struct lattice_body : blue_noise_reader {
         // (film::reversed_rank_rows; measured 7 % faster coherent).
         const bool plain = cx.scrambled_index && !cx.is_array;
         if (plain) {
-            const bool second = cx.two_d && cx.component == 1;
-            auto emit_values = [&](uint32_t b, const dimension_lanes& e) {
+            // The draw's shape as a constant (2: a pair, 1: a y alone, 0: an x or a 1D value), so
+            // that no vector tests it (measured: coherent rays 6 % faster).
+            auto emit_values = [&](uint32_t b, const dimension_lanes& e, auto shape) {
                 const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
-                if (pair_)
+                if constexpr (decltype(shape)::value == 2)
                     emit(b, path_component(false, p, e.key), path_component(true, p, e.key));
                 else
-                    emit(b, path_component(second, p, e.key), vec(0u));
+                    emit(b, path_component(decltype(shape)::value == 1, p, e.key), vec(0u));
             };
             auto entry_of = [&](uint32_t b) {
                 return blue_noise_entry_lanes(plan, plan.reversed_rank_rows,
@@ -148,22 +151,23 @@ struct lattice_body : blue_noise_reader {
             bool windows = true;
             for (uint32_t b = 0; b < used; ++b)
                 windows &= pixel[b].table_window;
-            if (windows) { // written out: through the lambdas measured 3-5 % slower
-                for (uint32_t b = 0; b < used; ++b) {
-                    const dimension_lanes e = blue_noise_entry_lanes(
-                        plan, plan.reversed_rank_rows, plan.reversed_table_pairs, cx, pixel[b]);
-                    const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
-                    if (pair_)
-                        emit(b, path_component(false, p, e.key), path_component(true, p, e.key));
-                    else
-                        emit(b, path_component(second, p, e.key), vec(0u));
+            auto values = [&](auto shape) {
+                if (windows) {
+                    for (uint32_t b = 0; b < used; ++b)
+                        emit_values(b, entry_of(b), shape);
+                    return;
                 }
-                return;
-            }
-            for (uint32_t b = 0; b < used; ++b)
-                entry[b] = entry_of(b);
-            for (uint32_t b = 0; b < used; ++b)
-                emit_values(b, entry[b]);
+                for (uint32_t b = 0; b < used; ++b)
+                    entry[b] = entry_of(b);
+                for (uint32_t b = 0; b < used; ++b)
+                    emit_values(b, entry[b], shape);
+            };
+            if (pair_)
+                values(std::integral_constant<int, 2>{});
+            else if (cx.two_d && cx.component == 1)
+                values(std::integral_constant<int, 1>{});
+            else
+                values(std::integral_constant<int, 0>{});
             return;
         }
         for (uint32_t b = 0; b < used; ++b)
