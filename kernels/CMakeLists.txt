@@ -44,6 +44,25 @@ set(STRATA_KERNEL_OPT -O3 CACHE STRING "Optimization flag of the kernel translat
 set(STRATA_KERNEL_EXTRA_FLAGS "" CACHE STRING "Extra compile flags of the kernel translation units")
 separate_arguments(strata_kernel_extra UNIX_COMMAND "${STRATA_KERNEL_EXTRA_FLAGS}")
 
+# g++ materializes a vector constant by a move into a general register and a broadcast from it
+# (two micro-ops), and inside the ray walk's long loops, short of vector registers, it does so
+# again in every iteration.  Without inter-unit moves it broadcasts from memory instead, or folds
+# the constant into its user as a broadcast operand.  Measured on Zen 5 (best of 3-5 alternating
+# runs, G values/s): coherent ray batches of zero-two 5.54 -> 6.09, sobol 3.57 -> 3.93, lattice
+# 7.04 -> 7.47, pmj02 3.15 -> 3.37; the generate benchmarks (pinhole, 16 spp, one thread) 4 %
+# faster in geometric mean on avx512icl (lattice 17.6 -> 19.9, zsobol 4.49 -> 5.28), 1 % on the
+# other ISAs; no benchmark slower beyond the machine's noise.  g++ documents -mtune-ctrl as a developers'
+# switch, so the kernels' every path is checked against the reference on every ISA (the tests,
+# strata verify and the fuzz differential); clang has no such switch and needs none.
+include(CheckCXXCompilerFlag)
+set(strata_kernel_tuning "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  check_cxx_compiler_flag("-mtune-ctrl=^inter_unit_moves_to_vec" strata_have_tune_ctrl)
+  if(strata_have_tune_ctrl)
+    set(strata_kernel_tuning "-mtune-ctrl=^inter_unit_moves_to_vec")
+  endif()
+endif()
+
 set(STRATA_KERNEL_OBJECTS "")
 foreach(isa IN LISTS STRATA_ISAS)
   # The ISA's primitives: its folder's, or those of the nearest parent that has some.
@@ -72,7 +91,8 @@ foreach(isa IN LISTS STRATA_ISAS)
   # cannot compile xsimd's AVX-512 select at -O0 anyway (Debug).  g++ 12 reports false
   # (maybe-)uninitialized warnings inside its own avx512fintrin.h (__Y), so those are off here.
   target_compile_options(strata_kernels_${isa} PRIVATE ${STRATA_ISA_FLAGS_${isa}} ${STRATA_KERNEL_OPT} -Wall
-                         -Wextra -Wno-maybe-uninitialized -Wno-uninitialized ${strata_kernel_extra})
+                         -Wextra -Wno-maybe-uninitialized -Wno-uninitialized ${strata_kernel_tuning}
+                         ${strata_kernel_extra})
   target_include_directories(strata_kernels_${isa} PRIVATE ${PROJECT_SOURCE_DIR}
                              ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include ${STRATA_GENERATED_DIR})
   target_link_libraries(strata_kernels_${isa} PRIVATE xsimd)
