@@ -133,7 +133,7 @@ struct lattice_body : blue_noise_reader {
         const bool plain = cx.scrambled_index && !cx.is_array;
         if (plain) {
             // The draw's shape as a constant (2: a pair, 1: a y alone, 0: an x or a 1D value), so
-            // that no vector tests it (measured: coherent rays 6 % faster).
+            // that no vector tests it (measured: coherent rays 4 %, scattered 9 % faster).
             auto emit_values = [&](uint32_t b, const dimension_lanes& e, auto shape) {
                 const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
                 if constexpr (decltype(shape)::value == 2)
