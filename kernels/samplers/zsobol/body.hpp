@@ -5,6 +5,8 @@
 #include "kernels/common/body_support.hpp"
 #include "kernels/samplers/zsobol/plan.hpp"
 
+#include <type_traits>
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
@@ -369,55 +371,67 @@ struct zsobol_body {
         const uint32_t below = digits_below_table(plan, cx), bits = 2 * below + cx.sample_bits;
         const uint32_t lowest = bits & 1u;
         const bool steps = permuted && bits >= lowest + 2;
-        if (shared && cx.top_digits != 0 && bits > 2) {
-            // The usual path draw (tabulated top digits, and more than one digit below them): a
-            // table read, the ray's own digits, and a chain step that is never the last, with no
-            // test per vector (measured: both queues 10 % faster than through
-            // the general loop below).
-            for (uint32_t b = 0; b < used; ++b) {
-                chain_link link;
-                pixel_table_pairs(cx.top_chain, pixel[b], link.premixed, link.choice);
-                prefix[b] = (link.choice >> 8) << bits;
-                low[b] = pixel[b].sample_term;
-                chain_step(link, low[b], bits - 2, true, prefix[b]);
-                premixed[b] = link.premixed;
-            }
-        } else {
-            for (uint32_t b = 0; b < used; ++b) {
-                chain_link link;
-                top_chain(plan, cx, pixel[b], link, prefix[b]);
-                low[b] = shared ? pixel[b].sample_term
-                                : chain_low(below, pixel[b], sobol_sample_of(cx, samples[b]),
-                                            cx.sample_bits);
-                if (!permuted) continue;
-                prefix[b] = prefix[b] << bits;
-                if (steps) chain_step(link, low[b], bits - 2, bits > 2, prefix[b]);
-                premixed[b] = link.premixed;
-            }
-        }
-        if (steps) { // prefix << bits | chained_digits(link, low, bits), interleaved
-            for (uint32_t shift = bits - 2; shift >= lowest + 2; shift -= 2)
+        // The usual path draw (tabulated top digits, and more than one digit below them) as a
+        // constant: a table read, the ray's own digits (its sample term, read where used), and a
+        // first chain step that is never the last, with no test per vector (measured: both
+        // queues 10 % faster than through the general form).
+        auto passes = [&](auto usual_draw) {
+            constexpr bool usual = decltype(usual_draw)::value;
+            auto low_of = [&](uint32_t b) {
+                if constexpr (usual)
+                    return pixel[b].sample_term;
+                else
+                    return low[b];
+            };
+            if constexpr (usual) {
                 for (uint32_t b = 0; b < used; ++b) {
-                    chain_link link{premixed[b], choice_index(premix(premixed[b]))};
-                    chain_step(link, low[b], shift - 2, shift > 2, prefix[b]);
+                    chain_link link;
+                    pixel_table_pairs(cx.top_chain, pixel[b], link.premixed, link.choice);
+                    prefix[b] = (link.choice >> 8) << bits;
+                    chain_step(link, low_of(b), bits - 2, true, prefix[b]);
                     premixed[b] = link.premixed;
                 }
-        }
-        if (permuted && lowest)
-            for (uint32_t b = 0; b < used; ++b)
-                prefix[b] |= chain_last_bit(chain_link{premixed[b], vec(0u)}, low[b]);
-        // One loop per shape, so that no vector tests it (measured: 6 % faster).
-        const vec* index = permuted ? prefix : low;
-        if (pair) {
-            for (uint32_t b = 0; b < used; ++b)
-                emit(b, index_x(cx, index[b]), index_y(cy, index[b]));
-        } else if (cx.two_d && cx.component == 1) {
-            for (uint32_t b = 0; b < used; ++b)
-                emit(b, index_y(cx, index[b]), vec(0u));
-        } else {
-            for (uint32_t b = 0; b < used; ++b)
-                emit(b, index_x(cx, index[b]), vec(0u));
-        }
+            } else {
+                for (uint32_t b = 0; b < used; ++b) {
+                    chain_link link;
+                    top_chain(plan, cx, pixel[b], link, prefix[b]);
+                    low[b] = shared ? pixel[b].sample_term
+                                    : chain_low(below, pixel[b], sobol_sample_of(cx, samples[b]),
+                                                cx.sample_bits);
+                    if (!permuted) continue;
+                    prefix[b] = prefix[b] << bits;
+                    if (steps) chain_step(link, low[b], bits - 2, bits > 2, prefix[b]);
+                    premixed[b] = link.premixed;
+                }
+            }
+            if (usual || steps) { // prefix << bits | chained_digits(link, low, bits), interleaved
+                for (uint32_t shift = bits - 2; shift >= lowest + 2; shift -= 2)
+                    for (uint32_t b = 0; b < used; ++b) {
+                        chain_link link{premixed[b], choice_index(premix(premixed[b]))};
+                        chain_step(link, low_of(b), shift - 2, shift > 2, prefix[b]);
+                        premixed[b] = link.premixed;
+                    }
+            }
+            if (permuted && lowest)
+                for (uint32_t b = 0; b < used; ++b)
+                    prefix[b] |= chain_last_bit(chain_link{premixed[b], vec(0u)}, low_of(b));
+            // One loop per shape, so that no vector tests it (measured: 6 % faster).
+            auto index = [&](uint32_t b) { return permuted ? prefix[b] : low_of(b); };
+            if (pair) {
+                for (uint32_t b = 0; b < used; ++b)
+                    emit(b, index_x(cx, index(b)), index_y(cy, index(b)));
+            } else if (cx.two_d && cx.component == 1) {
+                for (uint32_t b = 0; b < used; ++b)
+                    emit(b, index_y(cx, index(b)), vec(0u));
+            } else {
+                for (uint32_t b = 0; b < used; ++b)
+                    emit(b, index_x(cx, index(b)), vec(0u));
+            }
+        };
+        if (shared && cx.top_digits != 0 && bits > 2)
+            passes(std::true_type{});
+        else
+            passes(std::false_type{});
     }
     /// Dimension 0 and 1 values of a whole index (point_x and point_y with the pixel's parts 0).
     STRATA_INLINE static vec index_x(const column& col, vec index) {
