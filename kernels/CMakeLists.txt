@@ -51,9 +51,10 @@ separate_arguments(strata_kernel_extra UNIX_COMMAND "${STRATA_KERNEL_EXTRA_FLAGS
 # runs, G values/s): coherent ray batches of zero-two 5.54 -> 6.09, sobol 3.57 -> 3.93, lattice
 # 7.04 -> 7.47, pmj02 3.15 -> 3.37; the generate benchmarks (pinhole, 16 spp, one thread) 4 %
 # faster in geometric mean on avx512icl (lattice 17.6 -> 19.9, zsobol 4.49 -> 5.28), 1 % on the
-# other ISAs; no benchmark slower beyond the machine's noise.  g++ documents -mtune-ctrl as a developers'
-# switch, so the kernels' every path is checked against the reference on every ISA (the tests,
-# strata verify and the fuzz differential); clang has no such switch and needs none.
+# other ISAs, and the ray batches 2.5 % on avx512 and avx2; no benchmark of those slower beyond
+# the machine's noise.  g++ documents -mtune-ctrl as a switch for its developers, so every
+# kernel path is checked against the reference on every ISA (the tests, strata verify and the
+# fuzz differential); clang has no such switch and needs none.
 include(CheckCXXCompilerFlag)
 set(strata_kernel_tuning "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -398,8 +398,10 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
                             }
                         }
                     } else {
-                        // A body with path pairs draws every 2D draw in pairs, so an unpaired
-                        // path column is a 1D draw's: said as constants, its tests fold away.
+                        // A 2D draw's components are adjacent columns (draw_columns in
+                        // src/prepared_film.cpp), so a body with path pairs draws every 2D draw in
+                        // pairs and an unpaired path column is a 1D draw's: said as constants, its
+                        // tests fold away.
                         column_data col = cx;
                         if constexpr (has_path_pair<Body>) col.two_d = col.component = 0;
 #pragma GCC unroll 1

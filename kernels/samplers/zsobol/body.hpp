@@ -170,10 +170,15 @@ struct zsobol_body {
             link = link_of(vec(col.digit_key));
             prefix = vec(0u);
         } else {
-            pixel_table_pairs(col.top_chain, pixel, link.premixed, link.choice);
-            prefix = link.choice >> 8;
+            tabulated_top_chain(col, pixel, link, prefix);
         }
         return digits_below_table(plan, col);
+    }
+    /// top_chain of a tabulated column: the table entry of the lanes' pixels.
+    STRATA_INLINE static void tabulated_top_chain(const column& col, const pixel_lanes& pixel,
+                                                  chain_link& link, vec& prefix) {
+        pixel_table_pairs(col.top_chain, pixel, link.premixed, link.choice);
+        prefix = link.choice >> 8;
     }
     /// How many of a pixel's digits lie below the column's tabulated top digits.
     STRATA_INLINE static uint32_t digits_below_table(const film& plan, const column& col) {
@@ -373,8 +378,9 @@ struct zsobol_body {
         const bool steps = permuted && bits >= lowest + 2;
         // The usual path draw (tabulated top digits, and more than one digit below them) as a
         // constant: a table read, the ray's own digits (its sample term, read where used), and a
-        // first chain step that is never the last, with no test per vector (measured: both
-        // queues 10 % faster than through the general form).
+        // first chain step that is never the last, with no test per vector (measured, coherent
+        // queue: 2.31 -> 2.54 G values/s for the first pass, 2.49 -> 2.63 for the sample term
+        // read in place of a copy).
         auto passes = [&](auto usual_draw) {
             constexpr bool usual = decltype(usual_draw)::value;
             auto low_of = [&](uint32_t b) {
@@ -386,8 +392,8 @@ struct zsobol_body {
             if constexpr (usual) {
                 for (uint32_t b = 0; b < used; ++b) {
                     chain_link link;
-                    pixel_table_pairs(cx.top_chain, pixel[b], link.premixed, link.choice);
-                    prefix[b] = (link.choice >> 8) << bits;
+                    tabulated_top_chain(cx, pixel[b], link, prefix[b]);
+                    prefix[b] = prefix[b] << bits;
                     chain_step(link, low_of(b), bits - 2, true, prefix[b]);
                     premixed[b] = link.premixed;
                 }
