@@ -52,6 +52,10 @@ struct film_shape {
 /// (window_pairs in kernels/*/primitives.hpp).
 inline constexpr uint32_t table_padding = 32;
 
+/// Every kernel table starts on a cache line (kernel_builder::store): a vector of 16 entries read
+/// from a multiple of 16 is then one line, not two.
+inline constexpr uint32_t table_alignment = 64;
+
 /// The per-film plan of the tile walks.  `film` and `columns` point to the data of the film's
 /// family (kernels/samplers/<family>/plan.hpp): one film struct, column_count column structs.
 struct kernel_plan {

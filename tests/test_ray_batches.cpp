@@ -118,30 +118,35 @@ TEST_P(RayBatches, CoherentQueuesEqualTheReference) {
     // Pixels in scanline order, as a wavefront's first depths hold them: the walks read
     // pixel-indexed tables (blue-noise keys and ranks, zsobol's top digits) as one window when a
     // vector's entries are neighbours, and gather otherwise.  Queues starting at pixel 0 and 5,
-    // and one with every seventh pixel gone; a film wider than the 64-pixel blue-noise tile and
-    // not a multiple of 16 wide, so windows cross the tile's wrap and rows end mid-vector.
+    // one with every seventh pixel gone and one with every pixel twice (each vector a window
+    // whose lanes are not one run).  Films wider than the 64-pixel blue-noise tile: one not a
+    // multiple of 16 wide, so windows cross the tile's wrap and rows end mid-vector (every
+    // block of rays then holds a vector that gathers), and one a multiple of 16 wide, so that
+    // whole blocks read windows (a block's reads are chosen once for all its vectors).
     const std::vector<draw_request> draws = {{0, 2}, {4, 1}, {7, 2}, {100, 2}};
-    for (const film_config& variant : test::every_sampler_mode_and_tables()) {
-        film_config f = test::film_of(variant.sampler, 16, 150, 40);
-        f.randomize = variant.randomize;
-        f.blue_noise = variant.blue_noise;
-        f.seed = 31;
-        const engine e(f, {}, GetParam());
-        for (uint32_t queue = 0; queue < 3; ++queue) {
-            batch b;
-            for (uint32_t p = queue == 1 ? 5 : 0; p < 150 * 40; ++p) {
-                if (queue == 2 && p % 7 == 3) continue;
-                b.pixels.push_back(p);
-                b.samples.push_back(queue == 0 ? 3 : (p * 5) % 16);
+    for (const film_config& variant : test::every_sampler_mode_and_tables())
+        for (const auto& [width, height] : {std::pair{150u, 40u}, std::pair{192u, 12u}}) {
+            film_config f = test::film_of(variant.sampler, 16, width, height);
+            f.randomize = variant.randomize;
+            f.blue_noise = variant.blue_noise;
+            f.seed = 31;
+            const engine e(f, {}, GetParam());
+            for (uint32_t queue = 0; queue < 4; ++queue) {
+                batch b;
+                for (uint32_t p = queue == 1 ? 5 : 0; p < width * height; ++p) {
+                    if (queue == 2 && p % 7 == 3) continue;
+                    b.pixels.push_back(queue == 3 ? p / 2 : p);
+                    b.samples.push_back(queue == 0 ? 3 : (p * 5) % 16);
+                }
+                const std::vector<uint32_t> expected = reference_planes(e, b, draws);
+                std::vector<uint32_t> got(expected.size(), 0xDEADBEEFu);
+                e.draw_fixed(b.pixels, b.samples, draws, got);
+                ASSERT_EQ(got, expected)
+                    << GetParam() << " " << sampler_name(f.sampler) << " "
+                    << randomize_name(f.randomize) << (f.blue_noise ? " blue-noise" : "")
+                    << " film " << width << "x" << height << " queue " << queue;
             }
-            const std::vector<uint32_t> expected = reference_planes(e, b, draws);
-            std::vector<uint32_t> got(expected.size(), 0xDEADBEEFu);
-            e.draw_fixed(b.pixels, b.samples, draws, got);
-            ASSERT_EQ(got, expected) << GetParam() << " " << sampler_name(f.sampler) << " "
-                                     << randomize_name(f.randomize)
-                                     << (f.blue_noise ? " blue-noise" : "") << " queue " << queue;
         }
-    }
 }
 
 TEST_P(RayBatches, SplitFlatIndicesOfWideFilmsExactly) {

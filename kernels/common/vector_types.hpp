@@ -32,6 +32,10 @@
 /// Every helper of the hot loops is forced inline: an out-of-line call passes each 64-byte vector
 /// through the stack.
 #define STRATA_INLINE __attribute__((always_inline)) inline
+/// The same for a lambda of a hot loop (after its parameters): g++ outlines a generic lambda
+/// instantiated for many constants (measured: a lattice block's reads and shapes, nine
+/// instantiations, 10-14 % slower on sse4_2 and avx2 out of line).
+#define STRATA_INLINE_LAMBDA __attribute__((always_inline))
 
 namespace strata::kernels::STRATA_KERNEL_NS {
 

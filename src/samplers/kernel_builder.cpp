@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "samplers/kernel_builder.hpp"
 
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
 namespace strata::samplers {
 
 namespace {
@@ -27,10 +31,16 @@ bool kernel_builder::room_for(uint64_t entries) {
 
 const uint32_t* kernel_builder::store(std::vector<uint32_t> table) {
     // Kernels may load a whole vector of a short table (lookup in kernels/*/primitives.hpp), or
-    // a vector of pairs from any index (window_pairs).
-    table.resize(table.size() + kernels::table_padding, 0);
-    tables_.push_back(std::move(table));
-    return tables_.back().data();
+    // a vector of pairs from any index (window_pairs): zero entries follow the table.  It starts
+    // at the first cache line of its buffer (kernels::table_alignment).
+    constexpr size_t line = kernels::table_alignment / sizeof(uint32_t);
+    std::vector<uint32_t> stored(line - 1 + table.size() + kernels::table_padding, 0);
+    const uintptr_t address = reinterpret_cast<uintptr_t>(stored.data());
+    const size_t lead = (kernels::table_alignment - address % kernels::table_alignment) %
+                        kernels::table_alignment / sizeof(uint32_t);
+    std::copy(table.begin(), table.end(), stored.begin() + static_cast<std::ptrdiff_t>(lead));
+    tables_.push_back(std::move(stored));
+    return tables_.back().data() + lead;
 }
 
 const uint32_t* kernel_builder::small_shuffle_slots(uint32_t n) {

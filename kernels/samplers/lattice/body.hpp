@@ -120,7 +120,8 @@ struct lattice_body : blue_noise_reader {
     /// With blue-noise tables, the block form: where a block gathers, every vector's (key, rank)
     /// entries first, then the values, so that scattered rays' gathers overlap one another
     /// instead of each waiting inside its vector's arithmetic (measured: scattered rays a fifth
-    /// faster); where every vector reads a window, each in place.
+    /// faster); where every vector reads a window (or one run) of the column's window tables,
+    /// each in place.
     template <class Emit>
     STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair_,
                                   const ray_lanes* pixel, const vec* samples, uint32_t used,
@@ -134,40 +135,64 @@ struct lattice_body : blue_noise_reader {
         if (plain) {
             // The draw's shape as a constant (2: a pair, 1: a y alone, 0: an x or a 1D value), so
             // that no vector tests it (measured: coherent rays 4 %, scattered 9 % faster).
-            auto emit_values = [&](uint32_t b, const dimension_lanes& e, auto shape) {
+            auto emit_values = [&](uint32_t b, const dimension_lanes& e,
+                                   auto shape) STRATA_INLINE_LAMBDA {
                 const vec p = fast_owen_reversed(pixel[b].sample_term ^ e.rank, e.key);
                 if constexpr (decltype(shape)::value == 2)
                     emit(b, path_component(false, p, e.key), path_component(true, p, e.key));
                 else
                     emit(b, path_component(decltype(shape)::value == 1, p, e.key), vec(0u));
             };
-            auto entry_of = [&](uint32_t b) {
-                return blue_noise_entry_lanes(plan, plan.reversed_rank_rows,
-                                              plan.reversed_table_pairs, cx, pixel[b]);
-            };
-            // A block whose vectors all read windows (coherent rays) reads each entry where its
-            // values use it; one that gathers reads every entry first, so that the gathers
-            // overlap (measured: coherent rays 10 % faster read in place, scattered 6 % slower).
-            bool windows = true;
-            for (uint32_t b = 0; b < used; ++b)
+            // How the block reads its entries, as a constant too: every vector one run of the
+            // column's window tables (pixels in scanline order: one load each, with no test per
+            // vector; measured: coherent rays 12 % faster, 18 % with the placed tables), every
+            // vector a window, each read where its values use it (measured: coherent rays 10 %
+            // faster than reading them first), or gathers, every entry read first so that the
+            // gathers overlap (measured: scattered rays 6 % faster).
+            enum class reads { runs, windows, gathers };
+            bool windows = true, runs = true;
+            for (uint32_t b = 0; b < used; ++b) {
                 windows &= pixel[b].table_window;
-            auto values = [&](auto shape) {
-                if (windows) {
-                    for (uint32_t b = 0; b < used; ++b)
-                        emit_values(b, entry_of(b), shape);
-                    return;
+                runs &= pixel[b].table_consecutive;
+            }
+            auto values = [&](auto shape, auto read) STRATA_INLINE_LAMBDA {
+                constexpr reads how = decltype(read)::value;
+                for (uint32_t b = 0; b < used; ++b) {
+                    if constexpr (how == reads::runs) {
+                        const uint32_t at =
+                            (pixel[b].table_first + cx.window_offset) & blue_noise_mask;
+                        emit_values(b,
+                                    {vec::load_unaligned(cx.window_keys + at),
+                                     vec::load_unaligned(cx.window_ranks + at)},
+                                    shape);
+                    } else if constexpr (how == reads::windows) {
+                        dimension_lanes e;
+                        pixel_window_read(cx.window_keys, cx.window_ranks, pixel[b],
+                                          cx.window_offset, blue_noise_mask, e.key, e.rank);
+                        emit_values(b, e, shape);
+                    } else {
+                        entry[b] = blue_noise_entry_lanes(plan, plan.reversed_rank_rows,
+                                                          plan.reversed_table_pairs, cx, pixel[b]);
+                    }
                 }
-                for (uint32_t b = 0; b < used; ++b)
-                    entry[b] = entry_of(b);
-                for (uint32_t b = 0; b < used; ++b)
-                    emit_values(b, entry[b], shape);
+                if constexpr (how == reads::gathers)
+                    for (uint32_t b = 0; b < used; ++b)
+                        emit_values(b, entry[b], shape);
             };
-            if (pair_)
-                values(std::integral_constant<int, 2>{});
-            else if (cx.two_d && cx.component == 1)
-                values(std::integral_constant<int, 1>{});
+            auto shaped = [&](auto read) STRATA_INLINE_LAMBDA {
+                if (pair_)
+                    values(std::integral_constant<int, 2>{}, read);
+                else if (cx.two_d && cx.component == 1)
+                    values(std::integral_constant<int, 1>{}, read);
+                else
+                    values(std::integral_constant<int, 0>{}, read);
+            };
+            if (runs)
+                shaped(std::integral_constant<reads, reads::runs>{});
+            else if (windows)
+                shaped(std::integral_constant<reads, reads::windows>{});
             else
-                values(std::integral_constant<int, 0>{});
+                shaped(std::integral_constant<reads, reads::gathers>{});
             return;
         }
         for (uint32_t b = 0; b < used; ++b)

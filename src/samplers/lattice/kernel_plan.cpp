@@ -8,6 +8,38 @@
 
 namespace strata::samplers::lattice {
 
+namespace {
+
+/// A column's window tables (kernels::lattice::column::window_keys): a path column's own, placed
+/// at its offset (a ray batch reads them for every draw of every ray, measured 6 % faster
+/// coherent rays than the film's rows at the offset, whose windows straddle cache lines), shared
+/// by the two components of a 2D draw; a film column reads the film's.
+void place_windows(kernel_builder& builder, const kernels::lattice::film& film,
+                   kernels::lattice::column& k) {
+    k.window_keys = film.blue_noise_key_rows;
+    k.window_ranks = film.reversed_rank_rows;
+    k.window_offset = k.blue_noise_offset;
+    if (!k.path) return;
+    constexpr uint32_t tile_mask = blue_noise_tile - 1, row = 2 * blue_noise_tile;
+    const uint32_t oy = k.blue_noise_offset / row, ox = k.blue_noise_offset % row;
+    auto placed = [&](const uint32_t* rows, uint64_t which) {
+        return builder.shared_table(
+            which << 32 | k.blue_noise_offset, 2 * blue_noise_entries, [&](uint64_t i) {
+                const uint32_t r = static_cast<uint32_t>(i) / row,
+                               c = static_cast<uint32_t>(i) % row;
+                return rows[((r + oy) & tile_mask) * row + ((c + ox) & tile_mask)];
+            });
+    };
+    const uint32_t* keys = placed(film.blue_noise_key_rows, 1);
+    const uint32_t* ranks = placed(film.reversed_rank_rows, 2);
+    if (keys == nullptr || ranks == nullptr) return;
+    k.window_keys = keys;
+    k.window_ranks = ranks;
+    k.window_offset = 0;
+}
+
+} // namespace
+
 void family::prepare_kernel(kernel_builder& builder, const film_basics&, const plan&) {
     std::vector<kernels::lattice::column> columns;
     for (uint32_t c = 0; c < builder.columns().size(); ++c) {
@@ -28,6 +60,8 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics&, const p
             pairs[i] = reverse_bits32(pairs[i]);
         film.reversed_rank_rows = builder.store(std::move(rows));
         film.reversed_table_pairs = builder.store(std::move(pairs));
+        for (kernels::lattice::column& k : columns)
+            place_windows(builder, film, k);
     }
     builder.publish(film, std::move(columns));
 }
