@@ -66,6 +66,14 @@ STRATA_INLINE vec absorb(absorbing_key key, uint32_t word) {
     return mix32_premixed(key.premixed ^ vec(premix(word_term(word))));
 }
 
+/// absorbing(absorb(key, word)) without mix32's last step and premix, which cancel.
+STRATA_INLINE absorbing_key absorbing_absorb(vec key, vec word) {
+    return {mix32_premixed_kept(premix(key ^ word_term(word)))};
+}
+STRATA_INLINE absorbing_key absorbing_absorb(absorbing_key key, uint32_t word) {
+    return {mix32_premixed_kept(key.premixed ^ vec(premix(word_term(word))))};
+}
+
 /// The round keys of one hash permutation, derived once from its key (reference: permute).
 struct permutation_keys {
     vec k0, odd1, k2, k1s, odd0;

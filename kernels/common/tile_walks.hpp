@@ -37,7 +37,7 @@ constexpr bool reads_pixel_table = [] {
 /// zeroes it whole first (a rep stos per vector).
 template <class Body, class Film>
 STRATA_INLINE void set_pixel_lanes(pixel_lanes& p, const Film& film, vec seed, vec x, vec y) {
-    p.key = absorbing(reads_pixel_key<Body> ? absorb(absorb(seed, x), y) : vec(0u));
+    p.key = reads_pixel_key<Body> ? absorbing_absorb(absorb(seed, x), y) : absorbing(vec(0u));
     p.x = x;
     p.y = y;
     if constexpr (reads_pixel_table<Body>)
@@ -351,7 +351,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             set_pixel_lanes<Body>(pixel[b], film, seed, px, py);
             pixel[b].purpose_key = absorbing(vec(0u));
             if constexpr (requires { Body::ray_key_purpose; })
-                pixel[b].purpose_key = absorbing(absorb(pixel[b].key, Body::ray_key_purpose));
+                pixel[b].purpose_key = absorbing_absorb(pixel[b].key, Body::ray_key_purpose);
             if constexpr (requires { Body::ray_sample_term(film, pixel[b], samples[b]); })
                 pixel[b].sample_term = Body::ray_sample_term(film, pixel[b], samples[b]);
         }
