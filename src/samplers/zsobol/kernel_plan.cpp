@@ -15,8 +15,10 @@ namespace strata::samplers::zsobol {
 
 namespace {
 
-/// The most pixel digits whose key chain is tabulated: 4^7 entries (64 KiB) per table, which
-/// stays in L2 while the walks read it, and takes about 22 000 hashes to build.
+/// The most pixel digits whose key chain is tabulated: 4^7 entries of two words (128 KiB) per
+/// table, which stays in L2 while the walks read it, and takes about 22 000 hashes to build.
+/// (Measured for ray batches: 8 digits made coherent rays 7 % faster and scattered rays 17 %
+/// slower, their tables of 512 KiB each reaching past L2.)
 constexpr uint32_t max_top_digits = 7;
 
 /// The key chain of the reference (zsobol_index) through `digits` top digits, for every top
