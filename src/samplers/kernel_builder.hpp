@@ -39,6 +39,11 @@ class kernel_builder {
 
     /// Reserve `entries` table entries; false (and the film runs the reference) past the bound.
     bool room_for(uint64_t entries);
+    /// Whether `entries` more table entries would stay inside the bound (nothing reserved), for
+    /// tables a family can do without.
+    bool fits(uint64_t entries) const noexcept {
+        return vectorized() && table_entries_ + entries <= max_table_entries;
+    }
     /// Keep a table for the film's lifetime (followed by kernels::table_padding zero entries).
     const uint32_t* store(std::vector<uint32_t> table);
     /// The table under `key`, built once per film by fill(index) for index < size; nullptr when

@@ -37,8 +37,8 @@ struct column : column_shape {
     /// the film's doubled rows (film_shape), at window_offset from the pixels' base: for a path
     /// column, the film's rows placed at the column's offset (row r, column c holds the film's
     /// entry at row r + oy, column c + ox, mod 64), so that window_offset is 0 and 16 pixels from
-    /// a multiple of 16 read one cache line of each; else (no room) the film's rows and the
-    /// column's blue_noise_offset.
+    /// a multiple of 16 read one cache line of each; else (a film column, or no room left inside
+    /// the builder's bound) the film's rows and the column's blue_noise_offset.
     const uint32_t* window_keys{};
     const uint32_t* window_ranks{};
     uint32_t window_offset{};

@@ -30,11 +30,11 @@ void place_windows(kernel_builder& builder, const kernels::lattice::film& film,
                 return rows[((r + oy) & tile_mask) * row + ((c + ox) & tile_mask)];
             });
     };
-    const uint32_t* keys = placed(film.blue_noise_key_rows, 1);
-    const uint32_t* ranks = placed(film.reversed_rank_rows, 2);
-    if (keys == nullptr || ranks == nullptr) return;
-    k.window_keys = keys;
-    k.window_ranks = ranks;
+    // A speed-up the film can do without: past the builder's bound the column keeps the film's
+    // rows (an offset shared by a 2D draw's components is stored once).
+    if (!builder.fits(2 * 2 * uint64_t{blue_noise_entries})) return;
+    k.window_keys = placed(film.blue_noise_key_rows, 1);
+    k.window_ranks = placed(film.reversed_rank_rows, 2);
     k.window_offset = 0;
 }
 
