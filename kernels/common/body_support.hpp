@@ -62,18 +62,26 @@ STRATA_INLINE void pixel_table_window(pixel_lanes& p, vec index) {
     p.table_consecutive = p.table_window && xsimd::all(p.table_offsets == lane_indices());
 }
 
-/// first_table[table_index + i] and second_table[table_index + i] per lane, for lanes that read
-/// one window (pixel.table_window) of two tables stored apart: one vector load of each (pixels in
-/// scanline order read their entries in lane order), or a permutation of it by the lanes'
+/// first_table[table_index + i] and second_table[table_index + i] per lane, for lanes known to
+/// read one window of two tables stored apart in lane order (pixel.table_consecutive): one load
+/// of each table, no test.
+STRATA_INLINE void pixel_run_read(const uint32_t* first_table, const uint32_t* second_table,
+                                  const pixel_lanes& pixel, uint32_t i, uint32_t index_mask,
+                                  vec& first, vec& second) {
+    const uint32_t at = (pixel.table_first + i) & index_mask;
+    first = vec::load_unaligned(first_table + at);
+    second = vec::load_unaligned(second_table + at);
+}
+/// The same for lanes that read one window (pixel.table_window): one vector load of each (pixels
+/// in scanline order read their entries in lane order), or a permutation of it by the lanes'
 /// offsets.
 STRATA_INLINE void pixel_window_read(const uint32_t* first_table, const uint32_t* second_table,
                                      const pixel_lanes& pixel, uint32_t i, uint32_t index_mask,
                                      vec& first, vec& second) {
-    const uint32_t at = (pixel.table_first + i) & index_mask;
     if (pixel.table_consecutive) {
-        first = vec::load_unaligned(first_table + at);
-        second = vec::load_unaligned(second_table + at);
+        pixel_run_read(first_table, second_table, pixel, i, index_mask, first, second);
     } else {
+        const uint32_t at = (pixel.table_first + i) & index_mask;
         first = lookup(first_table + at, lanes, pixel.table_offsets, tag{});
         second = lookup(second_table + at, lanes, pixel.table_offsets, tag{});
     }

@@ -62,16 +62,16 @@ STRATA_INLINE absorbing_key absorbing(vec key) {
     return {premix(key)};
 }
 
-STRATA_INLINE vec absorb(absorbing_key key, uint32_t word) {
-    return mix32_premixed(key.premixed ^ vec(premix(word_term(word))));
-}
-
 /// absorbing(absorb(key, word)) without mix32's last step and premix, which cancel.
 STRATA_INLINE absorbing_key absorbing_absorb(vec key, vec word) {
     return {mix32_premixed_kept(premix(key ^ word_term(word)))};
 }
 STRATA_INLINE absorbing_key absorbing_absorb(absorbing_key key, uint32_t word) {
     return {mix32_premixed_kept(key.premixed ^ vec(premix(word_term(word))))};
+}
+
+STRATA_INLINE vec absorb(absorbing_key key, uint32_t word) {
+    return premix(absorbing_absorb(key, word).premixed);
 }
 
 /// The round keys of one hash permutation, derived once from its key (reference: permute).

@@ -158,17 +158,14 @@ struct lattice_body : blue_noise_reader {
             auto values = [&](auto shape, auto read) STRATA_INLINE_LAMBDA {
                 constexpr reads how = decltype(read)::value;
                 for (uint32_t b = 0; b < used; ++b) {
-                    if constexpr (how == reads::runs) {
-                        const uint32_t at =
-                            (pixel[b].table_first + cx.window_offset) & blue_noise_mask;
-                        emit_values(b,
-                                    {vec::load_unaligned(cx.window_keys + at),
-                                     vec::load_unaligned(cx.window_ranks + at)},
-                                    shape);
-                    } else if constexpr (how == reads::windows) {
+                    if constexpr (how == reads::runs || how == reads::windows) {
                         dimension_lanes e;
-                        pixel_window_read(cx.window_keys, cx.window_ranks, pixel[b],
-                                          cx.window_offset, blue_noise_mask, e.key, e.rank);
+                        if constexpr (how == reads::runs)
+                            pixel_run_read(cx.window_keys, cx.window_ranks, pixel[b],
+                                           cx.window_offset, blue_noise_mask, e.key, e.rank);
+                        else
+                            pixel_window_read(cx.window_keys, cx.window_ranks, pixel[b],
+                                              cx.window_offset, blue_noise_mask, e.key, e.rank);
                         emit_values(b, e, shape);
                     } else {
                         entry[b] = blue_noise_entry_lanes(plan, plan.reversed_rank_rows,

@@ -13,7 +13,8 @@ namespace {
 /// A column's window tables (kernels::lattice::column::window_keys): a path column's own, placed
 /// at its offset (a ray batch reads them for every draw of every ray, measured 6 % faster
 /// coherent rays than the film's rows at the offset, whose windows straddle cache lines), shared
-/// by the two components of a 2D draw; a film column reads the film's.
+/// by the two components of a 2D draw.  Film columns never read them (the film walks read the
+/// film's rows through blue_noise_entry_lanes); they keep the film's rows as a plain default.
 void place_windows(kernel_builder& builder, const kernels::lattice::film& film,
                    kernels::lattice::column& k) {
     k.window_keys = film.blue_noise_key_rows;
