@@ -289,7 +289,9 @@ constexpr bool has_path_pair = requires(const Body& b, const typename Body::film
 
 /// Whether a body has a block path form: the values of a path draw (or 2D pair) for a whole
 /// block of ray vectors, handed to emit(b, x, y) vector by vector, for bodies whose values are
-/// chains of dependent steps, which they take over the block's vectors in turn.
+/// chains of dependent steps, which they take over the block's vectors in turn, or whose column
+/// choices they take once per block.  The walk pairs every 2D path draw for it, so an unpaired
+/// path column is a 1D draw's.
 template <class Body>
 constexpr bool has_path_block = requires(const Body& b, const typename Body::film& f,
                                          const typename Body::column& c, const ray_lanes* p,
@@ -360,7 +362,7 @@ void walk_rays(const kernel_plan& shared_plan, const kernel_rays& shared_rays, B
             bool pair = false;
             if constexpr (has_pair<Body>)
                 pair = pairs_with_next(columns, plan.column_count, c);
-            else if constexpr (has_path_pair<Body>) // only the path form pairs
+            else if constexpr (has_path_pair<Body> || has_path_block<Body>) // only path draws pair
                 pair = cx.path && pairs_with_next(columns, plan.column_count, c);
             const column_data cy = columns[pair ? c + 1 : c];
             uint64_t out_x = c * rays.plane_size + block_first;

@@ -8,9 +8,21 @@
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
+/// A table of `size` entries read at each lane's index; `small` says, as a constant, that size is
+/// at most 16 (a tabulated shuffle's strata): in-register lookups then, where AVX2 would gather
+/// for more than 8 entries.
+template <bool small = false>
+STRATA_INLINE vec strata_lookup(const uint32_t* table, uint32_t size, vec index) {
+    if constexpr (small)
+        if (lanes >= 16 || size > static_cast<uint32_t>(lanes))
+            return lookup16(table, index, tag{});
+    return lookup(table, size, index, tag{});
+}
+
+template <bool small = false>
 STRATA_INLINE vec stratum_value(const kernels::stratified::column& col, vec stratum, vec jitter) {
-    return lookup(col.low, col.strata, stratum, tag{}) +
-           mulhi32(jitter, lookup(col.span, col.strata, stratum, tag{}), tag{});
+    return strata_lookup<small>(col.low, col.strata, stratum) +
+           mulhi32(jitter, strata_lookup<small>(col.span, col.strata, stratum), tag{});
 }
 
 /// stratified and lhs differ only in which permutation picks the stratum (the policy's `latin`).
@@ -110,70 +122,145 @@ struct strata_body {
                           jitter_of(plan, cy, ky, st));
     }
     /// Path draws (reference: path_shuffle in src/reference/small_shuffle.hpp), for the ray
-    /// walk's path form: the dimension key alone keys the shuffle and the jitters.  Up to 16
-    /// strata the shuffle composes two in-register lookups of row 0 of sample_slots with two
-    /// offsets; more strata take the hash permutation, as films do.
+    /// walk: the dimension key alone keys the shuffle and the jitters.  Up to 16 strata the
+    /// shuffle composes two in-register lookups of row 0 of sample_slots with two offsets; more
+    /// strata take the hash permutation, as films do.  How a column's strata are shuffled is one
+    /// of three shapes, which path_block takes once per block as a constant.
+    enum class strata_shape { power_of_two_table, table, hashed };
+    static strata_shape shape_of(const column& col) {
+        const uint32_t count = col.set_size;
+        if (col.sample_slots == nullptr) return strata_shape::hashed;
+        return count >= 2 && (count & (count - 1)) == 0 ? strata_shape::power_of_two_table
+                                                        : strata_shape::table;
+    }
     STRATA_INLINE static vec path_offset(vec dim_key, uint32_t multiplier, vec n) {
         return (((dim_key * vec(multiplier)) >> 4) * n) >> 28;
     }
+    template <strata_shape shape>
     STRATA_INLINE static vec path_stratum(const column& col, vec dim_key, uint32_t c, vec s) {
-        if constexpr (!Policy::randomized) return s;
-        if (col.sample_slots == nullptr)
+        if constexpr (!Policy::randomized) {
+            return s;
+        } else if constexpr (shape == strata_shape::hashed) {
             return permute(s, col.set_size, absorb(dim_key, permutation_tag(col)));
-        const uint32_t m0 = reference::path_shuffle_multiplier[2 * c],
-                       m1 = reference::path_shuffle_multiplier[2 * c + 1];
-        // For n = 2^k the offset ((x >> 4) n) >> 28 is x >> (32 - k) (the product stays below
-        // 2^32), and a sum below 2n wraps by a mask instead of a compare and select.
-        const uint32_t count = col.set_size;
-        const bool power_of_two = count >= 2 && (count & (count - 1)) == 0;
-        const int top = power_of_two ? 32 - __builtin_ctz(count) : 0;
-        const vec n(count), mask(count - 1);
-        auto offset = [&](uint32_t multiplier) {
-            return power_of_two ? (dim_key * vec(multiplier)) >> top
-                                : path_offset(dim_key, multiplier, n);
-        };
-        auto wrap = [&](vec t) {
-            return power_of_two ? t & mask : xsimd::select(t >= n, t - n, t);
-        };
-        const vec t = wrap(lookup16(col.sample_slots, wrap(s + offset(m0)), tag{}) + offset(m1));
-        return lookup16(col.sample_slots, t, tag{});
+        } else {
+            const uint32_t m0 = reference::path_shuffle_multiplier[2 * c],
+                           m1 = reference::path_shuffle_multiplier[2 * c + 1];
+            // For n = 2^k the offset ((x >> 4) n) >> 28 is x >> (32 - k) (the product stays
+            // below 2^32), and a sum below 2n wraps by a mask instead of a compare and select.
+            constexpr bool power_of_two = shape == strata_shape::power_of_two_table;
+            const uint32_t count = col.set_size;
+            const int top = power_of_two ? 32 - __builtin_ctz(count) : 0;
+            const vec n(count), mask(count - 1);
+            auto offset = [&](uint32_t multiplier) STRATA_INLINE_LAMBDA {
+                if constexpr (power_of_two) return (dim_key * vec(multiplier)) >> top;
+                return path_offset(dim_key, multiplier, n);
+            };
+            auto wrap = [&](vec t) STRATA_INLINE_LAMBDA {
+                if constexpr (power_of_two) return t & mask;
+                return xsimd::select(t >= n, t - n, t);
+            };
+            const vec t =
+                wrap(lookup16(col.sample_slots, wrap(s + offset(m0)), tag{}) + offset(m1));
+            return lookup16(col.sample_slots, t, tag{});
+        }
     }
-    STRATA_INLINE static vec path_jitter(const film& plan, vec dim_key, uint32_t component, vec s) {
-        if (!(Policy::randomized && plan.jitter)) return vec(0x80000000u); // the stratum's centre
+    template <bool jittered>
+    STRATA_INLINE static vec path_jitter(vec dim_key, uint32_t component, vec s) {
+        if constexpr (!(Policy::randomized && jittered)) return vec(0x80000000u); // the centre
         return absorb(dim_key * vec(reference::path_jitter_multiplier[component]), s);
     }
     /// One component of a path draw from the draw's dimension key.
-    STRATA_INLINE static vec path_component(const film& plan, const column& col, vec dim_key,
-                                            vec s) {
-        const vec stratum = path_stratum(col, dim_key, latin ? col.component : 0, s);
+    template <strata_shape shape, bool jittered>
+    STRATA_INLINE static vec path_component(const column& col, vec dim_key, vec s) {
+        constexpr bool small = shape != strata_shape::hashed;
+        const vec stratum = path_stratum<shape>(col, dim_key, latin ? col.component : 0, s);
         const vec along = (!latin && col.index_along != nullptr)
-                              ? lookup(col.index_along, col.set_size, stratum, tag{})
+                              ? strata_lookup<small>(col.index_along, col.set_size, stratum)
                               : stratum;
-        return stratum_value(col, along, path_jitter(plan, dim_key, col.component, s));
+        return stratum_value<small>(col, along, path_jitter<jittered>(dim_key, col.component, s));
     }
-    /// A path draw's key is its dimension key (has_path_form).
+    /// Both components of a 2D path draw from one dimension key: lhs permutes each component's
+    /// strata by its own multipliers, stratified shares the stratum.
+    template <strata_shape shape, bool jittered>
+    STRATA_INLINE static void path_components(const column& cx, const column& cy, vec dim_key,
+                                              vec s, vec& x, vec& y) {
+        if constexpr (latin) {
+            x = path_component<shape, jittered>(cx, dim_key, s);
+            y = path_component<shape, jittered>(cy, dim_key, s);
+        } else {
+            constexpr bool small = shape != strata_shape::hashed;
+            const vec stratum = path_stratum<shape>(cx, dim_key, 0, s);
+            x = stratum_value<small>(cx, strata_lookup<small>(cx.index_along, cx.set_size, stratum),
+                                     path_jitter<jittered>(dim_key, 0, s));
+            y = stratum_value<small>(cy, strata_lookup<small>(cy.index_along, cy.set_size, stratum),
+                                     path_jitter<jittered>(dim_key, 1, s));
+        }
+    }
+    /// A path draw's key is its dimension key (has_path_form, which raw strata take; shuffled
+    /// ones take path_block).
     STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
         if constexpr (!Policy::randomized) return vec(0u);
         return absorb(pixel.key, col.dimension_id);
     }
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes&, vec s,
-                                 vec dim_key) const {
-        return path_component(plan, col, dim_key, s);
+    STRATA_INLINE vec path_value(const film&, const column& col, const ray_lanes&, vec s,
+                                 vec dim_key) const requires(!Policy::randomized) {
+        return path_component<strata_shape::hashed, false>(col, dim_key, s);
     }
-    /// Both components of a 2D path draw from one dimension key: lhs permutes each component's
-    /// strata by its own multipliers, stratified shares the stratum.
-    STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
-                                 const ray_lanes&, vec s, vec dim_key, vec& x, vec& y) const {
-        if constexpr (latin) {
-            x = path_component(plan, cx, dim_key, s);
-            y = path_component(plan, cy, dim_key, s);
-            return;
+    STRATA_INLINE void path_pair(const film&, const column& cx, const column& cy, const ray_lanes&,
+                                 vec s, vec dim_key, vec& x, vec& y) const
+        requires(!Policy::randomized) {
+        path_components<strata_shape::hashed, false>(cx, cy, dim_key, s, x, y);
+    }
+    /// Shuffled strata, the block form: the strata's shape, the film's jitter and the draw's
+    /// shape (a 2D pair or a 1D value: the walk pairs every 2D path draw) taken once per block
+    /// as constants, so that no vector tests them, and the block's dimension keys before its
+    /// values, as the walk's path form does.
+    template <class Emit>
+    STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair_,
+                                  const ray_lanes* pixel, const vec* samples, uint32_t used,
+                                  Emit emit) const requires(Policy::randomized) {
+        vec dim_key[ray_block_vectors];
+        for (uint32_t b = 0; b < used; ++b)
+            dim_key[b] = absorb(pixel[b].key, cx.dimension_id);
+        column single = cx; // an unpaired path column is a 1D draw's
+        single.two_d = single.component = 0;
+        auto values = [&](auto shape, auto jittered, auto paired) STRATA_INLINE_LAMBDA {
+            constexpr strata_shape strata = decltype(shape)::value;
+            constexpr bool jitter = decltype(jittered)::value;
+            for (uint32_t b = 0; b < used; ++b) {
+                if constexpr (decltype(paired)::value) {
+                    vec x, y;
+                    path_components<strata, jitter>(cx, cy, dim_key[b], samples[b], x, y);
+                    emit(b, x, y);
+                } else {
+                    emit(b, path_component<strata, jitter>(single, dim_key[b], samples[b]),
+                         vec(0u));
+                }
+            }
+        };
+        auto jittered = [&](auto shape) STRATA_INLINE_LAMBDA {
+            auto paired = [&](auto jitter) STRATA_INLINE_LAMBDA {
+                if (pair_)
+                    values(shape, jitter, std::true_type{});
+                else
+                    values(shape, jitter, std::false_type{});
+            };
+            if (plan.jitter)
+                paired(std::true_type{});
+            else
+                paired(std::false_type{});
+        };
+        switch (shape_of(cx)) {
+        case strata_shape::power_of_two_table:
+            jittered(std::integral_constant<strata_shape, strata_shape::power_of_two_table>{});
+            break;
+        case strata_shape::table:
+            jittered(std::integral_constant<strata_shape, strata_shape::table>{});
+            break;
+        case strata_shape::hashed:
+            jittered(std::integral_constant<strata_shape, strata_shape::hashed>{});
+            break;
         }
-        const vec stratum = path_stratum(cx, dim_key, 0, s);
-        x = stratum_value(cx, lookup(cx.index_along, cx.set_size, stratum, tag{}),
-                          path_jitter(plan, dim_key, 0, s));
-        y = stratum_value(cy, lookup(cy.index_along, cy.set_size, stratum, tag{}),
-                          path_jitter(plan, dim_key, 1, s));
     }
 };
 
