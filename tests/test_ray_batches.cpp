@@ -114,26 +114,30 @@ TEST_P(RayBatches, EqualTheReferenceForEverySamplerAndMode) {
         }
 }
 
-TEST_P(RayBatches, UnjitteredStrataEqualTheReference) {
-    // stratified and lhs with jitter off (every value its stratum's centre): in-register shuffles
-    // of a power-of-two count (16, 4) and of another (7), and the hash permutation (64), whose
-    // path draws take the jitter as a constant chosen once per block of rays.
+TEST_P(RayBatches, EveryStrataShapeEqualsTheReference) {
+    // stratified and lhs, jittered and not (every value its stratum's centre), whose path draws
+    // take the strata's shape as a constant chosen once per block of rays: in-register shuffles
+    // of a power-of-two count (16, 4, 8: a 4 x 2 split) whose points are shifts, of 2 (split
+    // 2 x 1: one stratum along y, which takes the table shape) and of another count (7), and the
+    // hash permutation (64).
     for (const film_config& variant : test::every_sampler_mode_and_tables()) {
         if (variant.sampler != sampler_kind::stratified && variant.sampler != sampler_kind::lhs)
             continue;
-        for (uint32_t spp : {16u, 4u, 7u, 64u}) {
-            film_config f = test::film_of(variant.sampler, spp, 37, 11);
-            f.randomize = variant.randomize;
-            f.jitter = false;
-            f.seed = 12;
-            const engine e(f, {}, GetParam());
-            const batch b = random_batch(e, 300, spp);
-            const std::vector<uint32_t> expected = reference_planes(e, b, mixed_draws);
-            std::vector<uint32_t> got(expected.size(), 0xDEADBEEFu);
-            e.draw_fixed(b.pixels, b.samples, mixed_draws, got);
-            ASSERT_EQ(got, expected) << GetParam() << " " << sampler_name(f.sampler) << " "
-                                     << randomize_name(f.randomize) << " spp " << spp;
-        }
+        for (bool jitter : {false, true})
+            for (uint32_t spp : {16u, 4u, 8u, 2u, 7u, 64u}) {
+                film_config f = test::film_of(variant.sampler, spp, 37, 11);
+                f.randomize = variant.randomize;
+                f.jitter = jitter;
+                f.seed = 12;
+                const engine e(f, {}, GetParam());
+                const batch b = random_batch(e, 300, spp);
+                const std::vector<uint32_t> expected = reference_planes(e, b, mixed_draws);
+                std::vector<uint32_t> got(expected.size(), 0xDEADBEEFu);
+                e.draw_fixed(b.pixels, b.samples, mixed_draws, got);
+                ASSERT_EQ(got, expected) << GetParam() << " " << sampler_name(f.sampler) << " "
+                                         << randomize_name(f.randomize)
+                                         << (jitter ? " jittered" : " centred") << " spp " << spp;
+            }
     }
 }
 

@@ -19,8 +19,20 @@ STRATA_INLINE vec strata_lookup(const uint32_t* table, uint32_t size, vec index)
     return lookup(table, size, index, tag{});
 }
 
-template <bool small = false>
+/// The point a jitter places in a stratum: low + mulhi32(jitter, span) (reference:
+/// stratum_point).  `power_of_two` says, as a constant, that the column has 2^k strata, k >= 1:
+/// then low = s 2^(32-k) and span = 2^(32-k) - 1 (bounds_of), so the point is
+/// s 2^(32-k) + (j >> k) less one where (j << (32-k)) mod 2^32 < j, the borrow of subtracting
+/// j / 2^32: shifts and a compare instead of two lookups and a 64-bit multiply (ray batches 8 %
+/// faster on avx512icl).  AVX2 has no unsigned compare, and its lookups of up to 8 strata are one
+/// instruction: there the shifts measured 6 % slower for stratified, so only 16 lanes take them.
+template <bool small = false, bool power_of_two = false>
 STRATA_INLINE vec stratum_value(const kernels::stratified::column& col, vec stratum, vec jitter) {
+    if constexpr (power_of_two && lanes >= 16) {
+        const int k = __builtin_ctz(col.strata), m = 32 - k;
+        const vec point = (stratum << m) + (jitter >> k);
+        return xsimd::select((jitter << m) < jitter, point - vec(1u), point);
+    }
     return strata_lookup<small>(col.low, col.strata, stratum) +
            mulhi32(jitter, strata_lookup<small>(col.span, col.strata, stratum), tag{});
 }
@@ -126,12 +138,15 @@ struct strata_body {
     /// shuffle composes two in-register lookups of row 0 of sample_slots with two offsets; more
     /// strata take the hash permutation, as films do.  How a column's strata are shuffled is one
     /// of three shapes, which path_block takes once per block as a constant.
+    /// power_of_two_table: a tabulated power-of-two count whose draw has at least 2 strata along
+    /// each component (stratified's 2D split of 2 is 2 x 1), so that every count is 2^k, k >= 1.
     enum class strata_shape { power_of_two_table, table, hashed };
-    static strata_shape shape_of(const column& col) {
-        const uint32_t count = col.set_size;
-        if (col.sample_slots == nullptr) return strata_shape::hashed;
-        return count >= 2 && (count & (count - 1)) == 0 ? strata_shape::power_of_two_table
-                                                        : strata_shape::table;
+    static strata_shape shape_of(const column& cx, const column& cy) {
+        const uint32_t count = cx.set_size;
+        if (cx.sample_slots == nullptr) return strata_shape::hashed;
+        return count >= 2 && (count & (count - 1)) == 0 && cx.strata >= 2 && cy.strata >= 2
+                   ? strata_shape::power_of_two_table
+                   : strata_shape::table;
     }
     STRATA_INLINE static vec path_offset(vec dim_key, uint32_t multiplier, vec n) {
         return (((dim_key * vec(multiplier)) >> 4) * n) >> 28;
@@ -177,7 +192,8 @@ struct strata_body {
         const vec along = (!latin && col.index_along != nullptr)
                               ? strata_lookup<small>(col.index_along, col.set_size, stratum)
                               : stratum;
-        return stratum_value<small>(col, along, path_jitter<jittered>(dim_key, col.component, s));
+        return stratum_value<small, shape == strata_shape::power_of_two_table>(
+            col, along, path_jitter<jittered>(dim_key, col.component, s));
     }
     /// Both components of a 2D path draw from one dimension key: lhs permutes each component's
     /// strata by its own multipliers, stratified shares the stratum.
@@ -188,12 +204,15 @@ struct strata_body {
             x = path_component<shape, jittered>(cx, dim_key, s);
             y = path_component<shape, jittered>(cy, dim_key, s);
         } else {
-            constexpr bool small = shape != strata_shape::hashed;
+            constexpr bool small = shape != strata_shape::hashed,
+                           power_of_two = shape == strata_shape::power_of_two_table;
             const vec stratum = path_stratum<shape>(cx, dim_key, 0, s);
-            x = stratum_value<small>(cx, strata_lookup<small>(cx.index_along, cx.set_size, stratum),
-                                     path_jitter<jittered>(dim_key, 0, s));
-            y = stratum_value<small>(cy, strata_lookup<small>(cy.index_along, cy.set_size, stratum),
-                                     path_jitter<jittered>(dim_key, 1, s));
+            x = stratum_value<small, power_of_two>(
+                cx, strata_lookup<small>(cx.index_along, cx.set_size, stratum),
+                path_jitter<jittered>(dim_key, 0, s));
+            y = stratum_value<small, power_of_two>(
+                cy, strata_lookup<small>(cy.index_along, cy.set_size, stratum),
+                path_jitter<jittered>(dim_key, 1, s));
         }
     }
     /// A path draw's key is its dimension key (has_path_form, which raw strata take; shuffled
@@ -250,7 +269,7 @@ struct strata_body {
             else
                 paired(std::false_type{});
         };
-        switch (shape_of(cx)) {
+        switch (shape_of(cx, pair_ ? cy : cx)) {
         case strata_shape::power_of_two_table:
             jittered(std::integral_constant<strata_shape, strata_shape::power_of_two_table>{});
             break;
