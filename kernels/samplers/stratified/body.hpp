@@ -216,7 +216,8 @@ struct strata_body {
         }
     }
     /// A path draw's key is its dimension key (has_path_form, which raw strata take; shuffled
-    /// ones take path_block).
+    /// ones take path_block).  Raw strata are never shuffled (path_stratum returns the sample),
+    /// so their path form names the general shape, whose table reads assume no bound.
     STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
         if constexpr (!Policy::randomized) return vec(0u);
         return absorb(pixel.key, col.dimension_id);
