@@ -8,17 +8,6 @@
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
-/// A table of `size` entries read at each lane's index; `small` says, as a constant, that size is
-/// at most 16 (a tabulated shuffle's strata): in-register lookups then, where AVX2 would gather
-/// for more than 8 entries.
-template <bool small = false>
-STRATA_INLINE vec strata_lookup(const uint32_t* table, uint32_t size, vec index) {
-    if constexpr (small)
-        if (lanes >= 16 || size > static_cast<uint32_t>(lanes))
-            return lookup16(table, index, tag{});
-    return lookup(table, size, index, tag{});
-}
-
 /// The point a jitter places in a stratum: low + mulhi32(jitter, span) (reference:
 /// stratum_point).  `power_of_two` says, as a constant, that the column has 2^k strata, k >= 1:
 /// then low = s 2^(32-k) and span = 2^(32-k) - 1 (bounds_of), so the point is
@@ -26,15 +15,15 @@ STRATA_INLINE vec strata_lookup(const uint32_t* table, uint32_t size, vec index)
 /// j / 2^32: shifts and a compare instead of two lookups and a 64-bit multiply (ray batches 8 %
 /// faster on avx512icl).  AVX2 has no unsigned compare, and its lookups of up to 8 strata are one
 /// instruction: there the shifts measured 6 % slower for stratified, so only 16 lanes take them.
-template <bool small = false, bool power_of_two = false>
+template <bool power_of_two = false>
 STRATA_INLINE vec stratum_value(const kernels::stratified::column& col, vec stratum, vec jitter) {
     if constexpr (power_of_two && lanes >= 16) {
         const int k = __builtin_ctz(col.strata), m = 32 - k;
         const vec point = (stratum << m) + (jitter >> k);
         return xsimd::select((jitter << m) < jitter, point - vec(1u), point);
     }
-    return strata_lookup<small>(col.low, col.strata, stratum) +
-           mulhi32(jitter, strata_lookup<small>(col.span, col.strata, stratum), tag{});
+    return lookup(col.low, col.strata, stratum, tag{}) +
+           mulhi32(jitter, lookup(col.span, col.strata, stratum, tag{}), tag{});
 }
 
 /// stratified and lhs differ only in which permutation picks the stratum (the policy's `latin`).
@@ -187,12 +176,11 @@ struct strata_body {
     /// One component of a path draw from the draw's dimension key.
     template <strata_shape shape, bool jittered>
     STRATA_INLINE static vec path_component(const column& col, vec dim_key, vec s) {
-        constexpr bool small = shape != strata_shape::hashed;
         const vec stratum = path_stratum<shape>(col, dim_key, latin ? col.component : 0, s);
         const vec along = (!latin && col.index_along != nullptr)
-                              ? strata_lookup<small>(col.index_along, col.set_size, stratum)
+                              ? lookup(col.index_along, col.set_size, stratum, tag{})
                               : stratum;
-        return stratum_value<small, shape == strata_shape::power_of_two_table>(
+        return stratum_value<shape == strata_shape::power_of_two_table>(
             col, along, path_jitter<jittered>(dim_key, col.component, s));
     }
     /// Both components of a 2D path draw from one dimension key: lhs permutes each component's
@@ -204,15 +192,12 @@ struct strata_body {
             x = path_component<shape, jittered>(cx, dim_key, s);
             y = path_component<shape, jittered>(cy, dim_key, s);
         } else {
-            constexpr bool small = shape != strata_shape::hashed,
-                           power_of_two = shape == strata_shape::power_of_two_table;
+            constexpr bool power_of_two = shape == strata_shape::power_of_two_table;
             const vec stratum = path_stratum<shape>(cx, dim_key, 0, s);
-            x = stratum_value<small, power_of_two>(
-                cx, strata_lookup<small>(cx.index_along, cx.set_size, stratum),
-                path_jitter<jittered>(dim_key, 0, s));
-            y = stratum_value<small, power_of_two>(
-                cy, strata_lookup<small>(cy.index_along, cy.set_size, stratum),
-                path_jitter<jittered>(dim_key, 1, s));
+            x = stratum_value<power_of_two>(cx, lookup(cx.index_along, cx.set_size, stratum, tag{}),
+                                            path_jitter<jittered>(dim_key, 0, s));
+            y = stratum_value<power_of_two>(cy, lookup(cy.index_along, cy.set_size, stratum, tag{}),
+                                            path_jitter<jittered>(dim_key, 1, s));
         }
     }
     /// A path draw's key is its dimension key (has_path_form, which raw strata take; shuffled
