@@ -71,9 +71,9 @@ STRATA_INLINE vec lookup16(const uint32_t* table, vec index, avx2_tag) {
         _mm256_blendv_ps(_mm256_castsi256_ps(low), _mm256_castsi256_ps(high), upper));
 }
 
-/// A table of at most 8 entries is one vpermd, of at most 16 two and a blend (lookup16: the
-/// ray batches of stratified and lhs, whose films of 16 spp read 16 strata, ran 34-40 % faster
-/// than with the gather); larger ones a hardware gather.
+/// A table of at most 8 entries is one vpermd, of at most 16 two and a blend (lookup16; against
+/// the hardware gather, measured: film walks reading tables of 16 entries 35 % to 4.5 times as
+/// fast, ray batches 33-40 % faster); larger ones a hardware gather.
 STRATA_INLINE vec lookup(const uint32_t* table, uint32_t size, vec index, avx2_tag) {
     if (size <= 8) return _mm256_permutevar8x32_epi32(vec::load_unaligned(table), index);
     if (size <= 16) return lookup16(table, index, avx2_tag{});

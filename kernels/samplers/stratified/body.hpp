@@ -200,33 +200,18 @@ struct strata_body {
                                             path_jitter<jittered>(dim_key, 1, s));
         }
     }
-    /// A path draw's key is its dimension key (has_path_form, which raw strata take; shuffled
-    /// ones take path_block).  Raw strata are never shuffled (path_stratum returns the sample),
-    /// so their path form names the general shape, whose table reads assume no bound.
-    STRATA_INLINE static vec path_key(const film&, const column& col, const ray_lanes& pixel) {
-        if constexpr (!Policy::randomized) return vec(0u);
-        return absorb(pixel.key, col.dimension_id);
-    }
-    STRATA_INLINE vec path_value(const film&, const column& col, const ray_lanes&, vec s,
-                                 vec dim_key) const requires(!Policy::randomized) {
-        return path_component<strata_shape::hashed, false>(col, dim_key, s);
-    }
-    STRATA_INLINE void path_pair(const film&, const column& cx, const column& cy, const ray_lanes&,
-                                 vec s, vec dim_key, vec& x, vec& y) const
-        requires(!Policy::randomized) {
-        path_components<strata_shape::hashed, false>(cx, cy, dim_key, s, x, y);
-    }
-    /// Shuffled strata, the block form: the strata's shape, the film's jitter and the draw's
+    /// Path draws for a block of rays: the strata's shape, the film's jitter and the draw's
     /// shape (a 2D pair or a 1D value: the walk pairs every 2D path draw) taken once per block
-    /// as constants, so that no vector tests them, and the block's dimension keys before its
-    /// values, as the walk's path form does.
+    /// as constants, so that no vector tests them, and the block's dimension keys (the draw's
+    /// only key) before its values.  Raw strata are never shuffled or jittered: they take the
+    /// general shape and no key.
     template <class Emit>
     STRATA_INLINE void path_block(const film& plan, const column& cx, const column& cy, bool pair_,
                                   const ray_lanes* pixel, const vec* samples, uint32_t used,
-                                  Emit emit) const requires(Policy::randomized) {
+                                  Emit emit) const {
         vec dim_key[ray_block_vectors];
         for (uint32_t b = 0; b < used; ++b)
-            dim_key[b] = absorb(pixel[b].key, cx.dimension_id);
+            dim_key[b] = Policy::randomized ? absorb(pixel[b].key, cx.dimension_id) : vec(0u);
         column single = cx; // an unpaired path column is a 1D draw's
         single.two_d = single.component = 0;
         auto values = [&](auto shape, auto jittered, auto paired) STRATA_INLINE_LAMBDA {
@@ -255,6 +240,10 @@ struct strata_body {
             else
                 paired(std::false_type{});
         };
+        if constexpr (!Policy::randomized) {
+            jittered(std::integral_constant<strata_shape, strata_shape::hashed>{});
+            return;
+        }
         switch (shape_of(cx, pair_ ? cy : cx)) {
         case strata_shape::power_of_two_table:
             jittered(std::integral_constant<strata_shape, strata_shape::power_of_two_table>{});

@@ -23,9 +23,10 @@ void place_windows(kernel_builder& builder, const kernels::lattice::film& film,
     if (!k.path) return;
     constexpr uint32_t tile_mask = blue_noise_tile - 1, row = 2 * blue_noise_tile;
     const uint32_t oy = k.blue_noise_offset / row, ox = k.blue_noise_offset % row;
+    const uint64_t placed_size = 2 * uint64_t{blue_noise_entries}; // the film's doubled rows
     auto placed = [&](const uint32_t* rows, uint64_t which) {
         return builder.shared_table(
-            which << 32 | k.blue_noise_offset, 2 * blue_noise_entries, [&](uint64_t i) {
+            which << 32 | k.blue_noise_offset, placed_size, [&](uint64_t i) {
                 const uint32_t r = static_cast<uint32_t>(i) / row,
                                c = static_cast<uint32_t>(i) % row;
                 return rows[((r + oy) & tile_mask) * row + ((c + ox) & tile_mask)];
@@ -33,7 +34,7 @@ void place_windows(kernel_builder& builder, const kernels::lattice::film& film,
     };
     // A speed-up the film can do without: past the builder's bound the column keeps the film's
     // rows (an offset shared by a 2D draw's components is stored once).
-    if (!builder.fits(2 * 2 * uint64_t{blue_noise_entries})) return;
+    if (!builder.fits(2 * placed_size)) return; // keys and ranks
     k.window_keys = placed(film.blue_noise_key_rows, 1);
     k.window_ranks = placed(film.reversed_rank_rows, 2);
     k.window_offset = 0;
