@@ -5,6 +5,8 @@
 
 #include "kernels/common/portable_primitives.hpp"
 
+#include <cstring>
+
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
@@ -59,6 +61,24 @@ STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, ve
     const auto* wide = reinterpret_cast<const long long*>(pairs);
     split_pairs(_mm256_i32gather_epi64(wide, _mm256_castsi256_si128(index), 8),
                 _mm256_i32gather_epi64(wide, _mm256_extracti128_si256(index, 1), 8), first, second);
+}
+
+/// The same at indices stored in memory (gather_pairs_stored): each pair by a broadcast load
+/// blended into its lane, no hardware gather.
+STRATA_INLINE void gather_pairs_stored(const uint32_t* pairs, const uint32_t* lane_index,
+                                       vec& first, vec& second, avx2_tag) {
+    auto pair_at = [&](int l) STRATA_INLINE_LAMBDA {
+        long long entry;
+        std::memcpy(&entry, pairs + 2 * uint64_t{lane_index[l]}, sizeof(entry));
+        return _mm256_set1_epi64x(entry);
+    };
+    auto half = [&](int l0) STRATA_INLINE_LAMBDA {
+        __m256i h = pair_at(l0);
+        h = _mm256_blend_epi32(h, pair_at(l0 + 1), 0x0c);
+        h = _mm256_blend_epi32(h, pair_at(l0 + 2), 0x30);
+        return _mm256_blend_epi32(h, pair_at(l0 + 3), 0xc0);
+    };
+    split_pairs(half(0), half(lanes / 2), first, second);
 }
 
 /// 16 entries: a vpermd of each half (index bits 0-2), the half chosen by bit 3 (shifted into the

@@ -76,6 +76,27 @@ STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, ve
     second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
 }
 
+/// The same for indices stored in memory (lane_index[0, lanes), written well before, so that
+/// each scalar reload reads the cache instead of waiting on a vector store it cannot forward
+/// from): no extraction of lanes from a register, each pair's address one scaled index.
+STRATA_INLINE void gather_pairs_stored(const uint32_t* pairs, const uint32_t* lane_index,
+                                       vec& first, vec& second, avx512_tag) {
+    auto pair_at = [&](int l) STRATA_INLINE_LAMBDA {
+        return _mm_loadl_epi64(
+            reinterpret_cast<const __m128i*>(pairs + 2 * uint64_t{lane_index[l]}));
+    };
+    __m512i low = _mm512_castsi128_si512(pair_at(0));
+    __m512i high = _mm512_castsi128_si512(pair_at(lanes / 2));
+    for (int l = 1; l < lanes / 2; ++l) {
+        const auto lane_mask = static_cast<__mmask8>(1u << l);
+        low = _mm512_mask_broadcastq_epi64(low, lane_mask, pair_at(l));
+        high = _mm512_mask_broadcastq_epi64(high, lane_mask, pair_at(lanes / 2 + l));
+    }
+    const vec even(_mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30));
+    first = _mm512_permutex2var_epi32(low, even, high);
+    second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
+}
+
 /// One vpternlogd: 0xca is the truth table of "mask ? if_set : if_clear" bit by bit.
 STRATA_INLINE vec bit_select(vec mask, vec if_set, vec if_clear, avx512_tag) {
     return _mm512_ternarylogic_epi32(mask, if_set, if_clear, 0xca);

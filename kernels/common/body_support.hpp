@@ -87,19 +87,6 @@ STRATA_INLINE void pixel_window_read(const uint32_t* first_table, const uint32_t
     }
 }
 
-/// The same for any lanes: in a window as above, else a gather of the pairs at
-/// gather_index(table_index + i) from `gathered`, both tables interleaved.
-template <class GatherIndex>
-STRATA_INLINE void pixel_table_read(const uint32_t* first_table, const uint32_t* second_table,
-                                    const pixel_lanes& pixel, uint32_t i, uint32_t index_mask,
-                                    vec& first, vec& second, const uint32_t* gathered,
-                                    GatherIndex gather_index) {
-    if (pixel.table_window)
-        return pixel_window_read(first_table, second_table, pixel, i, index_mask, first, second);
-    gather_pairs(gathered, gather_index((pixel.table_index + vec(i)) & vec(index_mask)), first,
-                 second, tag{});
-}
-
 /// pairs[2 table_index] and pairs[2 table_index + 1] per lane: one window when the lanes'
 /// indices are one (pixel_table_window), else a gather.
 STRATA_INLINE void pixel_table_pairs(const uint32_t* pairs, const pixel_lanes& pixel, vec& first,
@@ -115,7 +102,7 @@ STRATA_INLINE void pixel_table_pairs(const uint32_t* pairs, const pixel_lanes& p
 /// offset (column_shape::blue_noise_offset): ((y mod 64) << 7 | (x mod 64)) + offset, masked to
 /// 13 bits, is row (y + oy) mod 64 and column (x mod 64) + ox < 128 of the doubled rows.  The 16
 /// pixels of a coherent vector (x a multiple of 16 up to x + 15) then read 16 neighbouring
-/// entries, one vector load of the keys and one of the ranks, wrap or not (pixel_table_read);
+/// entries, one vector load of the keys and one of the ranks, wrap or not (pixel_window_read);
 /// scattered pixels gather from the table's own 64 x 64 pairs
 /// (film_shape::blue_noise_table_pairs), which hold half as many cache lines as the doubled rows.
 inline constexpr uint32_t blue_noise_row = 2 * blue_noise_tile;
@@ -248,6 +235,14 @@ struct dimension_lanes {
     vec key, rank;
 };
 
+/// The index into the dense 64 x 64 pairs (film_shape::blue_noise_table_pairs) of the lanes'
+/// entries for a column at blue_noise_offset `offset`: their entry in the doubled rows, its row
+/// and its column (below 64) joined without the doubled rows' gap.
+STRATA_INLINE vec blue_noise_pair_index(const pixel_lanes& pixel, uint32_t offset) {
+    const vec entry = (pixel.table_index + vec(offset)) & vec(blue_noise_mask);
+    return ((entry >> 7) << 6) | (entry & vec(blue_noise_tile - 1));
+}
+
 /// The blue-noise entries of the lanes' pixels for column `col` (at its blue_noise_offset):
 /// the film's keys, and the ranks of `rank_rows` and `table_pairs`, which hold the film's ranks
 /// (film_shape) or a body's transform of them in the same layouts.
@@ -258,9 +253,12 @@ STRATA_INLINE dimension_lanes blue_noise_entry_lanes(const film_shape& film,
                                                      const pixel_lanes& pixel) {
     dimension_lanes d;
     // Scattered pixels gather from the table's own 64 x 64 pairs: half the cache lines.
-    pixel_table_read(film.blue_noise_key_rows, rank_rows, pixel, col.blue_noise_offset,
-                     blue_noise_mask, d.key, d.rank, table_pairs,
-                     [](vec e) { return ((e >> 7) << 6) | (e & vec(blue_noise_tile - 1)); });
+    if (pixel.table_window)
+        pixel_window_read(film.blue_noise_key_rows, rank_rows, pixel, col.blue_noise_offset,
+                          blue_noise_mask, d.key, d.rank);
+    else
+        gather_pairs(table_pairs, blue_noise_pair_index(pixel, col.blue_noise_offset), d.key,
+                     d.rank, tag{});
     return d;
 }
 

@@ -127,6 +127,11 @@ STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, ve
     first = vec::load_aligned(a);
     second = vec::load_aligned(b);
 }
+/// gather_pairs at indices stored in memory (lanes of them, aligned).
+STRATA_INLINE void gather_pairs_stored(const uint32_t* pairs, const uint32_t* lane_index,
+                                       vec& first, vec& second, generic_tag) {
+    gather_pairs(pairs, vec::load_aligned(lane_index), first, second, tag{});
+}
 STRATA_INLINE void window_pairs(const uint32_t* pairs, uint32_t first_index, vec offset, vec& first,
                                 vec& second, generic_tag) {
     gather_pairs(pairs, vec(first_index) + offset, first, second, generic_tag{});

@@ -127,6 +127,7 @@ struct lattice_body : blue_noise_reader {
                                   const ray_lanes* pixel, const vec* samples, uint32_t used,
                                   Emit emit) const requires(tables) {
         dimension_lanes entry[ray_block_vectors];
+        alignas(64) uint32_t gather_at[ray_block]; // the gathers' indices, lane by lane
         // Path draws are scrambled and never arrays (see the path form above), so their values
         // need none of point()'s and keys_of()'s tests per vector (measured 6 % faster coherent),
         // and their reversed index is the ray's reversed sample XOR the reversed rank
@@ -147,8 +148,11 @@ struct lattice_body : blue_noise_reader {
             // column's window tables (pixels in scanline order: one load each, with no test per
             // vector; measured: coherent rays 12 % faster, 18 % with the placed tables), every
             // vector a window, each read where its values use it (measured: coherent rays 10 %
-            // faster than reading them first), or gathers, every entry read first so that the
-            // gathers overlap (measured: scattered rays 6 % faster).
+            // faster than reading them first), or gathers: every vector's indices stored first,
+            // then every entry gathered by scalar loads of them, so that no lane is extracted from
+            // a register and each reload reads a store long retired (gather_pairs_stored;
+            // measured: scattered rays 10 % faster than gathering from the index vectors), then
+            // the values, so that the gathers overlap (measured: 6 % faster).
             enum class reads { runs, windows, gathers };
             bool windows = true, runs = true;
             for (uint32_t b = 0; b < used; ++b) {
@@ -168,13 +172,17 @@ struct lattice_body : blue_noise_reader {
                                               cx.window_offset, blue_noise_mask, e.key, e.rank);
                         emit_values(b, e, shape);
                     } else {
-                        entry[b] = blue_noise_entry_lanes(plan, plan.reversed_rank_rows,
-                                                          plan.reversed_table_pairs, cx, pixel[b]);
+                        blue_noise_pair_index(pixel[b], cx.blue_noise_offset)
+                            .store_aligned(gather_at + b * lanes);
                     }
                 }
-                if constexpr (how == reads::gathers)
+                if constexpr (how == reads::gathers) {
+                    for (uint32_t b = 0; b < used; ++b)
+                        gather_pairs_stored(plan.reversed_table_pairs, gather_at + b * lanes,
+                                            entry[b].key, entry[b].rank, tag{});
                     for (uint32_t b = 0; b < used; ++b)
                         emit_values(b, entry[b], shape);
+                }
             };
             auto shaped = [&](auto read) STRATA_INLINE_LAMBDA {
                 if (pair_)
