@@ -54,7 +54,15 @@ STRATA_INLINE void window_pairs(const uint32_t* pairs, uint32_t first_index, vec
     second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
 }
 
-/// The 16 pairs by scalar 64-bit loads, then the same permutations.  g++ 12 keeps the lanes in
+/// 16 (first, second) pairs in lane order, as two vectors of eight each, into the firsts and the
+/// seconds: one two-source permutation each.
+STRATA_INLINE void split_pairs(__m512i low, __m512i high, vec& first, vec& second) {
+    const vec even(_mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30));
+    first = _mm512_permutex2var_epi32(low, even, high);
+    second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
+}
+
+/// The 16 pairs by scalar 64-bit loads, then split_pairs.  g++ 12 keeps the lanes in
 /// registers (index lanes extracted, pairs loaded and inserted), which here (Zen 5) beats two
 /// vpgatherdq: scattered rays of the table-reading samplers up to 16 % faster, none slower
 /// (docs/design.md).  Forcing the arrays through memory, as the portable gather_pairs does,
@@ -70,15 +78,15 @@ STRATA_INLINE void gather_pairs(const uint32_t* pairs, vec index, vec& first, ve
         std::memcpy(&entry[2 * l], pairs + 2 * static_cast<uint32_t>(two), sizeof(uint64_t));
         std::memcpy(&entry[2 * l + 1], pairs + 2 * (two >> 32), sizeof(uint64_t));
     }
-    const __m512i low = _mm512_load_si512(entry), high = _mm512_load_si512(entry + lanes / 2);
-    const vec even(_mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30));
-    first = _mm512_permutex2var_epi32(low, even, high);
-    second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
+    split_pairs(_mm512_load_si512(entry), _mm512_load_si512(entry + lanes / 2), first, second);
 }
 
 /// The same for indices stored in memory (lane_index[0, lanes), written well before, so that
 /// each scalar reload reads the cache instead of waiting on a vector store it cannot forward
-/// from): no extraction of lanes from a register, each pair's address one scaled index.
+/// from): no extraction of lanes from a register, each pair's address one scaled index, each
+/// pair merged into its lane by a masked broadcast load (lane 0 of each half by a plain load, so
+/// that the seven masks stay in k1-k7).  lattice's scattered rays with tables: 10-11 % faster
+/// than gather_pairs from the index vectors (docs/design.md).
 STRATA_INLINE void gather_pairs_stored(const uint32_t* pairs, const uint32_t* lane_index,
                                        vec& first, vec& second, avx512_tag) {
     auto pair_at = [&](int l) STRATA_INLINE_LAMBDA {
@@ -92,9 +100,7 @@ STRATA_INLINE void gather_pairs_stored(const uint32_t* pairs, const uint32_t* la
         low = _mm512_mask_broadcastq_epi64(low, lane_mask, pair_at(l));
         high = _mm512_mask_broadcastq_epi64(high, lane_mask, pair_at(lanes / 2 + l));
     }
-    const vec even(_mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30));
-    first = _mm512_permutex2var_epi32(low, even, high);
-    second = _mm512_permutex2var_epi32(low, even + vec(1u), high);
+    split_pairs(low, high, first, second);
 }
 
 /// One vpternlogd: 0xca is the truth table of "mask ? if_set : if_clear" bit by bit.
