@@ -31,7 +31,8 @@ add_executable(strata_tests
   test_lattice.cpp
   test_pmj.cpp
   test_cli_draw.cpp
-  test_path_tracer.cpp)
+  test_path_tracer.cpp
+  test_statistics.cpp)
 target_compile_options(strata_tests PRIVATE -Wall -Wextra)
 target_include_directories(strata_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR} ${STRATA_GENERATED_DIR}
                            ${GMPXX_INCLUDE_DIR})

@@ -559,10 +559,10 @@ TEST(HaltonFamily, FirstPointsOfHaltonTwoThree) {
 
 TEST(HaltonFamily, RotationIsOneShiftPerPixelAndColumn) {
     for (sampler_kind kind : {sampler_kind::halton, sampler_kind::hammersley_zaremba}) {
-        film_config raw_f = film_of(kind, 16, 4, 4, 77);
+        film_config raw_f = film_of(kind, 16, 4, 4, 77), rotate_f = raw_f;
         raw_f.randomize = randomize_mode::none;
-        const engine rotated(film_of(kind, 16, 4, 4, 77), full_request()),
-            raw(raw_f, full_request());
+        rotate_f.randomize = randomize_mode::rotate;
+        const engine rotated(rotate_f, full_request()), raw(raw_f, full_request());
         std::set<uint32_t> shifts;
         for (uint32_t px = 0; px < 4; ++px) {
             const auto a = fetch_pixel(rotated, px, 2), b = fetch_pixel(raw, px, 2);

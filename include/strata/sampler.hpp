@@ -19,7 +19,7 @@ enum class sampler_kind {
     stratified,         ///< Jittered (or centred) strata; 2D strata nx x ny = N, near square.
     lhs,                ///< Latin hypercube: one sample per 1/N row in every component.
     zero_two,           ///< The LD sampler: scrambled, shuffled (0,2)-sequence and van der Corput.
-    halton,             ///< Halton sequence, one prime per column, Cranley-Patterson rotated.
+    halton,             ///< Halton sequence, one prime per column, digit-permuted per pixel.
     hammersley,         ///< Hammersley: first column s/N, then Halton columns.
     halton_zaremba,     ///< Halton with the folded radical inverse.
     hammersley_zaremba, ///< Hammersley with the folded radical inverse.
@@ -51,9 +51,10 @@ enum class randomize_mode {
     /// only.  zero-two: the per-pixel XOR scrambles without the sample shuffle, so samples keep
     /// their sequence order and dimensions stay correlated (pbrt-v2 before its shuffle).  Halton
     /// family: an independent random affine permutation e -> (a e + c) mod b of the digits at
-    /// every digit position, per pixel and column, instead of the rotation; it gives the same
-    /// variance as uniform random digit permutations (src/reference/affine_digit_scramble.hpp)
-    /// and keeps the digits of weight down to 2^-32.  Hammersley's s/N column keeps its rotation.
+    /// every digit position, per pixel and column; it gives the same variance as uniform random
+    /// digit permutations (src/reference/affine_digit_scramble.hpp) and keeps the digits of
+    /// weight down to 2^-32.  Hammersley's s/N column is rotated instead.  The halton family's
+    /// default (as pbrt-v4's); `rotate` is the rotation.
     scramble,
     /// zero-two ("fast-owen"): nested uniform scrambling of every dimension's (0,2) points per
     /// pixel by the hash-based Owen scramble (Laine and Karras 2011; pbrt-v4's FastOwenScrambler)
@@ -72,6 +73,11 @@ enum class randomize_mode {
     /// relative order decorrelates them), every prefix of 2^j image samples is a (0,j,2)-net,
     /// and one permutation per pixel is saved.
     shuffle_all,
+    /// The halton family only ("rotate"): a Cranley-Patterson rotation per pixel and column, the
+    /// family's default before issue 42.  One add per value, but each pixel's points stay the one
+    /// shared pattern, shifted: in a large base b the first spp < b points s / b lie on a line,
+    /// and errors reach 8x independent sampling's at dimension 1000 (docs/samplers.md).
+    rotate,
 };
 /// The CLI name of a randomize_mode ("default", "none", "scramble", "fast-owen", "owen", "xor").
 std::string_view randomize_name(randomize_mode mode) noexcept;

@@ -131,6 +131,17 @@ STRATA_INLINE vec small_shuffle_entry(const uint32_t* table, uint32_t n, vec off
     return lookup(table, small_shuffle_rows * n, offset + index, tag{});
 }
 
+/// balanced_shuffle's rotation of a row's entry (reference: small_shuffle_rotation): the entry
+/// plus the key's rotation, less n where that passes n (an unsigned min: t - n wraps above t
+/// when t < n).
+STRATA_INLINE vec small_shuffle_rotation(vec key, uint32_t n) {
+    return ((key & vec(0xffffffu)) * vec(n)) >> 24;
+}
+STRATA_INLINE vec rotated_entry(vec entry, vec rotation, uint32_t n) {
+    const vec t = entry + rotation;
+    return xsimd::min(t, t - vec(n));
+}
+
 STRATA_INLINE vec permute(vec index, uint32_t n, vec key) {
     if (n <= 1) return vec(0u);
     return permute(index, n, permutation_keys_of(key));

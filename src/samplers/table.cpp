@@ -102,6 +102,8 @@ std::string_view randomize_description(sampler_kind kind, randomize_mode mode) n
         return p.shift;
     case randomize_mode::shuffle_all:
         return p.shuffle_all;
+    case randomize_mode::rotate:
+        return p.rotate;
     }
     return "";
 }

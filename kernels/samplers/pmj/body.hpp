@@ -8,7 +8,8 @@
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
-/// pmj02.  Per (pixel, dimension) one hash, whose multiples seed the scrambles; per value the
+/// pmj02.  Per (pixel, dimension) one hash for the shuffle and one per component for its
+/// scramble (kernels/samplers/pmj/plan.hpp says why three); per value the
 /// nested shuffle, the point from in-register nibble tables (one lookup per nibble: one for
 /// up to 16 samples) and the fast Owen hash.  Both components of a 2D dimension share the
 /// shuffled index.
@@ -55,9 +56,8 @@ struct pmj_body : blue_noise_reader {
             k.v[flip_y] = flip_of(choice >> 22);
             return;
         }
-        k.v[seed_x] = dim_key * vec(kernels::pmj::scramble_multiplier[0]);
-        if (col.two_d)
-            k.v[seed_y] = dim_key * vec(kernels::pmj::scramble_multiplier[1]); // 1D: unused
+        k.v[seed_x] = absorb(dim_key, purpose_scramble_x);
+        if (col.two_d) k.v[seed_y] = absorb(dim_key, purpose_scramble_y); // 1D: unused
     }
     /// bn_flips[bits & 3]: the top bit for bit 0, every bit but the top one for bit 1.
     STRATA_INLINE static vec flip_of(vec bits) {

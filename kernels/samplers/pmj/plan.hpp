@@ -10,10 +10,15 @@
 namespace strata::kernels::pmj {
 
 /// A dimension's keys: its dimension key k (a full hash of pixel and dimension) seeds the
-/// nested shuffle of its samples, and k times scramble_multiplier[c] the scramble of component
-/// c: odd constants, so each seed is a bijection of k and as uniform, one multiply instead of a
-/// hash each (xxHash's PRIME32_1 and PRIME32_4).  A ray batch derives them per value.
-inline constexpr uint32_t scramble_multiplier[2] = {0x9e3779b1u, 0x27d4eb2fu};
+/// nested shuffle of its samples, and absorb(k, purpose_scramble_x / _y) the fast Owen scramble
+/// of component 0 / 1.  Three hashes, not multiples of one: the Laine-Karras hash flips the top j
+/// digits of a value by the low j bits of its seed (and of the shuffle's), and the low j bits of
+/// k times an odd constant are a function of the low j bits of k alone.  With the seeds k m0 and
+/// k m1 the top bits of x and y flipped together (x and y of sample 0 always shared their top
+/// bit at 1 spp: E[4xy] was 1.29, not 1), and at 2 spp the shuffle's flip cancelled the scramble's
+/// (sample 0 of every dimension in [0, 1/2), so draws were correlated).  Independent keys make
+/// each component of each sample uniform over seeds (tests/test_statistics.cpp).  A ray batch
+/// derives them per value.
 
 /// pmj02bn: a dimension key k picks the set and the symmetry from the top bits of
 /// k * bn_multiplier (an odd constant; the nested shuffle takes k itself): bits 27-31 the set,

@@ -25,14 +25,17 @@ struct column : column_shape {
 };
 
 /// The raw pattern, the Cranley-Patterson rotation, or the affine digit scramble.
-template <bool rotated_, bool digit_scrambled_, randomize_mode mode>
+template <bool rotated_, bool digit_scrambled_, uint32_t modes_>
 struct policy {
     static constexpr bool rotated = rotated_;
     static constexpr bool digit_scrambled = digit_scrambled_;
-    static constexpr uint32_t modes = randomize_bit(mode);
+    static constexpr uint32_t modes = modes_;
 };
-using policies = type_list<policy<true, false, randomize_mode::standard>,
-                           policy<false, false, randomize_mode::none>,
-                           policy<true, true, randomize_mode::scramble>>;
+using policies =
+    type_list<policy<true, true,
+                     randomize_bit(randomize_mode::standard) |
+                         randomize_bit(randomize_mode::scramble)>,
+              policy<false, false, randomize_bit(randomize_mode::none)>,
+              policy<true, false, randomize_bit(randomize_mode::rotate)>>;
 
 } // namespace strata::kernels::radical_inverse

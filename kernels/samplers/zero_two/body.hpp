@@ -201,6 +201,7 @@ struct zero_two_body {
         return second(plan, col, s);
     }
     STRATA_INLINE static vec path_scramble_x(vec dim_key) {
+        if constexpr (Policy::owen) return absorb(dim_key, purpose_scramble_x);
         return dim_key * vec(kernels::zero_two::path_scramble_x_multiplier);
     }
     /// A path draw's key is its dimension key (has_path_form).

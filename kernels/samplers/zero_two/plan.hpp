@@ -23,12 +23,14 @@ struct column : column_shape {
 };
 
 /// A path draw's keys, all from its dimension key k, a full hash of (pixel, dimension): the
-/// nested shuffle's seed is k, the x scramble k times an odd constant (a bijection of k, so as
-/// uniform as k, its high bits depending on every bit of k), the y scramble a hash of k.  One
-/// hash and a multiply per 1D draw instead of three hashes: in a ray batch the keys are derived
-/// per value, not once per pixel.  The shuffle and the x scramble are related, which is harmless:
-/// a pixel's values of a draw are a scrambled net under any shuffle, and across draws the keys
-/// are independent hashes.
+/// nested shuffle's seed is k, the y scramble a hash of k, and the x scramble, for the XOR
+/// modes, k times an odd constant (a bijection of k, so as uniform as k): one hash and a
+/// multiply per 1D draw instead of two hashes, since a ray batch derives keys per value.  An XOR
+/// flips the top digits by the product's high bits, which depend on every bit of k.  The Owen
+/// scrambles (fast-owen, owen) take absorb(k, purpose_scramble_x) instead: the Laine-Karras hash
+/// flips the top j digits by the low j bits of its seed, the low j bits of k m are a function of
+/// those of k, and the nested shuffle flips its top digits by the same bits, so at 2 spp the two
+/// flips cancelled and sample 0 of every draw lay in [0, 1/2) (tests/test_statistics.cpp).
 inline constexpr uint32_t path_scramble_x_multiplier = 0x85ebca77u; // xxHash's PRIME32_2
 
 /// A randomization of the (0,2) points: scrambled (an XOR or, with `owen`, the fast Owen

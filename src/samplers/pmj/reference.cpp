@@ -4,6 +4,8 @@
 #include "samplers/pmj/pmj02.hpp"
 #include "samplers/pmj/pmj02bn.hpp"
 
+#include "reference/hash.hpp"
+#include "reference/purposes.hpp"
 #include "reference/sobol.hpp"
 
 #include <algorithm>
@@ -58,7 +60,7 @@ uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32
     const uint32_t shuffled =
         col.kind == dimension_kind::image ? index : nested_shuffle(index, samples, key);
     const uint32_t point = pmj02_point(shuffled, component);
-    const uint32_t seed = key * kernels::pmj::scramble_multiplier[component];
+    const uint32_t seed = absorb(key, component == 0 ? purpose_scramble_x : purpose_scramble_y);
     return mode == randomize_mode::owen ? owen{seed}(point) : fast_owen{seed}(point);
 }
 

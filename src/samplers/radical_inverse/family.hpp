@@ -12,14 +12,21 @@ namespace strata::samplers::radical_inverse {
 
 inline constexpr uint32_t halton_modes = randomize_bit(randomize_mode::standard) |
                                          randomize_bit(randomize_mode::none) |
-                                         randomize_bit(randomize_mode::scramble);
+                                         randomize_bit(randomize_mode::scramble) |
+                                         randomize_bit(randomize_mode::rotate);
 
 /// Every row says the same of the randomize modes.
 constexpr sampler_prose prose_of(sampler_kind kind) noexcept {
     return {.kind = kind,
-            .standard = "Cranley-Patterson rotation",
+            .standard = "random affine digit permutations",
             .raw = "none: the raw pattern in every pixel",
-            .scramble = "random affine digit permutations"};
+            .scramble = "random affine digit permutations",
+            .rotate = "Cranley-Patterson rotation"};
+}
+
+/// Whether a mode permutes digits (the default and `scramble`) rather than rotating.
+constexpr bool digit_scrambled(randomize_mode mode) noexcept {
+    return mode == randomize_mode::standard || mode == randomize_mode::scramble;
 }
 
 struct family {

@@ -12,7 +12,7 @@ namespace strata::samplers::radical_inverse {
 
 void family::prepare_kernel(kernel_builder& builder, const film_basics& film, const plan& p) {
     const uint32_t spp = film.layout.spp;
-    const bool digit_scramble = film.film.randomize == randomize_mode::scramble;
+    const bool digit_scramble = digit_scrambled(film.film.randomize);
     // The kernels' digit steps need b^2 + b < 2^32.
     if (digit_scramble)
         for (const placed_column& placed : builder.columns())

@@ -64,10 +64,13 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
     const digit_fold fold = p.folded ? digit_fold::zaremba : digit_fold::none;
     const randomize_mode mode = film.film.randomize;
     const uint32_t pixel = pixel_key(film, px, py);
-    if (base != 0 && mode == randomize_mode::scramble) {
+    if (base != 0 && digit_scrambled(mode)) {
         // Random digit permutations keep the radical inverse's stratification of every b^k
         // prefix, unlike the rotation, which only shifts it; affine ones give the same variance
-        // at a SIMD lane's cost (affine_digit_scramble.hpp says why).
+        // at a SIMD lane's cost (affine_digit_scramble.hpp says why).  In a base b above spp a
+        // pixel's first digits are then a uniform random spp-subset of the b strata in each
+        // column, drawn without replacement and independently per column, whose variance is at
+        // most independent sampling's; the rotation keeps the line s / b, shifted.
         return affine_scrambled_fixed32(base, fold, digit_scramble_key(pixel, position), sample);
     }
     const uint32_t raw =

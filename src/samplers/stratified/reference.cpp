@@ -56,7 +56,7 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
     if (randomized)
         stratum = path && is_small_shuffle(set.size)
                       ? path_shuffle(set.slot, set.size, dim_key, c)
-                      : shuffle(set.slot, set.size, absorb(set.key, tag));
+                      : balanced_shuffle(set.slot, set.size, absorb(set.key, tag));
     uint32_t u = 0x80000000u; // the stratum's centre
     if (randomized && film.film.jitter)
         u = path ? absorb(dim_key * path_jitter_multiplier[col.component], set.slot)

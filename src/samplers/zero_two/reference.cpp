@@ -47,15 +47,17 @@ uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32
     const bool path = col.kind == dimension_kind::path_1d || col.kind == dimension_kind::path_2d;
     // A path draw (pbrt-v4's padding: each draw its own shuffled, scrambled (0,2) pattern) takes
     // the nested shuffle, which keeps every prefix of 2^j samples a net and needs no table, and
-    // derives its shuffle and x scramble from the one dimension key: a ray batch pays one hash
-    // per 1D draw instead of three (kernels/samplers/zero_two/plan.hpp says why).
+    // derives its shuffle and XOR x scramble from the one dimension key: a ray batch pays one
+    // hash per 1D draw instead of two; Owen scrambles take a hash of their own
+    // (kernels/samplers/zero_two/plan.hpp says why).
     const uint32_t index =
         !path ? sequence_index(dim_key, film.layout.spp, col.array_size, sample, col.element,
                                shuffled)
               : (shuffled ? nested_shuffle(sample, film.layout.spp, dim_key) : sample);
+    const bool owen_scrambled = mode == randomize_mode::fast_owen || mode == randomize_mode::owen;
     const uint32_t key =
         !scrambled ? 0u
-        : path && col.component == 0
+        : path && col.component == 0 && !owen_scrambled
             ? dim_key * kernels::zero_two::path_scramble_x_multiplier
             : absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
     // 1D dimensions and the x of 2D ones use van der Corput, y the Sobol' second dimension.
