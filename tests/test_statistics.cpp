@@ -145,9 +145,10 @@ double rmse(const std::vector<double>& estimates, double integral) {
 /// Every statistic of one batch; failures go to `failures` as readable lines.
 struct findings {
     std::vector<std::string> failures;
-    double worst_z = 0;
-    void check(double z, const std::string& what) {
-        worst_z = std::max(worst_z, z);
+    double worst_mean_z = 0, worst_cell_z = 0; ///< For the printed summary.
+    void check(double z, const std::string& what, bool mean = false) {
+        double& worst = mean ? worst_mean_z : worst_cell_z;
+        worst = std::max(worst, z);
         if (z > 6.0) failures.push_back(what + ": z = " + std::to_string(z));
     }
 };
@@ -169,7 +170,8 @@ void check_batch(const batch& b, const std::string& where, bool means, findings&
         const double bias = std::abs(mean - integrands()[k].integral);
         // A zero deviation (the same estimate in every pixel) is only unbiased if exact.
         const double z = se > 0 ? bias / se : (bias > 1e-6 ? 1e9 : 0.0);
-        out.check(z, where + " mean of " + integrands()[k].name + " " + std::to_string(mean));
+        out.check(z, where + " mean of " + integrands()[k].name + " " + std::to_string(mean),
+                  true);
     }
     // Each sample index s is uniform over pixels: its (x, y) in 4 x 4 and 16 x 16 cells, and it
     // pairs independently with the other draws (x_a with x_b, x_a with the 1D draw), as two draws
@@ -239,7 +241,8 @@ TEST(SampleStatistics, EveryRandomizationIsUnbiasedUniformAndIndependent) {
                     check_batch(draw_batch(kind, mode, spp, d), where, !fixed_image, f);
                 }
             }
-            std::printf("%-28s worst z %.2f\n", name_of(kind, mode).c_str(), f.worst_z);
+            std::printf("%-28s worst z: mean %.2f, cells %.2f\n", name_of(kind, mode).c_str(),
+                        f.worst_mean_z, f.worst_cell_z);
             failures.insert(failures.end(), f.failures.begin(), f.failures.end());
         }
     }
@@ -252,6 +255,7 @@ TEST(SampleStatistics, EveryRandomizationIsUnbiasedUniformAndIndependent) {
 /// at 1 spp roughly double it), so a ratio's noise is a few percent against the 25 % margin.
 TEST(SampleStatistics, NoDefaultIsWorseThanRandom) {
     std::vector<std::string> failures;
+    std::vector<double> worst(all_samplers().size(), 0.0);
     for (uint32_t spp : spps)
         for (uint32_t d : dimensions) {
             const auto random =
@@ -264,6 +268,8 @@ TEST(SampleStatistics, NoDefaultIsWorseThanRandom) {
                 const auto est = pixel_estimates(draw_batch(kind, randomize_mode::standard, spp, d));
                 for (size_t k = 0; k < 3; ++k) {
                     const double ratio = rmse(est[k], integrands()[k].integral) / random_rmse[k];
+                    double& w = worst[static_cast<size_t>(kind)];
+                    w = std::max(w, ratio);
                     if (ratio > 1.25)
                         failures.push_back(std::string(sampler_name(kind)) + " spp " +
                                            std::to_string(spp) + " d " + std::to_string(d) + " " +
@@ -272,6 +278,10 @@ TEST(SampleStatistics, NoDefaultIsWorseThanRandom) {
                 }
             }
         }
+    for (sampler_kind kind : all_samplers())
+        if (kind != sampler_kind::random)
+            std::printf("%-20s worst RMSE / random's %.3f\n", std::string(sampler_name(kind)).c_str(),
+                        worst[static_cast<size_t>(kind)]);
     report(failures, "ratios above 1.25");
 }
 

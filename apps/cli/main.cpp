@@ -45,7 +45,7 @@ const command_usage usages[] = {
                    hammersley-zaremba|sobol|zsobol|lattice|pmj02|pmj02bn] [--width W]
                   [--height H] [--spp N]
                   [--seed S] [--lens] [--time] [--array1d n]... [--array2d n]...
-                  [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all]
+                  [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all|rotate]
                   [--no-jitter] [--blue-noise] [--frame F]
                   [--threads T] [--tile WxH]
                   [--isa auto|scalar|...] [--scene FILE.json] --out FILE.npy|-
@@ -55,10 +55,11 @@ const command_usage usages[] = {
                   # at most 2^18 columns; T in [0, 1024]
                   # sobol, zsobol: 2m + log2(N n) <= 52, 2^m = the film's power-of-two extent
                   # pmj02bn: N n <= 4096
-                  # --randomize: scramble (zero-two, halton family), fast-owen and owen
-                  # (zero-two, sobol, zsobol, pmj02), xor (sobol, zsobol; default is
-                  # fast-owen), shuffle-all (zero-two: pbrt-v2's order, the image shuffled
-                  # too); lattice, pmj02bn: default or none
+                  # --randomize: scramble (zero-two, halton family: the halton family's
+                  # default), fast-owen and owen (zero-two, sobol, zsobol, pmj02), xor (sobol,
+                  # zsobol; default is fast-owen), shuffle-all (zero-two: pbrt-v2's order, the
+                  # image shuffled too), rotate (halton family: the Cranley-Patterson
+                  # rotation, its default before 0.2); lattice, pmj02bn: default or none
                   # --frame F in [0, 2^32 - 1]: an independent randomization per animation
                   # frame (draw, render and trace take it too); 0, the default, is the film's
                   # bits before frames existed
