@@ -99,6 +99,43 @@ TEST(Draws, PathDrawsOfTheZeroTwoFamiliesAreNetsPerPixel) {
         }
 }
 
+TEST(Draws, SobolPathDrawsArePaddedAsZeroTwosOwenDraws) {
+    // sobol pads its path draws (issue 42): the same per-pixel shuffled, Owen-scrambled (0,2)
+    // pattern per draw as zero-two's fast-owen and owen, from the same keys, so the values are
+    // equal; each is then a (0,4,2)-net per pixel at 16 spp.  Camera draws stay the global
+    // sequence, and so does every draw of the raw pattern.
+    for (randomize_mode mode : {randomize_mode::fast_owen, randomize_mode::owen}) {
+        const film_config fs = camera_film(sampler_kind::sobol, mode, 16),
+                          fz = camera_film(sampler_kind::zero_two, mode, 16);
+        const reference::film_plan sobol(fs, resolve_layout(fs, {})),
+            zero_two(fz, resolve_layout(fz, {}));
+        for (uint32_t d : {5u, 6u, 7u, 100u, max_draw_dimension - 2})
+            for (uint32_t px = 0; px < 3; ++px) {
+                std::vector<std::pair<uint32_t, uint32_t>> points;
+                for (uint32_t s = 0; s < 16; ++s) {
+                    for (uint32_t c = 0; c < 2; ++c)
+                        ASSERT_EQ(reference::draw_fixed(sobol, px, 2, s, d, 2, c),
+                                  reference::draw_fixed(zero_two, px, 2, s, d, 2, c))
+                            << randomize_name(mode) << " d " << d << " sample " << s;
+                    points.emplace_back(reference::draw_fixed(sobol, px, 2, s, d, 2, 0),
+                                        reference::draw_fixed(sobol, px, 2, s, d, 2, 1));
+                }
+                EXPECT_TRUE(is_net(points)) << randomize_name(mode) << " d " << d;
+            }
+    }
+    // The camera draws differ from zero-two's: the global sequence's image samples lie in the
+    // pixel, so the image x of all 16 samples of one pixel is not a (0,2) pattern of its own.
+    const film_config fs = camera_film(sampler_kind::sobol, randomize_mode::standard, 16),
+                      fz = camera_film(sampler_kind::zero_two, randomize_mode::fast_owen, 16);
+    const reference::film_plan sobol(fs, resolve_layout(fs, {})),
+        zero_two(fz, resolve_layout(fz, {}));
+    int equal = 0;
+    for (uint32_t s = 0; s < 16; ++s)
+        equal += reference::draw_fixed(sobol, 1, 1, s, 2, 2, 0) ==
+                 reference::draw_fixed(zero_two, 1, 1, s, 2, 2, 0);
+    EXPECT_LT(equal, 2) << "the lens draw must stay the global sequence's";
+}
+
 TEST(Draws, EveryPowerOfTwoPrefixOfAZeroTwoPathDrawIsANet) {
     // The nested shuffle permutes the residues modulo every 2^j, so a pixel's first 2^j samples
     // of a 2D path draw are a (0,j,2)-net for every j, not only all 256 of them; a 1D draw's

@@ -93,25 +93,43 @@ uint32_t pixels_for(uint32_t spp) {
     return std::clamp<uint32_t>(16384 / spp, 4096, film_side * film_side);
 }
 
-batch draw_batch(sampler_kind kind, randomize_mode mode, uint32_t spp, uint32_t d) {
-    film_config f = test::film_of(kind, spp, film_side, film_side, 1042);
-    f.randomize = mode;
-    const engine e(f, scene_request{});
+/// The batch's units are (seed, pixel) pairs: `seeds` films (seeds 1042, 1043, ...) and the
+/// first pixels / seeds pixels of each.  One seed suffices where every pixel is randomized by
+/// its own keys; sobol and zsobol scramble each dimension once per film, so their pixels share
+/// one draw of the scramble and only seeds average it.
+batch draw_batch(sampler_kind kind, randomize_mode mode, uint32_t spp, uint32_t d,
+                 uint32_t seeds = 1) {
     batch b;
     b.pixels = pixels_for(spp);
     b.spp = spp;
-    std::vector<uint32_t> pixel_of(uint64_t{b.pixels} * spp), sample_of(pixel_of.size());
-    for (uint32_t p = 0; p < b.pixels; ++p)
+    std::vector<draw_request> draws{{d, 2}, {d + 2, 2}};
+    b.has_1d = d + 5 <= max_draw_dimension;
+    if (b.has_1d) draws.push_back({d + 4, 1});
+    const uint32_t components = b.has_1d ? 5 : 4, per_seed = b.pixels / seeds;
+    const uint64_t rays = uint64_t{per_seed} * spp;
+    std::vector<uint32_t> pixel_of(rays), sample_of(rays);
+    for (uint32_t p = 0; p < per_seed; ++p)
         for (uint32_t s = 0; s < spp; ++s) {
             pixel_of[uint64_t{p} * spp + s] = p;
             sample_of[uint64_t{p} * spp + s] = s;
         }
-    std::vector<draw_request> draws{{d, 2}, {d + 2, 2}};
-    b.has_1d = d + 5 <= max_draw_dimension;
-    if (b.has_1d) draws.push_back({d + 4, 1});
-    b.values.resize(pixel_of.size() * (b.has_1d ? 5 : 4));
-    e.draw(pixel_of, sample_of, draws, b.values, 1);
+    b.values.resize(uint64_t{b.pixels} * spp * components);
+    std::vector<float> part(rays * components);
+    for (uint32_t seed = 0; seed < seeds; ++seed) {
+        film_config f = test::film_of(kind, spp, film_side, film_side, 1042 + seed);
+        f.randomize = mode;
+        const engine e(f, scene_request{});
+        e.draw(pixel_of, sample_of, draws, part, 1);
+        for (uint32_t c = 0; c < components; ++c)
+            std::copy_n(part.begin() + c * rays, rays,
+                        b.values.begin() + (uint64_t{c} * b.pixels + uint64_t{seed} * per_seed) * spp);
+    }
     return b;
+}
+
+/// Seeds for RMSE: 64 where a film shares its scramble among its pixels.
+uint32_t rmse_seeds(sampler_kind kind) {
+    return kind == sampler_kind::sobol || kind == sampler_kind::zsobol ? 64 : 1;
 }
 
 /// The dimensions the issue names: the camera's (image 0, lens 2, time 4), the first path
@@ -197,14 +215,12 @@ void check_batch(const batch& b, const std::string& where, bool means, findings&
 }
 
 /// What is still open of issue 42, by name, so that the sweep guards every other sampler:
-/// sobol's path draws are a sub-sequence of one global sequence (RMSE 1.93 x random's at 64 spp,
-/// dimension 5), zsobol's two samples at dimensions 100-101 are 1.31 x random's on the smooth
-/// integrand, and pmj02bn's 32 x 32 randomizations are not uniform per sample (z 73).
-/// STRATA_STATISTICS_OPEN=1 checks them too (and so shows these figures).
+/// pmj02bn's 32 x 32 randomizations are not uniform per sample (z 73).  STRATA_STATISTICS_OPEN=1
+/// checks it too (and so shows the figure).
 bool known_open(sampler_kind kind, bool rmse_check) {
     if (std::getenv("STRATA_STATISTICS_OPEN") != nullptr) return false;
-    if (kind == sampler_kind::pmj02bn) return true;
-    return rmse_check && (kind == sampler_kind::sobol || kind == sampler_kind::zsobol);
+    (void)rmse_check; // every default meets the RMSE bound
+    return kind == sampler_kind::pmj02bn;
 }
 
 /// The first 40 failures as test failures; all of them with STRATA_STATISTICS_ALL set
@@ -265,7 +281,8 @@ TEST(SampleStatistics, NoDefaultIsWorseThanRandom) {
                 random_rmse[k] = rmse(random[k], integrands()[k].integral);
             for (sampler_kind kind : all_samplers()) {
                 if (kind == sampler_kind::random || known_open(kind, true)) continue;
-                const auto est = pixel_estimates(draw_batch(kind, randomize_mode::standard, spp, d));
+                const auto est = pixel_estimates(
+                    draw_batch(kind, randomize_mode::standard, spp, d, rmse_seeds(kind)));
                 for (size_t k = 0; k < 3; ++k) {
                     const double ratio = rmse(est[k], integrands()[k].integral) / random_rmse[k];
                     double& w = worst[static_cast<size_t>(kind)];

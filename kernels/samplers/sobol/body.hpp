@@ -22,8 +22,11 @@ struct sobol_body : blue_noise_reader {
     static constexpr bool tables = Policy::blue_noise_tables;
     static constexpr bool reads_pixel_table = tables; ///< The blue-noise table (blue_noise_reader).
     using pixel_keys = key_slots<tables ? 2 : 1>;
-    static constexpr bool reads_pixel_key = false; ///< Placed by coordinates only.
     static constexpr sobol_randomizer R = Policy::randomizer;
+    /// Path draws of a scrambled film without tables are padded (reference: value): each draw's
+    /// keys descend from the pixel key.  The film's own columns are placed by coordinates only.
+    static constexpr bool padded_paths = !tables && R != sobol_randomizer::none;
+    static constexpr bool reads_pixel_key = padded_paths;
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
         if constexpr (tables) {
@@ -48,6 +51,52 @@ struct sobol_body : blue_noise_reader {
         const vec sample =
             linear_lookup(col.sample.tables, col.sample.nibbles, sobol_sample_of(col, s));
         return sobol_randomize<R>(k[pixel_part] ^ sample, col);
+    }
+    /// The ray walk's path form.  Padded draws: the draw's dimension key, the pixel's samples
+    /// nested-shuffled by it, kept bit-reversed (the shuffled index's van der Corput point), the
+    /// second component the subset-XOR transform of that point, each scrambled by its own hash
+    /// of the key.  Otherwise (the raw sequence, blue-noise tables) a path draw is the global or
+    /// per-pixel sequence as for film columns: the column's keys, then value().
+    STRATA_INLINE auto path_key(const film& plan, const column& col, const ray_lanes& pixel) const {
+        if constexpr (padded_paths) {
+            return absorb(pixel.key, col.dimension_id);
+        } else {
+            pixel_keys k;
+            keys(plan, col, pixel, k);
+            return k;
+        }
+    }
+    STRATA_INLINE static vec padded_scramble(vec point, vec seed) {
+        if constexpr (R == sobol_randomizer::fast_owen) return fast_owen(point, seed);
+        return point ^ seed;
+    }
+    STRATA_INLINE static vec padded_first(const film& plan, vec s, vec dim_key) {
+        return nested_shuffle_reversed(s, plan.spp, dim_key);
+    }
+    template <class Key>
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes&, vec s,
+                                 const Key& key) const {
+        if constexpr (padded_paths) {
+            const vec first = padded_first(plan, s, key);
+            if (col.two_d && col.component == 1)
+                return padded_scramble(sobol2_of_reversed(first), absorb(key, purpose_scramble_y));
+            return padded_scramble(first, absorb(key, purpose_scramble_x));
+        } else {
+            return value(plan, col, key, s);
+        }
+    }
+    template <class Key>
+    STRATA_INLINE void path_pair(const film& plan, const column& cx, const column& cy,
+                                 const ray_lanes& pixel, vec s, const Key& key, vec& x,
+                                 vec& y) const {
+        if constexpr (padded_paths) {
+            const vec first = padded_first(plan, s, key);
+            y = padded_scramble(sobol2_of_reversed(first), absorb(key, purpose_scramble_y));
+            x = padded_scramble(first, absorb(key, purpose_scramble_x));
+        } else {
+            x = value(plan, cx, key, s);
+            y = value(plan, cy, path_key(plan, cy, pixel), s);
+        }
     }
 };
 
