@@ -131,15 +131,15 @@ STRATA_INLINE vec small_shuffle_entry(const uint32_t* table, uint32_t n, vec off
     return lookup(table, small_shuffle_rows * n, offset + index, tag{});
 }
 
-/// balanced_shuffle's rotation of a row's entry (reference: small_shuffle_rotation): the entry
-/// plus the key's rotation, less n where that passes n (an unsigned min: t - n wraps above t
-/// when t < n).
-STRATA_INLINE vec small_shuffle_rotation(vec key, uint32_t n) {
-    return ((key & vec(0xffffffu)) * vec(n)) >> 24;
+/// balanced_shuffle (reference: small_shuffle.hpp) in a table of doubled rows, 2n entries a row
+/// (each row twice): the offset of the row a key picks plus its rotation, so that slot s of the
+/// rotated row is entry offset + s, s < n.
+STRATA_INLINE vec doubled_small_shuffle_offset(vec key, uint32_t n) {
+    return (key >> 24) * vec(2 * n) + (((key & vec(0xffffffu)) * vec(n)) >> 24);
 }
-STRATA_INLINE vec rotated_entry(vec entry, vec rotation, uint32_t n) {
-    const vec t = entry + rotation;
-    return xsimd::min(t, t - vec(n));
+STRATA_INLINE vec doubled_small_shuffle_entry(const uint32_t* table, uint32_t n, vec offset,
+                                              vec index) {
+    return lookup(table, small_shuffle_rows * 2 * n, offset + index, tag{});
 }
 
 STRATA_INLINE vec permute(vec index, uint32_t n, vec key) {

@@ -81,27 +81,29 @@ constexpr uint32_t path_shuffle(uint32_t index, uint32_t n, uint32_t key, uint32
     return p[(p[(index + a) % n] + b) % n];
 }
 
-/// The cyclic rotation a key adds to its row's strata in balanced_shuffle: its low 24 bits (the
-/// row takes the top 8) times n, shifted back.  Each rotation has probability within 2^-24 of 1/n.
+/// The cyclic rotation a key applies to its row's slots in balanced_shuffle: its low 24 bits
+/// (the row takes the top 8) times n, shifted back.  Each rotation has probability within 2^-24
+/// of 1/n.
 constexpr uint32_t small_shuffle_rotation(uint32_t key, uint32_t n) noexcept {
     return ((key & 0xffffffu) * n) >> 24;
 }
 
 /// shuffle() for samples that nothing scrambles afterwards (stratified and lhs strata):
-/// (row[index] + r) mod n, r = small_shuffle_rotation(key, n).  A table row alone is not
-/// uniform per slot: 256 rows drawn from n! put a slot in a given stratum Binomial(256, 1/n)
-/// times, 16 +- 3.9 for n = 16, so pairings of strata across dimensions were 0.95-1.11 of uniform.
-/// Composed with a uniform rotation every slot's stratum has probability within 2^-24 of 1/n for
-/// every row, so a pixel's estimator (1/N) sum f(x_s) has the integral as its mean (to 2^-24 of
-/// sup |f|), and two dimensions with independent keys pair their strata uniformly in expectation
-/// (tests/test_statistics.cpp).  The family is still 256 n permutations, not n!; no estimator
-/// that sums over samples can tell, since its mean depends on each slot's marginal alone.
+/// row[(index + r) mod n], r = small_shuffle_rotation(key, n).  A table row alone is not uniform
+/// per slot: 256 rows drawn from n! put a slot in a given stratum Binomial(256, 1/n) times,
+/// 16 +- 3.9 for n = 16, so pairings of strata across dimensions were 0.95-1.11 of uniform.
+/// Under a uniform rotation of its slots every row sends each slot to each of its strata with
+/// probability within 2^-24 of 1/n, so a pixel's estimator (1/N) sum f(x_s) has the integral as
+/// its mean (to 2^-24 of sup |f|), and two dimensions with independent keys pair their strata
+/// uniformly in expectation (tests/test_statistics.cpp).  The family is still 256 n
+/// permutations, not n!; no estimator that sums over samples can tell, since its mean depends
+/// on each slot's marginal alone.  The kernels read rows stored twice in a row, so a rotated
+/// row is one unaligned load (kernel_builder::doubled_small_shuffle_slots).
 /// @pre index < n.
 constexpr uint32_t balanced_shuffle(uint32_t index, uint32_t n, uint32_t key) noexcept {
     if (!is_small_shuffle(n)) return permute(index, n, key);
-    const uint32_t t = small_shuffles.slot[n][small_shuffle_row(key)][index] +
-                       small_shuffle_rotation(key, n);
-    return t >= n ? t - n : t;
+    const uint32_t slot = index + small_shuffle_rotation(key, n);
+    return small_shuffles.slot[n][small_shuffle_row(key)][slot >= n ? slot - n : slot];
 }
 
 /// Element `index` of the shuffle of n elements chosen by `key`: a table row for small n, the

@@ -47,6 +47,13 @@ const uint32_t* kernel_builder::small_shuffle_slots(uint32_t n) {
     return small_shuffle_table(n, builder_keys | n, [](uint32_t slot) { return slot; });
 }
 
+const uint32_t* kernel_builder::doubled_small_shuffle_slots(uint32_t n) {
+    return shared_table(builder_keys | uint64_t{1} << 32 | n,
+                        uint64_t{reference::small_shuffle_rows} * 2 * n, [&](uint64_t i) {
+                            return reference::small_shuffles.slot[n][i / (2 * n)][i % n];
+                        });
+}
+
 kernels::column_shape kernel_builder::shape_of(uint32_t index) const {
     const auto& [col, position] = columns_[index];
     const bool path = col.kind == dimension_kind::path_1d || col.kind == dimension_kind::path_2d;

@@ -62,6 +62,9 @@ class kernel_builder {
     template <class Content>
     const uint32_t* small_shuffle_table(uint32_t n, uint64_t key, Content content);
     const uint32_t* small_shuffle_slots(uint32_t n);
+    /// The same rows each stored twice in a row (2n slots), for shuffles whose key rotates its
+    /// row's slots (reference::balanced_shuffle): a rotated row is then a run of n entries.
+    const uint32_t* doubled_small_shuffle_slots(uint32_t n);
 
     /// The columns the kernel data is built for, in output order.
     const std::vector<placed_column>& columns() const noexcept { return columns_; }

@@ -31,15 +31,9 @@ template <class Policy>
 struct strata_body {
     using film = kernels::stratified::film;
     using column = kernels::stratified::column;
-    /// Camera dimensions: the stratum permutation's five keys (or a table row's offset and its
-    /// rotation) and the jitter's base; arrays: the per-sample set's base.
-    enum slot : int {
-        permutation_keys = 0,
-        row_rotation = 1, ///< With a table row (which needs one permutation key slot only).
-        jitter_key = 5,
-        array_set_key = 6,
-        slot_count = 7
-    };
+    /// Camera dimensions: the stratum permutation's five keys (or a rotated table row's offset)
+    /// and the jitter's base; arrays: the per-sample set's base.
+    enum slot : int { permutation_keys = 0, jitter_key = 5, array_set_key = 6, slot_count = 7 };
     using pixel_keys = key_slots<slot_count>;
     static constexpr bool latin = Policy::latin;
     static uint32_t permutation_tag(const column& col) {
@@ -53,10 +47,9 @@ struct strata_body {
             return;
         }
         const vec shuffle_key = absorb(dim_key, permutation_tag(col));
-        if (col.sample_slots != nullptr) { // a table row: its offset and rotation
-            k.v[permutation_keys] = small_shuffle_offset(shuffle_key, col.set_size);
-            k.v[row_rotation] = small_shuffle_rotation(shuffle_key, col.set_size);
-        } else
+        if (col.sample_slots != nullptr) // a rotated table row: its offset
+            k.v[permutation_keys] = doubled_small_shuffle_offset(shuffle_key, col.set_size);
+        else
             set_permutation_keys(k, permutation_keys, shuffle_key);
         k.v[jitter_key] = absorb(dim_key, purpose_jitter + col.component);
     }
@@ -83,18 +76,15 @@ struct strata_body {
             if (!Policy::randomized) return st;
             const vec key = absorb(st.set_key, permutation_tag(col));
             st.stratum = col.element_slots != nullptr
-                             ? rotated_entry(small_shuffle_entry(col.element_slots, col.set_size,
-                                                                 small_shuffle_offset(key, col.set_size),
-                                                                 st.slot),
-                                             small_shuffle_rotation(key, col.set_size), col.set_size)
+                             ? doubled_small_shuffle_entry(
+                                   col.element_slots, col.set_size,
+                                   doubled_small_shuffle_offset(key, col.set_size), st.slot)
                              : permute(st.slot, col.set_size, key);
         } else if (Policy::randomized) {
-            st.stratum =
-                col.sample_slots != nullptr
-                    ? rotated_entry(small_shuffle_entry(col.sample_slots, col.set_size,
-                                                        k[permutation_keys], s),
-                                    k[row_rotation], col.set_size)
-                    : permute(s, col.set_size, keys_at(k, permutation_keys));
+            st.stratum = col.sample_slots != nullptr
+                             ? doubled_small_shuffle_entry(col.sample_slots, col.set_size,
+                                                           k[permutation_keys], s)
+                             : permute(s, col.set_size, keys_at(k, permutation_keys));
         }
         return st;
     }
@@ -104,9 +94,7 @@ struct strata_body {
         if (col.is_array || !Policy::randomized || col.sample_slots == nullptr)
             return stratum_of(plan, col, k, vec(s));
         const vec slot(s);
-        return {rotated_entry(vec::load_unaligned(col.sample_slots + k.scalar(permutation_keys) +
-                                                  s.first),
-                              k[row_rotation], col.set_size),
+        return {vec::load_unaligned(col.sample_slots + k.scalar(permutation_keys) + s.first),
                 vec(0u), slot};
     }
     template <class K>

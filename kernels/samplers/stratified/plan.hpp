@@ -20,8 +20,10 @@ struct column : column_shape {
     const uint32_t* low{};         ///< Stratum lower bounds, `strata` entries.
     const uint32_t* span{};        ///< Stratum spans, `strata` entries.
     const uint32_t* index_along{}; ///< stratified 2D: t % nx (x) or t / nx (y), set_size entries.
-    /// Small shuffles (src/reference/small_shuffle.hpp) of a camera column's spp strata or of an
-    /// array's n strata, 256 rows each; nullptr when the set is larger (the hash permutation).
+    /// Small shuffles (src/reference/small_shuffle.hpp: balanced_shuffle) of a camera column's
+    /// spp strata or of an array's n strata, 256 rows each stored twice (2n entries, so that a
+    /// rotated row is a run); nullptr when the set is larger (the hash permutation).  Path draws
+    /// read row 0's first n entries.
     const uint32_t* sample_slots{};
     const uint32_t* element_slots{}; ///< See sample_slots.
 };

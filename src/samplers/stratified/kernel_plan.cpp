@@ -63,7 +63,7 @@ void family::prepare_kernel(kernel_builder& builder, const film_basics& film, co
         // each sample.
         if (film.film.randomize != randomize_mode::none && reference::is_small_shuffle(k.set_size))
             (k.is_array ? k.element_slots : k.sample_slots) =
-                builder.small_shuffle_slots(k.set_size);
+                builder.doubled_small_shuffle_slots(k.set_size);
         columns.push_back(k);
     }
     builder.publish(kernels::stratified::film{builder.film_shape(), film.film.jitter ? 1u : 0u},
