@@ -20,6 +20,7 @@ using namespace strata;
 using reference::affine_digit_map_of;
 using reference::affine_scramble_digits;
 using reference::affine_scrambled_fixed32;
+using reference::offset_digits_scrambled_fixed32;
 
 /// floor(2^32 * sum_{k < m} pi_k(e_k) b^-(k+1)) in exact rationals.
 uint64_t exact_floor(uint32_t base, digit_fold fold, uint32_t key, uint64_t index, uint32_t m) {
@@ -159,6 +160,79 @@ TEST(AffineScramble, VarianceEqualsTheUniformPermutationScrambles) {
             EXPECT_NEAR(var_a / var_p, 1.0, 0.15)
                 << "base " << base << (which == 0 ? " smooth" : " step") << ": " << var_a << " vs "
                 << var_p;
+        }
+}
+
+/// The offset-digit scramble's definition in exact rationals, over m >= the index's digits:
+/// floor(2^32 (sum_{k<m} pi_k(e_k) b^-(k+1) + W - trunc_m(W))), W = w / 2^32, c_k digit k + 1
+/// of W, a_k as the hashed scramble's.
+uint64_t exact_offset_digits(uint32_t base, uint32_t key, uint64_t index, uint32_t m) {
+    const uint32_t w = reference::absorb(key, reference::purpose_digit_offsets);
+    const mpq_class word(mpz_class(static_cast<unsigned long>(w)), mpz_class(1) << 32);
+    mpq_class x = word, scaled = word;
+    mpz_class weight = 1;
+    for (uint32_t k = 0; k < m; ++k) {
+        const uint64_t e = index % base;
+        index /= base;
+        scaled *= base;
+        const mpz_class c = scaled.get_num() / scaled.get_den(); // digit k of W
+        scaled -= c;
+        weight *= base;
+        const uint64_t a = affine_digit_map_of(key, k, base).multiplier;
+        const uint64_t image = (a * e + c.get_ui()) % base;
+        x += mpq_class(mpz_class(static_cast<unsigned long>(image)) - c, weight);
+    }
+    x *= mpz_class(1) << 32;
+    const mpz_class floor = x.get_num() / x.get_den();
+    return floor.get_ui();
+}
+
+TEST(OffsetDigitScramble, EqualsTheExactFloorOfItsDigitsForEveryDigitCount) {
+    // The value is the floor of the permuted digits plus the word's remaining digits, and the
+    // same however many digits past the index's own are counted (a zero digit maps to the word's
+    // digit), which is what lets the kernels stop at the film's sample digits.
+    for (uint32_t base : {2u, 3u, 5u, 13u, 251u, 1021u, 65521u})
+        for (uint32_t key : {0u, 1u, 0x9e3779b9u, 0xffffffffu})
+            for (uint64_t index : {uint64_t{0}, uint64_t{1}, uint64_t{base - 1}, uint64_t{base},
+                                   uint64_t{base} * base + 7, uint64_t{123456789}}) {
+                uint32_t digits = 0;
+                for (uint64_t i = index; i != 0; i /= base)
+                    ++digits;
+                const uint32_t v = offset_digits_scrambled_fixed32(base, key, index);
+                for (uint32_t m = digits; m <= digits + 3; ++m)
+                    ASSERT_EQ(v, exact_offset_digits(base, key, index, m))
+                        << "base " << base << " key " << key << " index " << index << " m " << m;
+            }
+}
+
+TEST(OffsetDigitScramble, VarianceEqualsTheHashedOffsets) {
+    // Offsets from one word's digits are uniform and independent across digit positions as
+    // hashed ones are (to b / 2^32), so the variance over keys matches the hashed scramble's.
+    // Tolerance: each variance over 4000 keys has a relative standard error near sqrt(2 / 4000),
+    // 2.2 %; their ratio about 3.2 %, so 15 % is more than 4 standard errors.
+    constexpr uint32_t keys = 4000, points = 27;
+    for (uint32_t base : {3u, 5u, 7u})
+        for (int which = 0; which < 2; ++which) {
+            auto f = [&](double x) { return which == 0 ? std::sin(6.283185307179586 * x) + x * x
+                                                       : (x < 0.3 ? 1.0 : 0.0); };
+            double sum_o = 0, sq_o = 0, sum_h = 0, sq_h = 0;
+            for (uint32_t seed = 0; seed < keys; ++seed) {
+                const uint32_t key = reference::absorb(0x4321u + base, seed);
+                double est_o = 0, est_h = 0;
+                for (uint32_t i = 0; i < points; ++i) {
+                    est_o += f(offset_digits_scrambled_fixed32(base, key, i) * 0x1p-32);
+                    est_h += f(affine_scrambled_fixed32(base, digit_fold::none, key, i) * 0x1p-32);
+                }
+                est_o /= points;
+                est_h /= points;
+                sum_o += est_o;
+                sq_o += est_o * est_o;
+                sum_h += est_h;
+                sq_h += est_h * est_h;
+            }
+            const double var_o = sq_o / keys - (sum_o / keys) * (sum_o / keys);
+            const double var_h = sq_h / keys - (sum_h / keys) * (sum_h / keys);
+            EXPECT_NEAR(var_o / var_h, 1.0, 0.15) << "base " << base << " integrand " << which;
         }
 }
 

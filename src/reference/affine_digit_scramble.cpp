@@ -21,4 +21,20 @@ uint32_t affine_scrambled_fixed32(uint32_t base, digit_fold fold, uint32_t key,
     return static_cast<uint32_t>((static_cast<unsigned __int128>(n) << 32) / power);
 }
 
+uint32_t offset_digits_scrambled_fixed32(uint32_t base, uint32_t key, uint64_t index) noexcept {
+    uint32_t w = absorb(key, purpose_digit_offsets);
+    unsigned __int128 p = 0, power = 1;
+    for (uint32_t k = 0; index != 0; ++k) {
+        const uint64_t e = index % base;
+        index /= base;
+        const uint64_t wide = uint64_t{w} * base; // digit k of w / 2^32, and the rest
+        const uint64_t c = wide >> 32;
+        w = static_cast<uint32_t>(wide);
+        const uint64_t a = 1 + reduce(absorb(key, 2 * k + 1), base - 1);
+        p = p * base + (a * e + c) % base;
+        power *= base;
+    }
+    return static_cast<uint32_t>(((p << 32) + w) / power);
+}
+
 } // namespace strata::reference

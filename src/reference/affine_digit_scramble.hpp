@@ -63,4 +63,20 @@ constexpr uint32_t digit_scramble_key(uint32_t pixel_key, uint32_t column_index)
 uint32_t affine_scrambled_fixed32(uint32_t base, digit_fold fold, uint32_t key,
                                   uint64_t index) noexcept;
 
+/// The halton family's default scramble: the same affine maps' multipliers, with the offsets c_k
+/// taken as the base-b digits of one uniform 32-bit word w = absorb(key, purpose_digit_offsets)
+/// (c_k = digit k + 1 after the point of w / 2^32, within b / 2^32 of uniform) instead of one
+/// hash each.  Every digit position's map is still an independent uniform affine map, so the
+/// pair law and the variance are those of uniform random digit permutations (see the top of
+/// this file), but a digit whose index digit is 0 maps to c_k, the digit of w itself: past the
+/// sample's n digits the scrambled fraction is w's own, and the value is exact in one formula,
+///   floor((P 2^32 + R) / b^n),  P = sum_{k<n} pi_k(e_k) b^(n-1-k),  R = w b^n mod 2^32,
+/// which is the floor of sum_{k<n} pi_k(e_k) b^-(k+1) + (w / 2^32 - its first n digits).  It is
+/// the same for every n at least the index's digit count (a zero digit maps to w's digit), so it
+/// depends on the index alone: n + 1 digit steps per value instead of D(b) hashes, which in a
+/// ray batch (no pixel to fold them for) is the difference between 0.2 and several G values/s.
+/// A uniform affine map absorbs Zaremba's fold (a shift of each digit), so the folded forms take
+/// this same value.  Below 2^32, never 1.0.  @pre base >= 2 prime, b^n < 2^64 for the index's n.
+uint32_t offset_digits_scrambled_fixed32(uint32_t base, uint32_t key, uint64_t index) noexcept;
+
 } // namespace strata::reference

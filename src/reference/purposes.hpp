@@ -22,6 +22,7 @@ enum purpose : uint32_t {
     purpose_small_shuffles = 0x100f, ///< the table of small shuffles (small_shuffle.hpp)
     purpose_frame = 0x1010,          ///< a film's key in frames past 0 (hash.hpp: film_key)
     purpose_blue_noise = 0x1011,     ///< where a dimension reads its blue-noise table
+    purpose_digit_offsets = 0x1012,  ///< halton family: the default scramble's digit offsets
 };
 
 /// Constants of the hash permutation's round keys and multiplier (see hash.hpp: permute).

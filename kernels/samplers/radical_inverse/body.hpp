@@ -24,20 +24,41 @@ STRATA_INLINE vec apply_digit_map(vec packed, vec e, const radix_lanes& r) {
 }
 
 /// The radical-inverse family.  Rotated: the film's pattern plus one rotation per (pixel,
-/// column).  Digit-scrambled (randomize scramble), the affine digit scramble
-/// (reference::affine_scrambled_fixed32): the digits past the sample's, where the index digit is
-/// 0, are the same for all of a pixel's samples, so keys() folds them into one exact partial
-/// floor and value() finishes the sample's few digits.  Hammersley's i / N column is rotated.
+/// column).  Digit-scrambled, the affine digit scramble: the digits past the sample's, where the
+/// index digit is 0, are the same for all of a pixel's samples, so keys() folds them into one
+/// exact partial floor and value() finishes the sample's few digits.  With offset digits (the
+/// default, reference::offset_digits_scrambled_fixed32) that floor is the offset word's
+/// remainder after the sample's digits, a multiply per digit; with hashed offsets (scramble,
+/// reference::affine_scrambled_fixed32) it takes a hash per digit of D(b).  Hammersley's i / N
+/// column is rotated.
 template <class Policy>
 struct radical_inverse_body {
     using film = kernels::radical_inverse::film;
     using column = kernels::radical_inverse::column;
     /// The rotation, or the partial floor of the digits the samples share; the column's digit
     /// key; the maps of the first sample digits (the rest are derived per sample).
-    enum slot : int { base_value = 0, digit_key = 1, first_maps = 2, slot_count = 7 };
+    /// offset_word: the offset digits' word (offset digits only).
+    enum slot : int { base_value = 0, digit_key = 1, first_maps = 2, offset_word = 7, slot_count = 8 };
     using pixel_keys = key_slots<slot_count>;
     static constexpr bool scrambled = Policy::digit_scrambled;
-    static constexpr int stored_maps = slot_count - first_maps;
+    static constexpr bool offset_digits = Policy::offset_digits;
+    static constexpr int stored_maps = offset_word - first_maps;
+
+    /// The multiplier of digit position d's map (reference: affine_digit_map_of).
+    STRATA_INLINE static vec digit_multiplier(vec key, uint32_t d, const column& col) {
+        return vec(1u) + mulhi32(absorb(key, 2 * d + 1), vec(col.radix.base - 1), tag{});
+    }
+    /// Offset digits: the packed maps of the sample's digits (stored_maps at most into k, from
+    /// the word's digits) and the word's remainder after them, R = w b^n mod 2^32.
+    STRATA_INLINE static vec offset_maps(vec key, vec w, const column& col, vec* maps,
+                                         uint32_t count) {
+        for (uint32_t d = 0; d < count; ++d) {
+            const vec c = mulhi32(w, vec(col.radix.base), tag{});
+            w *= vec(col.radix.base);
+            maps[d] = digit_multiplier(key, d, col) | (c << 16);
+        }
+        return w;
+    }
 
     STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {
@@ -48,6 +69,24 @@ struct radical_inverse_body {
             return;
         }
         const vec key = absorb(absorb(pixel.key, purpose_digits), col.column_index);
+        if constexpr (offset_digits) {
+            const vec w = absorb(key, purpose_digit_offsets);
+            k.v[digit_key] = key;
+            k.v[offset_word] = w;
+            if (col.radix.base == 2) { // maps e -> e xor c: the value is the reversed index ^ w
+                k.v[base_value] = w;
+                return;
+            }
+            const uint32_t count = col.sample_digits < stored_maps ? col.sample_digits : stored_maps;
+            vec maps[stored_maps];
+            vec rest = offset_maps(key, w, col, maps, count);
+            for (uint32_t d = 0; d < count; ++d)
+                k.v[first_maps + d] = maps[d];
+            for (uint32_t d = count; d < col.sample_digits; ++d)
+                rest *= vec(col.radix.base);
+            k.v[base_value] = rest;
+            return;
+        }
         const radix_lanes radix(col.radix);
         vec f(0u);
         for (uint32_t d = col.scramble_digits; d-- > col.sample_digits;) {
@@ -76,6 +115,23 @@ struct radical_inverse_body {
             s = q;
         }
         vec f = k[base_value];
+        if constexpr (offset_digits) {
+            // Maps past the stored ones (spp > b^5) from the word's digits again.
+            vec more[32];
+            if (col.sample_digits > stored_maps) {
+                vec w = k[offset_word];
+                for (uint32_t d = 0; d < col.sample_digits; ++d) {
+                    const vec c = mulhi32(w, vec(col.radix.base), tag{});
+                    w *= vec(col.radix.base);
+                    more[d] = digit_multiplier(k[digit_key], d, col) | (c << 16);
+                }
+            }
+            for (uint32_t d = col.sample_digits; d-- > 0;) {
+                const vec map = d < stored_maps ? k[first_maps + static_cast<int>(d)] : more[d];
+                f = digit_step(apply_digit_map(map, digit[d], radix), f, radix);
+            }
+            return f;
+        }
         for (uint32_t d = col.sample_digits; d-- > 0;) {
             vec e = digit[d];
             if (col.folded) {

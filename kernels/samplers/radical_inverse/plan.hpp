@@ -24,18 +24,19 @@ struct column : column_shape {
     uint32_t folded{};
 };
 
-/// The raw pattern, the Cranley-Patterson rotation, or the affine digit scramble.
-template <bool rotated_, bool digit_scrambled_, uint32_t modes_>
+/// The raw pattern, the Cranley-Patterson rotation, or the affine digit scramble, whose offsets
+/// are one word's digits (offset_digits: the default, reference::offset_digits_scrambled_fixed32)
+/// or one hash each (scramble, reference::affine_scrambled_fixed32).
+template <bool rotated_, bool digit_scrambled_, bool offset_digits_, randomize_mode mode>
 struct policy {
     static constexpr bool rotated = rotated_;
     static constexpr bool digit_scrambled = digit_scrambled_;
-    static constexpr uint32_t modes = modes_;
+    static constexpr bool offset_digits = offset_digits_;
+    static constexpr uint32_t modes = randomize_bit(mode);
 };
-using policies =
-    type_list<policy<true, true,
-                     randomize_bit(randomize_mode::standard) |
-                         randomize_bit(randomize_mode::scramble)>,
-              policy<false, false, randomize_bit(randomize_mode::none)>,
-              policy<true, false, randomize_bit(randomize_mode::rotate)>>;
+using policies = type_list<policy<true, true, true, randomize_mode::standard>,
+                           policy<false, false, false, randomize_mode::none>,
+                           policy<true, true, false, randomize_mode::scramble>,
+                           policy<true, false, false, randomize_mode::rotate>>;
 
 } // namespace strata::kernels::radical_inverse

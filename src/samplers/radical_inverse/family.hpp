@@ -18,7 +18,7 @@ inline constexpr uint32_t halton_modes = randomize_bit(randomize_mode::standard)
 /// Every row says the same of the randomize modes.
 constexpr sampler_prose prose_of(sampler_kind kind) noexcept {
     return {.kind = kind,
-            .standard = "random affine digit permutations",
+            .standard = "random affine digit permutations, offsets one word's digits",
             .raw = "none: the raw pattern in every pixel",
             .scramble = "random affine digit permutations",
             .rotate = "Cranley-Patterson rotation"};

@@ -64,6 +64,8 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
     const digit_fold fold = p.folded ? digit_fold::zaremba : digit_fold::none;
     const randomize_mode mode = film.film.randomize;
     const uint32_t pixel = pixel_key(film, px, py);
+    if (base != 0 && mode == randomize_mode::standard)
+        return offset_digits_scrambled_fixed32(base, digit_scramble_key(pixel, position), sample);
     if (base != 0 && digit_scrambled(mode)) {
         // Random digit permutations keep the radical inverse's stratification of every b^k
         // prefix, unlike the rotation, which only shifts it; affine ones give the same variance
