@@ -14,6 +14,7 @@ target_link_libraries(strata_app_common PUBLIC strata TBB::tbb nlohmann_json::nl
 
 # Sample-quality measurements (discrepancy, test integrands, the `strata quality` report).
 add_library(strata_quality STATIC quality/discrepancy.cpp quality/integrands.cpp
+            quality/path_dimensions.cpp
             quality/report.cpp quality/spectrum.cpp)
 target_compile_options(strata_quality PRIVATE -Wall -Wextra)
 target_include_directories(strata_quality PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -391,6 +391,8 @@ quality_report run_quality(const quality_options& options) {
             report.blue_noise[c].push_back(blue_noise_ratio(f));
         }
     });
+    if (!options.path_dimensions.spps.empty())
+        report.path_dimension_cells = measure_path_dimensions(options.path_dimensions);
     for (const char* label : {"random/default", "zero-two/default", "zsobol/default"})
         for (const sampler_config& c : report.configs)
             if (c.label == label) {
@@ -505,6 +507,57 @@ std::string render_markdown(const quality_report& r) {
             md << "\n";
         }
     }
+    if (!r.path_dimension_cells.empty()) {
+        const path_dimension_options& p = r.options.path_dimensions;
+        md << "\n### Path dimensions: where each sampler is good\n\nEvery sampler's default on "
+              "the 2D draw at dimension d (`engine::draw`), over "
+           << p.seeds << " films of " << p.pixels_per_seed
+           << " pixels each. Each cell is the largest, over the 2D integrands, of the pixel "
+              "estimate's RMSE divided by `random`'s in the same run: 1 is as good as independent "
+              "samples, below 1 better. `tests/test_statistics.cpp` holds every default at or "
+              "below 1.25.\n";
+        auto find = [&](sampler_kind kind, uint32_t d, uint32_t spp) -> const path_dimension_cell& {
+            for (const path_dimension_cell& c : r.path_dimension_cells)
+                if (c.sampler == kind && c.dimension == d && c.spp == spp) return c;
+            return r.path_dimension_cells.front();
+        };
+        md << "\n| sampler | spp |";
+        for (uint32_t d : p.dimensions)
+            md << " d " << d << " |";
+        md << "\n|---|---:|";
+        for (size_t i = 0; i < p.dimensions.size(); ++i)
+            md << "---:|";
+        md << "\n";
+        for (sampler_kind kind : all_samplers()) {
+            if (kind == sampler_kind::random) continue;
+            for (uint32_t spp : p.spps) {
+                md << "| " << sampler_name(kind) << " | " << spp << " |";
+                for (uint32_t d : p.dimensions)
+                    md << " " << fixed2(find(kind, d, spp).rmse_ratio) << " |";
+                md << "\n";
+            }
+        }
+        md << "\nBias: the largest, over the same spp and integrands, of |mean - integral| in "
+              "standard errors of the mean over the units (an unbiased sampler stays near 1-3; "
+              "the units of sobol and zsobol share a scramble per film, so theirs are rougher).\n"
+              "\n| sampler |";
+        for (uint32_t d : p.dimensions)
+            md << " d " << d << " |";
+        md << "\n|---|";
+        for (size_t i = 0; i < p.dimensions.size(); ++i)
+            md << "---:|";
+        md << "\n";
+        for (sampler_kind kind : all_samplers()) {
+            md << "| " << sampler_name(kind) << " |";
+            for (uint32_t d : p.dimensions) {
+                double worst = 0;
+                for (uint32_t spp : p.spps)
+                    worst = std::max(worst, find(kind, d, spp).bias_z);
+                md << " " << fixed2(worst) << " |";
+            }
+            md << "\n";
+        }
+    }
     md << "\n### Cost\n\nns per value generated (single thread, " << r.isa
        << ", float output), pinhole (image only) and camera (image, lens, time) layouts.\n\n";
     metric_table(md, r,
@@ -601,6 +654,13 @@ std::string render_csv(const quality_report& r) {
         for (size_t s = 0; s < r.blue_noise[c].size(); ++s)
             row(r.configs[c], std::to_string(r.options.spectrum_spps[s]), "blue_noise_ratio",
                 r.blue_noise[c][s]);
+    for (const path_dimension_cell& cell : r.path_dimension_cells) {
+        const sampler_config defaults{cell.sampler, randomize_mode::standard, true,
+                                      std::string(sampler_name(cell.sampler)) + "/default", ""};
+        const std::string d = std::to_string(cell.dimension);
+        row(defaults, std::to_string(cell.spp), "path_rmse_ratio_d" + d, cell.rmse_ratio);
+        row(defaults, std::to_string(cell.spp), "path_bias_z_d" + d, cell.bias_z);
+    }
     for (const precision_row& p : r.precision) {
         char text[40];
         std::snprintf(text, sizeof text, "%.9g", p.ns_per_value);

@@ -4,6 +4,8 @@
 // nanosecond remove?".
 #pragma once
 
+#include "quality/path_dimensions.hpp"
+
 #include "strata/sampler.hpp"
 
 #include <cstdint>
@@ -44,6 +46,9 @@ struct quality_options {
     uint32_t path_max_spp = 256;                   ///< The path-traced rows: spp up to this one.
     uint32_t path_reference_spp = 4096;            ///< Their reference (zero-two, another seed).
     uint32_t error_image_spp = 4;                  ///< spp of the error images (the figure).
+    /// The path-dimension map (every sampler's default against random past the camera); its
+    /// spps empty: not measured.
+    path_dimension_options path_dimensions;
     /// Called with the fraction done in [0, 1], possibly from worker threads concurrently.
     std::function<void(double)> progress;
 };
@@ -92,6 +97,8 @@ struct quality_report {
     };
     /// random, zero-two and zsobol (their defaults) at options.error_image_spp.
     std::vector<error_image> error_images;
+    /// The path-dimension map (measure_path_dimensions), sampler-major.
+    std::vector<path_dimension_cell> path_dimension_cells;
 
     /// The slope of log RMSE against log spp for config c and integrand i (least squares over
     /// the spp with non-zero error).
