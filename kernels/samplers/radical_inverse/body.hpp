@@ -70,6 +70,24 @@ struct radical_inverse_body {
         }
         const vec key = absorb(absorb(pixel.key, purpose_digits), col.column_index);
         if constexpr (offset_digits) {
+            offset_digit_keys(key, col, k);
+            return;
+        }
+        const radix_lanes radix(col.radix);
+        vec f(0u);
+        for (uint32_t d = col.scramble_digits; d-- > col.sample_digits;) {
+            // The index digit is 0 here; folded, it reads d mod b.
+            const vec e(col.folded ? d % col.radix.base : 0u);
+            f = digit_step(apply_digit_map(packed_digit_map(key, d, col), e, radix), f, radix);
+        }
+        k.v[base_value] = f;
+        k.v[digit_key] = key;
+        for (uint32_t d = 0; d < col.sample_digits && d < stored_maps; ++d)
+            k.v[first_maps + d] = packed_digit_map(key, d, col);
+    }
+    /// The offset digits' keys of a column from its digit key (keys(), path_key()).
+    STRATA_INLINE static void offset_digit_keys(vec key, const column& col, pixel_keys& k) {
+        {
             const vec w = absorb(key, purpose_digit_offsets);
             k.v[digit_key] = key;
             k.v[offset_word] = w;
@@ -85,19 +103,7 @@ struct radical_inverse_body {
             for (uint32_t d = count; d < col.sample_digits; ++d)
                 rest *= vec(col.radix.base);
             k.v[base_value] = rest;
-            return;
         }
-        const radix_lanes radix(col.radix);
-        vec f(0u);
-        for (uint32_t d = col.scramble_digits; d-- > col.sample_digits;) {
-            // The index digit is 0 here; folded, it reads d mod b.
-            const vec e(col.folded ? d % col.radix.base : 0u);
-            f = digit_step(apply_digit_map(packed_digit_map(key, d, col), e, radix), f, radix);
-        }
-        k.v[base_value] = f;
-        k.v[digit_key] = key;
-        for (uint32_t d = 0; d < col.sample_digits && d < stored_maps; ++d)
-            k.v[first_maps + d] = packed_digit_map(key, d, col);
     }
 
     template <class K>
@@ -144,10 +150,26 @@ struct radical_inverse_body {
         }
         return f;
     }
-    /// The ray walk's path form, of the rotated mode: every path draw of a ray keys its
-    /// rotation by the same purpose, so the walk absorbs it once per ray (ray_lanes::purpose_key)
-    /// and a draw adds one hash, not two.  The other modes take the walk's general loop.
-    static constexpr uint32_t ray_key_purpose = purpose_rotation;
+    /// The ray walk's path form, of the rotated mode and the offset digits: every path draw of a
+    /// ray keys its rotation (or its digit key) by the same purpose, so the walk absorbs it once
+    /// per ray (ray_lanes::purpose_key) and a draw adds one hash, not two.  The hashed offsets
+    /// take the walk's general loop.
+    static constexpr uint32_t ray_key_purpose = offset_digits ? purpose_digits : purpose_rotation;
+    /// Offset digits: the draw's keys in a pass of their own, before the values (has_path_form).
+    STRATA_INLINE static pixel_keys path_key(const film&, const column& col, const ray_lanes& pixel)
+        requires(offset_digits) {
+        pixel_keys k;
+        if (col.radix.base == 0) { // Hammersley's s / N: rotated
+            k.v[base_value] = absorb(absorb(pixel.key, purpose_rotation), col.column_index);
+            return k;
+        }
+        offset_digit_keys(absorb(pixel.purpose_key, col.column_index), col, k);
+        return k;
+    }
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes&, vec s,
+                                 const pixel_keys& k) const requires(offset_digits) {
+        return value(plan, col, k, s);
+    }
     /// In one step: a key pass of its own measured 13-20 % slower (its value is one lookup).
     STRATA_INLINE static no_path_key
     path_key(const film&, const column&, const ray_lanes&) requires(Policy::rotated && !scrambled) {
