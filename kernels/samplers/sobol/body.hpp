@@ -70,14 +70,20 @@ struct sobol_body : blue_noise_reader {
         if constexpr (R == sobol_randomizer::fast_owen) return fast_owen(point, seed);
         return point ^ seed;
     }
-    STRATA_INLINE static vec padded_first(const film& plan, vec s, vec dim_key) {
-        return nested_shuffle_reversed(s, plan.spp, dim_key);
+    /// The nested shuffle's steps before its seed depend on the sample alone: taken once per ray
+    /// for all its padded draws (ray_lanes::sample_term).
+    STRATA_INLINE static vec ray_sample_term(const film& plan, const pixel_lanes&, vec s) {
+        if constexpr (padded_paths) return nested_shuffle_start(s, plan.spp);
+        return vec(0u);
+    }
+    STRATA_INLINE static vec padded_first(const film& plan, const ray_lanes& pixel, vec dim_key) {
+        return nested_shuffle_finish(pixel.sample_term, plan.spp, dim_key);
     }
     template <class Key>
-    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes&, vec s,
+    STRATA_INLINE vec path_value(const film& plan, const column& col, const ray_lanes& pixel, vec s,
                                  const Key& key) const {
         if constexpr (padded_paths) {
-            const vec first = padded_first(plan, s, key);
+            const vec first = padded_first(plan, pixel, key);
             if (col.two_d && col.component == 1)
                 return padded_scramble(sobol2_of_reversed(first), absorb(key, purpose_scramble_y));
             return padded_scramble(first, absorb(key, purpose_scramble_x));
@@ -90,7 +96,7 @@ struct sobol_body : blue_noise_reader {
                                  const ray_lanes& pixel, vec s, const Key& key, vec& x,
                                  vec& y) const {
         if constexpr (padded_paths) {
-            const vec first = padded_first(plan, s, key);
+            const vec first = padded_first(plan, pixel, key);
             y = padded_scramble(sobol2_of_reversed(first), absorb(key, purpose_scramble_y));
             x = padded_scramble(first, absorb(key, purpose_scramble_x));
         } else {
