@@ -134,7 +134,7 @@ uint32_t rmse_seeds(sampler_kind kind) {
 
 /// The dimensions the issue names: the camera's (image 0, lens 2, time 4), the first path
 /// dimensions, deep ones, and the last whose draws fit below max_draw_dimension.
-constexpr std::array<uint32_t, 9> dimensions{0, 2, 4, 5, 7, 10, 100, 1000,
+constexpr std::array<uint32_t, 10> dimensions{0, 2, 4, 5, 7, 10, 20, 100, 1000,
                                              max_draw_dimension - 5};
 constexpr std::array<uint32_t, 5> spps{1, 2, 4, 16, 64};
 
