@@ -125,6 +125,23 @@ TEST(AffineScramble, PairsOfDigitsGoWhereAUniformPermutationSendsThem) {
     }
 }
 
+/// The variance over `keys` keys (absorb(salt, i)) of the mean of f over the first `points`
+/// values of `scrambled(key, i)`, as 32-bit fractions.
+template <class F, class Scrambled>
+double variance_over_keys(uint32_t keys, uint32_t points, uint32_t salt, F f, Scrambled scrambled) {
+    double sum = 0, square = 0;
+    for (uint32_t seed = 0; seed < keys; ++seed) {
+        const uint32_t key = reference::absorb(salt, seed);
+        double estimate = 0;
+        for (uint32_t i = 0; i < points; ++i)
+            estimate += f(scrambled(key, i) * 0x1p-32);
+        estimate /= points;
+        sum += estimate;
+        square += estimate * estimate;
+    }
+    return square / keys - (sum / keys) * (sum / keys);
+}
+
 TEST(AffineScramble, VarianceEqualsTheUniformPermutationScrambles) {
     // The estimator's variance over seeds, affine against the hash-permutation scramble
     // (digit_scramble::permutation, close to uniform permutations), on a smooth integrand and a
@@ -137,26 +154,15 @@ TEST(AffineScramble, VarianceEqualsTheUniformPermutationScrambles) {
     for (uint32_t base : {3u, 5u})
         for (int which = 0; which < 2; ++which) {
             auto f = [&](double x) { return which == 0 ? f_smooth(x) : f_step(x); };
-            double sum_a = 0, sq_a = 0, sum_p = 0, sq_p = 0;
-            for (uint32_t seed = 0; seed < seeds; ++seed) {
-                const uint32_t key = reference::absorb(0x1234u + base, seed);
-                double est_a = 0, est_p = 0;
-                for (uint32_t i = 0; i < points; ++i) {
-                    est_a += f(affine_scrambled_fixed32(base, digit_fold::none, key, i) * 0x1p-32);
-                    est_p += f(radical_inverse_fixed32(
-                                   {base, digit_fold::none, digit_scramble::permutation, key}, i) *
-                               0x1p-32);
-                }
-                est_a /= points;
-                est_p /= points;
-
-                sum_a += est_a;
-                sq_a += est_a * est_a;
-                sum_p += est_p;
-                sq_p += est_p * est_p;
-            }
-            const double var_a = sq_a / seeds - (sum_a / seeds) * (sum_a / seeds);
-            const double var_p = sq_p / seeds - (sum_p / seeds) * (sum_p / seeds);
+            const double var_a = variance_over_keys(seeds, points, 0x1234u + base, f,
+                                                    [&](uint32_t key, uint32_t i) {
+                return affine_scrambled_fixed32(base, digit_fold::none, key, i);
+            });
+            const double var_p = variance_over_keys(seeds, points, 0x1234u + base, f,
+                                                    [&](uint32_t key, uint32_t i) {
+                return radical_inverse_fixed32(
+                    {base, digit_fold::none, digit_scramble::permutation, key}, i);
+            });
             EXPECT_NEAR(var_a / var_p, 1.0, 0.15)
                 << "base " << base << (which == 0 ? " smooth" : " step") << ": " << var_a << " vs "
                 << var_p;
@@ -213,25 +219,17 @@ TEST(OffsetDigitScramble, VarianceEqualsTheHashedOffsets) {
     constexpr uint32_t keys = 4000, points = 27;
     for (uint32_t base : {3u, 5u, 7u})
         for (int which = 0; which < 2; ++which) {
-            auto f = [&](double x) { return which == 0 ? std::sin(6.283185307179586 * x) + x * x
-                                                       : (x < 0.3 ? 1.0 : 0.0); };
-            double sum_o = 0, sq_o = 0, sum_h = 0, sq_h = 0;
-            for (uint32_t seed = 0; seed < keys; ++seed) {
-                const uint32_t key = reference::absorb(0x4321u + base, seed);
-                double est_o = 0, est_h = 0;
-                for (uint32_t i = 0; i < points; ++i) {
-                    est_o += f(offset_digits_scrambled_fixed32(base, key, i) * 0x1p-32);
-                    est_h += f(affine_scrambled_fixed32(base, digit_fold::none, key, i) * 0x1p-32);
-                }
-                est_o /= points;
-                est_h /= points;
-                sum_o += est_o;
-                sq_o += est_o * est_o;
-                sum_h += est_h;
-                sq_h += est_h * est_h;
-            }
-            const double var_o = sq_o / keys - (sum_o / keys) * (sum_o / keys);
-            const double var_h = sq_h / keys - (sum_h / keys) * (sum_h / keys);
+            auto f = [&](double x) {
+                return which == 0 ? std::sin(6.283185307179586 * x) + x * x : (x < 0.3 ? 1.0 : 0.0);
+            };
+            const double var_o = variance_over_keys(keys, points, 0x4321u + base, f,
+                                                    [&](uint32_t key, uint32_t i) {
+                return offset_digits_scrambled_fixed32(base, key, i);
+            });
+            const double var_h = variance_over_keys(keys, points, 0x4321u + base, f,
+                                                    [&](uint32_t key, uint32_t i) {
+                return affine_scrambled_fixed32(base, digit_fold::none, key, i);
+            });
             EXPECT_NEAR(var_o / var_h, 1.0, 0.15) << "base " << base << " integrand " << which;
         }
 }

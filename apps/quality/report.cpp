@@ -415,6 +415,23 @@ quality_report run_quality(const quality_options& options) {
     return report;
 }
 
+namespace {
+
+/// A Markdown table's header: its first cells and their rule, then a right-aligned column per
+/// label.
+void table_header(std::ostream& md, std::string_view lead, std::string_view lead_rule,
+                  const std::vector<std::string>& labels) {
+    md << lead;
+    for (const std::string& label : labels)
+        md << " " << label << " |";
+    md << "\n" << lead_rule;
+    for (size_t i = 0; i < labels.size(); ++i)
+        md << "---:|";
+    md << "\n";
+}
+
+} // namespace
+
 std::string render_markdown(const quality_report& r) {
     const auto fs = integrands();
     const quality_options& o = r.options;
@@ -492,14 +509,11 @@ std::string render_markdown(const quality_report& r) {
            << o.spectrum_side << "x" << o.spectrum_side
            << " film: its energy below a quarter of Nyquist over white noise's there (1: white "
               "noise, below 1: blue noise, whose error a filter or the eye averages away; — for a "
-              "pattern that is the same in every pixel, whose error image is constant).\n\n"
-              "| sampler |";
+              "pattern that is the same in every pixel, whose error image is constant).\n\n";
+        std::vector<std::string> labels;
         for (uint32_t spp : o.spectrum_spps)
-            md << " " << spp << " spp |";
-        md << "\n|---|";
-        for (size_t s = 0; s < o.spectrum_spps.size(); ++s)
-            md << "---:|";
-        md << "\n";
+            labels.push_back(std::to_string(spp) + " spp");
+        table_header(md, "| sampler |", "|---|", labels);
         for (size_t c = 0; c < r.configs.size(); ++c) {
             md << "| " << r.configs[c].label << " |";
             for (double v : r.blue_noise[c])
@@ -521,13 +535,11 @@ std::string render_markdown(const quality_report& r) {
                 if (c.sampler == kind && c.dimension == d && c.spp == spp) return c;
             return r.path_dimension_cells.front();
         };
-        md << "\n| sampler | spp |";
+        std::vector<std::string> labels;
         for (uint32_t d : p.dimensions)
-            md << " d " << d << " |";
-        md << "\n|---|---:|";
-        for (size_t i = 0; i < p.dimensions.size(); ++i)
-            md << "---:|";
+            labels.push_back("d " + std::to_string(d));
         md << "\n";
+        table_header(md, "| sampler | spp |", "|---|---:|", labels);
         for (sampler_kind kind : all_samplers()) {
             if (kind == sampler_kind::random) continue;
             for (uint32_t spp : p.spps) {
@@ -539,14 +551,8 @@ std::string render_markdown(const quality_report& r) {
         }
         md << "\nBias: the largest, over the same spp and integrands, of |mean - integral| in "
               "standard errors of the mean over the units (an unbiased sampler stays near 1-3; "
-              "the units of sobol and zsobol share a scramble per film, so theirs are rougher).\n"
-              "\n| sampler |";
-        for (uint32_t d : p.dimensions)
-            md << " d " << d << " |";
-        md << "\n|---|";
-        for (size_t i = 0; i < p.dimensions.size(); ++i)
-            md << "---:|";
-        md << "\n";
+              "the units of sobol and zsobol share a scramble per film, so theirs are rougher).\n\n";
+        table_header(md, "| sampler |", "|---|", labels);
         for (sampler_kind kind : all_samplers()) {
             md << "| " << sampler_name(kind) << " |";
             for (uint32_t d : p.dimensions) {
