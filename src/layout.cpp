@@ -15,7 +15,7 @@ namespace strata {
 
 namespace {
 
-constexpr std::array<std::pair<randomize_mode, std::string_view>, 8> randomize_names{{
+constexpr std::array<std::pair<randomize_mode, std::string_view>, 9> randomize_names{{
     {randomize_mode::standard, "default"},
     {randomize_mode::none, "none"},
     {randomize_mode::scramble, "scramble"},
@@ -24,6 +24,7 @@ constexpr std::array<std::pair<randomize_mode, std::string_view>, 8> randomize_n
     {randomize_mode::xor_shift, "xor"},
     {randomize_mode::shuffle_all, "shuffle-all"},
     {randomize_mode::rotate, "rotate"},
+    {randomize_mode::sobol_global, "global"},
 }};
 
 /// The CLI name of `value` in a (value, name) table.

@@ -45,7 +45,8 @@ const command_usage usages[] = {
                    hammersley-zaremba|sobol|zsobol|lattice|pmj02|pmj02bn] [--width W]
                   [--height H] [--spp N]
                   [--seed S] [--lens] [--time] [--array1d n]... [--array2d n]...
-                  [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all|rotate]
+                  [--randomize default|none|scramble|fast-owen|owen|xor|shuffle-all|rotate|
+                   global]
                   [--no-jitter] [--blue-noise] [--frame F]
                   [--threads T] [--tile WxH]
                   [--isa auto|scalar|...] [--scene FILE.json] --out FILE.npy|-
@@ -59,7 +60,9 @@ const command_usage usages[] = {
                   # default), fast-owen and owen (zero-two, sobol, zsobol, pmj02), xor (sobol,
                   # zsobol; default is fast-owen), shuffle-all (zero-two: pbrt-v2's order, the
                   # image shuffled too), rotate (halton family: the Cranley-Patterson
-                  # rotation, its default before 0.2); lattice, pmj02bn: default or none
+                  # rotation, its default before 0.2), global (sobol: path draws from the
+                  # global sequence too, pbrt-v4's SobolSampler at every dimension); lattice,
+                  # pmj02bn: default or none
                   # --frame F in [0, 2^32 - 1]: an independent randomization per animation
                   # frame (draw, render and trace take it too); 0, the default, is the film's
                   # bits before frames existed

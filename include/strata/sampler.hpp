@@ -78,6 +78,11 @@ enum class randomize_mode {
     /// shared pattern, shifted: in a large base b the first spp < b points s / b lie on a line,
     /// and errors reach 8x independent sampling's at dimension 1000 (docs/samplers.md).
     rotate,
+    /// sobol only ("global"): the fast Owen scramble per dimension of the one global sequence at
+    /// every dimension, path draws too: pbrt-v4's SobolSampler bit for bit, the default before
+    /// issue 42.  A pixel's path draws are then a sub-sequence of stride 4^m, whose projections
+    /// on some dimension pairs reach 1.5-3x independent sampling's RMSE; the default pads them.
+    sobol_global,
 };
 /// The CLI name of a randomize_mode ("default", "none", "scramble", "fast-owen", "owen", "xor").
 std::string_view randomize_name(randomize_mode mode) noexcept;

@@ -68,7 +68,7 @@ struct film_basics {
 struct sampler_prose {
     sampler_kind kind;
     std::string_view standard = {}, raw = {}, scramble = {}, fast_owen = {}, owen = {}, shift = {},
-                     shuffle_all = {}, rotate = {};
+                     shuffle_all = {}, rotate = {}, global = {};
 };
 
 /// The samplers a policy serves: its `samplers`, or every one.

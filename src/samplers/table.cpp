@@ -104,6 +104,8 @@ std::string_view randomize_description(sampler_kind kind, randomize_mode mode) n
         return p.shuffle_all;
     case randomize_mode::rotate:
         return p.rotate;
+    case randomize_mode::sobol_global:
+        return p.global;
     }
     return "";
 }

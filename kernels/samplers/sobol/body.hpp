@@ -25,7 +25,7 @@ struct sobol_body : blue_noise_reader {
     static constexpr sobol_randomizer R = Policy::randomizer;
     /// Path draws of a scrambled film without tables are padded (reference: value): each draw's
     /// keys descend from the pixel key.  The film's own columns are placed by coordinates only.
-    static constexpr bool padded_paths = !tables && R != sobol_randomizer::none;
+    static constexpr bool padded_paths = Policy::padded_paths;
     static constexpr bool reads_pixel_key = padded_paths;
     STRATA_INLINE void keys(const film& plan, const column& col, const pixel_lanes& pixel,
                             pixel_keys& k) const {

@@ -35,19 +35,24 @@ inline constexpr uint32_t blue_noise_seed_multiplier[2] = {0x9e3779b1u, 0x27d4eb
 
 /// The randomizer of every dimension (randomize owen has none: it runs on the reference), and
 /// whether the film reads a blue-noise table.
-template <sobol_randomizer R, uint32_t modes_, bool tables = false>
+template <sobol_randomizer R, uint32_t modes_, bool tables = false, bool padded = true>
 struct policy {
     static constexpr sobol_randomizer randomizer = R;
     static constexpr uint32_t modes = modes_;
     static constexpr bool blue_noise_tables = tables; ///< Per-pixel sequences, table keys.
+    /// Path draws padded (every scrambled mode but `global`; never with tables).
+    static constexpr bool padded_paths = padded && !tables && R != sobol_randomizer::none;
 };
 inline constexpr uint32_t owen_modes =
     randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::fast_owen);
 using policies =
     type_list<policy<sobol_randomizer::fast_owen, owen_modes>,
+              policy<sobol_randomizer::fast_owen, randomize_bit(randomize_mode::sobol_global),
+                     false, false>,
               policy<sobol_randomizer::none, randomize_bit(randomize_mode::none)>,
               policy<sobol_randomizer::xor_shift, randomize_bit(randomize_mode::xor_shift)>,
-              policy<sobol_randomizer::fast_owen, owen_modes, true>,
+              policy<sobol_randomizer::fast_owen,
+                     owen_modes | randomize_bit(randomize_mode::sobol_global), true>,
               policy<sobol_randomizer::xor_shift, randomize_bit(randomize_mode::xor_shift), true>>;
 
 } // namespace strata::kernels::sobol

@@ -14,17 +14,19 @@ struct family {
         {.kind = sampler_kind::sobol,
          .name = "sobol",
          .power_of_two = true,
-         .randomize_modes = reference::sobol_sampler_modes,
+         .randomize_modes =
+             reference::sobol_sampler_modes | randomize_bit(randomize_mode::sobol_global),
          .reference_modes = randomize_bit(randomize_mode::owen),
          .blue_noise_tables = true},
     };
     static constexpr sampler_prose prose[] = {
         {.kind = sampler_kind::sobol,
-         .standard = "fast Owen scramble per dimension",
+         .standard = "fast Owen scramble per dimension, path draws padded",
          .raw = "none: the unscrambled sequence",
-         .fast_owen = "fast Owen scramble per dimension",
-         .owen = "Owen scramble per dimension",
-         .shift = "XOR (digital shift) per dimension"},
+         .fast_owen = "fast Owen scramble per dimension, path draws padded",
+         .owen = "Owen scramble per dimension, path draws padded",
+         .shift = "XOR (digital shift) per dimension",
+         .global = "fast Owen scramble per dimension, path draws from the global sequence too"},
     };
     using policies = kernels::sobol::policies;
 

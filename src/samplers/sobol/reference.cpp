@@ -35,12 +35,14 @@ family::plan family::make_plan(const film_basics& film) {
 /// a pair of deep dimensions are nets of large t: up to 3.2x independent sampling's RMSE at
 /// dimensions 10 and 20 (issue 42).  A padded draw is a scrambled (0,m,2)-net in every pixel,
 /// so its variance is at most about that of independent samples (Owen 1997) and every prefix of
-/// 2^j samples is a net.  `none` keeps the global sequence, the raw pattern.
+/// 2^j samples is a net.  `none` keeps the global sequence, the raw pattern, and `global` the
+/// scrambled global sequence (pbrt-v4's SobolSampler at every dimension).
 uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint32_t py,
                        uint32_t sample, const column& col, uint32_t) noexcept {
     using namespace reference;
     const bool path = col.kind == dimension_kind::path_1d || col.kind == dimension_kind::path_2d;
-    if (path && film.blue_noise == nullptr && p.scramble != sobol_scramble::none) {
+    if (path && film.blue_noise == nullptr && p.scramble != sobol_scramble::none &&
+        film.film.randomize != randomize_mode::sobol_global) {
         const uint32_t dim_key = dimension_key(pixel_key(film, px, py), col);
         const uint32_t index = nested_shuffle(sample, film.layout.spp, dim_key);
         const bool second = is_two_d(col) && col.component == 1;
