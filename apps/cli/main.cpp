@@ -56,11 +56,12 @@ const command_usage usages[] = {
                   # at most 2^18 columns; T in [0, 1024]
                   # sobol, zsobol: 2m + log2(N n) <= 52, 2^m = the film's power-of-two extent
                   # pmj02bn: N n <= 4096
-                  # --randomize: scramble (zero-two, halton family: the halton family's
-                  # default), fast-owen and owen (zero-two, sobol, zsobol, pmj02), xor (sobol,
-                  # zsobol; default is fast-owen), shuffle-all (zero-two: pbrt-v2's order, the
-                  # image shuffled too), rotate (halton family: the Cranley-Patterson
-                  # rotation, its default before 0.2), global (sobol: path draws from the
+                  # --randomize: scramble (zero-two; halton family: the default's digit
+                  # permutations with one hash per digit offset), fast-owen and owen (zero-two,
+                  # sobol, zsobol, pmj02), xor (sobol, zsobol; default is fast-owen),
+                  # shuffle-all (zero-two: pbrt-v2's order, the image shuffled too), rotate
+                  # (halton family: the Cranley-Patterson rotation, the default before issue
+                  # 42), global (sobol: path draws from the
                   # global sequence too, pbrt-v4's SobolSampler at every dimension); lattice,
                   # pmj02bn: default or none
                   # --frame F in [0, 2^32 - 1]: an independent randomization per animation
