@@ -134,8 +134,14 @@ uint32_t rmse_seeds(sampler_kind kind) {
 
 /// The dimensions the issue names: the camera's (image 0, lens 2, time 4), the first path
 /// dimensions, deep ones, and the last whose draws fit below max_draw_dimension.
+/// Under AddressSanitizer (tools/sanitize asan, which runs every test for memory errors, 5-10x
+/// slower) a subset keeps CI's time: the statistics themselves are the release run's job.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::array<uint32_t, 4> dimensions{0, 5, 1000, max_draw_dimension - 5};
+#else
 constexpr std::array<uint32_t, 10> dimensions{0, 2, 4, 5, 7, 10, 20, 100, 1000,
                                              max_draw_dimension - 5};
+#endif
 constexpr std::array<uint32_t, 5> spps{1, 2, 4, 16, 64};
 
 /// Per-pixel estimates of each integrand on the 2D draw at d.
