@@ -73,15 +73,15 @@ enum class randomize_mode {
     /// relative order decorrelates them), every prefix of 2^j image samples is a (0,j,2)-net,
     /// and one permutation per pixel is saved.
     shuffle_all,
-    /// The halton family only ("rotate"): a Cranley-Patterson rotation per pixel and column, the
-    /// family's default before issue 42.  One add per value, but each pixel's points stay the one
-    /// shared pattern, shifted: in a large base b the first spp < b points s / b lie on a line,
-    /// and errors reach 8x independent sampling's at dimension 1000 (docs/samplers.md).
+    /// The halton family only ("rotate"): a Cranley-Patterson rotation per pixel and column.  One
+    /// add per value, but each pixel's points stay the one shared pattern, shifted: in a large
+    /// base b the first spp < b points s / b lie on a line, whose error can pass independent
+    /// sampling's many times over (docs/samplers.md has the figures).
     rotate,
     /// sobol only ("global"): the fast Owen scramble per dimension of the one global sequence at
-    /// every dimension, path draws too: pbrt-v4's SobolSampler bit for bit, the default before
-    /// issue 42.  A pixel's path draws are then a sub-sequence of stride 4^m, whose projections
-    /// on some dimension pairs reach 1.5-3x independent sampling's RMSE; the default pads them.
+    /// every dimension, path draws too: pbrt-v4's SobolSampler bit for bit.  A pixel's path
+    /// draws are then a sub-sequence of stride 4^m, whose projections on some dimension pairs
+    /// are nets of large t, worse than independent samples there; the default pads them.
     sobol_global,
 };
 /// The CLI name of a randomize_mode ("default", "none", "scramble", "fast-owen", "owen", "xor").

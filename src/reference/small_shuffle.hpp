@@ -91,7 +91,7 @@ constexpr uint32_t small_shuffle_rotation(uint32_t key, uint32_t n) noexcept {
 /// shuffle() for samples that nothing scrambles afterwards (stratified and lhs strata):
 /// row[(index + r) mod n], r = small_shuffle_rotation(key, n).  A table row alone is not uniform
 /// per slot: 256 rows drawn from n! put a slot in a given stratum Binomial(256, 1/n) times,
-/// 16 +- 3.9 for n = 16, so pairings of strata across dimensions were 0.95-1.11 of uniform.
+/// 16 +- 3.9 for n = 16, which would skew how two dimensions pair their strata.
 /// Under a uniform rotation of its slots every row sends each slot to each of its strata with
 /// probability within 2^-24 of 1/n, so a pixel's estimator (1/N) sum f(x_s) has the integral as
 /// its mean (to 2^-24 of sup |f|), and two dimensions with independent keys pair their strata

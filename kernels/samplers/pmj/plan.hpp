@@ -9,16 +9,15 @@
 
 namespace strata::kernels::pmj {
 
-/// A dimension's keys: its dimension key k (a full hash of pixel and dimension) seeds the
-/// nested shuffle of its samples, and absorb(k, purpose_scramble_x / _y) the fast Owen scramble
-/// of component 0 / 1.  Three hashes, not multiples of one: the Laine-Karras hash flips the top j
-/// digits of a value by the low j bits of its seed (and of the shuffle's), and the low j bits of
-/// k times an odd constant are a function of the low j bits of k alone.  With the seeds k m0 and
-/// k m1 the top bits of x and y flipped together (x and y of sample 0 always shared their top
-/// bit at 1 spp: E[4xy] was 1.29, not 1), and at 2 spp the shuffle's flip cancelled the scramble's
-/// (sample 0 of every dimension in [0, 1/2), so draws were correlated).  Independent keys make
-/// each component of each sample uniform over seeds (tests/test_statistics.cpp).  A ray batch
-/// derives them per value.
+/// A dimension's keys (pmj_body::keys_of, reference: family::value): its dimension key k (a
+/// full hash of pixel and dimension) seeds the nested shuffle of its samples, and
+/// absorb(k, purpose_scramble_x / _y) the fast Owen scramble of component 0 / 1.  Three hashes,
+/// not multiples of one key: the Laine-Karras hash flips the top j digits of a value by the low
+/// j bits of its seed, the nested shuffle flips the top digits of the index by the low bits of
+/// its own, and the low j bits of k times an odd constant are a function of the low j bits of k
+/// alone.  Seeds derived by multiplying would flip x and y (and the shuffle) together, so that a
+/// sample's components, and its strata across dimensions, would not be independent
+/// (tests/test_statistics.cpp checks that they are).  A ray batch derives the keys per value.
 
 /// pmj02bn: a dimension key k picks the set and the symmetry from the top bits of
 /// k * bn_multiplier (an odd constant; the nested shuffle takes k itself): bits 27-31 the set,

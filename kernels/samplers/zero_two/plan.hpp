@@ -29,8 +29,8 @@ struct column : column_shape {
 /// flips the top digits by the product's high bits, which depend on every bit of k.  The Owen
 /// scrambles (fast-owen, owen) take absorb(k, purpose_scramble_x) instead: the Laine-Karras hash
 /// flips the top j digits by the low j bits of its seed, the low j bits of k m are a function of
-/// those of k, and the nested shuffle flips its top digits by the same bits, so at 2 spp the two
-/// flips cancelled and sample 0 of every draw lay in [0, 1/2) (tests/test_statistics.cpp).
+/// those of k, and the nested shuffle flips its top digits by the same bits, so the two flips
+/// would cancel and a sample's stratum would not be uniform (tests/test_statistics.cpp).
 inline constexpr uint32_t path_scramble_x_multiplier = 0x85ebca77u; // xxHash's PRIME32_2
 
 /// A randomization of the (0,2) points: scrambled (an XOR or, with `owen`, the fast Owen
