@@ -24,7 +24,7 @@ constexpr std::array<std::pair<randomize_mode, std::string_view>, 9> randomize_n
     {randomize_mode::xor_shift, "xor"},
     {randomize_mode::shuffle_all, "shuffle-all"},
     {randomize_mode::rotate, "rotate"},
-    {randomize_mode::sobol_global, "global"},
+    {randomize_mode::global, "global"},
 }};
 
 /// The CLI name of `value` in a (value, name) table.

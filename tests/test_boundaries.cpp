@@ -333,7 +333,7 @@ TEST(Boundaries, EverySamplerHasOneTableRow) {
         EXPECT_EQ(&strata::traits(row.kind), &row);
         EXPECT_NE(row.randomize_modes & strata::randomize_bit(strata::randomize_mode::standard), 0u)
             << "every sampler has a default randomization";
-        for (int m = 0; m <= static_cast<int>(strata::randomize_mode::sobol_global); ++m) {
+        for (int m = 0; m <= static_cast<int>(strata::randomize_mode::global); ++m) {
             const auto mode = static_cast<strata::randomize_mode>(m);
             EXPECT_EQ(strata::randomize_description(row.kind, mode).empty(),
                       (row.randomize_modes & strata::randomize_bit(mode)) == 0)

@@ -135,19 +135,20 @@ TEST_P(IsaMatchesReference, ZeroTwoOneVectorPerPixel) {
 }
 
 TEST_P(IsaMatchesReference, HaltonScrambleEveryDigitCountAndBase) {
-    // The digit scramble's kernel keeps the maps of the first sample digits in key slots and
-    // hashes the rest per value: spp up to 3^7 crosses that line in base 3.  Its digit steps
+    // The digit scrambles' kernel (offsets from one word, the default, or hashed, scramble) keeps
+    // the maps of the first sample digits in key slots and derives the rest per value: spp up to 3^7 crosses that line in base 3.  Its digit steps
     // hold for bases below 2^16 (6542 columns); past that the film runs the reference.
     scene_request camera;
     camera.lens = camera.time = true;
     for (sampler_kind kind : {sampler_kind::halton, sampler_kind::halton_zaremba,
                               sampler_kind::hammersley, sampler_kind::hammersley_zaremba})
-        for (uint32_t spp : {2u, 9u, 81u, 244u, 729u, 2187u}) {
-            film_config f = film_of(kind, spp, 3, 2, 0xfeedull + spp);
-            f.randomize = randomize_mode::scramble;
-            compare(f, camera, 2, 2);
-            if (HasFatalFailure()) return;
-        }
+        for (randomize_mode mode : {randomize_mode::standard, randomize_mode::scramble})
+            for (uint32_t spp : {2u, 9u, 81u, 244u, 729u, 2187u}) { // past b^5 digits in base 3
+                film_config f = film_of(kind, spp, 3, 2, 0xfeedull + spp);
+                f.randomize = mode;
+                compare(f, camera, 2, 2);
+                if (HasFatalFailure()) return;
+            }
     for (uint32_t arrays : {102u, 103u}) { // 6530 and 6594 columns: bases past 65521
         scene_request wide;
         wide.arrays_1d = std::vector<uint32_t>(arrays, 64);

@@ -221,8 +221,8 @@ void check_batch(const batch& b, const std::string& where, bool means, findings&
 }
 
 /// What is still open of issue 42, by name, so that the sweep guards every other sampler:
-/// pmj02bn's 32 x 32 randomizations are not uniform per sample (z 73).  STRATA_STATISTICS_OPEN=1
-/// checks it too (and so shows the figure).
+/// pmj02bn's 32 x 32 randomizations are not uniform per sample (docs/quality/statistics.md).
+/// STRATA_STATISTICS_OPEN=1 checks it too.
 bool known_open(sampler_kind kind, bool rmse_check) {
     if (std::getenv("STRATA_STATISTICS_OPEN") != nullptr) return false;
     (void)rmse_check; // every default meets the RMSE bound

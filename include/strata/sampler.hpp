@@ -82,7 +82,7 @@ enum class randomize_mode {
     /// every dimension, path draws too: pbrt-v4's SobolSampler bit for bit.  A pixel's path
     /// draws are then a sub-sequence of stride 4^m, whose projections on some dimension pairs
     /// are nets of large t, worse than independent samples there; the default pads them.
-    sobol_global,
+    global,
 };
 /// The CLI name of a randomize_mode ("default", "none", "scramble", "fast-owen", "owen", "xor").
 std::string_view randomize_name(randomize_mode mode) noexcept;

@@ -73,8 +73,8 @@ uint32_t affine_scrambled_fixed32(uint32_t base, digit_fold fold, uint32_t key,
 ///   floor((P 2^32 + R) / b^n),  P = sum_{k<n} pi_k(e_k) b^(n-1-k),  R = w b^n mod 2^32,
 /// which is the floor of sum_{k<n} pi_k(e_k) b^-(k+1) + (w / 2^32 - its first n digits).  It is
 /// the same for every n at least the index's digit count (a zero digit maps to w's digit), so it
-/// depends on the index alone: n + 1 digit steps per value instead of D(b) hashes, which in a
-/// ray batch (no pixel to fold them for) is the difference between 0.2 and several G values/s.
+/// depends on the index alone: n + 1 digit steps per value instead of D(b) hashes, which a ray
+/// batch (no pixel to fold them for) would pay per value (docs/bench/ab-issue42.md).
 /// A uniform affine map absorbs Zaremba's fold (a shift of each digit), so the folded forms take
 /// this same value.  Below 2^32, never 1.0.  @pre base >= 2 prime, b^n < 2^64 for the index's n.
 uint32_t offset_digits_scrambled_fixed32(uint32_t base, uint32_t key, uint64_t index) noexcept;

@@ -6,6 +6,8 @@
 // BinaryPermuteScrambler, FastOwenScrambler and OwenScrambler bit for bit.
 #pragma once
 
+#include "hash.hpp"
+
 #include "strata/sequences.hpp"
 
 #include <bit>
@@ -82,6 +84,22 @@ constexpr uint32_t nested_shuffle(uint32_t index, uint32_t n, uint32_t seed) noe
     v ^= v * 0x05526c56u;
     v ^= v * 0x53a22864u;
     return reverse_bits32(v & (n - 1)) >> shift;
+}
+
+/// The (0,2)-sequence's point at `index`, component 0 (van der Corput, also 1D draws) or, with
+/// `second`, component 1 (Sobol's second dimension): the pattern of padded draws (pbrt-v4's
+/// PaddedSobolSampler), each draw its own (0,2)-sequence per pixel at the nested-shuffled sample.
+inline uint32_t padded_point(uint32_t index, bool second) noexcept {
+    return second ? sobol2_32(index) : van_der_corput32(index);
+}
+
+/// The Owen scramble seed of a padded draw's component from the draw's key: one hash each, so
+/// that it is independent of the nested shuffle (seeded by the key itself) and of the other
+/// component.  A multiple of the key would not be: the Laine-Karras hash flips the top j digits
+/// by the low j bits of its seed, which for k times an odd constant are a function of the low j
+/// bits of k, the bits the nested shuffle flips its top digits by.
+constexpr uint32_t padded_scramble_seed(uint32_t key, bool second) noexcept {
+    return absorb(key, second ? purpose_scramble_y : purpose_scramble_x);
 }
 
 /// Full Owen scrambling (Owen 1995): bit 31 flips with the seed's low bit; each lower bit b flips

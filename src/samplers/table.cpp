@@ -104,7 +104,7 @@ std::string_view randomize_description(sampler_kind kind, randomize_mode mode) n
         return p.shuffle_all;
     case randomize_mode::rotate:
         return p.rotate;
-    case randomize_mode::sobol_global:
+    case randomize_mode::global:
         return p.global;
     }
     return "";

@@ -9,13 +9,19 @@
 namespace strata::kernels::STRATA_KERNEL_NS {
 namespace {
 
+/// The multiplier of digit position k's map under a column's key (reference:
+/// affine_digit_map_of), in [1, b).
+STRATA_INLINE vec digit_multiplier(vec key, uint32_t k,
+                                   const kernels::radical_inverse::column& col) {
+    return vec(1u) + mulhi32(absorb(key, 2 * k + 1), vec(col.radix.base - 1), tag{});
+}
+
 /// The halton family's digit map at position k of a column's key (reference:
 /// affine_digit_map_of), packed as multiplier | offset << 16 (b < 2^16).
 STRATA_INLINE vec packed_digit_map(vec key, uint32_t k,
                                    const kernels::radical_inverse::column& col) {
-    const vec a = vec(1u) + mulhi32(absorb(key, 2 * k + 1), vec(col.radix.base - 1), tag{});
     const vec c = mulhi32(absorb(key, 2 * k), vec(col.radix.base), tag{});
-    return a | (c << 16);
+    return digit_multiplier(key, k, col) | (c << 16);
 }
 
 /// pi_k(e) = (a e + c) mod b for a packed map; a e + c < b^2 + b < 2^32.
@@ -37,27 +43,20 @@ struct radical_inverse_body {
     using column = kernels::radical_inverse::column;
     /// The rotation, or the partial floor of the digits the samples share; the column's digit
     /// key; the maps of the first sample digits (the rest are derived per sample).
-    /// offset_word: the offset digits' word (offset digits only).
+    /// offset_word (offset digits only): the offset word after the stored maps' digits, from
+    /// which value() continues where a sample has more digits than stored_maps.
     enum slot : int { base_value = 0, digit_key = 1, first_maps = 2, offset_word = 7, slot_count = 8 };
     using pixel_keys = key_slots<slot_count>;
     static constexpr bool scrambled = Policy::digit_scrambled;
     static constexpr bool offset_digits = Policy::offset_digits;
     static constexpr int stored_maps = offset_word - first_maps;
 
-    /// The multiplier of digit position d's map (reference: affine_digit_map_of).
-    STRATA_INLINE static vec digit_multiplier(vec key, uint32_t d, const column& col) {
-        return vec(1u) + mulhi32(absorb(key, 2 * d + 1), vec(col.radix.base - 1), tag{});
-    }
-    /// Offset digits: the packed maps of the sample's digits (stored_maps at most into k, from
-    /// the word's digits) and the word's remainder after them, R = w b^n mod 2^32.
-    STRATA_INLINE static vec offset_maps(vec key, vec w, const column& col, vec* maps,
-                                         uint32_t count) {
-        for (uint32_t d = 0; d < count; ++d) {
-            const vec c = mulhi32(w, vec(col.radix.base), tag{});
-            w *= vec(col.radix.base);
-            maps[d] = digit_multiplier(key, d, col) | (c << 16);
-        }
-        return w;
+    /// Offset digits: digit position d's packed map, its offset the next base-b digit of the word
+    /// w, which moves on to the remainder (reference: offset_digits_scrambled_fixed32).
+    STRATA_INLINE static vec next_offset_map(vec key, uint32_t d, vec& w, const column& col) {
+        const vec c = mulhi32(w, vec(col.radix.base), tag{});
+        w *= vec(col.radix.base);
+        return digit_multiplier(key, d, col) | (c << 16);
     }
 
     STRATA_INLINE void keys(const film&, const column& col, const pixel_lanes& pixel,
@@ -85,25 +84,23 @@ struct radical_inverse_body {
         for (uint32_t d = 0; d < col.sample_digits && d < stored_maps; ++d)
             k.v[first_maps + d] = packed_digit_map(key, d, col);
     }
-    /// The offset digits' keys of a column from its digit key (keys(), path_key()).
+    /// The offset digits' keys of a column from its digit key (keys(), path_key()): the maps of
+    /// the first sample digits, the word after them, and the word's remainder after all of the
+    /// sample's digits, R = w b^n mod 2^32, where the digit steps start.
     STRATA_INLINE static void offset_digit_keys(vec key, const column& col, pixel_keys& k) {
-        {
-            const vec w = absorb(key, purpose_digit_offsets);
-            k.v[digit_key] = key;
-            k.v[offset_word] = w;
-            if (col.radix.base == 2) { // maps e -> e xor c: the value is the reversed index ^ w
-                k.v[base_value] = w;
-                return;
-            }
-            const uint32_t count = col.sample_digits < stored_maps ? col.sample_digits : stored_maps;
-            vec maps[stored_maps];
-            vec rest = offset_maps(key, w, col, maps, count);
-            for (uint32_t d = 0; d < count; ++d)
-                k.v[first_maps + d] = maps[d];
-            for (uint32_t d = count; d < col.sample_digits; ++d)
-                rest *= vec(col.radix.base);
-            k.v[base_value] = rest;
+        vec w = absorb(key, purpose_digit_offsets);
+        k.v[digit_key] = key;
+        if (col.radix.base == 2) { // maps e -> e xor c: the value is the reversed index ^ w
+            k.v[base_value] = w;
+            return;
         }
+        uint32_t d = 0;
+        for (; d < col.sample_digits && d < stored_maps; ++d)
+            k.v[first_maps + d] = next_offset_map(key, d, w, col);
+        k.v[offset_word] = w;
+        for (; d < col.sample_digits; ++d)
+            w *= vec(col.radix.base);
+        k.v[base_value] = w;
     }
 
     template <class K>
@@ -122,16 +119,11 @@ struct radical_inverse_body {
         }
         vec f = k[base_value];
         if constexpr (offset_digits) {
-            // Maps past the stored ones (spp > b^5) from the word's digits again.
+            // Maps past the stored ones (spp > b^5), on from the word the keys left there.
             vec more[32];
-            if (col.sample_digits > stored_maps) {
-                vec w = k[offset_word];
-                for (uint32_t d = 0; d < col.sample_digits; ++d) {
-                    const vec c = mulhi32(w, vec(col.radix.base), tag{});
-                    w *= vec(col.radix.base);
-                    more[d] = digit_multiplier(k[digit_key], d, col) | (c << 16);
-                }
-            }
+            vec w = k[offset_word];
+            for (uint32_t d = stored_maps; d < col.sample_digits; ++d)
+                more[d] = next_offset_map(k[digit_key], d, w, col);
             for (uint32_t d = col.sample_digits; d-- > 0;) {
                 const vec map = d < stored_maps ? k[first_maps + static_cast<int>(d)] : more[d];
                 f = digit_step(apply_digit_map(map, digit[d], radix), f, radix);

@@ -47,12 +47,12 @@ inline constexpr uint32_t owen_modes =
     randomize_bit(randomize_mode::standard) | randomize_bit(randomize_mode::fast_owen);
 using policies =
     type_list<policy<sobol_randomizer::fast_owen, owen_modes>,
-              policy<sobol_randomizer::fast_owen, randomize_bit(randomize_mode::sobol_global),
+              policy<sobol_randomizer::fast_owen, randomize_bit(randomize_mode::global),
                      false, false>,
               policy<sobol_randomizer::none, randomize_bit(randomize_mode::none)>,
               policy<sobol_randomizer::xor_shift, randomize_bit(randomize_mode::xor_shift)>,
               policy<sobol_randomizer::fast_owen,
-                     owen_modes | randomize_bit(randomize_mode::sobol_global), true>,
+                     owen_modes | randomize_bit(randomize_mode::global), true>,
               policy<sobol_randomizer::xor_shift, randomize_bit(randomize_mode::xor_shift), true>>;
 
 } // namespace strata::kernels::sobol

@@ -15,7 +15,7 @@ struct family {
          .name = "sobol",
          .power_of_two = true,
          .randomize_modes =
-             reference::sobol_sampler_modes | randomize_bit(randomize_mode::sobol_global),
+             reference::sobol_sampler_modes | randomize_bit(randomize_mode::global),
          .reference_modes = randomize_bit(randomize_mode::owen),
          .blue_noise_tables = true},
     };

@@ -2,11 +2,7 @@
 // sobol, the specification.
 #include "samplers/sobol/family.hpp"
 
-#include "reference/hash.hpp"
-#include "reference/purposes.hpp"
 #include "reference/sobol.hpp"
-
-#include "strata/sequences.hpp"
 
 namespace strata::samplers::sobol {
 
@@ -32,8 +28,8 @@ family::plan family::make_plan(const film_basics& film) {
 /// nested-shuffled by the draw's dimension key and each component scrambled by its own hash of
 /// it, as zero-two's Owen path draws (so the two families' fast-owen draws are equal).  The
 /// global sequence's points of one pixel are a sub-sequence of stride 4^m, whose projections on
-/// a pair of deep dimensions are nets of large t: up to 3.2x independent sampling's RMSE at
-/// dimensions 10 and 20 (issue 42).  A padded draw is a scrambled (0,m,2)-net in every pixel,
+/// a pair of deep dimensions are nets of large t, worse than independent samples there
+/// (docs/samplers.md has the figures).  A padded draw is a scrambled (0,m,2)-net in every pixel,
 /// so its variance is at most about that of independent samples (Owen 1997) and every prefix of
 /// 2^j samples is a net.  `none` keeps the global sequence, the raw pattern, and `global` the
 /// scrambled global sequence (pbrt-v4's SobolSampler at every dimension).
@@ -42,13 +38,12 @@ uint32_t family::value(const film_basics& film, const plan& p, uint32_t px, uint
     using namespace reference;
     const bool path = col.kind == dimension_kind::path_1d || col.kind == dimension_kind::path_2d;
     if (path && film.blue_noise == nullptr && p.scramble != sobol_scramble::none &&
-        film.film.randomize != randomize_mode::sobol_global) {
+        film.film.randomize != randomize_mode::global) {
         const uint32_t dim_key = dimension_key(pixel_key(film, px, py), col);
-        const uint32_t index = nested_shuffle(sample, film.layout.spp, dim_key);
         const bool second = is_two_d(col) && col.component == 1;
-        const uint32_t point = second ? sobol2_32(index) : van_der_corput32(index);
-        return scrambled_value(point, p.scramble,
-                               absorb(dim_key, second ? purpose_scramble_y : purpose_scramble_x));
+        return scrambled_value(
+            padded_point(nested_shuffle(sample, film.layout.spp, dim_key), second), p.scramble,
+            padded_scramble_seed(dim_key, second));
     }
     if (film.blue_noise != nullptr) {
         const auto [key, rank] = randomization_of(film, px, py, col);

@@ -55,14 +55,12 @@ uint32_t family::value(const film_basics& film, const plan&, uint32_t px, uint32
                                shuffled)
               : (shuffled ? nested_shuffle(sample, film.layout.spp, dim_key) : sample);
     const bool owen_scrambled = mode == randomize_mode::fast_owen || mode == randomize_mode::owen;
-    const uint32_t key =
-        !scrambled ? 0u
-        : path && col.component == 0 && !owen_scrambled
-            ? dim_key * kernels::zero_two::path_scramble_x_multiplier
-            : absorb(dim_key, col.component == 0 ? purpose_scramble_x : purpose_scramble_y);
-    // 1D dimensions and the x of 2D ones use van der Corput, y the Sobol' second dimension.
-    const uint32_t point =
-        (!is_two_d(col) || col.component == 0) ? van_der_corput32(index) : sobol2_32(index);
+    const bool second = is_two_d(col) && col.component == 1;
+    const uint32_t key = !scrambled ? 0u
+                         : path && !second && !owen_scrambled
+                             ? dim_key * kernels::zero_two::path_scramble_x_multiplier
+                             : padded_scramble_seed(dim_key, second);
+    const uint32_t point = padded_point(index, second);
     switch (mode) {
     case randomize_mode::fast_owen:
         return fast_owen{key}(point);
