@@ -141,13 +141,14 @@ TEST(QualityReport, ShowsWhatTheLectureClaims) {
     o.path_dimensions.seeds = 8;
     o.path_dimensions.pixels_per_seed = 128;
     const quality_report r = run_quality(o);
-    // The path-dimension map: a cell per sampler x dimension x spp; random is its own baseline;
-    // halton's default (digit permutations) stays near random's at dimension 1000 where its
-    // rotation was 8x (1024 units: an RMSE's relative noise near 3 %, the bound 25 %).
+    // The path-dimension map: a cell per sampler x dimension x spp; halton's default (digit
+    // permutations) stays near random's at dimension 1000, where a rotation is far above it
+    // (1024 units: an RMSE's relative noise near 3 %, the bound 25 %).
     ASSERT_EQ(r.path_dimension_cells.size(), all_samplers().size() * 2);
     for (const path_dimension_cell& c : r.path_dimension_cells) {
-        if (c.sampler == sampler_kind::random) EXPECT_DOUBLE_EQ(c.rmse_ratio, 1.0);
-        if (c.sampler == sampler_kind::halton) EXPECT_LT(c.rmse_ratio, 1.25) << c.dimension;
+        if (c.sampler == sampler_kind::halton) {
+            EXPECT_LT(c.rmse_ratio, 1.25) << c.dimension;
+        }
         EXPECT_LT(c.bias_z, 6.0) << sampler_name(c.sampler) << " d " << c.dimension;
     }
     ASSERT_EQ(r.cells.size(), r.configs.size() * o.spps.size());

@@ -223,9 +223,8 @@ void check_batch(const batch& b, const std::string& where, bool means, findings&
 /// What is still open of issue 42, by name, so that the sweep guards every other sampler:
 /// pmj02bn's 32 x 32 randomizations are not uniform per sample (docs/quality/statistics.md).
 /// STRATA_STATISTICS_OPEN=1 checks it too.
-bool known_open(sampler_kind kind, bool rmse_check) {
+bool known_open(sampler_kind kind) {
     if (std::getenv("STRATA_STATISTICS_OPEN") != nullptr) return false;
-    (void)rmse_check; // every default meets the RMSE bound
     return kind == sampler_kind::pmj02bn;
 }
 
@@ -247,7 +246,7 @@ std::string name_of(sampler_kind kind, randomize_mode mode) {
 TEST(SampleStatistics, EveryRandomizationIsUnbiasedUniformAndIndependent) {
     std::vector<std::string> failures;
     for (sampler_kind kind : all_samplers()) {
-        if (known_open(kind, false)) continue;
+        if (known_open(kind)) continue;
         for (randomize_mode mode : randomize_modes(kind)) {
             if (mode == randomize_mode::none) continue;
             // Full Owen scrambling runs on the scalar reference (31 hashes a value): its
@@ -286,7 +285,7 @@ TEST(SampleStatistics, NoDefaultIsWorseThanRandom) {
             for (size_t k = 0; k < 3; ++k)
                 random_rmse[k] = rmse(random[k], integrands()[k].integral);
             for (sampler_kind kind : all_samplers()) {
-                if (kind == sampler_kind::random || known_open(kind, true)) continue;
+                if (kind == sampler_kind::random || known_open(kind)) continue;
                 const auto est = pixel_estimates(
                     draw_batch(kind, randomize_mode::standard, spp, d, rmse_seeds(kind)));
                 for (size_t k = 0; k < 3; ++k) {
